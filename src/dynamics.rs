@@ -1,0 +1,247 @@
+//! One evaluation of the coupled system at (t, c, a, a_dot): Kutta (9) and Wagner (10) for the
+//! newest wake values, d/dt of (11) for c_dot (model.md 2.6), then the modal equations (13)
+//! for a_ddot (model.md 2.8).
+//!
+//! M(c) a_ddot = D(c, c_dot) a_dot + S(c, c_dot) a + b(c, c_dot) Q - mu kappa e_0, with
+//! M = mu 1 + m, D = 2n - beta I I^T, S = -gamma diag(lambda^4) - r + beta I J^T, b = -beta I,
+//! beta = (1 + c_dot)/(pi c); equivalently the right side is 2 n a_dot - r a - gamma lambda^4 a
+//! - beta H I - mu kappa e_0 with H = a_dot.I - a.J + Q.
+
+use crate::fluid::modal::{ModalValues, Part};
+use crate::fluid::wake::Wake;
+use crate::model::Model;
+use crate::params::Groups;
+use nalgebra::{DMatrix, DVector};
+use std::f64::consts::PI;
+
+/// The rates and by-products of one evaluation.
+#[derive(Debug, Clone)]
+pub struct Rates {
+    pub c_dot: f64,
+    pub a_ddot: DVector<f64>,
+    /// H = sum (a_dot_k I_k - a_k J_k) + Q (model.md 2.5): the spray-root strength.
+    pub h: f64,
+    /// The factor sum a_k dI_k/dc - E/2 multiplying (1 + c_dot) in model.md 2.6.
+    pub bracket: f64,
+    /// beta = (1 + c_dot) / (pi c).
+    pub beta: f64,
+    /// Q, the wake integral of (13).
+    pub q: f64,
+    /// Total vertical hydrodynamic force F_0 (units alpha rho U^2 L).
+    pub force: f64,
+    /// g1, g2 on the open wake cell [xi_n, t] (0 if none).
+    pub g1_open: f64,
+    pub g2_open: f64,
+    /// Residual of (11), left minus right side: a drift monitor.
+    pub wagner_residual: f64,
+}
+
+impl Rates {
+    pub fn zeros(n: usize) -> Self {
+        Self {
+            c_dot: 0.0,
+            a_ddot: DVector::zeros(n),
+            h: 0.0,
+            bracket: 0.0,
+            beta: 0.0,
+            q: 0.0,
+            force: 0.0,
+            g1_open: 0.0,
+            g2_open: 0.0,
+            wagner_residual: 0.0,
+        }
+    }
+
+    pub fn copy_from(&mut self, o: &Rates) {
+        self.c_dot = o.c_dot;
+        self.a_ddot.copy_from(&o.a_ddot);
+        self.h = o.h;
+        self.bracket = o.bracket;
+        self.beta = o.beta;
+        self.q = o.q;
+        self.force = o.force;
+        self.g1_open = o.g1_open;
+        self.g2_open = o.g2_open;
+        self.wagner_residual = o.wagner_residual;
+    }
+}
+
+/// Why an evaluation could not be completed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum EvalError {
+    /// The mass matrix mu 1 + m(c) is not positive definite (it always is for c > 0).
+    MassNotPositive,
+    /// c outside the tabulated range (0, C_HI].
+    WettedLengthOutOfRange(f64),
+    /// A non-finite quantity appeared.
+    NonFinite(&'static str),
+}
+
+impl std::fmt::Display for EvalError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            EvalError::MassNotPositive => write!(f, "mass matrix not positive definite"),
+            EvalError::WettedLengthOutOfRange(c) => write!(f, "wetted length c = {c} out of range"),
+            EvalError::NonFinite(w) => write!(f, "non-finite {w}"),
+        }
+    }
+}
+
+/// Preallocated scratch of the evaluation.
+#[derive(Debug, Clone)]
+pub struct Workspace {
+    pub vals: ModalValues,
+    mass: DMatrix<f64>,
+    rhs: DVector<f64>,
+}
+
+impl Workspace {
+    pub fn new(model: &Model) -> Self {
+        let n = model.n_modes();
+        Self {
+            vals: model.table.values(),
+            mass: DMatrix::zeros(n, n),
+            rhs: DVector::zeros(n),
+        }
+    }
+}
+
+/// The physical system: groups, stiffness gamma lambda_k^4 and the shared model.
+pub struct System<'m> {
+    pub model: &'m Model,
+    pub groups: Groups,
+    /// gamma lambda_k^4.
+    pub stiffness: Vec<f64>,
+}
+
+impl<'m> System<'m> {
+    pub fn new(model: &'m Model, groups: Groups) -> Self {
+        let stiffness = (0..model.n_modes())
+            .map(|k| groups.gamma * model.modes.lambda(k).powi(4))
+            .collect();
+        Self {
+            model,
+            groups,
+            stiffness,
+        }
+    }
+
+    /// Plate energy E_p = (mu/2) sum a_dot^2 + (gamma/2) sum lambda^4 a^2 + mu kappa a_0
+    /// (model.md 2.11).
+    pub fn plate_energy(&self, a: &DVector<f64>, a_dot: &DVector<f64>) -> f64 {
+        let g = &self.groups;
+        let kinetic = 0.5 * g.mu * a_dot.norm_squared();
+        let strain: f64 = 0.5
+            * self
+                .stiffness
+                .iter()
+                .zip(a.iter())
+                .map(|(s, a)| s * a * a)
+                .sum::<f64>();
+        kinetic + strain + g.mu * g.kappa * a[0]
+    }
+
+    /// Evaluates the rates at (t, c, a, a_dot) with the frozen `wake` (ending at or before t).
+    /// If t is beyond the wake's end, the open cell [end, t] is solved from (9) and (10) and
+    /// returned in `out.g1_open`, `out.g2_open` (the caller freezes it when the step is final).
+    pub fn evaluate(
+        &self,
+        t: f64,
+        c: f64,
+        a: &DVector<f64>,
+        a_dot: &DVector<f64>,
+        wake: &Wake,
+        ws: &mut Workspace,
+        out: &mut Rates,
+    ) -> Result<(), EvalError> {
+        if !(c > 0.0 && c <= self.model.table.c_hi) {
+            return Err(EvalError::WettedLengthOutOfRange(c));
+        }
+        let g = &self.groups;
+        self.model.table.eval_into(c, Part::Core, &mut ws.vals);
+        let v = &ws.vals;
+        let dot = |x: &[f64], y: &DVector<f64>| -> f64 { x.iter().zip(y.iter()).map(|(x, y)| x * y).sum() };
+        let mut sums = wake.sums(t, c);
+        // Kutta (9) and Wagner (10) for the open cell: its weights are sums.open.
+        let (g1, g2) = if t > wake.end() {
+            let kutta_rhs = dot(v.p(), a_dot) - dot(v.p_prime(), a);
+            let w10_rhs = dot(v.p(), a);
+            let w = sums.open;
+            let g1 = (kutta_rhs - sums.kutta) / w[0];
+            let g2 = (w10_rhs - sums.wagner10 - g1 * w[2]) / w[0];
+            sums.close_open_cell(g1, g2);
+            (g1, g2)
+        } else {
+            (0.0, 0.0)
+        };
+        let h = dot(v.i(), a_dot) - dot(v.j(), a) + sums.q;
+        let bracket = dot(v.di_dc(), a) - 0.5 * sums.e;
+        let one_plus_c_dot = -h / bracket;
+        let beta = one_plus_c_dot / (PI * c);
+        if !(one_plus_c_dot.is_finite() && h.is_finite()) {
+            return Err(EvalError::NonFinite("contact-point speed 1 + c_dot"));
+        }
+        // Mass matrix and right side of (13).
+        ws.mass.copy_from(&v.added_mass());
+        for k in 0..ws.mass.nrows() {
+            ws.mass[(k, k)] += g.mu;
+        }
+        ws.rhs.gemv(2.0, &v.n(), a_dot, 0.0);
+        ws.rhs.gemv(-1.0, &v.r(), a, 1.0);
+        for (k, r) in ws.rhs.iter_mut().enumerate() {
+            *r += -self.stiffness[k] * a[k] - beta * h * v.i()[k];
+        }
+        ws.rhs[0] -= g.mu * g.kappa;
+        let mass = std::mem::replace(&mut ws.mass, DMatrix::zeros(0, 0));
+        match nalgebra::linalg::Cholesky::new(mass) {
+            Some(ch) => {
+                ch.solve_mut(&mut ws.rhs);
+                ws.mass = ch.unpack();
+            }
+            None => {
+                let n = ws.rhs.len();
+                ws.mass = DMatrix::zeros(n, n);
+                return Err(EvalError::MassNotPositive);
+            }
+        }
+        out.a_ddot.copy_from(&ws.rhs);
+        if out.a_ddot.iter().any(|x| !x.is_finite()) {
+            return Err(EvalError::NonFinite("modal acceleration"));
+        }
+        out.c_dot = one_plus_c_dot - 1.0;
+        out.h = h;
+        out.bracket = bracket;
+        out.beta = beta;
+        out.q = sums.q;
+        // F_0 from the heave equation: mu a_ddot_0 + mu kappa (lambda_0 = 0).
+        out.force = g.mu * (out.a_ddot[0] + g.kappa);
+        out.g1_open = g1;
+        out.g2_open = g2;
+        out.wagner_residual = sums.wagner11 + dot(v.i(), a);
+        Ok(())
+    }
+
+    /// Towing power P_tow = int p zeta_s ds = sum_k a_k G_k with G_k = int p psi_k' ds
+    /// = -(n^T a_ddot)_k + 2 (q a_dot)_k - (w a)_k - beta H J_k (model.md 2.11).
+    /// `ws.vals` must hold the core entries at c (as left by `evaluate`).
+    pub fn towing_power(
+        &self,
+        ws: &Workspace,
+        a: &DVector<f64>,
+        a_dot: &DVector<f64>,
+        r: &Rates,
+    ) -> f64 {
+        let v = &ws.vals;
+        let (nm, qm, wm) = (v.n(), v.q(), v.w());
+        let n = a.len();
+        let mut p = 0.0;
+        for k in 0..n {
+            let mut gk = -r.beta * r.h * v.j()[k];
+            for j in 0..n {
+                gk += -nm[(j, k)] * r.a_ddot[j] + 2.0 * qm[(k, j)] * a_dot[j] - wm[(k, j)] * a[j];
+            }
+            p += a[k] * gk;
+        }
+        p
+    }
+}

@@ -1,0 +1,50 @@
+//! Errors at the boundary: bad input (exit status 2) and I/O.
+
+use thiserror::Error;
+
+/// An input value outside its allowed range. `field` is the canonical name (`length_m`,
+/// `alpha_deg`, ...); callers add where it came from (a flag or a field of a file).
+#[derive(Debug, Clone, Error, PartialEq)]
+#[error("{field} = {value}: allowed {allowed}")]
+pub struct InputError {
+    pub field: String,
+    pub value: String,
+    pub allowed: String,
+}
+
+impl InputError {
+    pub fn new(field: impl Into<String>, value: impl ToString, allowed: impl Into<String>) -> Self {
+        Self {
+            field: field.into(),
+            value: value.to_string(),
+            allowed: allowed.into(),
+        }
+    }
+}
+
+/// Checks lo < x <= hi (open below) for a finite x.
+pub fn check_open_closed(field: &str, x: f64, lo: f64, hi: f64) -> Result<(), InputError> {
+    if x.is_finite() && x > lo && x <= hi {
+        Ok(())
+    } else {
+        Err(InputError::new(field, x, format!("{lo} < {field} <= {hi}")))
+    }
+}
+
+/// Checks lo <= x <= hi for a finite x.
+pub fn check_closed(field: &str, x: f64, lo: f64, hi: f64) -> Result<(), InputError> {
+    if x.is_finite() && x >= lo && x <= hi {
+        Ok(())
+    } else {
+        Err(InputError::new(field, x, format!("{lo} <= {field} <= {hi}")))
+    }
+}
+
+/// Checks an integer lo <= n <= hi.
+pub fn check_count(field: &str, n: usize, lo: usize, hi: usize) -> Result<(), InputError> {
+    if (lo..=hi).contains(&n) {
+        Ok(())
+    } else {
+        Err(InputError::new(field, n, format!("{lo} <= {field} <= {hi} (integer)")))
+    }
+}

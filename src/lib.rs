@@ -1,0 +1,40 @@
+//! # plate-impact
+//!
+//! Linearised planing impact of a free rigid or elastic plate onto deep water at high horizontal
+//! speed, after Reinhard, Korobkin & Cooker, "Elastic plate impact onto water at high horizontal
+//! speed" ([P], `shared/paper/seed-paper.md`), with the formulation worked out in
+//! `shared/docs/model.md` (copied to `docs/model.md`).
+//!
+//! Equation -> module:
+//!
+//! | What | [P] / model.md | Module |
+//! |------|----------------|--------|
+//! | mu, gamma, kappa, v0; scales | section 2; 1.2-1.3 | [`params`] |
+//! | dry modes psi_k | (6)-(8); 1.4 | [`plate::modes`] |
+//! | wetted-length quadrature | 2.9 | [`fluid::quadrature`] |
+//! | P, P', I, J, dI/dc, M(c), n, r | (9)-(11), (13); 2.2-2.8 | [`fluid::modal`] |
+//! | wake, Kutta (9), Wagner (10)-(12) | (9)-(12); 2.3, 3.2 | [`fluid::wake`] |
+//! | self-similar start | 2.10 | [`fluid::self_similar`] |
+//! | c_dot from d/dt (11); ODE (13) | (11), (13); 2.6, 2.8 | [`dynamics`] |
+//! | pressure | 2.7 | [`fluid::pressure`] |
+//! | bulk fluid energy | 2.11 | [`fluid::energy`] |
+//! | modified Euler, events | section 3; 3.2 | [`solver`], [`termination`] |
+//!
+//! All quantities inside are nondimensional: lengths in L, time in L/U, pressure in
+//! alpha rho U^2, force per span in alpha rho U^2 L, energy per span in rho alpha^2 U^2 L^2.
+
+pub mod dynamics;
+pub mod error;
+pub mod fluid;
+pub mod model;
+pub mod numerics;
+pub mod params;
+pub mod plate;
+pub mod solver;
+pub mod termination;
+
+pub use model::Model;
+pub use numerics::Numerics;
+pub use params::{Case, Groups, Plate};
+pub use solver::{solve, Record, Solution};
+pub use termination::Termination;

@@ -1,0 +1,63 @@
+//! Everything a run needs that depends only on the number of modes and the numerics: the modes,
+//! the theta quadrature, the Chebyshev table of modal integrals and the sampling grids. Built
+//! once and shared by reference between all runs of a sweep.
+
+use crate::fluid::modal::ModalTable;
+use crate::fluid::pressure::PressureGrid;
+use crate::fluid::quadrature::ThetaRule;
+use crate::numerics::Numerics;
+use crate::plate::Modes;
+
+/// Upper end of the c range of the table: a little beyond 1 so that predictor stages and the
+/// step that crosses c = 1 are evaluated on the same interpolant.
+pub const C_HI: f64 = 1.5;
+
+#[derive(Debug, Clone)]
+pub struct Model {
+    pub modes: Modes,
+    pub rule: ThetaRule,
+    pub table: ModalTable,
+    /// Pressure sampling points in theta on the wetted length.
+    pub pressure_grid: PressureGrid,
+    /// s_j along the whole plate for the bending stress.
+    pub stress_s: Vec<f64>,
+    /// psi_k''(s_j), row-major j * n + k.
+    pub stress_psi2: Vec<f64>,
+    pub sine_terms: usize,
+    pub quadrature: usize,
+}
+
+impl Model {
+    pub fn new(n_modes: usize, numerics: &Numerics) -> Self {
+        let modes = Modes::new(n_modes);
+        let rule = ThetaRule::new(numerics.quadrature);
+        let lmax = (0..n_modes).map(|k| modes.lambda(k)).fold(0.0, f64::max);
+        // Chebyshev degree in c: the entries oscillate like cos(lambda c) on (0, C_HI), whose
+        // coefficients die off past lambda C_HI / 2; 40 more terms reach round-off.
+        let degree = 40 + (lmax * C_HI / 2.0).ceil() as usize;
+        let table = ModalTable::build(&modes, &rule, numerics.sine_terms, C_HI, degree);
+        let pressure_grid = PressureGrid::midpoints(numerics.pressure_points, numerics.sine_terms);
+        let ns = numerics.stress_points;
+        let stress_s: Vec<f64> = (0..ns).map(|j| j as f64 / (ns - 1) as f64).collect();
+        let mut stress_psi2 = Vec::with_capacity(ns * n_modes);
+        for s in &stress_s {
+            for k in 0..n_modes {
+                stress_psi2.push(modes.eval(k, *s)[2]);
+            }
+        }
+        Self {
+            modes,
+            rule,
+            table,
+            pressure_grid,
+            stress_s,
+            stress_psi2,
+            sine_terms: numerics.sine_terms,
+            quadrature: numerics.quadrature,
+        }
+    }
+
+    pub fn n_modes(&self) -> usize {
+        self.modes.len()
+    }
+}

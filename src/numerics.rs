@@ -1,0 +1,73 @@
+//! Numerical settings, all in one place with their reasons (model.md 3.2).
+
+use crate::error::{check_count, check_open_closed, InputError};
+use serde::{Deserialize, Serialize};
+
+/// Numerical settings of a run. Every default gives a converged answer for the paper's case
+/// (see `tests/convergence.rs` and the README).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Numerics {
+    /// Time step in units of L/U; `None` = automatic: min(5e-4, 0.25 / omega_max), omega_max the
+    /// highest dry natural frequency. 5e-4 converges the paper's peak force to 0.1 %; Heun is
+    /// weakly unstable on the imaginary axis, and omega dt <= 0.25 keeps the growth negligible
+    /// over a run (model.md 3.2: dt = 2e-3 blows up with 7 modes).
+    pub dt: Option<f64>,
+    /// Largest time simulated, L/U; a run with no event by then ends `time_limit`.
+    pub t_max: f64,
+    /// Gauss-Legendre points in theta for the modal integrals (128 is ample, model.md 3.2).
+    pub quadrature: usize,
+    /// Sine terms n = 1..N_c in the bilinear form and the pressure (48, model.md 3.2).
+    pub sine_terms: usize,
+    /// Largest change of c in one step: the step shrinks where c_dot is large, so that the
+    /// contact point is followed through its rapid advance.
+    pub max_dc: f64,
+    /// c at or below which the plate has left the water (model.md 3.2: 1e-4).
+    pub c_exit: f64,
+    /// 1 + c_dot at or above which the contact point is taken to jump (the wetting jump):
+    /// the bracket of model.md 2.6 has practically vanished.
+    pub jump_speed: f64,
+    /// Points along the wetted length where the pressure minimum is sought each step.
+    pub pressure_points: usize,
+    /// Points along the plate where the bending stress maximum is sought each step.
+    pub stress_points: usize,
+}
+
+impl Default for Numerics {
+    fn default() -> Self {
+        Self {
+            dt: None,
+            t_max: 3.0,
+            quadrature: 128,
+            sine_terms: 48,
+            max_dc: 0.01,
+            c_exit: 1e-4,
+            jump_speed: 200.0,
+            pressure_points: 64,
+            stress_points: 101,
+        }
+    }
+}
+
+impl Numerics {
+    /// The time step used: the given one, or the automatic choice for this stiffness.
+    pub fn step(&self, omega_max: f64) -> f64 {
+        self.dt
+            .unwrap_or_else(|| if omega_max > 0.0 { (0.25 / omega_max).min(5e-4) } else { 5e-4 })
+    }
+
+    pub fn validate(&self) -> Result<(), InputError> {
+        if let Some(dt) = self.dt {
+            check_open_closed("dt", dt, 0.0, 0.01)?;
+        }
+        check_open_closed("t_max", self.t_max, 0.0, 100.0)?;
+        check_count("quadrature", self.quadrature, 16, 1024)?;
+        check_count("sine_terms", self.sine_terms, 8, 256)?;
+        check_open_closed("max_dc", self.max_dc, 0.0, 0.1)?;
+        check_open_closed("c_exit", self.c_exit, 0.0, 0.01)?;
+        check_open_closed("jump_speed", self.jump_speed, 10.0, 1e6)?;
+        check_count("pressure_points", self.pressure_points, 8, 4096)?;
+        check_count("stress_points", self.stress_points, 3, 4096)?;
+        Ok(())
+    }
+}

@@ -1,0 +1,208 @@
+//! Physical inputs in SI and the nondimensional groups of [P] section 2; model.md 1.2-1.3.
+//!
+//! - mu = rho_S h / (rho_F L): plate mass over fluid mass;
+//! - gamma = D / (rho_F L^3 U^2): plate rigidity;
+//! - kappa = g L / (alpha U^2): gravity on the plate;
+//! - v0 = V / (alpha U): initial descent speed, of order one.
+//!
+//! Scales (model.md 1.2): length L, time L/U, pressure alpha rho_F U^2, force per span
+//! alpha rho_F U^2 L, energy per span rho_F alpha^2 U^2 L^2; plate deflection alpha L zeta.
+
+use crate::error::{check_closed, check_count, check_open_closed, InputError};
+use serde::{Deserialize, Serialize};
+
+/// Largest angle of attack accepted, degrees: the theory is linear in alpha (alpha << 1).
+pub const ALPHA_MAX_DEG: f64 = 20.0;
+/// Largest number of modes accepted (psi_19 has lambda ~ 59; more needs a finer time step than
+/// anyone would run).
+pub const MODES_MAX: usize = 20;
+
+/// The plate's material and size.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Plate {
+    /// L, m.
+    pub length_m: f64,
+    /// h, m.
+    pub thickness_m: f64,
+    /// rho_S, kg/m^3.
+    pub density_kg_m3: f64,
+    /// D = E h^3 / (12 (1 - nu^2)), N m.
+    pub rigidity_n_m: f64,
+}
+
+impl Plate {
+    /// The paper's steel plate ([P] section 4): L = 2.4 m, h = 0.054 m, rho_S = 7850 kg/m^3,
+    /// D = 2860 kN m.
+    pub const PAPER_STEEL: Plate = Plate {
+        length_m: 2.4,
+        thickness_m: 0.054,
+        density_kg_m3: 7850.0,
+        rigidity_n_m: 2.86e6,
+    };
+
+    /// A named preset.
+    pub fn preset(name: &str) -> Option<Plate> {
+        match name {
+            "paper-steel" => Some(Self::PAPER_STEEL),
+            _ => None,
+        }
+    }
+
+    pub const PRESETS: &'static [&'static str] = &["paper-steel"];
+}
+
+/// Water and gravity; the defaults are the paper's presumed values (model.md 1.3).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Environment {
+    /// rho_F, kg/m^3 (default 1000: 1025 moves the paper case further from [P], model.md 1.3).
+    pub water_density_kg_m3: f64,
+    /// g, m/s^2 (default 9.81).
+    pub gravity_m_s2: f64,
+}
+
+impl Default for Environment {
+    fn default() -> Self {
+        Self {
+            water_density_kg_m3: 1000.0,
+            gravity_m_s2: 9.81,
+        }
+    }
+}
+
+/// One impact: plate, speeds, angle, environment and the number of modes.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Case {
+    pub plate: Plate,
+    /// U, horizontal speed, m/s.
+    pub u_m_s: f64,
+    /// alpha, initial angle of attack, degrees.
+    pub alpha_deg: f64,
+    /// V, initial descent speed, m/s.
+    pub v_m_s: f64,
+    pub environment: Environment,
+    /// Number of dry modes k = 0..modes-1 (2 = rigid plate).
+    pub modes: usize,
+}
+
+impl Case {
+    /// The paper's case: steel plate, U = 24 m/s, alpha = 8.6 deg, V = 6 m/s, 7 modes.
+    pub fn paper() -> Self {
+        Self {
+            plate: Plate::PAPER_STEEL,
+            u_m_s: 24.0,
+            alpha_deg: 8.6,
+            v_m_s: 6.0,
+            environment: Environment::default(),
+            modes: 7,
+        }
+    }
+
+    /// Every input within its allowed range (canonical field names).
+    pub fn validate(&self) -> Result<(), InputError> {
+        let p = &self.plate;
+        check_open_closed("length_m", p.length_m, 0.0, 1e3)?;
+        check_open_closed("thickness_m", p.thickness_m, 0.0, 1e3)?;
+        if p.thickness_m > 0.2 * p.length_m {
+            return Err(InputError::new(
+                "thickness_m",
+                p.thickness_m,
+                format!(
+                    "0 < thickness_m <= 0.2 length_m = {} (thin plate, h/L << 1)",
+                    0.2 * p.length_m
+                ),
+            ));
+        }
+        check_open_closed("density_kg_m3", p.density_kg_m3, 0.0, 1e5)?;
+        check_open_closed("rigidity_n_m", p.rigidity_n_m, 0.0, 1e15)?;
+        check_open_closed("u_m_s", self.u_m_s, 0.0, 1e3)?;
+        check_open_closed("alpha_deg", self.alpha_deg, 0.0, ALPHA_MAX_DEG)?;
+        check_open_closed("v_m_s", self.v_m_s, 0.0, 1e3)?;
+        check_open_closed(
+            "water_density_kg_m3",
+            self.environment.water_density_kg_m3,
+            0.0,
+            1e5,
+        )?;
+        check_closed("gravity_m_s2", self.environment.gravity_m_s2, 0.0, 1e3)?;
+        check_count("modes", self.modes, 2, MODES_MAX)?;
+        Ok(())
+    }
+
+    /// alpha in radians.
+    pub fn alpha(&self) -> f64 {
+        self.alpha_deg.to_radians()
+    }
+
+    /// The nondimensional groups.
+    pub fn groups(&self) -> Groups {
+        let p = &self.plate;
+        let rho = self.environment.water_density_kg_m3;
+        let (l, u, a) = (p.length_m, self.u_m_s, self.alpha());
+        Groups {
+            mu: p.density_kg_m3 * p.thickness_m / (rho * l),
+            gamma: p.rigidity_n_m / (rho * l.powi(3) * u * u),
+            kappa: self.environment.gravity_m_s2 * l / (a * u * u),
+            v0: self.v_m_s / (a * u),
+        }
+    }
+
+    /// The scales that turn nondimensional results into SI.
+    pub fn scales(&self) -> Scales {
+        let p = &self.plate;
+        let rho = self.environment.water_density_kg_m3;
+        let (l, u, a) = (p.length_m, self.u_m_s, self.alpha());
+        Scales {
+            time_s: l / u,
+            pressure_pa: a * rho * u * u,
+            force_n_per_m: a * rho * u * u * l,
+            energy_j_per_m: rho * a * a * u * u * l * l,
+            // Plate bending stress 6 D kappa_b / h^2 with curvature kappa_b = alpha zeta_ss / L.
+            stress_pa: 6.0 * p.rigidity_n_m * a / (p.thickness_m * p.thickness_m * l),
+        }
+    }
+}
+
+/// The nondimensional groups of [P] section 2.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Groups {
+    pub mu: f64,
+    pub gamma: f64,
+    pub kappa: f64,
+    pub v0: f64,
+}
+
+/// SI values of the nondimensional units (model.md 1.2).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Scales {
+    /// L / U.
+    pub time_s: f64,
+    /// alpha rho U^2.
+    pub pressure_pa: f64,
+    /// alpha rho U^2 L, per metre span.
+    pub force_n_per_m: f64,
+    /// rho alpha^2 U^2 L^2, per metre span.
+    pub energy_j_per_m: f64,
+    /// Bending stress per unit |zeta_ss|: 6 D alpha / (h^2 L) (plate, plane strain).
+    pub stress_pa: f64,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paper_groups_model_1_3() {
+        // model.md 1.3, printed to 6 digits.
+        let g = Case::paper().groups();
+        assert!((g.mu - 0.176625).abs() < 1e-6);
+        assert!((g.gamma - 0.359178).abs() < 1e-6);
+        assert!((g.kappa - 0.272322).abs() < 1e-6);
+        assert!((g.v0 - 1.665575).abs() < 1e-6);
+        let s = Case::paper().scales();
+        assert!((s.time_s - 0.1).abs() < 1e-12);
+        assert!((s.pressure_pa / 1e3 - 86.457).abs() < 1e-3);
+        assert!((s.force_n_per_m / 1e3 - 207.50).abs() < 1e-2);
+        assert!((s.energy_j_per_m / 1e3 - 74.75).abs() < 1e-2);
+    }
+}
