@@ -1,1 +1,37 @@
-fn main(){}
+//! Speed of one impact: the paper's converged elastic case (peak within 0.5 % of 432.7 kN/m,
+//! asserted before timing) and the rigid case. The target: 10x faster than a vectorised
+//! NumPy implementation of the same scheme at dt = 4e-4 (~1.2 s here), i.e. under ~100 ms.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use plate_impact::{solve, Case, Model, Numerics, Record};
+use std::hint::black_box;
+
+fn paper(c: &mut Criterion) {
+    let num = Numerics::default();
+    let mut group = c.benchmark_group("paper_case");
+    group.sample_size(20);
+    for modes in [7usize, 2] {
+        let mut case = Case::paper();
+        case.modes = modes;
+        let model = Model::new(modes, &num);
+        let s = solve(case.groups(), &model, &num, Record::Summary);
+        if modes == 7 {
+            let peak = s.peak.force * case.scales().force_n_per_m / 1e3;
+            assert!((peak / 432.7 - 1.0).abs() < 5e-3, "not converged: {peak}");
+        }
+        let label = if modes == 2 { "rigid" } else { "elastic" };
+        group.bench_function(format!("{label}_solve_prebuilt_model"), |b| {
+            b.iter(|| solve(black_box(case.groups()), &model, &num, Record::Summary))
+        });
+        group.bench_function(format!("{label}_from_scratch"), |b| {
+            b.iter(|| {
+                let model = Model::new(modes, &num);
+                solve(black_box(case.groups()), &model, &num, Record::Summary)
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, paper);
+criterion_main!(benches);

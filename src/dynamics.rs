@@ -144,6 +144,7 @@ impl<'m> System<'m> {
     /// Evaluates the rates at (t, c, a, a_dot) with the frozen `wake` (ending at or before t).
     /// If t is beyond the wake's end, the open cell [end, t] is solved from (9) and (10) and
     /// returned in `out.g1_open`, `out.g2_open` (the caller freezes it when the step is final).
+    #[allow(clippy::too_many_arguments)] // the state (t, c, a, a_dot) is spelt out as in [P]
     pub fn evaluate(
         &self,
         t: f64,
@@ -160,7 +161,9 @@ impl<'m> System<'m> {
         let g = &self.groups;
         self.model.table.eval_into(c, Part::Core, &mut ws.vals);
         let v = &ws.vals;
-        let dot = |x: &[f64], y: &DVector<f64>| -> f64 { x.iter().zip(y.iter()).map(|(x, y)| x * y).sum() };
+        let dot = |x: &[f64], y: &DVector<f64>| -> f64 {
+            x.iter().zip(y.iter()).map(|(x, y)| x * y).sum()
+        };
         let mut sums = wake.sums(t, c);
         // Kutta (9) and Wagner (10) for the open cell: its weights are sums.open.
         let (g1, g2) = if t > wake.end() {

@@ -5,7 +5,7 @@ use thiserror::Error;
 /// An input value outside its allowed range. `field` is the canonical name (`length_m`,
 /// `alpha_deg`, ...); callers add where it came from (a flag or a field of a file).
 #[derive(Debug, Clone, Error, PartialEq)]
-#[error("{field} = {value}: allowed {allowed}")]
+#[error("{field} = {value}: {allowed}")]
 pub struct InputError {
     pub field: String,
     pub value: String,
@@ -27,7 +27,11 @@ pub fn check_open_closed(field: &str, x: f64, lo: f64, hi: f64) -> Result<(), In
     if x.is_finite() && x > lo && x <= hi {
         Ok(())
     } else {
-        Err(InputError::new(field, x, format!("{lo} < {field} <= {hi}")))
+        Err(InputError::new(
+            field,
+            x,
+            format!("must be in ({lo}, {hi}]"),
+        ))
     }
 }
 
@@ -36,7 +40,11 @@ pub fn check_closed(field: &str, x: f64, lo: f64, hi: f64) -> Result<(), InputEr
     if x.is_finite() && x >= lo && x <= hi {
         Ok(())
     } else {
-        Err(InputError::new(field, x, format!("{lo} <= {field} <= {hi}")))
+        Err(InputError::new(
+            field,
+            x,
+            format!("must be in [{lo}, {hi}]"),
+        ))
     }
 }
 
@@ -45,6 +53,21 @@ pub fn check_count(field: &str, n: usize, lo: usize, hi: usize) -> Result<(), In
     if (lo..=hi).contains(&n) {
         Ok(())
     } else {
-        Err(InputError::new(field, n, format!("{lo} <= {field} <= {hi} (integer)")))
+        Err(InputError::new(
+            field,
+            n,
+            format!("must be an integer in [{lo}, {hi}]"),
+        ))
     }
+}
+
+/// Bad input or a failed write, as the command line reports it.
+#[derive(Debug, Error)]
+pub enum CliError {
+    /// Bad input: exit status 2.
+    #[error("{0}")]
+    Input(String),
+    /// Could not write an output: exit status 2 (nothing half-written is left).
+    #[error("{0}")]
+    Io(String),
 }

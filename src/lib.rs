@@ -3,7 +3,7 @@
 //! Linearised planing impact of a free rigid or elastic plate onto deep water at high horizontal
 //! speed, after Reinhard, Korobkin & Cooker, "Elastic plate impact onto water at high horizontal
 //! speed" ([P], `shared/paper/seed-paper.md`), with the formulation worked out in
-//! `shared/docs/model.md` (copied to `docs/model.md`).
+//! `shared/docs/model.md` (model.md); the implementation choices are in `docs/numerics.md`.
 //!
 //! Equation -> module:
 //!
@@ -23,13 +23,16 @@
 //! All quantities inside are nondimensional: lengths in L, time in L/U, pressure in
 //! alpha rho U^2, force per span in alpha rho U^2 L, energy per span in rho alpha^2 U^2 L^2.
 
+pub mod cli;
 pub mod dynamics;
 pub mod error;
 pub mod fluid;
 pub mod model;
 pub mod numerics;
+pub mod output;
 pub mod params;
 pub mod plate;
+pub mod report;
 pub mod solver;
 pub mod termination;
 

@@ -9,8 +9,9 @@ use crate::numerics::Numerics;
 use crate::plate::Modes;
 
 /// Upper end of the c range of the table: a little beyond 1 so that predictor stages and the
-/// step that crosses c = 1 are evaluated on the same interpolant.
-pub const C_HI: f64 = 1.5;
+/// step that crosses c = 1 are evaluated on the same interpolant. Not much more: beyond s = 1
+/// the analytic continuation of psi_k grows like e^{lambda_k (s - 1)} and would dominate the fit.
+pub const C_HI: f64 = 1.1;
 
 #[derive(Debug, Clone)]
 pub struct Model {
@@ -32,9 +33,10 @@ impl Model {
         let modes = Modes::new(n_modes);
         let rule = ThetaRule::new(numerics.quadrature);
         let lmax = (0..n_modes).map(|k| modes.lambda(k)).fold(0.0, f64::max);
-        // Chebyshev degree in c: the entries oscillate like cos(lambda c) on (0, C_HI), whose
-        // coefficients die off past lambda C_HI / 2; 40 more terms reach round-off.
-        let degree = 40 + (lmax * C_HI / 2.0).ceil() as usize;
+        // Chebyshev degree in c: the entries oscillate like cos(lambda c) on (0, C_HI); with
+        // 40 + 0.75 lambda_max terms the interpolant matches direct quadrature to ~1e-13 for
+        // every mode count allowed (examples/table_accuracy.rs, tests/properties.rs).
+        let degree = 40 + (0.75 * lmax).ceil() as usize;
         let table = ModalTable::build(&modes, &rule, numerics.sine_terms, C_HI, degree);
         let pressure_grid = PressureGrid::midpoints(numerics.pressure_points, numerics.sine_terms);
         let ns = numerics.stress_points;

@@ -52,8 +52,13 @@ impl Default for Numerics {
 impl Numerics {
     /// The time step used: the given one, or the automatic choice for this stiffness.
     pub fn step(&self, omega_max: f64) -> f64 {
-        self.dt
-            .unwrap_or_else(|| if omega_max > 0.0 { (0.25 / omega_max).min(5e-4) } else { 5e-4 })
+        self.dt.unwrap_or_else(|| {
+            if omega_max > 0.0 {
+                (0.25 / omega_max).min(5e-4)
+            } else {
+                5e-4
+            }
+        })
     }
 
     pub fn validate(&self) -> Result<(), InputError> {

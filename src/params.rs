@@ -13,9 +13,9 @@ use serde::{Deserialize, Serialize};
 
 /// Largest angle of attack accepted, degrees: the theory is linear in alpha (alpha << 1).
 pub const ALPHA_MAX_DEG: f64 = 20.0;
-/// Largest number of modes accepted (psi_19 has lambda ~ 59; more needs a finer time step than
-/// anyone would run).
-pub const MODES_MAX: usize = 20;
+/// Largest number of modes accepted. The paper's peak has settled by 6-9 modes (model.md 4.2);
+/// psi_11 has lambda ~ 33.0 and needs dt ~ 1.6e-4 already.
+pub const MODES_MAX: usize = 12;
 
 /// The plate's material and size.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -108,7 +108,7 @@ impl Case {
                 "thickness_m",
                 p.thickness_m,
                 format!(
-                    "0 < thickness_m <= 0.2 length_m = {} (thin plate, h/L << 1)",
+                    "must be in (0, 0.2 length_m = {}] (thin plate, h/L << 1)",
                     0.2 * p.length_m
                 ),
             ));

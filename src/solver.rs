@@ -22,7 +22,10 @@ use serde::Serialize;
 /// How much a run keeps.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Record {
-    /// Only the summary (sweeps).
+    /// What a regime map needs: class, times, peaks (no bulk fluid energy, which costs a few
+    /// ms per run).
+    Regime,
+    /// The summary with the full energy budget.
     Summary,
     /// The time series of every step and the wake (single runs, figures).
     Full,
@@ -223,7 +226,10 @@ fn first_event(
         consider(Termination::ZeroAngle, frac(y0.a[1], y1.a[1]));
     }
     if y1.c <= numerics.c_exit {
-        consider(Termination::Exit, frac(y0.c - numerics.c_exit, y1.c - numerics.c_exit));
+        consider(
+            Termination::Exit,
+            frac(y0.c - numerics.c_exit, y1.c - numerics.c_exit),
+        );
     }
     let (s0, s1) = (1.0 + f0.c_dot, 1.0 + f1.c_dot);
     if f1.bracket <= 0.0 && f0.bracket > 0.0 {
@@ -252,7 +258,7 @@ pub fn solve(groups: Groups, model: &Model, numerics: &Numerics, record: Record)
     let mut ws = Workspace::new(model);
     let mut hist = match record {
         Record::Full => Some(History::with_capacity(n, cap + 2)),
-        Record::Summary => None,
+        Record::Summary | Record::Regime => None,
     };
 
     // Initial state (model.md 1.5): zeta = s, zeta_t = -v0.
@@ -387,7 +393,15 @@ pub fn solve(groups: Groups, model: &Model, numerics: &Numerics, record: Record)
         monitor(&y, &f, &mut ws);
         peak.sample(y.t, f.force, y.c, f.c_dot);
         wagner_max = wagner_max.max(f.wagner_residual.abs());
-        record_step(&mut hist, &y, &f, sys.plate_energy(&y.a, &y.a_dot), towing, jet, wake.len());
+        record_step(
+            &mut hist,
+            &y,
+            &f,
+            sys.plate_energy(&y.a, &y.a_dot),
+            towing,
+            jet,
+            wake.len(),
+        );
     }
 
     while outcome.is_none() {
@@ -418,7 +432,15 @@ pub fn solve(groups: Groups, model: &Model, numerics: &Numerics, record: Record)
         y_star.a.axpy(h, &y.a_dot, 1.0);
         y_star.a_dot.copy_from(&y.a_dot);
         y_star.a_dot.axpy(h, &f.a_ddot, 1.0);
-        if let Err(e) = sys.evaluate(y_star.t, y_star.c, &y_star.a, &y_star.a_dot, &wake, &mut ws, &mut f_star) {
+        if let Err(e) = sys.evaluate(
+            y_star.t,
+            y_star.c,
+            &y_star.a,
+            &y_star.a_dot,
+            &wake,
+            &mut ws,
+            &mut f_star,
+        ) {
             outcome = Some(failed(format!("predictor: {e}"), y_star.t));
             t_end = y.t;
             break;
@@ -435,7 +457,12 @@ pub fn solve(groups: Groups, model: &Model, numerics: &Numerics, record: Record)
         let wake_before = wake.len();
         // A corrected c outside the table: the plate left the water, or the contact point
         // jumped past the table's end within one step.
-        if !(y_new.c > numerics.c_exit.min(0.5 * y.c)) {
+        if !y_new.c.is_finite() {
+            outcome = Some(failed("non-finite wetted length".into(), y_new.t));
+            t_end = y.t;
+            break;
+        }
+        if y_new.c <= numerics.c_exit {
             let x = ((y.c - numerics.c_exit) / (y.c - y_new.c)).clamp(0.0, 1.0);
             outcome = Some((Termination::Exit, None));
             t_end = y.t + x * h;
@@ -453,7 +480,15 @@ pub fn solve(groups: Groups, model: &Model, numerics: &Numerics, record: Record)
             break;
         }
         // Freeze the cell with the corrected state; this is also f_{n+1}.
-        if let Err(e) = sys.evaluate(y_new.t, y_new.c, &y_new.a, &y_new.a_dot, &wake, &mut ws, &mut f_new) {
+        if let Err(e) = sys.evaluate(
+            y_new.t,
+            y_new.c,
+            &y_new.a,
+            &y_new.a_dot,
+            &wake,
+            &mut ws,
+            &mut f_new,
+        ) {
             outcome = Some(failed(format!("corrector: {e}"), y_new.t));
             t_end = y.t;
             break;
@@ -476,7 +511,8 @@ pub fn solve(groups: Groups, model: &Model, numerics: &Numerics, record: Record)
                     hs.a_ddot.push(lerp(f.a_ddot[k], f_new.a_ddot[k]));
                 }
                 hs.beta_h.push(lerp(f.beta * f.h, f_new.beta * f_new.h));
-                hs.plate_energy.push(*hs.plate_energy.last().unwrap_or(&plate_initial));
+                hs.plate_energy
+                    .push(*hs.plate_energy.last().unwrap_or(&plate_initial));
                 hs.towing.push(towing);
                 hs.jet.push(jet);
                 hs.wake_len.push(wake_before);
@@ -496,13 +532,22 @@ pub fn solve(groups: Groups, model: &Model, numerics: &Numerics, record: Record)
         monitor(&y, &f, &mut ws);
         peak.sample(y.t, f.force, y.c, f.c_dot);
         wagner_max = wagner_max.max(f.wagner_residual.abs());
-        record_step(&mut hist, &y, &f, sys.plate_energy(&y.a, &y.a_dot), towing, jet, wake.len());
+        record_step(
+            &mut hist,
+            &y,
+            &f,
+            sys.plate_energy(&y.a, &y.a_dot),
+            towing,
+            jet,
+            wake.len(),
+        );
     }
 
-    let (termination, failure) = outcome.unwrap_or((Termination::Failed, Some("no outcome".into())));
+    let (termination, failure) =
+        outcome.unwrap_or((Termination::Failed, Some("no outcome".into())));
     // Energy budget at the last state within the regime (y, with the wake frozen up to y.t).
     let plate_final = sys.plate_energy(&y.a, &y.a_dot);
-    let fluid = if termination != Termination::Failed && y.c > 0.0 {
+    let fluid = if record != Record::Regime && termination != Termination::Failed && y.c > 0.0 {
         model.table.eval_into(y.c, Part::Spectral, &mut ws.vals);
         bulk_energy(
             &ws.vals,
@@ -543,7 +588,7 @@ pub fn solve(groups: Groups, model: &Model, numerics: &Numerics, record: Record)
         history: hist,
         wake: match record {
             Record::Full => Some(wake),
-            Record::Summary => None,
+            Record::Summary | Record::Regime => None,
         },
     }
 }

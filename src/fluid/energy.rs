@@ -69,7 +69,8 @@ fn wetted_potential(
         for (x, w) in gl.0.iter().zip(&gl.1) {
             let ww = half * (x + 1.0);
             let xi = t - ww * ww;
-            let f = 2.0 * (wake.potential_from(table, xi) - pa) / ((c + ww * ww).sqrt() * (-(ww * ww + s)));
+            let f = 2.0 * (wake.potential_from(table, xi) - pa)
+                / ((c + ww * ww).sqrt() * (-(ww * ww + s)));
             acc += w * half * f;
         }
         phi -= r / PI * acc;

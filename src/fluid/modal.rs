@@ -71,6 +71,11 @@ impl ModalValues {
         }
     }
 
+    /// All entries, in layout order.
+    pub fn flat(&self) -> &[f64] {
+        &self.flat
+    }
+
     fn vec(&self, v: usize) -> &[f64] {
         let o = self.layout.vec_off(v);
         &self.flat[o..o + self.layout.n]
@@ -141,8 +146,13 @@ impl ModalValues {
         for q in 0..rule.len() {
             let (th, wq, cq, sq) = (rule.theta[q], rule.weight[q], rule.cos[q], rule.sin[q]);
             let u = rule.u(q, c);
-            for (m, s) in sin_n.iter_mut().enumerate() {
-                *s = (m as f64 * th).sin();
+            // sin(m theta) by the recurrence sin((m+1)x) = 2 cos x sin(mx) - sin((m-1)x).
+            sin_n[0] = 0.0;
+            if nc >= 1 {
+                sin_n[1] = th.sin();
+            }
+            for m in 2..=nc {
+                sin_n[m] = 2.0 * cq * sin_n[m - 1] - sin_n[m - 2];
             }
             for k in 0..n {
                 let psi = modes.eval(k, u);
@@ -194,7 +204,8 @@ pub struct ModalTable {
     pub c_hi: f64,
     /// Number of Chebyshev coefficients per entry.
     degree: usize,
-    /// Coefficients, entry-major: coef[e * degree + k].
+    /// Coefficients, degree-major: coef[k * len + e], so that evaluation is a sequence of
+    /// vectorisable axpy over the entries.
     coef: Vec<f64>,
 }
 
@@ -223,7 +234,7 @@ impl ModalTable {
                     s += sm.flat[e] * cosines[k * degree + m];
                 }
                 let norm = if k == 0 { 1.0 } else { 2.0 };
-                coef[e * degree + k] = norm * s / degree as f64;
+                coef[k * len + e] = norm * s / degree as f64;
             }
         }
         Self {
@@ -258,10 +269,14 @@ impl ModalTable {
             Part::Spectral => self.layout.core_len()..self.layout.len(),
             Part::All => 0..self.layout.len(),
         };
-        let d = self.degree;
-        for e in range {
-            let row = &self.coef[e * d..(e + 1) * d];
-            out.flat[e] = row.iter().zip(t.iter()).map(|(a, b)| a * b).sum();
+        let len = self.layout.len();
+        let dst = &mut out.flat[range.clone()];
+        dst.fill(0.0);
+        for (k, tk) in t.iter().enumerate() {
+            let src = &self.coef[k * len + range.start..k * len + range.end];
+            for (d, s) in dst.iter_mut().zip(src) {
+                *d += s * tk;
+            }
         }
         out.c = c;
     }

@@ -85,7 +85,11 @@ mod tests {
         let (x, w) = gauss_legendre(9);
         for deg in 0..18 {
             let q: f64 = x.iter().zip(&w).map(|(x, w)| w * x.powi(deg)).sum();
-            let exact = if deg % 2 == 1 { 0.0 } else { 2.0 / (deg as f64 + 1.0) };
+            let exact = if deg % 2 == 1 {
+                0.0
+            } else {
+                2.0 / (deg as f64 + 1.0)
+            };
             assert!((q - exact).abs() < 1e-14, "degree {deg}: {q} vs {exact}");
         }
     }
@@ -106,7 +110,12 @@ mod tests {
             s[2] += wp * u;
             s[3] += wm * u;
         }
-        let e = [PI * c / 2.0, PI * c / 2.0, PI * c * c / 8.0, 3.0 * PI * c * c / 8.0];
+        let e = [
+            PI * c / 2.0,
+            PI * c / 2.0,
+            PI * c * c / 8.0,
+            3.0 * PI * c * c / 8.0,
+        ];
         for i in 0..4 {
             assert!((s[i] - e[i]).abs() < 1e-14);
         }

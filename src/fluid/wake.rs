@@ -204,14 +204,18 @@ mod tests {
     fn antiderivatives_differentiate_to_integrands() {
         // Central differences with step 1e-5: truncation ~1e-10, round-off ~1e-11.
         for &d in &[0.01, 0.3, 1.0] {
-            for &u in &[0.001, 0.05, 0.4, 2.0] {
+            for &u in &[0.001f64, 0.05, 0.4, 2.0] {
                 let h = 1e-5 * u.max(1e-3);
                 let kp = kernels(u + h, d);
                 let km = kernels(u - h, d);
                 let f = integrands(u, d);
                 for i in 0..6 {
                     let fd = (kp[i] - km[i]) / (2.0 * h);
-                    assert!((fd - f[i]).abs() < 1e-6 * f[i].abs().max(1.0), "K{} u={u} d={d}", i + 1);
+                    assert!(
+                        (fd - f[i]).abs() < 1e-6 * f[i].abs().max(1.0),
+                        "K{} u={u} d={d}",
+                        i + 1
+                    );
                 }
             }
         }

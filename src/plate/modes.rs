@@ -124,7 +124,9 @@ mod tests {
     #[test]
     fn roots_match_model_table() {
         // model.md 1.4 table, printed to 7-8 digits.
-        let expect = [4.7300407, 7.8532046, 10.9956078, 14.1371655, 17.2787597, 20.4203522];
+        let expect = [
+            4.7300407, 7.8532046, 10.9956078, 14.1371655, 17.2787597, 20.4203522,
+        ];
         for (i, e) in expect.iter().enumerate() {
             assert!((free_free_root(i + 2) - e).abs() < 1e-6);
         }

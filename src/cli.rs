@@ -1,0 +1,211 @@
+//! The command line: clap parses, then each command validates its inputs into a request once,
+//! at the boundary. Exit status: 0 success, 1 a numerical failure (run) or a failed check,
+//! 2 bad input or an output that cannot be written.
+
+use crate::error::{CliError, InputError};
+use crate::numerics::Numerics;
+use crate::output::{ensure_writable_file, write_atomic};
+use crate::params::{Case, Environment, Plate};
+use crate::report::RunReport;
+use crate::solver::{solve, Record};
+use crate::termination::Termination;
+use crate::Model;
+use clap::{Args, Parser, Subcommand};
+use std::path::PathBuf;
+
+#[derive(Debug, Parser)]
+#[command(
+    name = "plate-impact",
+    version,
+    about = "Linearised planing impact of a rigid or elastic plate on water (Reinhard, Korobkin & Cooker)"
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Integrate one impact from first touch to termination.
+    Run(Box<RunArgs>),
+}
+
+/// Inputs of one impact, in SI; the defaults are the paper's case.
+#[derive(Debug, Clone, Args)]
+pub struct CaseArgs {
+    /// Plate preset giving the defaults of the four plate flags (paper-steel: L = 2.4 m,
+    /// h = 0.054 m, rho_S = 7850 kg/m3, D = 2860 kN m).
+    #[arg(long, default_value = "paper-steel")]
+    pub preset: String,
+    /// Plate length L, m.
+    #[arg(long, allow_hyphen_values = true)]
+    pub length_m: Option<f64>,
+    /// Plate thickness h, m.
+    #[arg(long, allow_hyphen_values = true)]
+    pub thickness_m: Option<f64>,
+    /// Plate density rho_S, kg/m3.
+    #[arg(long, allow_hyphen_values = true)]
+    pub density_kg_m3: Option<f64>,
+    /// Flexural rigidity D = E h^3 / (12 (1 - nu^2)), N m.
+    #[arg(long, allow_hyphen_values = true)]
+    pub rigidity_n_m: Option<f64>,
+    /// Horizontal speed U, m/s.
+    #[arg(long, default_value_t = 24.0, allow_hyphen_values = true)]
+    pub u_m_s: f64,
+    /// Initial angle of attack alpha, degrees, in (0, 20].
+    #[arg(long, default_value_t = 8.6, allow_hyphen_values = true)]
+    pub alpha_deg: f64,
+    /// Initial descent speed V, m/s.
+    #[arg(long, default_value_t = 6.0, allow_hyphen_values = true)]
+    pub v_m_s: f64,
+    /// Water density rho_F, kg/m3.
+    #[arg(long, default_value_t = 1000.0, allow_hyphen_values = true)]
+    pub water_density_kg_m3: f64,
+    /// Gravity g, m/s2 (acts on the plate only).
+    #[arg(long, default_value_t = 9.81, allow_hyphen_values = true)]
+    pub gravity_m_s2: f64,
+    /// Number of dry modes, 2 = rigid plate, up to 12 (the paper: 7).
+    #[arg(long, default_value_t = 7, allow_hyphen_values = true)]
+    pub modes: i64,
+}
+
+/// Numerical settings; see `Numerics` for the reasons behind each default.
+#[derive(Debug, Clone, Args)]
+pub struct NumericsArgs {
+    /// Time step, units L/U [default: min(5e-4, 0.25/omega_max)].
+    #[arg(long, allow_hyphen_values = true)]
+    pub dt: Option<f64>,
+    /// Largest time, units L/U.
+    #[arg(long, default_value_t = 3.0, allow_hyphen_values = true)]
+    pub t_max: f64,
+    /// Gauss-Legendre points for the modal integrals.
+    #[arg(long, default_value_t = 128)]
+    pub quadrature: usize,
+    /// Sine terms in the added-mass form and the pressure.
+    #[arg(long, default_value_t = 48)]
+    pub sine_terms: usize,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct RunArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    #[command(flatten)]
+    pub numerics: NumericsArgs,
+    /// Write the result as JSON to FILE.
+    #[arg(long, value_name = "FILE")]
+    pub json: Option<PathBuf>,
+    /// Write the time series as CSV to FILE.
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+}
+
+/// "--flag-name" for a canonical field name.
+pub fn flag(field: &str) -> String {
+    format!("--{}", field.replace('_', "-"))
+}
+
+fn flag_error(e: InputError) -> CliError {
+    CliError::Input(format!("{} = {}: {}", flag(&e.field), e.value, e.allowed))
+}
+
+impl CaseArgs {
+    pub fn to_case(&self) -> Result<Case, CliError> {
+        let base = Plate::preset(&self.preset).ok_or_else(|| {
+            CliError::Input(format!(
+                "--preset = {}: must be one of {}",
+                self.preset,
+                Plate::PRESETS.join(", ")
+            ))
+        })?;
+        if self.modes < 0 {
+            return Err(CliError::Input(format!(
+                "--modes = {}: must be an integer in [2, {}]",
+                self.modes,
+                crate::params::MODES_MAX
+            )));
+        }
+        let case = Case {
+            plate: Plate {
+                length_m: self.length_m.unwrap_or(base.length_m),
+                thickness_m: self.thickness_m.unwrap_or(base.thickness_m),
+                density_kg_m3: self.density_kg_m3.unwrap_or(base.density_kg_m3),
+                rigidity_n_m: self.rigidity_n_m.unwrap_or(base.rigidity_n_m),
+            },
+            u_m_s: self.u_m_s,
+            alpha_deg: self.alpha_deg,
+            v_m_s: self.v_m_s,
+            environment: Environment {
+                water_density_kg_m3: self.water_density_kg_m3,
+                gravity_m_s2: self.gravity_m_s2,
+            },
+            modes: self.modes as usize,
+        };
+        case.validate().map_err(flag_error)?;
+        Ok(case)
+    }
+}
+
+impl NumericsArgs {
+    pub fn to_numerics(&self) -> Result<Numerics, CliError> {
+        let n = Numerics {
+            dt: self.dt,
+            t_max: self.t_max,
+            quadrature: self.quadrature,
+            sine_terms: self.sine_terms,
+            ..Numerics::default()
+        };
+        n.validate().map_err(flag_error)?;
+        Ok(n)
+    }
+}
+
+/// `plate-impact run`: returns the exit status.
+pub fn run(args: &RunArgs) -> Result<i32, CliError> {
+    let case = args.case.to_case()?;
+    let numerics = args.numerics.to_numerics()?;
+    for (path, f) in [(&args.json, "--json"), (&args.csv, "--csv")] {
+        if let Some(p) = path {
+            ensure_writable_file(p, f).map_err(CliError::Io)?;
+        }
+    }
+    let model = Model::new(case.modes, &numerics);
+    let record = if args.json.is_some() || args.csv.is_some() {
+        Record::Full
+    } else {
+        Record::Summary
+    };
+    let solution = solve(case.groups(), &model, &numerics, record);
+    let report = RunReport::new(&case, &numerics, &solution);
+    print!("{}", report.summary());
+    if let Some(p) = &args.json {
+        let text = serde_json::to_string_pretty(&report).expect("report serialises");
+        write_atomic(p, text.as_bytes())
+            .map_err(|e| CliError::Io(format!("--json {}: {e}", p.display())))?;
+        println!("wrote {}", p.display());
+    }
+    if let Some(p) = &args.csv {
+        write_atomic(p, report.csv().as_bytes())
+            .map_err(|e| CliError::Io(format!("--csv {}: {e}", p.display())))?;
+        println!("wrote {}", p.display());
+    }
+    Ok(if solution.termination == Termination::Failed {
+        1
+    } else {
+        0
+    })
+}
+
+/// Parses and dispatches; returns the exit status.
+pub fn main_with(cli: Cli) -> i32 {
+    let result = match &cli.command {
+        Command::Run(a) => run(a),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e}");
+            2
+        }
+    }
+}

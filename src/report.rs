@@ -1,0 +1,210 @@
+//! The result of one run in SI and nondimensional form, as written by `run --json` and
+//! `run --csv` and printed as a summary.
+
+use crate::numerics::Numerics;
+use crate::params::{Case, Groups, Scales};
+use crate::solver::Solution;
+use crate::termination::Termination;
+use serde::Serialize;
+
+#[derive(Debug, Clone, Serialize)]
+pub struct EnergyReport {
+    /// Time (L/U) at which the budget is evaluated: the last step within the regime.
+    pub t: f64,
+    /// All terms in units of rho alpha^2 U^2 L^2 (`unit_kj_per_m`).
+    pub unit_kj_per_m: f64,
+    pub plate_initial: f64,
+    pub towing: f64,
+    pub jet: f64,
+    pub fluid: f64,
+    pub plate_final: f64,
+    /// |(plate_initial + towing) - (jet + fluid + plate_final)| / (plate_initial + towing).
+    pub residual_rel: f64,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Series {
+    /// Nondimensional time, units L/U.
+    pub t: Vec<f64>,
+    pub t_s: Vec<f64>,
+    pub c: Vec<f64>,
+    pub c_dot: Vec<f64>,
+    pub force_kn_per_m: Vec<f64>,
+    /// Modal amplitudes a_k at each time (zeta = sum a_k psi_k, deflection alpha L zeta).
+    pub a: Vec<Vec<f64>>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct RunReport {
+    pub termination: Termination,
+    pub failure: Option<String>,
+    /// End time, units L/U, and in seconds.
+    pub t_end: f64,
+    pub t_end_s: f64,
+    pub peak_force_kn_per_m: f64,
+    pub t_peak: f64,
+    pub t_peak_s: f64,
+    pub c_at_peak: f64,
+    /// c_dot at t = 0 (the self-similar lambda of model.md 2.10).
+    pub c_dot_initial: f64,
+    pub nondimensional: Groups,
+    /// SI values of the units.
+    pub scales: Scales,
+    pub energy: EnergyReport,
+    /// Lowest gauge pressure on the wetted part over the run, with its time and place
+    /// (s nondimensional from the trailing edge).
+    pub min_pressure_kpa: f64,
+    pub min_pressure_t: f64,
+    pub min_pressure_s: f64,
+    /// Largest bending stress 6 D |kappa| / h^2 along the plate over the run.
+    pub max_bending_stress_mpa: f64,
+    pub max_bending_stress_t: f64,
+    pub max_bending_stress_s: f64,
+    /// Largest |residual of [P] eq. (11)| over the run: a drift monitor.
+    pub wagner_residual_max: f64,
+    pub steps: usize,
+    pub dt: f64,
+    pub case: Case,
+    pub numerics: Numerics,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub series: Option<Series>,
+}
+
+impl RunReport {
+    pub fn new(case: &Case, numerics: &Numerics, s: &Solution) -> Self {
+        let sc = case.scales();
+        let kn = sc.force_n_per_m / 1e3;
+        let series = s.history.as_ref().map(|h| Series {
+            t: h.t.clone(),
+            t_s: h.t.iter().map(|t| t * sc.time_s).collect(),
+            c: h.c.clone(),
+            c_dot: h.c_dot.clone(),
+            force_kn_per_m: h.force.iter().map(|f| f * kn).collect(),
+            a: (0..h.len()).map(|i| h.a_at(i).to_vec()).collect(),
+        });
+        let e = &s.energy;
+        RunReport {
+            termination: s.termination,
+            failure: s.failure.clone(),
+            t_end: s.t_end,
+            t_end_s: s.t_end * sc.time_s,
+            peak_force_kn_per_m: s.peak.force * kn,
+            t_peak: s.peak.t,
+            t_peak_s: s.peak.t * sc.time_s,
+            c_at_peak: s.peak.c,
+            c_dot_initial: s.c_dot_initial,
+            nondimensional: case.groups(),
+            scales: sc,
+            energy: EnergyReport {
+                t: e.t,
+                unit_kj_per_m: sc.energy_j_per_m / 1e3,
+                plate_initial: e.plate_initial,
+                towing: e.towing,
+                jet: e.jet,
+                fluid: e.fluid,
+                plate_final: e.plate_final,
+                residual_rel: e.residual_rel,
+            },
+            min_pressure_kpa: s.min_pressure.value * sc.pressure_pa / 1e3,
+            min_pressure_t: s.min_pressure.t,
+            min_pressure_s: s.min_pressure.s,
+            max_bending_stress_mpa: s.max_curvature.value * sc.stress_pa / 1e6,
+            max_bending_stress_t: s.max_curvature.t,
+            max_bending_stress_s: s.max_curvature.s,
+            wagner_residual_max: s.wagner_residual_max,
+            steps: s.steps,
+            dt: s.dt,
+            case: *case,
+            numerics: *numerics,
+            series,
+        }
+    }
+
+    /// The time series as CSV: t, t_s, c, c_dot, force_kn_per_m, a0..a{N-1}.
+    pub fn csv(&self) -> String {
+        let mut out = String::new();
+        let Some(s) = &self.series else {
+            return out;
+        };
+        let n = s.a.first().map_or(0, |a| a.len());
+        out.push_str("t,t_s,c,c_dot,force_kn_per_m");
+        for k in 0..n {
+            out.push_str(&format!(",a{k}"));
+        }
+        out.push('\n');
+        for i in 0..s.t.len() {
+            out.push_str(&format!(
+                "{:.10e},{:.10e},{:.10e},{:.10e},{:.10e}",
+                s.t[i], s.t_s[i], s.c[i], s.c_dot[i], s.force_kn_per_m[i]
+            ));
+            for a in &s.a[i] {
+                out.push_str(&format!(",{a:.10e}"));
+            }
+            out.push('\n');
+        }
+        out
+    }
+
+    /// A human summary for the terminal.
+    pub fn summary(&self) -> String {
+        let c = &self.case;
+        let kind = if c.modes == 2 {
+            "rigid".to_string()
+        } else {
+            format!("elastic, {} modes", c.modes)
+        };
+        let e = &self.energy;
+        let mut s = format!(
+            "plate L = {} m, h = {} m, rho_S = {} kg/m3, D = {} N m ({kind})\n\
+             U = {} m/s, alpha = {} deg, V = {} m/s; mu = {:.6}, gamma = {:.6}, kappa = {:.6}, v0 = {:.6}\n\
+             termination: {}{}\n\
+             t_end = {:.5} L/U ({:.5} s), {} steps of dt = {:.3e}\n\
+             peak force {:.1} kN/m at t = {:.4} (c = {:.3}); c_dot(0) = {:.5}\n\
+             min pressure {:.1} kPa at t = {:.4}, s = {:.3}; max bending stress {:.1} MPa at t = {:.4}, s = {:.3}\n\
+             energy at t = {:.4} (units {:.2} kJ/m): plate {:.4} + towing {:.4} -> jet {:.4} + fluid {:.4} + plate {:.4}; residual {:.1e}\n",
+            c.plate.length_m,
+            c.plate.thickness_m,
+            c.plate.density_kg_m3,
+            c.plate.rigidity_n_m,
+            c.u_m_s,
+            c.alpha_deg,
+            c.v_m_s,
+            self.nondimensional.mu,
+            self.nondimensional.gamma,
+            self.nondimensional.kappa,
+            self.nondimensional.v0,
+            self.termination.words(),
+            self.failure
+                .as_ref()
+                .map(|f| format!(" ({f})"))
+                .unwrap_or_default(),
+            self.t_end,
+            self.t_end_s,
+            self.steps,
+            self.dt,
+            self.peak_force_kn_per_m,
+            self.t_peak,
+            self.c_at_peak,
+            self.c_dot_initial,
+            self.min_pressure_kpa,
+            self.min_pressure_t,
+            self.min_pressure_s,
+            self.max_bending_stress_mpa,
+            self.max_bending_stress_t,
+            self.max_bending_stress_s,
+            e.t,
+            e.unit_kj_per_m,
+            e.plate_initial,
+            e.towing,
+            e.jet,
+            e.fluid,
+            e.plate_final,
+            e.residual_rel
+        );
+        s.push_str(&format!(
+            "Wagner (11) residual max {:.1e}\n",
+            self.wagner_residual_max
+        ));
+        s
+    }
+}

@@ -1,0 +1,109 @@
+//! The command line: exit codes, messages naming the flag and range, files written or not.
+
+use std::process::Command;
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_plate-impact"))
+}
+
+#[test]
+fn bad_input_exits_2_naming_the_flag() {
+    let cases: &[(&[&str], &str)] = &[
+        (&["--length-m", "0"], "--length-m"),
+        (&["--thickness-m", "-0.1"], "--thickness-m"),
+        (&["--density-kg-m3", "0"], "--density-kg-m3"),
+        (&["--rigidity-n-m", "-5"], "--rigidity-n-m"),
+        (&["--u-m-s", "0"], "--u-m-s"),
+        (&["--v-m-s", "-3"], "--v-m-s"),
+        (&["--alpha-deg", "45"], "--alpha-deg"),
+        (&["--alpha-deg", "0"], "--alpha-deg"),
+        (&["--alpha-deg", "NaN"], "--alpha-deg"),
+        (&["--v-m-s", "inf"], "--v-m-s"),
+        (&["--modes", "0"], "--modes"),
+        (&["--modes", "1"], "--modes"),
+        (&["--modes", "99"], "--modes"),
+        (&["--water-density-kg-m3", "0"], "--water-density-kg-m3"),
+        (&["--dt", "0"], "--dt"),
+        (&["--preset", "balsa"], "--preset"),
+        (&["--u-m-s", "fast"], "--u-m-s"),
+    ];
+    let dir = tempfile::tempdir().unwrap();
+    for (args, flag) in cases {
+        let json = dir.path().join("out.json");
+        let out = bin()
+            .arg("run")
+            .args(*args)
+            .arg("--json")
+            .arg(&json)
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(flag), "{args:?}: {err}");
+        assert!(!json.exists(), "{args:?} wrote a file");
+    }
+}
+
+#[test]
+fn unwritable_json_exits_2_before_solving() {
+    let out = bin()
+        .args(["run", "--json", "/nonexistent-dir/x.json"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--json"));
+}
+
+#[test]
+fn run_writes_json_with_the_documented_fields() {
+    let dir = tempfile::tempdir().unwrap();
+    let json = dir.path().join("r.json");
+    let csv = dir.path().join("r.csv");
+    let out = bin()
+        .args(["run", "--modes", "2", "--json"])
+        .arg(&json)
+        .arg("--csv")
+        .arg(&csv)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    assert_eq!(v["termination"], "fully_wetted");
+    for k in [
+        "t_end",
+        "t_end_s",
+        "peak_force_kn_per_m",
+        "t_peak",
+        "c_at_peak",
+        "c_dot_initial",
+        "min_pressure_kpa",
+        "max_bending_stress_mpa",
+    ] {
+        assert!(v[k].is_number(), "{k}");
+    }
+    for k in ["mu", "gamma", "kappa", "v0"] {
+        assert!(v["nondimensional"][k].is_number(), "{k}");
+    }
+    for k in [
+        "plate_initial",
+        "towing",
+        "jet",
+        "fluid",
+        "plate_final",
+        "residual_rel",
+    ] {
+        assert!(v["energy"][k].is_number(), "{k}");
+    }
+    let s = &v["series"];
+    let n = s["t"].as_array().unwrap().len();
+    for k in ["c", "c_dot", "force_kn_per_m", "a", "t_s"] {
+        assert_eq!(s[k].as_array().unwrap().len(), n, "{k}");
+    }
+    assert_eq!(s["a"][0].as_array().unwrap().len(), 2);
+    // Seconds are L/U times the nondimensional time (0.1 s for the paper's plate).
+    let t = v["t_end"].as_f64().unwrap();
+    assert!((v["t_end_s"].as_f64().unwrap() - 0.1 * t).abs() < 1e-12);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(text.starts_with("t,t_s,c,c_dot,force_kn_per_m,a0,a1\n"));
+    assert_eq!(text.lines().count(), n + 1);
+}
