@@ -28,6 +28,46 @@ pub struct Cli {
 pub enum Command {
     /// Integrate one impact from first touch to termination.
     Run(Box<RunArgs>),
+    /// Map the termination class over a grid of (alpha, V) from a sweep file, in parallel.
+    Sweep(SweepArgs),
+    /// Evaluate a sweep file's `expect` list: exit 0 if all hold, 1 if any fails.
+    Check(CheckArgs),
+    /// Redraw a regime map's SVG from its JSON, without solving.
+    Plot(PlotArgs),
+}
+
+/// The default sweep: the rigid plate's Figure 2(a).
+pub const DEFAULT_SWEEP: &str = "sweeps/fig2a-rigid.json";
+
+#[derive(Debug, Clone, Args)]
+pub struct SweepArgs {
+    /// Sweep file (JSON).
+    #[arg(default_value = DEFAULT_SWEEP)]
+    pub file: PathBuf,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Output directory for <name>.json and <name>.svg.
+    #[arg(long, default_value = "output")]
+    pub out_dir: PathBuf,
+    /// Refine every boundary along V by bisection (tolerance from the file, default 0.005 m/s).
+    #[arg(long)]
+    pub refine: bool,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct CheckArgs {
+    /// Sweep file with an `expect` list.
+    pub file: PathBuf,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct PlotArgs {
+    /// A sweep result, DIR/<name>.json; the SVG is written beside it as DIR/<name>.svg.
+    pub file: PathBuf,
 }
 
 /// Inputs of one impact, in SI; the defaults are the paper's case.
@@ -196,10 +236,159 @@ pub fn run(args: &RunArgs) -> Result<i32, CliError> {
     })
 }
 
+fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool, CliError> {
+    let mut b = rayon::ThreadPoolBuilder::new();
+    if let Some(n) = threads {
+        if !(1..=1024).contains(&n) {
+            return Err(CliError::Input(format!(
+                "--threads = {n}: must be an integer in [1, 1024]"
+            )));
+        }
+        b = b.num_threads(n);
+    }
+    b.build()
+        .map_err(|e| CliError::Input(format!("--threads: cannot start the pool: {e}")))
+}
+
+fn progress_bar(n: usize) -> indicatif::ProgressBar {
+    use std::io::IsTerminal;
+    if std::io::stderr().is_terminal() {
+        let pb = indicatif::ProgressBar::new(n as u64);
+        pb.set_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} solves, eta {eta}")
+                .expect("valid template"),
+        );
+        pb
+    } else {
+        indicatif::ProgressBar::hidden()
+    }
+}
+
+/// `plate-impact sweep`.
+pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
+    use crate::sweep::{run as sr, spec};
+    let plan = spec::load(&args.file).map_err(|e| CliError::Input(e.to_string()))?;
+    let pool = thread_pool(args.threads)?;
+    crate::output::ensure_writable_dir(&args.out_dir).map_err(CliError::Io)?;
+    let refine = if args.refine {
+        Some(plan.refine.unwrap_or_default())
+    } else {
+        plan.refine
+    };
+    let started = std::time::Instant::now();
+    let model = Model::new(plan.template.modes, &plan.numerics);
+    let points = sr::grid_points(&plan);
+    let pb = progress_bar(points.len());
+    let (cells, boundaries) = pool.install(|| {
+        let cells = sr::solve_points(&plan, &model, &points, &pb);
+        let b = refine.map(|r| {
+            let (b, n) = sr::refine(&plan, &model, &cells, r.tolerance_m_s);
+            (b, n, r.tolerance_m_s)
+        });
+        (cells, b)
+    });
+    pb.finish_and_clear();
+    let result = sr::assemble(&plan, cells, boundaries);
+    let json = serde_json::to_string_pretty(&result).expect("result serialises");
+    let svg = crate::plot::map::regime_map_svg(&result).map_err(CliError::Io)?;
+    let base = args.out_dir.join(&result.name);
+    let (jp, sp) = (base.with_extension("json"), base.with_extension("svg"));
+    write_atomic(&jp, json.as_bytes())
+        .map_err(|e| CliError::Io(format!("{}: {e}", jp.display())))?;
+    write_atomic(&sp, svg.as_bytes())
+        .map_err(|e| CliError::Io(format!("{}: {e}", sp.display())))?;
+    let counts: Vec<String> = result
+        .counts
+        .iter()
+        .map(|(t, n)| format!("{t} {n}"))
+        .collect();
+    println!(
+        "{}: {} cells ({}) in {:.1} s on {} threads",
+        result.name,
+        result.cells.len(),
+        counts.join(", "),
+        started.elapsed().as_secs_f64(),
+        pool.current_num_threads()
+    );
+    if let Some(d) = result.solves.dense_equivalent {
+        println!(
+            "refined {} boundaries with {} solves ({} in all; a dense grid at the tolerance needs {d})",
+            result.boundaries.as_ref().map_or(0, |b| b.len()),
+            result.solves.refine,
+            result.solves.grid + result.solves.refine
+        );
+    }
+    if let Some(n) = result.counts.get(&Termination::Failed) {
+        println!("{n} cells failed numerically (shown black on the map)");
+    }
+    println!("wrote {} and {}", jp.display(), sp.display());
+    Ok(0)
+}
+
+/// `plate-impact check`.
+pub fn check(args: &CheckArgs) -> Result<i32, CliError> {
+    use crate::sweep::{check as ck, spec};
+    let plan = spec::load(&args.file).map_err(|e| CliError::Input(e.to_string()))?;
+    if plan.expect.is_empty() {
+        return Err(CliError::Input(format!(
+            "{}: field `expect`: empty or missing; nothing to check",
+            args.file.display()
+        )));
+    }
+    let pool = thread_pool(args.threads)?;
+    let model = Model::new(plan.template.modes, &plan.numerics);
+    let tol = plan.refine.unwrap_or_default().tolerance_m_s;
+    let lines: Vec<ck::CheckLine> = pool.install(|| {
+        plan.expect
+            .iter()
+            .map(|e| ck::evaluate(&plan, &model, e, tol))
+            .collect()
+    });
+    let failed = lines.iter().filter(|l| !l.ok).count();
+    for l in &lines {
+        println!("{}", l.text);
+    }
+    println!(
+        "{}: {} passed, {} failed",
+        plan.file.name,
+        lines.len() - failed,
+        failed
+    );
+    Ok(if failed > 0 { 1 } else { 0 })
+}
+
+/// `plate-impact plot`.
+pub fn plot(args: &PlotArgs) -> Result<i32, CliError> {
+    let text = std::fs::read_to_string(&args.file)
+        .map_err(|e| CliError::Input(format!("{}: cannot read: {e}", args.file.display())))?;
+    let result: crate::sweep::run::SweepResult = serde_json::from_str(&text).map_err(|e| {
+        CliError::Input(format!("{}: not a sweep result: {e}", args.file.display()))
+    })?;
+    if result.cells.len() != result.alpha_deg.len() * result.v_m_s.len() || result.cells.is_empty()
+    {
+        return Err(CliError::Input(format!(
+            "{}: field `cells`: {} cells for a {} x {} grid",
+            args.file.display(),
+            result.cells.len(),
+            result.alpha_deg.len(),
+            result.v_m_s.len()
+        )));
+    }
+    let svg = crate::plot::map::regime_map_svg(&result).map_err(CliError::Io)?;
+    let out = args.file.with_extension("svg");
+    write_atomic(&out, svg.as_bytes())
+        .map_err(|e| CliError::Io(format!("{}: {e}", out.display())))?;
+    println!("wrote {}", out.display());
+    Ok(0)
+}
+
 /// Parses and dispatches; returns the exit status.
 pub fn main_with(cli: Cli) -> i32 {
     let result = match &cli.command {
         Command::Run(a) => run(a),
+        Command::Sweep(a) => sweep(a),
+        Command::Check(a) => check(a),
+        Command::Plot(a) => plot(a),
     };
     match result {
         Ok(code) => code,

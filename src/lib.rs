@@ -32,8 +32,10 @@ pub mod numerics;
 pub mod output;
 pub mod params;
 pub mod plate;
+pub mod plot;
 pub mod report;
 pub mod solver;
+pub mod sweep;
 pub mod termination;
 
 pub use model::Model;
