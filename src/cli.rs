@@ -34,6 +34,8 @@ pub enum Command {
     Check(CheckArgs),
     /// Redraw a regime map's SVG from its JSON, without solving.
     Plot(PlotArgs),
+    /// Combine the shard files of one sweep into the map a single run writes.
+    Merge(MergeArgs),
 }
 
 /// The default sweep: the rigid plate's Figure 2(a).
@@ -51,6 +53,29 @@ pub struct SweepArgs {
     #[arg(long, default_value = "output")]
     pub out_dir: PathBuf,
     /// Refine every boundary along V by bisection (tolerance from the file, default 0.005 m/s).
+    #[arg(long)]
+    pub refine: bool,
+    /// Continue an interrupted sweep from DIR/<name>.partial.jsonl, solving only missing cells.
+    #[arg(long)]
+    pub resume: bool,
+    /// Compute only shard K of N (cells with index % N == K - 1) into
+    /// DIR/<name>.shard-K-of-N.json; combine the shards with `merge`.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct MergeArgs {
+    /// Shard files DIR/<name>.shard-K-of-N.json, all N of them.
+    #[arg(required = true)]
+    pub shards: Vec<PathBuf>,
+    /// Output directory for <name>.json and <name>.svg.
+    #[arg(long, default_value = "output")]
+    pub out_dir: PathBuf,
+    /// Worker threads for the boundary refinement (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Refine boundaries (as `sweep --refine`).
     #[arg(long)]
     pub refine: bool,
 }
@@ -264,10 +289,49 @@ fn progress_bar(n: usize) -> indicatif::ProgressBar {
     }
 }
 
+/// Solves the grid points `todo` (index, alpha, V) in parallel, appending each finished cell to
+/// the checkpoint from a writer thread (the parallel map itself does no I/O).
+fn solve_with_checkpoint(
+    plan: &crate::sweep::spec::SweepPlan,
+    model: &Model,
+    todo: &[(usize, f64, f64)],
+    mut writer: crate::sweep::store::CheckpointWriter,
+    pb: &indicatif::ProgressBar,
+) -> Result<Vec<(usize, crate::sweep::run::Cell)>, CliError> {
+    use indicatif::ParallelProgressIterator;
+    use rayon::prelude::*;
+    let (tx, rx) = std::sync::mpsc::channel::<(usize, crate::sweep::run::Cell)>();
+    let io = std::thread::spawn(move || -> std::io::Result<()> {
+        for (i, c) in rx {
+            writer.append(i, &c)?;
+        }
+        Ok(())
+    });
+    let done: Vec<(usize, crate::sweep::run::Cell)> = todo
+        .par_iter()
+        .progress_with(pb.clone())
+        .map_with(tx, |tx, (i, a, v)| {
+            let c = crate::sweep::run::solve_cell(plan, model, *a, *v);
+            let _ = tx.send((*i, c.clone()));
+            (*i, c)
+        })
+        .collect();
+    io.join()
+        .map_err(|_| CliError::Io("checkpoint writer panicked".into()))?
+        .map_err(|e| CliError::Io(format!("checkpoint: {e}")))?;
+    Ok(done)
+}
+
 /// `plate-impact sweep`.
 pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
-    use crate::sweep::{run as sr, spec};
+    use crate::sweep::{run as sr, spec, store};
     let plan = spec::load(&args.file).map_err(|e| CliError::Input(e.to_string()))?;
+    let shard = args
+        .shard
+        .as_deref()
+        .map(store::Shard::parse)
+        .transpose()
+        .map_err(CliError::Input)?;
     let pool = thread_pool(args.threads)?;
     crate::output::ensure_writable_dir(&args.out_dir).map_err(CliError::Io)?;
     let refine = if args.refine {
@@ -275,23 +339,105 @@ pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
     } else {
         plan.refine
     };
+    let name = plan.file.name.clone();
+    let stem = shard.map_or(name.clone(), |s| s.stem(&name));
     let started = std::time::Instant::now();
-    let model = Model::new(plan.template.modes, &plan.numerics);
     let points = sr::grid_points(&plan);
-    let pb = progress_bar(points.len());
-    let (cells, boundaries) = pool.install(|| {
-        let cells = sr::solve_points(&plan, &model, &points, &pb);
-        let b = refine.map(|r| {
-            let (b, n) = sr::refine(&plan, &model, &cells, r.tolerance_m_s);
-            (b, n, r.tolerance_m_s)
-        });
-        (cells, b)
-    });
+    let total = points.len();
+    let mine: Vec<(usize, f64, f64)> = points
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| shard.is_none_or(|s| s.owns(*i)))
+        .map(|(i, (a, v))| (i, *a, *v))
+        .collect();
+    let ckpt = store::checkpoint_path(&args.out_dir, &stem);
+    let resuming = args.resume && ckpt.exists();
+    let mut have = if resuming {
+        store::read_checkpoint(&ckpt, &plan.file, total).map_err(CliError::Input)?
+    } else {
+        Default::default()
+    };
+    have.retain(|i, _| shard.is_none_or(|s| s.owns(*i)));
+    let todo: Vec<(usize, f64, f64)> = mine
+        .iter()
+        .filter(|(i, _, _)| !have.contains_key(i))
+        .copied()
+        .collect();
+    if resuming {
+        println!(
+            "resuming {}: {} of {} cells already done",
+            ckpt.display(),
+            have.len(),
+            mine.len()
+        );
+    }
+    let writer =
+        store::CheckpointWriter::open(&ckpt, &stem, &plan.file, resuming).map_err(CliError::Io)?;
+    let model = Model::new(plan.template.modes, &plan.numerics);
+    let pb = progress_bar(todo.len());
+    let done = pool.install(|| solve_with_checkpoint(&plan, &model, &todo, writer, &pb))?;
     pb.finish_and_clear();
-    let result = sr::assemble(&plan, cells, boundaries);
+    have.extend(done);
+    if let Some(s) = shard {
+        let file = store::ShardFile {
+            name: name.clone(),
+            spec: plan.file.clone(),
+            shard: s,
+            total,
+            cells: have
+                .into_iter()
+                .map(|(i, cell)| store::Indexed { i, cell })
+                .collect(),
+        };
+        let failed = file
+            .cells
+            .iter()
+            .filter(|c| c.cell.termination == Termination::Failed)
+            .count();
+        if failed > 0 {
+            println!("numerical failures: {failed} cells (reasons in the JSON's `failure`)");
+        }
+        let path = args.out_dir.join(format!("{stem}.json"));
+        let json = serde_json::to_string_pretty(&file).expect("shard serialises");
+        write_atomic(&path, json.as_bytes())
+            .map_err(|e| CliError::Io(format!("{}: {e}", path.display())))?;
+        let _ = std::fs::remove_file(&ckpt);
+        println!(
+            "{stem}: {} of {total} cells in {:.1} s on {} threads",
+            file.cells.len(),
+            started.elapsed().as_secs_f64(),
+            pool.current_num_threads()
+        );
+        println!("wrote {}", path.display());
+        return Ok(0);
+    }
+    let cells: Vec<sr::Cell> = have.into_values().collect();
+    finish_map(&plan, &model, &pool, cells, refine, &args.out_dir, started)?;
+    let _ = std::fs::remove_file(&ckpt);
+    Ok(0)
+}
+
+/// Refines (if asked), assembles and writes `<name>.json` and `<name>.svg`; prints a summary.
+fn finish_map(
+    plan: &crate::sweep::spec::SweepPlan,
+    model: &Model,
+    pool: &rayon::ThreadPool,
+    cells: Vec<crate::sweep::run::Cell>,
+    refine: Option<crate::sweep::spec::Refine>,
+    out_dir: &std::path::Path,
+    started: std::time::Instant,
+) -> Result<(), CliError> {
+    use crate::sweep::run as sr;
+    let boundaries = pool.install(|| {
+        refine.map(|r| {
+            let (b, n) = sr::refine(plan, model, &cells, r.tolerance_m_s);
+            (b, n, r.tolerance_m_s)
+        })
+    });
+    let result = sr::assemble(plan, cells, boundaries);
     let json = serde_json::to_string_pretty(&result).expect("result serialises");
     let svg = crate::plot::map::regime_map_svg(&result).map_err(CliError::Io)?;
-    let base = args.out_dir.join(&result.name);
+    let base = out_dir.join(&result.name);
     let (jp, sp) = (base.with_extension("json"), base.with_extension("svg"));
     write_atomic(&jp, json.as_bytes())
         .map_err(|e| CliError::Io(format!("{}: {e}", jp.display())))?;
@@ -319,9 +465,45 @@ pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
         );
     }
     if let Some(n) = result.counts.get(&Termination::Failed) {
-        println!("{n} cells failed numerically (shown black on the map)");
+        println!(
+            "numerical failures: {n} cells (black on the map; reasons in the JSON's `failure`)"
+        );
     }
     println!("wrote {} and {}", jp.display(), sp.display());
+    Ok(())
+}
+
+/// `plate-impact merge`.
+pub fn merge(args: &MergeArgs) -> Result<i32, CliError> {
+    use crate::sweep::{spec, store};
+    let mut shards = Vec::new();
+    for p in &args.shards {
+        let text = std::fs::read_to_string(p)
+            .map_err(|e| CliError::Input(format!("{}: cannot read: {e}", p.display())))?;
+        let s: store::ShardFile = serde_json::from_str(&text)
+            .map_err(|e| CliError::Input(format!("{}: not a shard file: {e}", p.display())))?;
+        shards.push((p.display().to_string(), s));
+    }
+    let (spec_file, cells) = store::merge_shards(&shards).map_err(CliError::Input)?;
+    let text = serde_json::to_string(&spec_file).expect("spec serialises");
+    let plan = spec::parse(&text, &shards[0].0).map_err(|e| CliError::Input(e.to_string()))?;
+    let pool = thread_pool(args.threads)?;
+    crate::output::ensure_writable_dir(&args.out_dir).map_err(CliError::Io)?;
+    let refine = if args.refine {
+        Some(plan.refine.unwrap_or_default())
+    } else {
+        plan.refine
+    };
+    let model = Model::new(plan.template.modes, &plan.numerics);
+    finish_map(
+        &plan,
+        &model,
+        &pool,
+        cells,
+        refine,
+        &args.out_dir,
+        std::time::Instant::now(),
+    )?;
     Ok(0)
 }
 
@@ -389,6 +571,7 @@ pub fn main_with(cli: Cli) -> i32 {
         Command::Sweep(a) => sweep(a),
         Command::Check(a) => check(a),
         Command::Plot(a) => plot(a),
+        Command::Merge(a) => merge(a),
     };
     match result {
         Ok(code) => code,

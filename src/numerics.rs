@@ -31,6 +31,9 @@ pub struct Numerics {
     pub pressure_points: usize,
     /// Points along the plate where the bending stress maximum is sought each step.
     pub stress_points: usize,
+    /// Largest number of time steps before a run is declared `failed` (a guard against a
+    /// runaway step-size reduction; a paper-case run takes about 1000).
+    pub max_steps: usize,
 }
 
 impl Default for Numerics {
@@ -45,6 +48,7 @@ impl Default for Numerics {
             jump_speed: 200.0,
             pressure_points: 64,
             stress_points: 101,
+            max_steps: 40_000,
         }
     }
 }
@@ -73,6 +77,7 @@ impl Numerics {
         check_open_closed("jump_speed", self.jump_speed, 10.0, 1e6)?;
         check_count("pressure_points", self.pressure_points, 8, 4096)?;
         check_count("stress_points", self.stress_points, 3, 4096)?;
+        check_count("max_steps", self.max_steps, 1, 1_000_000)?;
         Ok(())
     }
 }

@@ -253,7 +253,7 @@ pub fn solve(groups: Groups, model: &Model, numerics: &Numerics, record: Record)
     let n = model.n_modes();
     let dt = numerics.step(model.modes.max_dry_frequency(groups.mu, groups.gamma));
     let start = SelfSimilar::solve(groups.v0);
-    let cap = ((numerics.t_max / dt).ceil() as usize + 64).min(4_000_000);
+    let cap = ((numerics.t_max / dt).ceil() as usize + 64).min(numerics.max_steps + 2);
     let mut wake = Wake::with_capacity(cap);
     let mut ws = Workspace::new(model);
     let mut hist = match record {
@@ -419,6 +419,14 @@ pub fn solve(groups: Groups, model: &Model, numerics: &Numerics, record: Record)
         }
         if f.c_dot < 0.0 {
             h = h.min(0.5 * y.c / rate);
+        }
+        if steps >= numerics.max_steps {
+            outcome = Some(failed(
+                format!("step bound {} reached", numerics.max_steps),
+                y.t,
+            ));
+            t_end = y.t;
+            break;
         }
         if h < 1e-9 * dt {
             outcome = Some(failed("step size underflow".into(), y.t));

@@ -8,3 +8,4 @@
 pub mod check;
 pub mod run;
 pub mod spec;
+pub mod store;

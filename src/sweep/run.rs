@@ -18,8 +18,11 @@ pub struct Cell {
     pub termination: Termination,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub failure: Option<String>,
+    #[serde(with = "crate::output::nan_as_null")]
     pub t_end: f64,
+    #[serde(with = "crate::output::nan_as_null")]
     pub peak_force_kn_per_m: f64,
+    #[serde(with = "crate::output::nan_as_null")]
     pub min_pressure_kpa: f64,
 }
 

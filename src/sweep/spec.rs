@@ -179,8 +179,13 @@ pub fn parse(text: &str, file: &str) -> Result<SweepPlan, SpecError> {
             inner.classify(),
             serde_json::error::Category::Syntax | serde_json::error::Category::Eof
         );
+        let at = if path == "." || path.is_empty() {
+            String::new()
+        } else {
+            format!(" in field `{path}`")
+        };
         let message = if syntax {
-            format!("malformed JSON: {inner}")
+            format!("malformed JSON{at}: {inner}")
         } else if path == "." || path.is_empty() {
             format!("not a sweep file: {inner}")
         } else {

@@ -1,0 +1,223 @@
+//! Robust sweeps: bad input through the binary, crash-safe resume after SIGKILL, sharding and
+//! merge, and the numerical guard.
+
+use std::io::BufRead;
+use std::path::Path;
+use std::process::{Command, Stdio};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_plate-impact"))
+}
+
+fn sweep_text(name: &str, na: usize, nv: usize, extra: &str) -> String {
+    format!(
+        r#"{{"name": "{name}", "plate": "paper-steel", "u_m_s": 24.0, "modes": 2,
+  "alpha_deg": {{"from": 4.0, "to": 12.0, "count": {na}}},
+  "v_m_s": {{"from": 1.0, "to": 9.0, "count": {nv}}}{extra}}}"#
+    )
+}
+
+fn run_ok(args: &[&str], dir: &Path) -> String {
+    let out = bin().args(args).arg("--out-dir").arg(dir).output().unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+#[test]
+fn bad_input_table_through_the_binary() {
+    let dir = tempfile::tempdir().unwrap();
+    let good = sweep_text("g", 2, 2, "");
+    let file = dir.path().join("bad.json");
+    let blocker = dir.path().join("a-file");
+    std::fs::write(&blocker, "x").unwrap();
+    let no_dir = blocker.join("sub");
+    // (file text, extra args, text the message must contain)
+    let table: Vec<(String, Vec<String>, &str)> = vec![
+        (good.replace("\"count\": 2}", "\"count\": 0}"), vec![], "count"),
+        (good.replace("\"modes\": 2", "\"modes\": 1000"), vec![], "modes"),
+        (good.replace("24.0", "1e999"), vec![], "u_m_s"),
+        (good.replace("24.0", "NaN"), vec![], "malformed JSON"),
+        (good.replace("\"from\": 4.0", "\"from\": -4.0"), vec![], "alpha_deg.from"),
+        (good.replace("\"from\": 4.0", "\"from\": 30.0"), vec![], "alpha_deg.from"),
+        (good.replace("\"u_m_s\": 24.0", "\"u_m_s\": \"fast\""), vec![], "u_m_s"),
+        (good.replace("\"plate\": \"paper-steel\"", "\"plate\": {\"length_m\": 0, \"thickness_m\": 0.05, \"density_kg_m3\": 7850, \"rigidity_n_m\": 1e6}"), vec![], "plate.length_m"),
+        (good.replace("\"plate\": \"paper-steel\"", "\"plate\": {\"length_m\": 2, \"thickness_m\": 0.05, \"density_kg_m3\": -1, \"rigidity_n_m\": 1e6}"), vec![], "plate.density_kg_m3"),
+        (good.replace("\"plate\": \"paper-steel\"", "\"plate\": {\"length_m\": 2, \"thickness_m\": 0.05, \"density_kg_m3\": 7850, \"rigidity_n_m\": 0}"), vec![], "plate.rigidity_n_m"),
+        (good.replace("\"count\": 2}}", "\"count\": 2}, \"expect\": [{\"alpha_deg\": 5, \"v_m_s\": 2, \"termination\": \"bounce\"}]}"), vec![], "expect[0].termination"),
+        (good.clone(), vec!["--threads".into(), "0".into()], "--threads"),
+        (good.clone(), vec!["--shard".into(), "4/3".into()], "--shard"),
+        (good.clone(), vec!["--shard".into(), "x".into()], "--shard"),
+        (good.clone(), vec!["--out-dir".into(), no_dir.display().to_string()], "output directory"),
+    ];
+    for (text, extra, needle) in &table {
+        std::fs::write(&file, text).unwrap();
+        let out_dir = dir.path().join("out");
+        let mut cmd = bin();
+        cmd.arg("sweep").arg(&file);
+        if !extra.iter().any(|a| a == "--out-dir") {
+            cmd.arg("--out-dir").arg(&out_dir);
+        }
+        let out = cmd.args(extra).output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{needle}: {err}");
+        assert!(err.contains(needle), "{needle}: {err}");
+        assert!(!out_dir.join("g.json").exists() && !out_dir.join("g.svg").exists());
+    }
+    // A directory given as the sweep file is unreadable, and named.
+    let out = bin().arg("sweep").arg(dir.path()).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains(&dir.path().display().to_string()));
+}
+
+#[test]
+fn resume_after_sigkill_writes_the_uninterrupted_bytes() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("k.json");
+    // 200 rigid cells: a few seconds, long enough to be killed midway.
+    std::fs::write(&file, sweep_text("k", 10, 20, "")).unwrap();
+    let f = file.display().to_string();
+    let reference = dir.path().join("ref");
+    run_ok(&["sweep", &f, "--threads", "2"], &reference);
+
+    let out = dir.path().join("out");
+    std::fs::create_dir_all(&out).unwrap();
+    let mut child = bin()
+        .args(["sweep", &f, "--threads", "2", "--out-dir"])
+        .arg(&out)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let partial = out.join("k.partial.jsonl");
+    let started = std::time::Instant::now();
+    loop {
+        let lines = std::fs::File::open(&partial)
+            .map(|f| std::io::BufReader::new(f).lines().count())
+            .unwrap_or(0);
+        if lines >= 40 {
+            break;
+        }
+        assert!(started.elapsed().as_secs() < 120, "checkpoint never grew");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    child.kill().unwrap(); // SIGKILL on Unix
+    child.wait().unwrap();
+    assert!(!out.join("k.json").exists(), "killed run left a result");
+    let done_before = std::io::BufReader::new(std::fs::File::open(&partial).unwrap())
+        .lines()
+        .count();
+    assert!(done_before < 201, "the kill came too late to test anything");
+    let msg = run_ok(&["sweep", &f, "--threads", "1", "--resume"], &out);
+    assert!(msg.contains("resuming"), "{msg}");
+    for name in ["k.json", "k.svg"] {
+        let a = std::fs::read(reference.join(name)).unwrap();
+        let b = std::fs::read(out.join(name)).unwrap();
+        assert!(
+            a == b,
+            "{name} after resume differs from an uninterrupted run"
+        );
+    }
+    assert!(!partial.exists(), "checkpoint left behind after completion");
+}
+
+#[test]
+fn three_shards_merge_to_the_single_run_bytes() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("m.json");
+    std::fs::write(
+        &file,
+        sweep_text("m", 5, 7, r#", "refine": {"tolerance_m_s": 0.05}"#),
+    )
+    .unwrap();
+    let f = file.display().to_string();
+    let single = dir.path().join("single");
+    run_ok(&["sweep", &f], &single);
+    let shards = dir.path().join("shards");
+    for k in 1..=3 {
+        run_ok(&["sweep", &f, "--shard", &format!("{k}/3")], &shards);
+    }
+    let sp = |k: usize| {
+        shards
+            .join(format!("m.shard-{k}-of-3.json"))
+            .display()
+            .to_string()
+    };
+    let merged = dir.path().join("merged");
+    run_ok(&["merge", &sp(1), &sp(2), &sp(3)], &merged);
+    for name in ["m.json", "m.svg"] {
+        assert!(
+            std::fs::read(single.join(name)).unwrap() == std::fs::read(merged.join(name)).unwrap(),
+            "{name}: merge differs from a single run"
+        );
+    }
+    // Missing, duplicated and foreign shards are clear errors.
+    let fail = |args: &[String], needle: &str| {
+        let out = bin()
+            .arg("merge")
+            .args(args)
+            .arg("--out-dir")
+            .arg(dir.path().join("x"))
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{needle}: {err}");
+        assert!(err.contains(needle), "{needle}: {err}");
+        assert!(!dir.path().join("x").join("m.json").exists());
+    };
+    fail(&[sp(1), sp(2)], "missing shard(s) 3/3");
+    fail(&[sp(1), sp(2), sp(2)], "given twice");
+    let other = dir.path().join("o.json");
+    std::fs::write(&other, sweep_text("o", 5, 7, "")).unwrap();
+    run_ok(
+        &["sweep", &other.display().to_string(), "--shard", "3/3"],
+        &shards,
+    );
+    fail(
+        &[
+            sp(1),
+            sp(2),
+            shards.join("o.shard-3-of-3.json").display().to_string(),
+        ],
+        "foreign shard",
+    );
+}
+
+#[test]
+fn numerical_failure_is_a_failed_cell_with_reason_and_the_sweep_goes_on() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("f.json");
+    // A step bound of 500 stops every run that lasts longer than t = 0.25: those cells fail,
+    // with the reason and time; alpha = 4, V = 9 (fully wetted at t = 0.18) keeps its class.
+    std::fs::write(
+        &file,
+        sweep_text("f", 3, 3, r#", "numerics": {"max_steps": 500}"#),
+    )
+    .unwrap();
+    let msg = run_ok(&["sweep", &file.display().to_string()], dir.path());
+    let v: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.path().join("f.json")).unwrap()).unwrap();
+    let cells = v["cells"].as_array().unwrap();
+    let failed: Vec<_> = cells
+        .iter()
+        .filter(|c| c["termination"] == "failed")
+        .collect();
+    assert!(!failed.is_empty() && failed.len() < cells.len(), "{msg}");
+    for c in &failed {
+        let why = c["failure"].as_str().unwrap();
+        assert!(
+            why.contains("step bound 500") && why.contains("at t ="),
+            "{why}"
+        );
+    }
+    assert!(
+        msg.contains(&format!("numerical failures: {}", failed.len())),
+        "{msg}"
+    );
+    let svg = std::fs::read_to_string(dir.path().join("f.svg")).unwrap();
+    assert!(svg.contains("failed ("), "legend lacks the failed class");
+}
