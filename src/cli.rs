@@ -137,7 +137,7 @@ pub struct CaseArgs {
 /// Numerical settings; see `Numerics` for the reasons behind each default.
 #[derive(Debug, Clone, Args)]
 pub struct NumericsArgs {
-    /// Time step, units L/U [default: min(5e-4, 0.25/omega_max)].
+    /// Time step, units L/U [default: min(1e-3, 0.25/omega_max)].
     #[arg(long, allow_hyphen_values = true)]
     pub dt: Option<f64>,
     /// Largest time, units L/U.

@@ -8,10 +8,12 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Numerics {
-    /// Time step in units of L/U; `None` = automatic: min(5e-4, 0.25 / omega_max), omega_max the
-    /// highest dry natural frequency. 5e-4 converges the paper's peak force to 0.1 %; Heun is
-    /// weakly unstable on the imaginary axis, and omega dt <= 0.25 keeps the growth negligible
-    /// over a run (model.md 3.2: dt = 2e-3 blows up with 7 modes).
+    /// Time step in units of L/U; `None` = automatic: min(1e-3, 0.25 / omega_max), omega_max
+    /// the highest dry natural frequency sqrt(gamma/mu) lambda_max^2. Heun is weakly unstable on
+    /// the imaginary axis (model.md 3.2: dt = 2e-3 blows up with 7 modes); omega dt <= 0.25
+    /// keeps the growth of the top mode negligible over a run. Convergence (README): the rigid
+    /// plate's boundaries move by < 0.001 m/s from dt = 1e-3 to 2.5e-4; the paper's elastic case
+    /// (dt = 5.9e-4) has its peak within 0.1 % of the dt -> 0 value 432.7 kN/m.
     pub dt: Option<f64>,
     /// Largest time simulated, L/U; a run with no event by then ends `time_limit`.
     pub t_max: f64,
@@ -58,9 +60,9 @@ impl Numerics {
     pub fn step(&self, omega_max: f64) -> f64 {
         self.dt.unwrap_or_else(|| {
             if omega_max > 0.0 {
-                (0.25 / omega_max).min(5e-4)
+                (0.25 / omega_max).min(1e-3)
             } else {
-                5e-4
+                1e-3
             }
         })
     }

@@ -78,8 +78,12 @@ fn bad_input_table_through_the_binary() {
 fn resume_after_sigkill_writes_the_uninterrupted_bytes() {
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("k.json");
-    // 200 rigid cells: a few seconds, long enough to be killed midway.
-    std::fs::write(&file, sweep_text("k", 10, 20, "")).unwrap();
+    // 200 elastic cells: several seconds, long enough to be killed midway.
+    std::fs::write(
+        &file,
+        sweep_text("k", 10, 20, "").replace("\"modes\": 2", "\"modes\": 7"),
+    )
+    .unwrap();
     let f = file.display().to_string();
     let reference = dir.path().join("ref");
     run_ok(&["sweep", &f, "--threads", "2"], &reference);
