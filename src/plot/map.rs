@@ -130,12 +130,9 @@ fn draw(r: &SweepResult, svg: &mut String) -> Result<(), Box<dyn std::error::Err
             chart.draw_series(pts.iter().map(|p| Circle::new(*p, 2, BLACK.filled())))?;
         }
     }
-    // Legend, in words, beside the plot.
-    let present: Vec<Termination> = Termination::ALL
-        .iter()
-        .copied()
-        .filter(|t| r.counts.contains_key(t))
-        .collect();
+    // Legend, in words, beside the plot: every class, with its count (so that an absent class,
+    // failed in particular, is visibly absent).
+    let present: Vec<Termination> = Termination::ALL.to_vec();
     let font = ("sans-serif", 15).into_font();
     legend_area.draw(&Text::new("termination", (10, 70), font.clone()))?;
     for (k, t) in present.iter().enumerate() {
