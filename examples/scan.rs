@@ -45,8 +45,8 @@ fn main() {
     println!();
     for (j, v) in vs.iter().enumerate() {
         print!("{v:5.2}");
-        for i in 0..alphas.len() {
-            let (c, t, ms) = &rows[i][j];
+        for row in &rows {
+            let (c, t, ms) = &row[j];
             print!("{:>3} {:5.3} {:5.0}ms", c, t, ms);
         }
         println!();
