@@ -19,6 +19,7 @@
 //! | pressure | 2.7 | [`fluid::pressure`] |
 //! | bulk fluid energy | 2.11 | [`fluid::energy`] |
 //! | modified Euler, events | section 3; 3.2 | [`solver`], [`termination`] |
+//! | pressure snapshots, shapes, energy in time | 2.7, 2.11; Fig. 2(b)-(d) | [`snapshots`] |
 //!
 //! All quantities inside are nondimensional: lengths in L, time in L/U, pressure in
 //! alpha rho U^2, force per span in alpha rho U^2 L, energy per span in rho alpha^2 U^2 L^2.
@@ -33,6 +34,7 @@ pub mod output;
 pub mod params;
 pub mod plate;
 pub mod report;
+pub mod snapshots;
 pub mod solver;
 pub mod termination;
 

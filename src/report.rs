@@ -3,6 +3,7 @@
 
 use crate::numerics::Numerics;
 use crate::params::{Case, Groups, Scales};
+use crate::snapshots::PressureSnapshot;
 use crate::solver::Solution;
 use crate::termination::Termination;
 use serde::Serialize;
@@ -68,6 +69,10 @@ pub struct RunReport {
     pub numerics: Numerics,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub series: Option<Series>,
+    /// Pressure along the wetted part at chosen times (`run --snapshots`; by default the time of
+    /// peak force and the end), with the full time series only.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub snapshots: Option<Vec<PressureSnapshot>>,
 }
 
 impl RunReport {
@@ -117,6 +122,7 @@ impl RunReport {
             case: *case,
             numerics: *numerics,
             series,
+            snapshots: None,
         }
     }
 
