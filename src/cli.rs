@@ -4,10 +4,12 @@
 
 use crate::error::{CliError, InputError};
 use crate::numerics::Numerics;
-use crate::output::{ensure_writable_file, write_atomic};
+use crate::output::{ensure_writable_dir, ensure_writable_file, write_atomic};
 use crate::params::{Case, Environment, Plate};
+use crate::plot::run_figures::{self, RunPanel};
 use crate::report::RunReport;
-use crate::solver::{solve, Record};
+use crate::snapshots::{self, FigureData, PAPER_MOTION_TIMES};
+use crate::solver::{solve, Record, Solution};
 use crate::termination::Termination;
 use crate::Model;
 use clap::{Args, Parser, Subcommand};
@@ -98,6 +100,23 @@ pub struct RunArgs {
     /// Write the time series as CSV to FILE.
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
+    /// Write SVG figures of the run into DIR (created if needed): motion.svg, force.svg,
+    /// pressure.svg, energy.svg ([P] Figure 2(b)-(d)).
+    #[arg(long, value_name = "DIR")]
+    pub plot: Option<PathBuf>,
+    /// Also solve the same case with 2 modes (rigid plate) and overlay it, dashed, on the force
+    /// and pressure figures.
+    #[arg(long)]
+    pub compare_rigid: bool,
+    /// Times (units L/U) of the pressure snapshots in the JSON (with --json, --csv or --plot) and
+    /// pressure.svg, comma-separated [default: the time of peak force and the end; the rigid
+    /// comparison uses the same times]. Times after the end, and t = 0 (c = 0), are dropped.
+    #[arg(long, value_name = "T1,T2,...", allow_hyphen_values = true)]
+    pub snapshots: Option<String>,
+    /// Times (units L/U) of the plate shapes in motion.svg, comma-separated [default: the paper's
+    /// 0, 0.10, 0.19, 0.29, 0.39, 0.48]; a time after the end is moved to the end.
+    #[arg(long, value_name = "T1,T2,...", allow_hyphen_values = true)]
+    pub motion_times: Option<String>,
 }
 
 /// "--flag-name" for a canonical field name.
@@ -160,26 +179,149 @@ impl NumericsArgs {
     }
 }
 
+/// A comma-separated list of times (units L/U) for `flag`: finite, >= 0; sorted, without
+/// repeats.
+pub fn parse_times(text: &str, flag: &str) -> Result<Vec<f64>, CliError> {
+    let bad = |v: &str| {
+        CliError::Input(format!(
+            "{flag} = {v}: must be comma-separated finite times >= 0 (units L/U), e.g. 0.45,0.48"
+        ))
+    };
+    let mut out = Vec::new();
+    for part in text.split(',') {
+        let v = part.trim();
+        let t: f64 = v
+            .parse()
+            .map_err(|_| bad(if v.is_empty() { text } else { v }))?;
+        if !t.is_finite() || t < 0.0 {
+            return Err(bad(v));
+        }
+        out.push(t);
+    }
+    out.sort_by(f64::total_cmp);
+    out.dedup();
+    Ok(out)
+}
+
+/// One solved run with what its outputs need.
+struct Solved {
+    report: RunReport,
+    /// Snapshot times that were dropped, as lines for the summary.
+    notes: Vec<String>,
+    figures: Option<FigureData>,
+    solution: Solution,
+}
+
+/// Solves `case`, then post-processes it: the pressure snapshots (with a full record) and the
+/// figure data (when plotting).
+fn solve_case(
+    case: &Case,
+    numerics: &Numerics,
+    record: Record,
+    snapshot_times: Option<&[f64]>,
+    motion_times: Option<&[f64]>,
+) -> Solved {
+    let model = Model::new(case.modes, numerics);
+    let solution = solve(case.groups(), &model, numerics, record);
+    let mut report = RunReport::new(case, numerics, &solution);
+    let scales = case.scales();
+    let mut notes = Vec::new();
+    if record == Record::Full {
+        // The end: the last recorded state (an exit is detected by the corrector and its
+        // interpolated end time has no recorded state).
+        let last = solution
+            .history
+            .as_ref()
+            .and_then(|h| h.t.last().copied())
+            .unwrap_or(solution.t_end);
+        let default = [solution.peak.t, last];
+        let times = snapshot_times.unwrap_or(&default);
+        let (snaps, skipped) = snapshots::pressure_snapshots(&model, &solution, &scales, times);
+        for s in skipped {
+            notes.push(format!(
+                "pressure snapshot at t = {} dropped ({} modes): {}",
+                (s.t * 1e4).round() / 1e4,
+                case.modes,
+                s.why
+            ));
+        }
+        report.snapshots = Some(snaps);
+    }
+    let figures = motion_times.map(|m| snapshots::figure_data(&model, &solution, &scales, m));
+    Solved {
+        report,
+        notes,
+        figures,
+        solution,
+    }
+}
+
 /// `plate-impact run`: returns the exit status.
 pub fn run(args: &RunArgs) -> Result<i32, CliError> {
     let case = args.case.to_case()?;
     let numerics = args.numerics.to_numerics()?;
+    let snapshot_times = match &args.snapshots {
+        Some(s) => Some(parse_times(s, "--snapshots")?),
+        None => None,
+    };
+    let motion_times = match &args.motion_times {
+        Some(s) => parse_times(s, "--motion-times")?,
+        None => PAPER_MOTION_TIMES.to_vec(),
+    };
     for (path, f) in [(&args.json, "--json"), (&args.csv, "--csv")] {
         if let Some(p) = path {
             ensure_writable_file(p, f).map_err(CliError::Io)?;
         }
     }
-    let model = Model::new(case.modes, &numerics);
-    let record = if args.json.is_some() || args.csv.is_some() {
+    if let Some(dir) = &args.plot {
+        ensure_writable_dir(dir).map_err(|e| CliError::Io(format!("--plot: {e}")))?;
+    }
+    let record = if args.json.is_some() || args.csv.is_some() || args.plot.is_some() {
         Record::Full
     } else {
         Record::Summary
     };
-    let solution = solve(case.groups(), &model, &numerics, record);
-    let report = RunReport::new(&case, &numerics, &solution);
+    let plot_times = args.plot.as_ref().map(|_| motion_times.as_slice());
+    let main = solve_case(
+        &case,
+        &numerics,
+        record,
+        snapshot_times.as_deref(),
+        plot_times,
+    );
+    let (report, solution) = (&main.report, &main.solution);
     print!("{}", report.summary());
+    for n in &main.notes {
+        println!("{n}");
+    }
+    let rigid = args.compare_rigid.then(|| {
+        let rigid_case = Case { modes: 2, ..case };
+        // The rigid plate at the same times as the main run (the paper's Fig. 2(d)).
+        let main_times: Option<Vec<f64>> = report
+            .snapshots
+            .as_ref()
+            .map(|v| v.iter().map(|s| s.t).collect());
+        let r = solve_case(
+            &rigid_case,
+            &numerics,
+            record,
+            snapshot_times.as_deref().or(main_times.as_deref()),
+            plot_times,
+        );
+        println!(
+            "rigid comparison (2 modes): peak force {:.1} kN/m at t = {:.4}; {} at t = {:.4}",
+            r.report.peak_force_kn_per_m,
+            r.report.t_peak,
+            r.report.termination.words(),
+            r.report.t_end
+        );
+        for n in &r.notes {
+            println!("{n}");
+        }
+        r
+    });
     if let Some(p) = &args.json {
-        let text = serde_json::to_string_pretty(&report).expect("report serialises");
+        let text = serde_json::to_string_pretty(report).expect("report serialises");
         write_atomic(p, text.as_bytes())
             .map_err(|e| CliError::Io(format!("--json {}: {e}", p.display())))?;
         println!("wrote {}", p.display());
@@ -188,6 +330,20 @@ pub fn run(args: &RunArgs) -> Result<i32, CliError> {
         write_atomic(p, report.csv().as_bytes())
             .map_err(|e| CliError::Io(format!("--csv {}: {e}", p.display())))?;
         println!("wrote {}", p.display());
+    }
+    if let (Some(dir), Some(data)) = (&args.plot, &main.figures) {
+        let panel = RunPanel { report, data };
+        let rigid_panel = rigid.as_ref().and_then(|r| {
+            r.figures.as_ref().map(|data| RunPanel {
+                report: &r.report,
+                data,
+            })
+        });
+        let paths =
+            run_figures::write_all(dir, &panel, rigid_panel.as_ref()).map_err(CliError::Io)?;
+        for p in paths {
+            println!("wrote {}", p.display());
+        }
     }
     Ok(if solution.termination == Termination::Failed {
         1

@@ -1,0 +1,3 @@
+//! SVG figures, drawn from results only (never from inside the solver).
+
+pub mod run_figures;
