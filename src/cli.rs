@@ -333,13 +333,14 @@ pub fn run(args: &RunArgs) -> Result<i32, CliError> {
         Some(s) => parse_times(s, "--motion-times")?,
         None => PAPER_MOTION_TIMES.to_vec(),
     };
+    // The figure directory first: --json may point into it.
+    if let Some(dir) = &args.plot {
+        ensure_writable_dir(dir).map_err(|e| CliError::Io(format!("--plot: {e}")))?;
+    }
     for (path, f) in [(&args.json, "--json"), (&args.csv, "--csv")] {
         if let Some(p) = path {
             ensure_writable_file(p, f).map_err(CliError::Io)?;
         }
-    }
-    if let Some(dir) = &args.plot {
-        ensure_writable_dir(dir).map_err(|e| CliError::Io(format!("--plot: {e}")))?;
     }
     let record = if args.json.is_some() || args.csv.is_some() || args.plot.is_some() {
         Record::Full
