@@ -325,6 +325,9 @@ fn solve_case(
 pub fn run(args: &RunArgs) -> Result<i32, CliError> {
     let case = args.case.to_case()?;
     let numerics = args.numerics.to_numerics()?;
+    numerics
+        .check_stability(case.omega_max())
+        .map_err(flag_error)?;
     let snapshot_times = match &args.snapshots {
         Some(s) => Some(parse_times(s, "--snapshots")?),
         None => None,

@@ -67,6 +67,32 @@ impl Numerics {
         })
     }
 
+    /// Largest omega_max dt accepted for a given time step: Heun's amplification on the
+    /// imaginary axis is sqrt(1 + (omega dt)^4 / 4) per step, so beyond ~0.5 the top mode grows
+    /// by orders of magnitude over a run (the paper's case at dt = 2e-3, omega dt = 0.85, ends
+    /// in a spurious class with an energy error of 870 %).
+    pub const MAX_OMEGA_DT: f64 = 0.5;
+
+    /// Checks a given time step against the plate's highest dry frequency omega_max.
+    pub fn check_stability(&self, omega_max: f64) -> Result<(), InputError> {
+        if let Some(dt) = self.dt {
+            if omega_max * dt > Self::MAX_OMEGA_DT {
+                return Err(InputError::new(
+                    "dt",
+                    dt,
+                    format!(
+                        "too long for this plate's stiffest mode: omega_max dt = {:.3} must be <= {} \
+                         (dt <= {:.3e}; or leave dt to the automatic choice)",
+                        omega_max * dt,
+                        Self::MAX_OMEGA_DT,
+                        Self::MAX_OMEGA_DT / omega_max
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
     pub fn validate(&self) -> Result<(), InputError> {
         if let Some(dt) = self.dt {
             check_open_closed("dt", dt, 0.0, 0.01)?;

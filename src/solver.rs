@@ -204,6 +204,17 @@ struct State {
     a_dot: DVector<f64>,
 }
 
+/// Where the bracket of model.md 2.6 vanishes, from two states near it: the bracket is nearly
+/// linear in c there, so 1/(1 + c_dot) = -bracket/H falls linearly in c to zero at c*.
+fn wetting_point(c0: f64, s0: f64, c1: f64, s1: f64) -> f64 {
+    let (r0, r1) = (1.0 / s0, 1.0 / s1);
+    if r0 > r1 && c1 > c0 {
+        c1 + r1 * (c1 - c0) / (r0 - r1)
+    } else {
+        c1
+    }
+}
+
 /// First event in a step from (y_n, f_n) to (y_{n+1}, f_{n+1}): class and fraction of the step.
 fn first_event(
     numerics: &Numerics,
@@ -213,6 +224,12 @@ fn first_event(
     f1: &Rates,
 ) -> Option<(Termination, f64)> {
     let frac = |e0: f64, e1: f64| (e0 / (e0 - e1)).clamp(0.0, 1.0);
+    // The bracket of model.md 2.6 fell through zero within the step: c_dot went through
+    // infinity, and whatever else the corrected state shows was computed from that singular
+    // c_dot, so this takes precedence (a sign change of 1 + c_dot here is not a reversal).
+    if f0.bracket > 0.0 && f1.bracket <= 0.0 {
+        return Some((Termination::WettingJump, frac(f0.bracket, f1.bracket)));
+    }
     let mut best: Option<(Termination, f64)> = None;
     let mut consider = |t: Termination, x: f64| {
         if best.is_none_or(|(_, b)| x < b) {
@@ -225,24 +242,25 @@ fn first_event(
     if y1.a[1] <= 0.0 {
         consider(Termination::ZeroAngle, frac(y0.a[1], y1.a[1]));
     }
-    if y1.c <= numerics.c_exit {
-        consider(
-            Termination::Exit,
-            frac(y0.c - numerics.c_exit, y1.c - numerics.c_exit),
-        );
-    }
     let (s0, s1) = (1.0 + f0.c_dot, 1.0 + f1.c_dot);
-    if f1.bracket <= 0.0 && f0.bracket > 0.0 {
-        // The bracket of model.md 2.6 fell through zero: c_dot went through infinity.
-        consider(Termination::WettingJump, frac(f0.bracket, f1.bracket));
-    } else if s1 <= 0.0 {
+    if s1 <= 0.0 {
         consider(Termination::ContactReversal, frac(s0, s1));
     }
-    if s1 >= numerics.jump_speed {
-        consider(
-            Termination::WettingJump,
-            frac(s0 - numerics.jump_speed, s1 - numerics.jump_speed),
-        );
+    // The contact point runs away: a wetting jump if the bracket's zero c* lies on the plate;
+    // if c* >= 1 the run goes on and becomes fully wetted first (with a hard stop at 100 times
+    // the threshold). Interpolated in 1/(1 + c_dot), which is linear near the jump.
+    let threshold = if wetting_point(y0.c, s0, y1.c, s1) < 1.0 {
+        numerics.jump_speed
+    } else {
+        100.0 * numerics.jump_speed
+    };
+    if s1 >= threshold {
+        let x = if s0 < threshold {
+            frac(1.0 / s0 - 1.0 / threshold, 1.0 / s1 - 1.0 / threshold)
+        } else {
+            1.0
+        };
+        consider(Termination::WettingJump, x);
     }
     best
 }
@@ -453,6 +471,21 @@ pub fn solve(groups: Groups, model: &Model, numerics: &Numerics, record: Record)
             t_end = y.t;
             break;
         }
+        // The predictor crossed the zero of the bracket (model.md 2.6): the contact point jumps
+        // within this step, unless c reaches 1 first. The corrector would average through the
+        // singularity (c could even move backwards), so the step ends here.
+        if f.bracket > 0.0 && f_star.bracket <= 0.0 {
+            let x = (f.bracket / (f.bracket - f_star.bracket)).clamp(0.0, 1.0);
+            let c_jump = y.c + x * (y_star.c - y.c);
+            if c_jump >= 1.0 {
+                outcome = Some((Termination::FullyWetted, None));
+                t_end = y.t + h * ((1.0 - y.c) / (y_star.c - y.c)).clamp(0.0, 1.0);
+            } else {
+                outcome = Some((Termination::WettingJump, None));
+                t_end = y.t + x * h;
+            }
+            break;
+        }
         // Corrector.
         y_new.t = y_star.t;
         y_new.c = y.c + 0.5 * h * (f.c_dot + f_star.c_dot);
@@ -506,8 +539,9 @@ pub fn solve(groups: Groups, model: &Model, numerics: &Numerics, record: Record)
         if let Some((class, x)) = first_event(numerics, &y, &f, &y_new, &f_new) {
             t_end = y.t + x * h;
             wake.truncate(wake_before);
-            if let Some(hs) = hist.as_mut() {
-                // The interpolated end point.
+            // The interpolated end point; not for a wetting jump, where c_dot and the force
+            // are singular within the step and a straight line through them means nothing.
+            if let Some(hs) = hist.as_mut().filter(|_| class != Termination::WettingJump) {
                 let lerp = |u: f64, v: f64| u + x * (v - u);
                 hs.t.push(t_end);
                 hs.c.push(lerp(y.c, y_new.c));
@@ -540,15 +574,21 @@ pub fn solve(groups: Groups, model: &Model, numerics: &Numerics, record: Record)
         monitor(&y, &f, &mut ws);
         peak.sample(y.t, f.force, y.c, f.c_dot);
         wagner_max = wagner_max.max(f.wagner_residual.abs());
-        record_step(
-            &mut hist,
-            &y,
-            &f,
-            sys.plate_energy(&y.a, &y.a_dot),
-            towing,
-            jet,
-            wake.len(),
-        );
+        let e_p = sys.plate_energy(&y.a, &y.a_dot);
+        record_step(&mut hist, &y, &f, e_p, towing, jet, wake.len());
+        // Health: the plate can never hold more than it was given (model.md 2.11: jet and bulk
+        // fluid energy are non-negative), E_p <= E_p(0) + towing work. A run that breaks this
+        // by a quarter is numerically unstable (a time step too long for its stiffest mode).
+        let supplied = plate_initial + towing;
+        if e_p > 1.25 * supplied.abs() + 1e-12 {
+            outcome = Some(failed(
+                format!(
+                    "numerical instability: plate energy {e_p:.4} exceeds the {supplied:.4} supplied"
+                ),
+                y.t,
+            ));
+            t_end = y.t;
+        }
     }
 
     let (termination, failure) =

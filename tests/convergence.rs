@@ -69,3 +69,25 @@ fn peak_settles_with_modes() {
         assert!((w[1] / w[0] - 1.0).abs() < 0.01);
     }
 }
+
+#[test]
+fn an_unstable_step_is_a_failure_not_a_regime() {
+    // dt = 2e-3 puts the top mode at omega dt = 0.85, where Heun blows up (model.md 3.2). The
+    // command line refuses it (omega_max dt <= 0.5); called directly, the solver's energy guard
+    // (E_p <= E_p(0) + towing work, model.md 2.11) must report a failure, never a class.
+    let case = Case::paper();
+    let num = Numerics {
+        dt: Some(2e-3),
+        ..Numerics::default()
+    };
+    assert!(num.check_stability(case.omega_max()).is_err());
+    let model = Model::new(7, &num);
+    let s = solve(case.groups(), &model, &num, Record::Summary);
+    assert_eq!(
+        s.termination,
+        plate_impact::Termination::Failed,
+        "{:?}",
+        s.failure
+    );
+    assert!(s.failure.unwrap().contains("numerical instability"));
+}

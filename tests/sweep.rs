@@ -67,6 +67,12 @@ fn sweep_file_validation_names_the_field_and_exits_2() {
             "expect[0].v_m_s_within",
         ),
         (with("name", "\"../escape\""), "name"),
+        (
+            with("modes", "7")
+                .replace("\"numerics\"", "\"x\"")
+                .replace("\"modes\":7", "\"modes\":7,\"numerics\":{\"dt\":0.002}"),
+            "numerics.dt",
+        ),
     ];
     for (text, field) in &cases {
         let path = dir.path().join("s.json");

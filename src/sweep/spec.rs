@@ -285,12 +285,15 @@ fn validate(raw: SweepFile, file: &str) -> Result<SweepPlan, SpecError> {
         };
         fe(InputError { field, ..e })
     })?;
-    raw.numerics.validate().map_err(|e| {
-        fe(InputError {
-            field: format!("numerics.{}", e.field),
-            ..e
-        })
-    })?;
+    raw.numerics
+        .validate()
+        .and_then(|_| raw.numerics.check_stability(template.omega_max()))
+        .map_err(|e| {
+            fe(InputError {
+                field: format!("numerics.{}", e.field),
+                ..e
+            })
+        })?;
     if let Some(r) = &raw.refine {
         check_open_closed("refine.tolerance_m_s", r.tolerance_m_s, 0.0, 10.0).map_err(fe)?;
     }
