@@ -270,7 +270,11 @@ pub fn solve(groups: Groups, model: &Model, numerics: &Numerics, record: Record)
     let sys = System::new(model, groups);
     let n = model.n_modes();
     let dt = numerics.step(model.modes.max_dry_frequency(groups.mu, groups.gamma));
-    let start = SelfSimilar::solve(groups.v0);
+    let start = SelfSimilar::solve(groups.v0).unwrap_or(SelfSimilar {
+        lambda: f64::NAN,
+        a_s: f64::NAN,
+        b_s: f64::NAN,
+    });
     let cap = ((numerics.t_max / dt).ceil() as usize + 64).min(numerics.max_steps + 2);
     let mut wake = Wake::with_capacity(cap);
     let mut ws = Workspace::new(model);
@@ -359,7 +363,12 @@ pub fn solve(groups: Groups, model: &Model, numerics: &Numerics, record: Record)
     let mut t_end = numerics.t_max;
     let mut steps = 1usize;
 
-    if let Err(e) = sys.evaluate(y.t, y.c, &y.a, &y.a_dot, &wake, &mut ws, &mut f) {
+    if !start.lambda.is_finite() {
+        outcome = Some(failed(
+            "self-similar start: (11) has no root for this v0 (model.md 2.10)".into(),
+            0.0,
+        ));
+    } else if let Err(e) = sys.evaluate(y.t, y.c, &y.a, &y.a_dot, &wake, &mut ws, &mut f) {
         outcome = Some(failed(e.to_string(), y.t));
     }
     wake.push(y.t, f.g1_open, f.g2_open);

@@ -36,12 +36,15 @@ fn residual(v0: f64, lambda: f64) -> (f64, f64, f64) {
 }
 
 impl SelfSimilar {
-    /// Solves for lambda by bisection on (0, 10 (1 + v0)); v0 > 0.
-    pub fn solve(v0: f64) -> Self {
+    /// Solves for lambda by bisection on (0, 10 (1 + v0)); None if (11) has no sign change
+    /// there (never seen for v0 > 0: lambda -> 0.138 as v0 -> 0, the pitch alone wets).
+    pub fn solve(v0: f64) -> Option<Self> {
         let f = |l: f64| residual(v0, l).2;
         let (mut lo, mut hi) = (1e-9, 10.0 * (1.0 + v0));
         let flo = f(lo);
-        debug_assert!(flo * f(hi) < 0.0, "no sign change for v0 = {v0}");
+        if !(flo * f(hi) < 0.0) {
+            return None;
+        }
         for _ in 0..200 {
             let mid = 0.5 * (lo + hi);
             if (f(mid) > 0.0) == (flo > 0.0) {
@@ -55,7 +58,7 @@ impl SelfSimilar {
         }
         let lambda = 0.5 * (lo + hi);
         let (a_s, b_s, _) = residual(v0, lambda);
-        Self { lambda, a_s, b_s }
+        Some(Self { lambda, a_s, b_s })
     }
 }
 
@@ -74,7 +77,7 @@ mod tests {
             (3.0, 4.2565, -6.2450, -1.3404),
         ];
         for (v0, l, a, b) in rows {
-            let s = SelfSimilar::solve(v0);
+            let s = SelfSimilar::solve(v0).unwrap();
             assert!((s.lambda - l).abs() < 6e-5, "v0={v0}: {}", s.lambda);
             assert!((s.a_s - a).abs() < 6e-5, "v0={v0}: {}", s.a_s);
             assert!((s.b_s - b).abs() < 6e-5, "v0={v0}: {}", s.b_s);
