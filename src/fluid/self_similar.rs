@@ -42,7 +42,8 @@ impl SelfSimilar {
         let f = |l: f64| residual(v0, l).2;
         let (mut lo, mut hi) = (1e-9, 10.0 * (1.0 + v0));
         let flo = f(lo);
-        if !(flo * f(hi) < 0.0) {
+        let product = flo * f(hi);
+        if product.is_nan() || product >= 0.0 {
             return None;
         }
         for _ in 0..200 {
