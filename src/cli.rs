@@ -482,6 +482,18 @@ fn solve_with_checkpoint(
     Ok(done)
 }
 
+/// Refinement asked for by `--refine` (with the file's tolerance or the default) or the file.
+fn refine_setting(
+    flag: bool,
+    plan: &crate::sweep::spec::SweepPlan,
+) -> Option<crate::sweep::spec::Refine> {
+    if flag {
+        Some(plan.refine.unwrap_or_default())
+    } else {
+        plan.refine
+    }
+}
+
 /// `plate-impact sweep`.
 pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
     use crate::sweep::{run as sr, spec, store};
@@ -494,11 +506,7 @@ pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
         .map_err(CliError::Input)?;
     let pool = thread_pool(args.threads)?;
     crate::output::ensure_writable_dir(&args.out_dir).map_err(CliError::Io)?;
-    let refine = if args.refine {
-        Some(plan.refine.unwrap_or_default())
-    } else {
-        plan.refine
-    };
+    let refine = refine_setting(args.refine, &plan);
     let name = plan.file.name.clone();
     let stem = shard.map_or(name.clone(), |s| s.stem(&name));
     let started = std::time::Instant::now();
@@ -649,11 +657,7 @@ pub fn merge(args: &MergeArgs) -> Result<i32, CliError> {
     let plan = spec::parse(&text, &shards[0].0).map_err(|e| CliError::Input(e.to_string()))?;
     let pool = thread_pool(args.threads)?;
     crate::output::ensure_writable_dir(&args.out_dir).map_err(CliError::Io)?;
-    let refine = if args.refine {
-        Some(plan.refine.unwrap_or_default())
-    } else {
-        plan.refine
-    };
+    let refine = refine_setting(args.refine, &plan);
     let model = Model::new(plan.template.modes, &plan.numerics);
     finish_map(
         &plan,
