@@ -148,9 +148,9 @@ pub struct NumericsArgs {
     /// Gauss-Legendre points for the modal integrals.
     #[arg(long, default_value_t = 128)]
     pub quadrature: usize,
-    /// Sine terms in the added-mass form and the pressure.
-    #[arg(long, default_value_t = 48)]
-    pub sine_terms: usize,
+    /// Sine terms in the added-mass form and the pressure [default: ceil(lambda_max) + 16].
+    #[arg(long)]
+    pub sine_terms: Option<usize>,
 }
 
 #[derive(Debug, Clone, Args)]

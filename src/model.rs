@@ -37,8 +37,9 @@ impl Model {
         // 40 + 0.75 lambda_max terms the interpolant matches direct quadrature to ~1e-13 for
         // every mode count allowed (examples/table_accuracy.rs, tests/properties.rs).
         let degree = 40 + (0.75 * lmax).ceil() as usize;
-        let table = ModalTable::build(&modes, &rule, numerics.sine_terms, C_HI, degree);
-        let pressure_grid = PressureGrid::midpoints(numerics.pressure_points, numerics.sine_terms);
+        let sine_terms = numerics.sine_terms_for(lmax);
+        let table = ModalTable::build(&modes, &rule, sine_terms, C_HI, degree);
+        let pressure_grid = PressureGrid::midpoints(numerics.pressure_points, sine_terms);
         let ns = numerics.stress_points;
         let stress_s: Vec<f64> = (0..ns).map(|j| j as f64 / (ns - 1) as f64).collect();
         let mut stress_psi2 = Vec::with_capacity(ns * n_modes);
@@ -54,7 +55,7 @@ impl Model {
             pressure_grid,
             stress_s,
             stress_psi2,
-            sine_terms: numerics.sine_terms,
+            sine_terms,
             quadrature: numerics.quadrature,
         }
     }

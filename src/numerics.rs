@@ -19,8 +19,11 @@ pub struct Numerics {
     pub t_max: f64,
     /// Gauss-Legendre points in theta for the modal integrals (128 is ample, model.md 3.2).
     pub quadrature: usize,
-    /// Sine terms n = 1..N_c in the bilinear form and the pressure (48, model.md 3.2).
-    pub sine_terms: usize,
+    /// Sine terms n = 1..N_c in the bilinear form and the pressure; `None` = automatic:
+    /// ceil(lambda_max) + 16 (at least 16). The coefficients C_n of psi_k^(d) on (0, c) fall to
+    /// round-off (3e-13) past n ~ lambda_max + 12 (examples/spectral_decay.rs): 34 terms for 7
+    /// modes, where model.md 3.2 used 48, and 49 for 12 modes, where 48 would truncate.
+    pub sine_terms: Option<usize>,
     /// Largest change of c in one step: the step shrinks where c_dot is large, so that the
     /// contact point is followed through its rapid advance.
     pub max_dc: f64,
@@ -44,7 +47,7 @@ impl Default for Numerics {
             dt: None,
             t_max: 3.0,
             quadrature: 128,
-            sine_terms: 48,
+            sine_terms: None,
             max_dc: 0.01,
             c_exit: 1e-4,
             jump_speed: 200.0,
@@ -56,6 +59,13 @@ impl Default for Numerics {
 }
 
 impl Numerics {
+    /// The number of sine terms used: the given one, or the automatic choice for the highest
+    /// wavenumber lambda_max.
+    pub fn sine_terms_for(&self, lambda_max: f64) -> usize {
+        self.sine_terms
+            .unwrap_or_else(|| (lambda_max.ceil() as usize + 16).max(16))
+    }
+
     /// The time step used: the given one, or the automatic choice for this stiffness.
     pub fn step(&self, omega_max: f64) -> f64 {
         self.dt.unwrap_or_else(|| {
@@ -99,7 +109,9 @@ impl Numerics {
         }
         check_open_closed("t_max", self.t_max, 0.0, 100.0)?;
         check_count("quadrature", self.quadrature, 16, 1024)?;
-        check_count("sine_terms", self.sine_terms, 8, 256)?;
+        if let Some(n) = self.sine_terms {
+            check_count("sine_terms", n, 8, 256)?;
+        }
         check_open_closed("max_dc", self.max_dc, 0.0, 0.1)?;
         check_open_closed("c_exit", self.c_exit, 0.0, 0.01)?;
         check_open_closed("jump_speed", self.jump_speed, 10.0, 1e6)?;
