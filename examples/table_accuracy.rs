@@ -3,12 +3,12 @@ use plate_impact::fluid::modal::{ModalTable, ModalValues, Part};
 use plate_impact::fluid::quadrature::ThetaRule;
 use plate_impact::plate::Modes;
 fn main() {
-    for n in [7usize, 9, 12] {
+    for n in [2usize, 5, 7, 9, 12] {
         let modes = Modes::new(n);
         let rule = ThetaRule::new(128);
         let lmax = modes.lambda(n - 1);
-        for extra in [24usize, 32, 40] {
-            let deg = extra + (lmax * 0.75).ceil() as usize;
+        for extra in [22usize, 26, 30] {
+            let deg = extra + (lmax * 1.05).ceil() as usize;
             let t = ModalTable::build(&modes, &rule, 48, 1.1, deg);
             let mut v = t.values();
             let mut worst: f64 = 0.0;

@@ -34,9 +34,9 @@ impl Model {
         let rule = ThetaRule::new(numerics.quadrature);
         let lmax = (0..n_modes).map(|k| modes.lambda(k)).fold(0.0, f64::max);
         // Chebyshev degree in c: the entries oscillate like cos(lambda c) on (0, C_HI); with
-        // 40 + 0.75 lambda_max terms the interpolant matches direct quadrature to ~1e-13 for
+        // 30 + 1.05 lambda_max terms the interpolant matches direct quadrature to ~1e-13 for
         // every mode count allowed (examples/table_accuracy.rs, tests/properties.rs).
-        let degree = 40 + (0.75 * lmax).ceil() as usize;
+        let degree = 30 + (1.05 * lmax).ceil() as usize;
         let sine_terms = numerics.sine_terms_for(lmax);
         let table = ModalTable::build(&modes, &rule, sine_terms, C_HI, degree);
         let pressure_grid = PressureGrid::midpoints(numerics.pressure_points, sine_terms);
