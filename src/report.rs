@@ -8,19 +8,14 @@ use crate::solver::Solution;
 use crate::termination::Termination;
 use serde::Serialize;
 
+/// The energy budget of the solver (t, plate_initial, towing, jet, fluid, plate_final,
+/// residual_rel; nondimensional) with the SI value of its unit.
 #[derive(Debug, Clone, Serialize)]
 pub struct EnergyReport {
-    /// Time (L/U) at which the budget is evaluated: the last step within the regime.
-    pub t: f64,
-    /// All terms in units of rho alpha^2 U^2 L^2 (`unit_kj_per_m`).
+    /// All terms in units of rho alpha^2 U^2 L^2 = `unit_kj_per_m`.
     pub unit_kj_per_m: f64,
-    pub plate_initial: f64,
-    pub towing: f64,
-    pub jet: f64,
-    pub fluid: f64,
-    pub plate_final: f64,
-    /// |(plate_initial + towing) - (jet + fluid + plate_final)| / (plate_initial + towing).
-    pub residual_rel: f64,
+    #[serde(flatten)]
+    pub budget: crate::solver::EnergyBudget,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -87,7 +82,7 @@ impl RunReport {
             force_kn_per_m: h.force.iter().map(|f| f * kn).collect(),
             a: (0..h.len()).map(|i| h.a_at(i).to_vec()).collect(),
         });
-        let e = &s.energy;
+
         RunReport {
             termination: s.termination,
             failure: s.failure.clone(),
@@ -101,14 +96,8 @@ impl RunReport {
             nondimensional: case.groups(),
             scales: sc,
             energy: EnergyReport {
-                t: e.t,
                 unit_kj_per_m: sc.energy_j_per_m / 1e3,
-                plate_initial: e.plate_initial,
-                towing: e.towing,
-                jet: e.jet,
-                fluid: e.fluid,
-                plate_final: e.plate_final,
-                residual_rel: e.residual_rel,
+                budget: s.energy,
             },
             min_pressure_kpa: s.min_pressure.value * sc.pressure_pa / 1e3,
             min_pressure_t: s.min_pressure.t,
@@ -159,7 +148,7 @@ impl RunReport {
         } else {
             format!("elastic, {} modes", c.modes)
         };
-        let e = &self.energy;
+        let (e, unit) = (&self.energy.budget, self.energy.unit_kj_per_m);
         let mut s = format!(
             "plate L = {} m, h = {} m, rho_S = {} kg/m3, D = {} N m ({kind})\n\
              U = {} m/s, alpha = {} deg, V = {} m/s; mu = {:.6}, gamma = {:.6}, kappa = {:.6}, v0 = {:.6}\n\
@@ -199,7 +188,7 @@ impl RunReport {
             self.max_bending_stress_t,
             self.max_bending_stress_s,
             e.t,
-            e.unit_kj_per_m,
+            unit,
             e.plate_initial,
             e.towing,
             e.jet,

@@ -47,7 +47,8 @@ pub struct Extremum {
     pub s: f64,
 }
 
-/// Energy budget (model.md 2.11), units rho alpha^2 U^2 L^2, at time `t`.
+/// Energy budget (model.md 2.11), units rho alpha^2 U^2 L^2, at time `t`. The residual is
+/// |(plate_initial + towing) - (jet + fluid + plate_final)| / (plate_initial + towing).
 #[derive(Debug, Clone, Copy, Default, Serialize)]
 pub struct EnergyBudget {
     /// Time at which the budget is evaluated (the last step within the regime).

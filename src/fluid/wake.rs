@@ -189,37 +189,7 @@ impl Wake {
 mod tests {
     use super::*;
 
-    fn integrands(u: f64, d: f64) -> [f64; 6] {
-        [
-            ((u + d) / u).sqrt(),
-            (u / (u + d)).sqrt(),
-            (u * (u + d)).sqrt(),
-            u.sqrt() * (u + d).powf(-1.5),
-            u.powf(1.5) * (u + d).powf(-1.5),
-            u.powf(1.5) * (u + d).powf(-0.5),
-        ]
-    }
-
-    #[test]
-    fn antiderivatives_differentiate_to_integrands() {
-        // Central differences with step 1e-5: truncation ~1e-10, round-off ~1e-11.
-        for &d in &[0.01, 0.3, 1.0] {
-            for &u in &[0.001f64, 0.05, 0.4, 2.0] {
-                let h = 1e-5 * u.max(1e-3);
-                let kp = kernels(u + h, d);
-                let km = kernels(u - h, d);
-                let f = integrands(u, d);
-                for i in 0..6 {
-                    let fd = (kp[i] - km[i]) / (2.0 * h);
-                    assert!(
-                        (fd - f[i]).abs() < 1e-6 * f[i].abs().max(1.0),
-                        "K{} u={u} d={d}",
-                        i + 1
-                    );
-                }
-            }
-        }
-    }
+    // The antiderivatives K1..K6 are checked against their integrands in tests/props.rs.
 
     #[test]
     fn potential_is_running_integral() {

@@ -631,7 +631,7 @@ pub fn energy(run: &RunPanel) -> Result<String, String> {
             true,
             Some(format!(
                 "jet + fluid + plate - towing (conserved; residual {:.1e} at the end)",
-                r.energy.residual_rel
+                r.energy.budget.residual_rel
             )),
         )?;
         legend(&mut ch, SeriesLabelPosition::UpperLeft)?;
