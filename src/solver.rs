@@ -344,15 +344,16 @@ pub fn solve(groups: Groups, model: &Model, numerics: &Numerics, record: Record)
     }
 
     // Self-similar step to t_1 = dt (model.md 2.10): c = lambda t, constant velocity but gravity.
+    let t1 = dt.min(numerics.t_max);
     let mut y = State {
-        t: dt,
-        c: start.lambda * dt,
+        t: t1,
+        c: start.lambda * t1,
         a: a0.clone(),
         a_dot: ad0.clone(),
     };
-    y.a.axpy(dt, &ad0, 1.0);
-    y.a[0] -= 0.5 * kappa * dt * dt;
-    y.a_dot[0] -= kappa * dt;
+    y.a.axpy(t1, &ad0, 1.0);
+    y.a[0] -= 0.5 * kappa * t1 * t1;
+    y.a_dot[0] -= kappa * t1;
     let mut f = Rates::zeros(n);
     let mut f_star = Rates::zeros(n);
     let mut f_new = Rates::zeros(n);
@@ -376,8 +377,8 @@ pub fn solve(groups: Groups, model: &Model, numerics: &Numerics, record: Record)
     // Power at t_1 and trapezoid from t = 0 (both powers vanish there).
     let mut p_tow = sys.towing_power(&ws, &y.a, &y.a_dot, &f);
     let mut p_jet = 0.5 * f.beta * f.h * f.h;
-    let mut towing = 0.5 * dt * p_tow;
-    let mut jet = 0.5 * dt * p_jet;
+    let mut towing = 0.5 * t1 * p_tow;
+    let mut jet = 0.5 * t1 * p_jet;
 
     // Per-step monitors of the accepted state (pressure minimum, bending).
     let mut monitor = |y: &State, f: &Rates, ws: &mut crate::dynamics::Workspace| {
