@@ -321,6 +321,52 @@ fn solve_case(
     }
 }
 
+/// The figure files `run --plot DIR` writes.
+pub const FIGURE_FILES: [&str; 4] = ["motion.svg", "force.svg", "pressure.svg", "energy.svg"];
+
+/// Checks every output of `run` before solving: distinct paths, directories that exist (or, for
+/// --json and --csv inside the --plot directory, will be created) and can be written. Only
+/// then is the --plot directory created.
+fn check_run_outputs(args: &RunArgs) -> Result<(), CliError> {
+    let parent = |p: &std::path::Path| {
+        p.parent()
+            .filter(|d| !d.as_os_str().is_empty())
+            .unwrap_or(std::path::Path::new("."))
+            .to_path_buf()
+    };
+    if let (Some(j), Some(c)) = (&args.json, &args.csv) {
+        if j == c {
+            return Err(CliError::Input(format!(
+                "--json and --csv are the same file {}",
+                j.display()
+            )));
+        }
+    }
+    for (path, f) in [(&args.json, "--json"), (&args.csv, "--csv")] {
+        let Some(p) = path else { continue };
+        if let Some(dir) = &args.plot {
+            if parent(p) == *dir {
+                let clash = p
+                    .file_name()
+                    .is_some_and(|n| FIGURE_FILES.iter().any(|f| n == *f));
+                if clash {
+                    return Err(CliError::Input(format!(
+                        "{f} {}: clashes with a figure that --plot writes",
+                        p.display()
+                    )));
+                }
+                // Its directory is the one --plot creates.
+                continue;
+            }
+        }
+        ensure_writable_file(p, f).map_err(CliError::Io)?;
+    }
+    if let Some(dir) = &args.plot {
+        ensure_writable_dir(dir).map_err(|e| CliError::Io(format!("--plot: {e}")))?;
+    }
+    Ok(())
+}
+
 /// `plate-impact run`: returns the exit status.
 pub fn run(args: &RunArgs) -> Result<i32, CliError> {
     let case = args.case.to_case()?;
@@ -336,15 +382,7 @@ pub fn run(args: &RunArgs) -> Result<i32, CliError> {
         Some(s) => parse_times(s, "--motion-times")?,
         None => PAPER_MOTION_TIMES.to_vec(),
     };
-    // The figure directory first: --json may point into it.
-    if let Some(dir) = &args.plot {
-        ensure_writable_dir(dir).map_err(|e| CliError::Io(format!("--plot: {e}")))?;
-    }
-    for (path, f) in [(&args.json, "--json"), (&args.csv, "--csv")] {
-        if let Some(p) = path {
-            ensure_writable_file(p, f).map_err(CliError::Io)?;
-        }
-    }
+    check_run_outputs(args)?;
     let record = if args.json.is_some() || args.csv.is_some() || args.plot.is_some() {
         Record::Full
     } else {
@@ -450,36 +488,48 @@ fn progress_bar(n: usize) -> indicatif::ProgressBar {
 }
 
 /// Solves the grid points `todo` (index, alpha, V) in parallel, appending each finished cell to
-/// the checkpoint from a writer thread (the parallel map itself does no I/O).
+/// the checkpoint from a writer thread (the parallel map itself does no I/O). If the checkpoint
+/// cannot be written (a full disk), the remaining cells are skipped and the error is returned
+/// at once rather than after hours of unrecorded work.
 fn solve_with_checkpoint(
     plan: &crate::sweep::spec::SweepPlan,
     model: &Model,
     todo: &[(usize, f64, f64)],
     mut writer: crate::sweep::store::CheckpointWriter,
+    ckpt: &std::path::Path,
     pb: &indicatif::ProgressBar,
 ) -> Result<Vec<(usize, crate::sweep::run::Cell)>, CliError> {
     use indicatif::ParallelProgressIterator;
     use rayon::prelude::*;
+    use std::sync::atomic::{AtomicBool, Ordering};
+    let broken = std::sync::Arc::new(AtomicBool::new(false));
     let (tx, rx) = std::sync::mpsc::channel::<(usize, crate::sweep::run::Cell)>();
+    let flag = broken.clone();
     let io = std::thread::spawn(move || -> std::io::Result<()> {
         for (i, c) in rx {
-            writer.append(i, &c)?;
+            if let Err(e) = writer.append(i, &c) {
+                flag.store(true, Ordering::Relaxed);
+                return Err(e);
+            }
         }
         Ok(())
     });
-    let done: Vec<(usize, crate::sweep::run::Cell)> = todo
+    let done: Vec<Option<(usize, crate::sweep::run::Cell)>> = todo
         .par_iter()
         .progress_with(pb.clone())
         .map_with(tx, |tx, (i, a, v)| {
+            if broken.load(Ordering::Relaxed) {
+                return None;
+            }
             let c = crate::sweep::run::solve_cell(plan, model, *a, *v);
             let _ = tx.send((*i, c.clone()));
-            (*i, c)
+            Some((*i, c))
         })
         .collect();
     io.join()
         .map_err(|_| CliError::Io("checkpoint writer panicked".into()))?
-        .map_err(|e| CliError::Io(format!("checkpoint: {e}")))?;
-    Ok(done)
+        .map_err(|e| CliError::Io(format!("{}: cannot write checkpoint: {e}", ckpt.display())))?;
+    Ok(done.into_iter().flatten().collect())
 }
 
 /// Refinement asked for by `--refine` (with the file's tolerance or the default) or the file.
@@ -509,6 +559,21 @@ pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
     let refine = refine_setting(args.refine, &plan);
     let name = plan.file.name.clone();
     let stem = shard.map_or(name.clone(), |s| s.stem(&name));
+    let targets: Vec<std::path::PathBuf> = match shard {
+        Some(_) => vec![args.out_dir.join(format!("{stem}.json"))],
+        None => vec![
+            args.out_dir.join(format!("{name}.json")),
+            args.out_dir.join(format!("{name}.svg")),
+        ],
+    };
+    for t in &targets {
+        if t.is_dir() {
+            return Err(CliError::Io(format!("{}: is a directory", t.display())));
+        }
+    }
+    let target_refs: Vec<&std::path::Path> = targets.iter().map(|p| p.as_path()).collect();
+    crate::output::check_not_input(&args.file, &target_refs).map_err(CliError::Input)?;
+    let _lock = store::StemLock::acquire(&args.out_dir, &stem).map_err(CliError::Io)?;
     let started = std::time::Instant::now();
     let points = sr::grid_points(&plan);
     let total = points.len();
@@ -519,19 +584,19 @@ pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
         .map(|(i, (a, v))| (i, *a, *v))
         .collect();
     let ckpt = store::checkpoint_path(&args.out_dir, &stem);
-    let resuming = args.resume && ckpt.exists();
-    let mut have = if resuming {
+    let prior = if args.resume && ckpt.exists() {
         store::read_checkpoint(&ckpt, &plan.file, total).map_err(CliError::Input)?
     } else {
-        Default::default()
+        store::Checkpoint::default()
     };
+    let mut have = prior.cells;
     have.retain(|i, _| shard.is_none_or(|s| s.owns(*i)));
     let todo: Vec<(usize, f64, f64)> = mine
         .iter()
         .filter(|(i, _, _)| !have.contains_key(i))
         .copied()
         .collect();
-    if resuming {
+    if args.resume {
         println!(
             "resuming {}: {} of {} cells already done",
             ckpt.display(),
@@ -539,11 +604,11 @@ pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
             mine.len()
         );
     }
-    let writer =
-        store::CheckpointWriter::open(&ckpt, &stem, &plan.file, resuming).map_err(CliError::Io)?;
+    let writer = store::CheckpointWriter::open(&ckpt, &stem, &plan.file, prior.valid_len)
+        .map_err(CliError::Io)?;
     let model = Model::new(plan.template.modes, &plan.numerics);
     let pb = progress_bar(todo.len());
-    let done = pool.install(|| solve_with_checkpoint(&plan, &model, &todo, writer, &pb))?;
+    let done = pool.install(|| solve_with_checkpoint(&plan, &model, &todo, writer, &ckpt, &pb))?;
     pb.finish_and_clear();
     have.extend(done);
     if let Some(s) = shard {
@@ -552,6 +617,7 @@ pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
             spec: plan.file.clone(),
             shard: s,
             total,
+            refine,
             cells: have
                 .into_iter()
                 .map(|(i, cell)| store::Indexed { i, cell })
@@ -562,13 +628,9 @@ pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
             .iter()
             .filter(|c| c.cell.termination == Termination::Failed)
             .count();
-        if failed > 0 {
-            println!("numerical failures: {failed} cells (reasons in the JSON's `failure`)");
-        }
-        let path = args.out_dir.join(format!("{stem}.json"));
         let json = serde_json::to_string_pretty(&file).expect("shard serialises");
-        write_atomic(&path, json.as_bytes())
-            .map_err(|e| CliError::Io(format!("{}: {e}", path.display())))?;
+        crate::output::write_all_atomic(&[(targets[0].as_path(), json.as_bytes())])
+            .map_err(CliError::Io)?;
         let _ = std::fs::remove_file(&ckpt);
         println!(
             "{stem}: {} of {total} cells in {:.1} s on {} threads",
@@ -576,16 +638,29 @@ pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
             started.elapsed().as_secs_f64(),
             pool.current_num_threads()
         );
-        println!("wrote {}", path.display());
+        if failed > 0 {
+            println!("numerical failures: {failed} cells (reasons in the JSON's `failure`)");
+        }
+        println!("wrote {}", targets[0].display());
         return Ok(0);
     }
     let cells: Vec<sr::Cell> = have.into_values().collect();
-    finish_map(&plan, &model, &pool, cells, refine, &args.out_dir, started)?;
-    let _ = std::fs::remove_file(&ckpt);
+    finish_map(
+        &plan,
+        &model,
+        &pool,
+        cells,
+        refine,
+        &args.out_dir,
+        started,
+        Some(&ckpt),
+    )?;
     Ok(0)
 }
 
-/// Refines (if asked), assembles and writes `<name>.json` and `<name>.svg`; prints a summary.
+/// Refines (if asked), assembles and writes `<name>.json` and `<name>.svg` together; removes
+/// the checkpoint once they are in place; prints a summary.
+#[allow(clippy::too_many_arguments)]
 fn finish_map(
     plan: &crate::sweep::spec::SweepPlan,
     model: &Model,
@@ -594,6 +669,7 @@ fn finish_map(
     refine: Option<crate::sweep::spec::Refine>,
     out_dir: &std::path::Path,
     started: std::time::Instant,
+    checkpoint: Option<&std::path::Path>,
 ) -> Result<(), CliError> {
     use crate::sweep::run as sr;
     let boundaries = pool.install(|| {
@@ -605,12 +681,16 @@ fn finish_map(
     let result = sr::assemble(plan, cells, boundaries);
     let json = serde_json::to_string_pretty(&result).expect("result serialises");
     let svg = crate::plot::map::regime_map_svg(&result).map_err(CliError::Io)?;
-    let base = out_dir.join(&result.name);
-    let (jp, sp) = (base.with_extension("json"), base.with_extension("svg"));
-    write_atomic(&jp, json.as_bytes())
-        .map_err(|e| CliError::Io(format!("{}: {e}", jp.display())))?;
-    write_atomic(&sp, svg.as_bytes())
-        .map_err(|e| CliError::Io(format!("{}: {e}", sp.display())))?;
+    let jp = out_dir.join(format!("{}.json", result.name));
+    let sp = out_dir.join(format!("{}.svg", result.name));
+    crate::output::write_all_atomic(&[
+        (jp.as_path(), json.as_bytes()),
+        (sp.as_path(), svg.as_bytes()),
+    ])
+    .map_err(CliError::Io)?;
+    if let Some(c) = checkpoint {
+        let _ = std::fs::remove_file(c);
+    }
     let counts: Vec<String> = result
         .counts
         .iter()
@@ -643,21 +723,60 @@ fn finish_map(
 
 /// `plate-impact merge`.
 pub fn merge(args: &MergeArgs) -> Result<i32, CliError> {
-    use crate::sweep::{spec, store};
+    use crate::sweep::{run as sr, spec, store};
     let mut shards = Vec::new();
     for p in &args.shards {
-        let text = std::fs::read_to_string(p)
-            .map_err(|e| CliError::Input(format!("{}: cannot read: {e}", p.display())))?;
-        let s: store::ShardFile = serde_json::from_str(&text)
-            .map_err(|e| CliError::Input(format!("{}: not a shard file: {e}", p.display())))?;
+        let text = read_regular_file(p)?;
+        let s: store::ShardFile = serde_json::from_str(&text).map_err(|e| {
+            let what = match serde_json::from_str::<serde_json::Value>(&text) {
+                Ok(v) if v.get("cells").is_some() && v.get("shard").is_none() => {
+                    "a whole sweep result, not a shard file (merge takes DIR/<name>.shard-K-of-N.json)"
+                        .to_string()
+                }
+                _ => format!("not a shard file: {e}"),
+            };
+            CliError::Input(format!("{}: {what}", p.display()))
+        })?;
         shards.push((p.display().to_string(), s));
     }
     let (spec_file, cells) = store::merge_shards(&shards).map_err(CliError::Input)?;
     let text = serde_json::to_string(&spec_file).expect("spec serialises");
     let plan = spec::parse(&text, &shards[0].0).map_err(|e| CliError::Input(e.to_string()))?;
+    // The cells must be the spec's grid, point for point.
+    let points = sr::grid_points(&plan);
+    if points.len() != cells.len() {
+        return Err(CliError::Input(format!(
+            "{}: the shards hold {} cells but their spec's grid has {}",
+            shards[0].0,
+            cells.len(),
+            points.len()
+        )));
+    }
+    if let Some(i) = points
+        .iter()
+        .zip(&cells)
+        .position(|((a, v), c)| *a != c.alpha_deg || *v != c.v_m_s)
+    {
+        return Err(CliError::Input(format!(
+            "{}: cell {i} is at (alpha, V) = ({}, {}) but the spec's grid point is ({}, {})",
+            shards[0].0, cells[i].alpha_deg, cells[i].v_m_s, points[i].0, points[i].1
+        )));
+    }
+    // Refinement: as the shards were asked (they must agree), or --refine.
+    let asked = shards[0].1.refine;
+    if let Some((name, _)) = shards.iter().find(|(_, s)| s.refine != asked) {
+        return Err(CliError::Input(format!(
+            "{name}: its --refine setting differs from {}'s",
+            shards[0].0
+        )));
+    }
     let pool = thread_pool(args.threads)?;
     crate::output::ensure_writable_dir(&args.out_dir).map_err(CliError::Io)?;
-    let refine = refine_setting(args.refine, &plan);
+    let refine = if args.refine {
+        Some(asked.unwrap_or_default())
+    } else {
+        asked
+    };
     let model = Model::new(plan.template.modes, &plan.numerics);
     finish_map(
         &plan,
@@ -667,8 +786,23 @@ pub fn merge(args: &MergeArgs) -> Result<i32, CliError> {
         refine,
         &args.out_dir,
         std::time::Instant::now(),
+        None,
     )?;
     Ok(0)
+}
+
+/// Reads a regular file (not a directory, FIFO or device), naming it in the error.
+fn read_regular_file(p: &std::path::Path) -> Result<String, CliError> {
+    let meta = std::fs::metadata(p)
+        .map_err(|e| CliError::Input(format!("{}: cannot read: {e}", p.display())))?;
+    if !meta.is_file() {
+        return Err(CliError::Input(format!(
+            "{}: cannot read: not a regular file",
+            p.display()
+        )));
+    }
+    std::fs::read_to_string(p)
+        .map_err(|e| CliError::Input(format!("{}: cannot read: {e}", p.display())))
 }
 
 /// `plate-impact check`.

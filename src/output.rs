@@ -81,3 +81,69 @@ pub mod nan_as_null {
         Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
     }
 }
+
+/// Writes several files so that either all of them are replaced or none is: every temporary
+/// file is written and synced first, then all are renamed. Used for a result's JSON and SVG.
+pub fn write_all_atomic(files: &[(&Path, &[u8])]) -> Result<(), String> {
+    let mut temps = Vec::new();
+    let cleanup = |temps: &[std::path::PathBuf]| {
+        for t in temps {
+            let _ = std::fs::remove_file(t);
+        }
+    };
+    for (path, bytes) in files {
+        if path.is_dir() {
+            cleanup(&temps);
+            return Err(format!("{}: is a directory", path.display()));
+        }
+        let dir = match path.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+            _ => std::path::PathBuf::from("."),
+        };
+        let name = path.file_name().map(|n| n.to_string_lossy().into_owned());
+        let tmp = dir.join(format!(
+            ".{}.tmp-{}",
+            name.unwrap_or_default(),
+            std::process::id()
+        ));
+        let r = (|| {
+            let mut f = std::fs::File::create(&tmp)?;
+            f.write_all(bytes)?;
+            f.sync_all()
+        })();
+        temps.push(tmp);
+        if let Err(e) = r {
+            cleanup(&temps);
+            return Err(format!("{}: {e}", path.display()));
+        }
+    }
+    for (tmp, (path, _)) in temps.iter().zip(files) {
+        if let Err(e) = std::fs::rename(tmp, path) {
+            cleanup(&temps);
+            return Err(format!("{}: {e}", path.display()));
+        }
+    }
+    Ok(())
+}
+
+/// Refuses to write over the input file itself.
+pub fn check_not_input(input: &Path, outputs: &[&Path]) -> Result<(), String> {
+    let Ok(inp) = input.canonicalize() else {
+        return Ok(());
+    };
+    for o in outputs {
+        let dir = o
+            .parent()
+            .filter(|d| !d.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
+        if let (Ok(d), Some(n)) = (dir.canonicalize(), o.file_name()) {
+            if d.join(n) == inp {
+                return Err(format!(
+                    "{}: the output would overwrite the input file; use another --out-dir or name",
+                    o.display()
+                ));
+            }
+        }
+    }
+    Ok(())
+}

@@ -202,9 +202,10 @@ fn numerical_failure_is_a_failed_cell_with_reason_and_the_sweep_goes_on() {
         sweep_text("f", 3, 3, r#", "numerics": {"max_steps": 500}"#),
     )
     .unwrap();
-    let msg = run_ok(&["sweep", &file.display().to_string()], dir.path());
+    let out = dir.path().join("out");
+    let msg = run_ok(&["sweep", &file.display().to_string()], &out);
     let v: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(dir.path().join("f.json")).unwrap()).unwrap();
+        serde_json::from_slice(&std::fs::read(out.join("f.json")).unwrap()).unwrap();
     let cells = v["cells"].as_array().unwrap();
     let failed: Vec<_> = cells
         .iter()
@@ -222,6 +223,241 @@ fn numerical_failure_is_a_failed_cell_with_reason_and_the_sweep_goes_on() {
         msg.contains(&format!("numerical failures: {}", failed.len())),
         "{msg}"
     );
-    let svg = std::fs::read_to_string(dir.path().join("f.svg")).unwrap();
+    let svg = std::fs::read_to_string(out.join("f.svg")).unwrap();
     assert!(svg.contains("failed ("), "legend lacks the failed class");
+}
+
+// Regression tests for the second review of the sweep machinery (each names what broke).
+
+fn lines_in(path: &Path) -> usize {
+    std::fs::File::open(path)
+        .map(|f| std::io::BufReader::new(f).lines().count())
+        .unwrap_or(0)
+}
+
+fn kill_when(child: &mut std::process::Child, partial: &Path, lines: usize) {
+    let started = std::time::Instant::now();
+    while lines_in(partial) < lines {
+        assert!(started.elapsed().as_secs() < 120, "checkpoint never grew");
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+}
+
+#[test]
+fn resume_survives_a_second_interruption() {
+    // Resume once appended a newline after a torn line; the next resume then met a bad line in
+    // the middle and refused. Kill, resume, kill again, resume: still the uninterrupted bytes.
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("r.json");
+    std::fs::write(
+        &file,
+        sweep_text("r", 10, 20, "").replace("\"modes\": 2", "\"modes\": 7"),
+    )
+    .unwrap();
+    let f = file.display().to_string();
+    let reference = dir.path().join("ref");
+    run_ok(&["sweep", &f], &reference);
+    let out = dir.path().join("out");
+    let partial = out.join("r.partial.jsonl");
+    let spawn = |resume: bool| {
+        let mut c = bin();
+        c.args(["sweep", &f, "--out-dir"]).arg(&out);
+        if resume {
+            c.arg("--resume");
+        }
+        c.stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap()
+    };
+    let mut first = spawn(false);
+    kill_when(&mut first, &partial, 30);
+    let mut second = spawn(true);
+    let had = lines_in(&partial);
+    kill_when(&mut second, &partial, had + 30);
+    run_ok(&["sweep", &f, "--resume"], &out);
+    for name in ["r.json", "r.svg"] {
+        assert!(
+            std::fs::read(reference.join(name)).unwrap() == std::fs::read(out.join(name)).unwrap(),
+            "{name} differs after two interruptions"
+        );
+    }
+}
+
+#[test]
+fn a_second_sweep_into_the_same_place_is_refused_while_the_first_runs() {
+    // Two sweeps of one name into one directory once truncated each other's checkpoint.
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("c.json");
+    std::fs::write(
+        &file,
+        sweep_text("c", 10, 20, "").replace("\"modes\": 2", "\"modes\": 7"),
+    )
+    .unwrap();
+    let out = dir.path().join("out");
+    let mut first = bin()
+        .arg("sweep")
+        .arg(&file)
+        .arg("--out-dir")
+        .arg(&out)
+        .stdout(Stdio::null())
+        .spawn()
+        .unwrap();
+    let partial = out.join("c.partial.jsonl");
+    let started = std::time::Instant::now();
+    while lines_in(&partial) < 2 {
+        assert!(started.elapsed().as_secs() < 60);
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    let second = bin()
+        .arg("sweep")
+        .arg(&file)
+        .arg("--out-dir")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_eq!(second.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&second.stderr).contains("another sweep"));
+    assert!(
+        first.wait().unwrap().success(),
+        "the first sweep was disturbed"
+    );
+    assert!(out.join("c.json").exists() && !out.join("c.lock").exists());
+}
+
+#[test]
+fn shards_keep_refine_and_merge_checks_the_grid() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("g.json");
+    std::fs::write(&file, sweep_text("g", 4, 6, "")).unwrap();
+    let f = file.display().to_string();
+    // --refine with --shard once was silently dropped.
+    let single = dir.path().join("single");
+    run_ok(&["sweep", &f, "--refine"], &single);
+    let shards = dir.path().join("shards");
+    for k in 1..=2 {
+        run_ok(
+            &["sweep", &f, "--refine", "--shard", &format!("{k}/2")],
+            &shards,
+        );
+    }
+    let sp = |k: usize| {
+        shards
+            .join(format!("g.shard-{k}-of-2.json"))
+            .display()
+            .to_string()
+    };
+    let merged = dir.path().join("merged");
+    run_ok(&["merge", &sp(1), &sp(2)], &merged);
+    assert!(
+        std::fs::read(single.join("g.json")).unwrap()
+            == std::fs::read(merged.join("g.json")).unwrap()
+    );
+    // Shards whose spec was edited to another grid are refused, not merged into a broken map.
+    for k in 1..=2 {
+        let p = shards.join(format!("g.shard-{k}-of-2.json"));
+        let t = std::fs::read_to_string(&p)
+            .unwrap()
+            .replace("\"count\": 6", "\"count\": 3");
+        std::fs::write(&p, t).unwrap();
+    }
+    let out = bin()
+        .args(["merge", &sp(1), &sp(2), "--out-dir"])
+        .arg(dir.path().join("x"))
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(!dir.path().join("x").join("g.json").exists());
+}
+
+#[test]
+fn outputs_are_named_after_the_whole_name_and_written_as_a_pair() {
+    let dir = tempfile::tempdir().unwrap();
+    // A dot in the name once cut it: "small.v2" wrote small.json.
+    let file = dir.path().join("d.json");
+    std::fs::write(&file, sweep_text("small.v2", 2, 2, "")).unwrap();
+    let out = dir.path().join("out");
+    run_ok(&["sweep", &file.display().to_string()], &out);
+    assert!(out.join("small.v2.json").exists() && out.join("small.v2.svg").exists());
+    assert!(!out.join("small.json").exists());
+    // A failure on the second file of the pair once left the first one written.
+    let out2 = dir.path().join("out2");
+    std::fs::create_dir_all(out2.join("small.v2.svg")).unwrap();
+    let r = bin()
+        .arg("sweep")
+        .arg(&file)
+        .arg("--out-dir")
+        .arg(&out2)
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(2));
+    assert!(!out2.join("small.v2.json").exists());
+    let leftovers: Vec<_> = std::fs::read_dir(&out2)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.contains(".tmp-") || n.contains(".write-probe-"))
+        .collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
+}
+
+#[test]
+fn more_bad_input_is_refused_with_status_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("b.json");
+    let out = dir.path().join("out");
+    let good = sweep_text("b", 2, 2, "");
+    for (text, needle) in [
+        (format!("{good} xyz"), "trailing characters"),
+        (good.replace("\"to\": 9.0, \"count\": 2", "\"to\": 1.0, \"count\": 2"), "v_m_s.to"),
+        (
+            good.replace("\"count\": 2}}", "\"count\": 2}, \"expect\": [{\"alpha_deg\": 5, \"boundary\": [\"exit\", \"exit\"], \"v_m_s_within\": [1, 2]}]}"),
+            "expect[0].boundary",
+        ),
+        (good.replace("\"count\": 2}", "\"count\": 5000}"), "alpha_deg.count * v_m_s.count"),
+    ] {
+        std::fs::write(&file, &text).unwrap();
+        let r = bin().arg("sweep").arg(&file).arg("--out-dir").arg(&out).output().unwrap();
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert_eq!(r.status.code(), Some(2), "{needle}: {err}");
+        assert!(err.contains(needle), "{needle}: {err}");
+    }
+    // The input is never overwritten by its own result.
+    std::fs::write(&file, &good).unwrap();
+    let r = bin()
+        .arg("sweep")
+        .arg(&file)
+        .arg("--out-dir")
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(2));
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), good);
+    // run: two outputs on one path; a --plot directory is not created when --json is bad.
+    let same = dir.path().join("s.json");
+    let r = bin()
+        .arg("run")
+        .arg("--json")
+        .arg(&same)
+        .arg("--csv")
+        .arg(&same)
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(2));
+    let pdir = dir.path().join("pdir");
+    let r = bin()
+        .arg("run")
+        .arg("--plot")
+        .arg(&pdir)
+        .args(["--json", "/nonexistent-dir/x.json"])
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(2));
+    assert!(!pdir.exists());
 }

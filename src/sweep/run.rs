@@ -184,7 +184,10 @@ pub fn refine(plan: &SweepPlan, model: &Model, cells: &[Cell], tol: f64) -> (Vec
     for (i, a) in plan.alpha_deg.iter().enumerate() {
         for j in 0..nv.saturating_sub(1) {
             let (c0, c1) = (&cells[i * nv + j], &cells[i * nv + j + 1]);
-            if c0.termination != c1.termination {
+            // A failed cell is no region: there is no boundary to refine next to it.
+            let failed =
+                c0.termination == Termination::Failed || c1.termination == Termination::Failed;
+            if c0.termination != c1.termination && !failed {
                 brackets.push((*a, (c0.v_m_s, c0.termination), (c1.v_m_s, c1.termination)));
             }
         }

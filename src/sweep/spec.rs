@@ -8,6 +8,10 @@ use crate::termination::Termination;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
+/// Largest number of grid cells in one sweep (a million runs is days on a laptop, and the
+/// result document grows past 200 MB).
+pub const MAX_CELLS: usize = 1_000_000;
+
 /// An evenly spaced axis: `count` points from `from` to `to` inclusive.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -162,6 +166,15 @@ fn field_error(file: &str, e: InputError) -> SpecError {
 /// Reads and validates a sweep file.
 pub fn load(path: &Path) -> Result<SweepPlan, SpecError> {
     let name = path.display().to_string();
+    let not_file = std::fs::metadata(path)
+        .map(|m| !m.is_file())
+        .unwrap_or(false);
+    if not_file {
+        return Err(SpecError {
+            file: name,
+            message: "cannot read: not a regular file".into(),
+        });
+    }
     let text = std::fs::read_to_string(path).map_err(|e| SpecError {
         file: name.clone(),
         message: format!("cannot read: {e}"),
@@ -172,7 +185,7 @@ pub fn load(path: &Path) -> Result<SweepPlan, SpecError> {
 /// Parses and validates the text of a sweep file named `file` (for messages).
 pub fn parse(text: &str, file: &str) -> Result<SweepPlan, SpecError> {
     let de = &mut serde_json::Deserializer::from_str(text);
-    let raw: SweepFile = serde_path_to_error::deserialize(de).map_err(|e| {
+    let raw: SweepFile = serde_path_to_error::deserialize(&mut *de).map_err(|e| {
         let path = e.path().to_string();
         let inner = e.into_inner();
         let syntax = matches!(
@@ -195,6 +208,10 @@ pub fn parse(text: &str, file: &str) -> Result<SweepPlan, SpecError> {
             file: file.to_string(),
             message,
         }
+    })?;
+    de.end().map_err(|e| SpecError {
+        file: file.to_string(),
+        message: format!("malformed JSON: trailing characters after the sweep: {e}"),
     })?;
     validate(raw, file)
 }
@@ -257,6 +274,13 @@ fn validate(raw: SweepFile, file: &str) -> Result<SweepPlan, SpecError> {
                 format!("must be <= {name}.to = {}", ax.to),
             )));
         }
+        if ax.count > 1 && ax.to == ax.from {
+            return Err(fe(InputError::new(
+                format!("{name}.to"),
+                ax.to,
+                format!("must be > {name}.from = {} when count > 1", ax.from),
+            )));
+        }
         if ax.count == 1 && ax.to != ax.from {
             return Err(fe(InputError::new(
                 format!("{name}.to"),
@@ -264,6 +288,14 @@ fn validate(raw: SweepFile, file: &str) -> Result<SweepPlan, SpecError> {
                 format!("must equal {name}.from = {} when count is 1", ax.from),
             )));
         }
+    }
+    let cells = raw.alpha_deg.count * raw.v_m_s.count;
+    if cells > MAX_CELLS {
+        return Err(fe(InputError::new(
+            "alpha_deg.count * v_m_s.count",
+            cells,
+            format!("must be at most {MAX_CELLS} (split a larger study into several sweeps)"),
+        )));
     }
     let template = Case {
         plate,
@@ -339,10 +371,18 @@ fn validate(raw: SweepFile, file: &str) -> Result<SweepPlan, SpecError> {
                         "must be an increasing pair [low, high]",
                     )));
                 }
+                let (lower, upper) = (class(i, "boundary[0]", lo)?, class(i, "boundary[1]", hi)?);
+                if lower == upper {
+                    return Err(fe(InputError::new(
+                        format!("expect[{i}].boundary"),
+                        format!("[{lo:?}, {hi:?}]"),
+                        "must name two different classes",
+                    )));
+                }
                 expect.push(Expect::Boundary {
                     alpha_deg: e.alpha_deg,
-                    lower: class(i, "boundary[0]", lo)?,
-                    upper: class(i, "boundary[1]", hi)?,
+                    lower,
+                    upper,
                     within: [*a, *b],
                 });
             }

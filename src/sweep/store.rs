@@ -10,7 +10,7 @@ use super::run::Cell;
 use super::spec::SweepFile;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
-use std::io::{BufRead, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// A cell with its index in the grid.
@@ -62,24 +62,32 @@ pub fn checkpoint_path(dir: &Path, stem: &str) -> PathBuf {
     dir.join(format!("{stem}.partial.jsonl"))
 }
 
-/// Reads a checkpoint of `spec`; returns the finished cells by index. A checkpoint of another
-/// spec is an error (it would silently mix two sweeps).
-pub fn read_checkpoint(
-    path: &Path,
-    spec: &SweepFile,
-    total: usize,
-) -> Result<BTreeMap<usize, Cell>, String> {
-    let f = std::fs::File::open(path)
+/// What a checkpoint on disk holds: the finished cells, and where its valid part ends.
+#[derive(Debug, Default)]
+pub struct Checkpoint {
+    pub cells: BTreeMap<usize, Cell>,
+    /// Byte length of the header and the complete, valid cell lines; `None` if there is no
+    /// valid header (an empty file or a header torn by a kill): start afresh.
+    pub valid_len: Option<u64>,
+}
+
+/// Reads a checkpoint of `spec`. A torn last line (a kill in mid-write) and blank lines are
+/// skipped; a checkpoint of another spec, or a bad line in the middle, is an error (it would
+/// silently mix two sweeps).
+pub fn read_checkpoint(path: &Path, spec: &SweepFile, total: usize) -> Result<Checkpoint, String> {
+    let bytes = std::fs::read(path)
         .map_err(|e| format!("{}: cannot read checkpoint: {e}", path.display()))?;
-    let lines: Vec<String> = std::io::BufReader::new(f)
-        .lines()
-        .collect::<Result<_, _>>()
-        .map_err(|e| format!("{}: cannot read checkpoint: {e}", path.display()))?;
-    let mut cells = BTreeMap::new();
-    let Some(first) = lines.first() else {
-        return Ok(cells);
+    let mut out = Checkpoint::default();
+    // Complete lines only: the text after the last newline is torn.
+    let complete = bytes.iter().rposition(|b| *b == b'\n').map_or(0, |i| i + 1);
+    let text = String::from_utf8_lossy(&bytes[..complete]);
+    let mut offset = 0u64;
+    let mut lines = text.split_inclusive('\n').enumerate().peekable();
+    // The header.
+    let Some((_, first)) = lines.next() else {
+        return Ok(out);
     };
-    match serde_json::from_str::<Header>(first) {
+    match serde_json::from_str::<Header>(first.trim_end()) {
         Ok(h) if h.spec == *spec => {}
         Ok(_) => {
             return Err(format!(
@@ -87,8 +95,7 @@ pub fn read_checkpoint(
                 path.display()
             ))
         }
-        // A torn header: nothing was finished yet.
-        Err(_) if lines.len() == 1 => return Ok(cells),
+        Err(_) if lines.peek().is_none() => return Ok(out),
         Err(e) => {
             return Err(format!(
                 "{}: line 1: not a checkpoint header: {e}",
@@ -96,10 +103,19 @@ pub fn read_checkpoint(
             ))
         }
     }
-    for (n, line) in lines.iter().enumerate().skip(1) {
-        match serde_json::from_str::<Indexed>(line) {
+    offset += first.len() as u64;
+    out.valid_len = Some(offset);
+    while let Some((n, line)) = lines.next() {
+        let body = line.trim_end();
+        offset += line.len() as u64;
+        if body.is_empty() {
+            out.valid_len = Some(offset);
+            continue;
+        }
+        match serde_json::from_str::<Indexed>(body) {
             Ok(c) if c.i < total => {
-                cells.insert(c.i, c.cell);
+                out.cells.insert(c.i, c.cell);
+                out.valid_len = Some(offset);
             }
             Ok(c) => {
                 return Err(format!(
@@ -109,12 +125,48 @@ pub fn read_checkpoint(
                     c.i
                 ))
             }
-            // The last line may be torn by a kill in mid-write.
-            Err(_) if n + 1 == lines.len() => {}
+            // A complete but unreadable last line: torn too (a kill between write and flush).
+            Err(_) if lines.peek().is_none() => {}
             Err(e) => return Err(format!("{}: line {}: {e}", path.display(), n + 1)),
         }
     }
-    Ok(cells)
+    Ok(out)
+}
+
+/// An exclusive lock on `DIR/<stem>.lock` for as long as a sweep writes that stem's files: a
+/// second sweep into the same place fails at once instead of corrupting the checkpoint.
+pub struct StemLock {
+    path: PathBuf,
+    _file: std::fs::File,
+}
+
+impl StemLock {
+    pub fn acquire(dir: &Path, stem: &str) -> Result<Self, String> {
+        let path = dir.join(format!("{stem}.lock"));
+        let file = std::fs::OpenOptions::new()
+            .create(true)
+            .truncate(false)
+            .write(true)
+            .open(&path)
+            .map_err(|e| format!("{}: cannot create lock: {e}", path.display()))?;
+        match file.try_lock() {
+            Ok(()) => Ok(Self { path, _file: file }),
+            Err(std::fs::TryLockError::WouldBlock) => Err(format!(
+                "{}: another sweep is writing {stem} in {} now; wait for it or use another --out-dir",
+                path.display(),
+                dir.display()
+            )),
+            Err(std::fs::TryLockError::Error(e)) => {
+                Err(format!("{}: cannot lock: {e}", path.display()))
+            }
+        }
+    }
+}
+
+impl Drop for StemLock {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_file(&self.path);
+    }
 }
 
 /// Appends finished cells to a checkpoint, one flushed line each.
@@ -123,28 +175,37 @@ pub struct CheckpointWriter {
 }
 
 impl CheckpointWriter {
-    /// Opens `path`: appending when resuming an existing checkpoint, else fresh with a header.
-    pub fn open(path: &Path, name: &str, spec: &SweepFile, append: bool) -> Result<Self, String> {
+    /// Opens `path`: when resuming (`valid_len` from [`read_checkpoint`]), cut the file back to
+    /// its valid part and append; else start afresh with a header.
+    pub fn open(
+        path: &Path,
+        name: &str,
+        spec: &SweepFile,
+        valid_len: Option<u64>,
+    ) -> Result<Self, String> {
         let err = |e: std::io::Error| format!("{}: cannot write checkpoint: {e}", path.display());
-        let mut file = if append {
-            let mut f = std::fs::OpenOptions::new()
-                .append(true)
-                .open(path)
-                .map_err(err)?;
-            // End a torn last line so that the next record starts on its own line.
-            f.write_all(b"\n").map_err(err)?;
-            f
-        } else {
-            std::fs::File::create(path).map_err(err)?
+        let file = match valid_len {
+            Some(len) => {
+                let f = std::fs::OpenOptions::new()
+                    .write(true)
+                    .open(path)
+                    .map_err(err)?;
+                f.set_len(len).map_err(err)?;
+                let mut f = f;
+                std::io::Seek::seek(&mut f, std::io::SeekFrom::End(0)).map_err(err)?;
+                f
+            }
+            None => {
+                let mut f = std::fs::File::create(path).map_err(err)?;
+                let h = Header {
+                    checkpoint_of: name.to_string(),
+                    spec: spec.clone(),
+                };
+                let line = serde_json::to_string(&h).expect("header serialises");
+                writeln!(f, "{line}").map_err(err)?;
+                f
+            }
         };
-        if !append {
-            let h = Header {
-                checkpoint_of: name.to_string(),
-                spec: spec.clone(),
-            };
-            let line = serde_json::to_string(&h).expect("header serialises");
-            writeln!(file, "{line}").map_err(err)?;
-        }
         Ok(Self {
             file: std::io::BufWriter::new(file),
         })
@@ -169,6 +230,10 @@ pub struct ShardFile {
     pub shard: Shard,
     /// Cells in the whole grid.
     pub total: usize,
+    /// Boundary refinement asked for by the shard's run (done by `merge`, which sees the
+    /// whole grid).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub refine: Option<super::spec::Refine>,
     pub cells: Vec<Indexed>,
 }
 
@@ -179,10 +244,16 @@ pub fn merge_shards(shards: &[(String, ShardFile)]) -> Result<(SweepFile, Vec<Ce
     let n = first.shard.n;
     let mut by_k: BTreeMap<usize, &str> = BTreeMap::new();
     for (name, s) in shards {
-        if s.spec != first.spec || s.name != first.name || s.total != first.total {
+        if s.name != first.name {
             return Err(format!(
-                "{name}: foreign shard: its sweep `{}` differs from {first_name}'s `{}`",
+                "{name}: foreign shard: it is of sweep `{}`, {first_name} of `{}`",
                 s.name, first.name
+            ));
+        }
+        if s.spec != first.spec || s.total != first.total {
+            return Err(format!(
+                "{name}: foreign shard: sweep `{}` with a spec that differs from {first_name}'s",
+                s.name
             ));
         }
         if s.shard.n != n {
