@@ -13,6 +13,15 @@ use crate::solver::{solve, Record, Solution};
 use crate::termination::Termination;
 use crate::Model;
 use clap::{Args, Parser, Subcommand};
+
+/// Prints a line to stdout, ignoring a closed pipe (`plate-impact sweep ... | head -1`): the
+/// results are on disk by then, and a panic would only muddle the exit status.
+macro_rules! say {
+    ($($t:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($t)*);
+    }};
+}
 use std::path::PathBuf;
 
 #[derive(Debug, Parser)]
@@ -397,9 +406,12 @@ pub fn run(args: &RunArgs) -> Result<i32, CliError> {
         plot_times,
     );
     let (report, solution) = (&main.report, &main.solution);
-    print!("{}", report.summary());
+    {
+        use std::io::Write as _;
+        let _ = write!(std::io::stdout(), "{}", report.summary());
+    }
     for n in &main.notes {
-        println!("{n}");
+        say!("{n}");
     }
     let rigid = args.compare_rigid.then(|| {
         let rigid_case = Case { modes: 2, ..case };
@@ -415,7 +427,7 @@ pub fn run(args: &RunArgs) -> Result<i32, CliError> {
             snapshot_times.as_deref().or(main_times.as_deref()),
             plot_times,
         );
-        println!(
+        say!(
             "rigid comparison (2 modes): peak force {:.1} kN/m at t = {:.4}; {} at t = {:.4}",
             r.report.peak_force_kn_per_m,
             r.report.t_peak,
@@ -423,7 +435,7 @@ pub fn run(args: &RunArgs) -> Result<i32, CliError> {
             r.report.t_end
         );
         for n in &r.notes {
-            println!("{n}");
+            say!("{n}");
         }
         r
     });
@@ -431,12 +443,12 @@ pub fn run(args: &RunArgs) -> Result<i32, CliError> {
         let text = serde_json::to_string_pretty(report).expect("report serialises");
         write_atomic(p, text.as_bytes())
             .map_err(|e| CliError::Io(format!("--json {}: {e}", p.display())))?;
-        println!("wrote {}", p.display());
+        say!("wrote {}", p.display());
     }
     if let Some(p) = &args.csv {
         write_atomic(p, report.csv().as_bytes())
             .map_err(|e| CliError::Io(format!("--csv {}: {e}", p.display())))?;
-        println!("wrote {}", p.display());
+        say!("wrote {}", p.display());
     }
     if let (Some(dir), Some(data)) = (&args.plot, &main.figures) {
         let panel = RunPanel { report, data };
@@ -449,7 +461,7 @@ pub fn run(args: &RunArgs) -> Result<i32, CliError> {
         let paths =
             run_figures::write_all(dir, &panel, rigid_panel.as_ref()).map_err(CliError::Io)?;
         for p in paths {
-            println!("wrote {}", p.display());
+            say!("wrote {}", p.display());
         }
     }
     Ok(if solution.termination == Termination::Failed {
@@ -597,7 +609,7 @@ pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
         .copied()
         .collect();
     if args.resume {
-        println!(
+        say!(
             "resuming {}: {} of {} cells already done",
             ckpt.display(),
             have.len(),
@@ -632,16 +644,16 @@ pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
         crate::output::write_all_atomic(&[(targets[0].as_path(), json.as_bytes())])
             .map_err(CliError::Io)?;
         let _ = std::fs::remove_file(&ckpt);
-        println!(
+        say!(
             "{stem}: {} of {total} cells in {:.1} s on {} threads",
             file.cells.len(),
             started.elapsed().as_secs_f64(),
             pool.current_num_threads()
         );
         if failed > 0 {
-            println!("numerical failures: {failed} cells (reasons in the JSON's `failure`)");
+            say!("numerical failures: {failed} cells (reasons in the JSON's `failure`)");
         }
-        println!("wrote {}", targets[0].display());
+        say!("wrote {}", targets[0].display());
         return Ok(0);
     }
     let cells: Vec<sr::Cell> = have.into_values().collect();
@@ -696,7 +708,7 @@ fn finish_map(
         .iter()
         .map(|(t, n)| format!("{t} {n}"))
         .collect();
-    println!(
+    say!(
         "{}: {} cells ({}) in {:.1} s on {} threads",
         result.name,
         result.cells.len(),
@@ -705,7 +717,7 @@ fn finish_map(
         pool.current_num_threads()
     );
     if let Some(d) = result.solves.dense_equivalent {
-        println!(
+        say!(
             "refined {} boundaries with {} solves ({} in all; a dense grid at the tolerance needs {d})",
             result.boundaries.as_ref().map_or(0, |b| b.len()),
             result.solves.refine,
@@ -713,11 +725,9 @@ fn finish_map(
         );
     }
     if let Some(n) = result.counts.get(&Termination::Failed) {
-        println!(
-            "numerical failures: {n} cells (black on the map; reasons in the JSON's `failure`)"
-        );
+        say!("numerical failures: {n} cells (black on the map; reasons in the JSON's `failure`)");
     }
-    println!("wrote {} and {}", jp.display(), sp.display());
+    say!("wrote {} and {}", jp.display(), sp.display());
     Ok(())
 }
 
@@ -826,9 +836,9 @@ pub fn check(args: &CheckArgs) -> Result<i32, CliError> {
     });
     let failed = lines.iter().filter(|l| !l.ok).count();
     for l in &lines {
-        println!("{}", l.text);
+        say!("{}", l.text);
     }
-    println!(
+    say!(
         "{}: {} passed, {} failed",
         plan.file.name,
         lines.len() - failed,
@@ -858,7 +868,7 @@ pub fn plot(args: &PlotArgs) -> Result<i32, CliError> {
     let out = args.file.with_extension("svg");
     write_atomic(&out, svg.as_bytes())
         .map_err(|e| CliError::Io(format!("{}: {e}", out.display())))?;
-    println!("wrote {}", out.display());
+    say!("wrote {}", out.display());
     Ok(0)
 }
 

@@ -62,6 +62,17 @@ pub fn checkpoint_path(dir: &Path, stem: &str) -> PathBuf {
     dir.join(format!("{stem}.partial.jsonl"))
 }
 
+/// Whether two specs define the same cells: everything but `refine` and `expect`, which act
+/// after the grid, so editing them does not invalidate finished cells.
+fn same_cells(a: &SweepFile, b: &SweepFile) -> bool {
+    let strip = |s: &SweepFile| SweepFile {
+        refine: None,
+        expect: Vec::new(),
+        ..s.clone()
+    };
+    strip(a) == strip(b)
+}
+
 /// What a checkpoint on disk holds: the finished cells, and where its valid part ends.
 #[derive(Debug, Default)]
 pub struct Checkpoint {
@@ -88,7 +99,7 @@ pub fn read_checkpoint(path: &Path, spec: &SweepFile, total: usize) -> Result<Ch
         return Ok(out);
     };
     match serde_json::from_str::<Header>(first.trim_end()) {
-        Ok(h) if h.spec == *spec => {}
+        Ok(h) if same_cells(&h.spec, spec) => {}
         Ok(_) => {
             return Err(format!(
                 "{}: checkpoint of a different sweep spec; delete it or use another --out-dir",
