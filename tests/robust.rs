@@ -48,6 +48,7 @@ fn bad_input_table_through_the_binary() {
         (good.replace("\"plate\": \"paper-steel\"", "\"plate\": {\"length_m\": 0, \"thickness_m\": 0.05, \"density_kg_m3\": 7850, \"rigidity_n_m\": 1e6}"), vec![], "plate.length_m"),
         (good.replace("\"plate\": \"paper-steel\"", "\"plate\": {\"length_m\": 2, \"thickness_m\": 0.05, \"density_kg_m3\": -1, \"rigidity_n_m\": 1e6}"), vec![], "plate.density_kg_m3"),
         (good.replace("\"plate\": \"paper-steel\"", "\"plate\": {\"length_m\": 2, \"thickness_m\": 0.05, \"density_kg_m3\": 7850, \"rigidity_n_m\": 0}"), vec![], "plate.rigidity_n_m"),
+        (good.replace("\"plate\": \"paper-steel\"", "\"plate\": {\"length_m\": 2, \"thickness_m\": 0.05, \"density_kg_m3\": 7850, \"rigidity_n_m\": 1e6, \"length_m\": 3}"), vec![], "duplicate field `length_m`"),
         (good.replace("\"count\": 2}}", "\"count\": 2}, \"expect\": [{\"alpha_deg\": 5, \"v_m_s\": 2, \"termination\": \"bounce\"}]}"), vec![], "expect[0].termination"),
         (good.clone(), vec!["--threads".into(), "0".into()], "--threads"),
         (good.clone(), vec!["--shard".into(), "4/3".into()], "--shard"),

@@ -55,6 +55,38 @@ impl Default for Refine {
     }
 }
 
+/// The `plate` of a sweep file: a preset's name or the four numbers. Deserialised by hand so
+/// that the object form keeps serde's checks (unknown, missing or duplicate fields, with their
+/// path) instead of an untagged enum's "did not match any variant".
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum PlateSpec {
+    Preset(String),
+    Custom(Plate),
+}
+
+impl<'de> Deserialize<'de> for PlateSpec {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = PlateSpec;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str(
+                    "a preset name or an object {length_m, thickness_m, density_kg_m3, rigidity_n_m}",
+                )
+            }
+            fn visit_str<E: serde::de::Error>(self, s: &str) -> Result<PlateSpec, E> {
+                Ok(PlateSpec::Preset(s.to_owned()))
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(self, m: A) -> Result<PlateSpec, A::Error> {
+                Plate::deserialize(serde::de::value::MapAccessDeserializer::new(m))
+                    .map(PlateSpec::Custom)
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
 /// One `expect` entry as written.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -76,7 +108,7 @@ pub struct ExpectEntry {
 pub struct SweepFile {
     pub name: String,
     /// A preset name ("paper-steel") or {length_m, thickness_m, density_kg_m3, rigidity_n_m}.
-    pub plate: serde_json::Value,
+    pub plate: PlateSpec,
     pub u_m_s: f64,
     pub modes: usize,
     pub alpha_deg: Axis,
@@ -232,7 +264,7 @@ fn validate(raw: SweepFile, file: &str) -> Result<SweepPlan, SpecError> {
         )));
     }
     let (plate, plate_name) = match &raw.plate {
-        serde_json::Value::String(s) => match Plate::preset(s) {
+        PlateSpec::Preset(s) => match Plate::preset(s) {
             Some(p) => (p, s.clone()),
             None => {
                 return Err(fe(InputError::new(
@@ -245,20 +277,7 @@ fn validate(raw: SweepFile, file: &str) -> Result<SweepPlan, SpecError> {
                 )))
             }
         },
-        v @ serde_json::Value::Object(_) => {
-            let p: Plate = serde_path_to_error::deserialize(v.clone()).map_err(|e| SpecError {
-                file: file.to_string(),
-                message: format!("field `plate.{}`: {}", e.path(), e.inner()),
-            })?;
-            (p, "custom".to_string())
-        }
-        other => {
-            return Err(fe(InputError::new(
-                "plate",
-                other.to_string(),
-                "must be a preset name or an object {length_m, thickness_m, density_kg_m3, rigidity_n_m}",
-            )))
-        }
+        PlateSpec::Custom(p) => (*p, "custom".to_string()),
     };
     for (name, ax, lo, hi) in [
         ("alpha_deg", &raw.alpha_deg, 0.0, ALPHA_MAX_DEG),
