@@ -1,0 +1,383 @@
+//! `plate_impact.run(...) -> Run`: one impact, solved with the GIL released, with the report the
+//! CLI's `run --json` writes and the recorded state for pressure and shape at any time.
+
+use crate::arrays::{array1, from_json, Access};
+use crate::convert::{to_py, Json};
+use crate::errors::bad;
+use crate::inputs::{snapshot_times, CaseKw, NumericsKw};
+use plate_impact::params::Scales;
+use plate_impact::report::RunReport;
+use plate_impact::snapshots::{self, Skipped, PLATE_POINTS};
+use plate_impact::{solve, Case, Model, Numerics, Record, Solution};
+use pyo3::exceptions::{PyAttributeError, PyUserWarning};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList, PyTuple};
+
+/// A solved run with its report, as the CLI's `run` builds it for `--json`.
+///
+/// This mirrors the main crate's private `cli::solve_case` for `Record::Full` (model, solve,
+/// report, pressure snapshots at the given times or at the peak and the end). Once the library
+/// has a public entry point for it (issue 8), this becomes a call to that.
+struct Solved {
+    report: RunReport,
+    skipped: Vec<Skipped>,
+    model: Model,
+    solution: Solution,
+    scales: Scales,
+}
+
+fn solve_full(case: &Case, numerics: &Numerics, times: Option<&[f64]>) -> Solved {
+    let model = Model::new(case.modes, numerics);
+    let solution = solve(case.groups(), &model, numerics, Record::Full);
+    let mut report = RunReport::new(case, numerics, &solution);
+    let scales = case.scales();
+    // The end: the last recorded state (an exit's interpolated end time has no recorded state).
+    let last = solution
+        .history
+        .as_ref()
+        .and_then(|h| h.t.last().copied())
+        .unwrap_or(solution.t_end);
+    let default = [solution.peak.t, last];
+    let (snaps, skipped) =
+        snapshots::pressure_snapshots(&model, &solution, &scales, times.unwrap_or(&default));
+    report.snapshots = Some(snaps);
+    Solved {
+        report,
+        skipped,
+        model,
+        solution,
+        scales,
+    }
+}
+
+/// The result of one impact (`plate_impact.run`).
+///
+/// Every field of the run JSON (`run --json`) except the time series is an attribute under its
+/// JSON name: `termination` (str), `failure` (str or None), `t_end`, `t_end_s`,
+/// `peak_force_kn_per_m`, `t_peak`, `min_pressure_kpa`, `max_bending_stress_mpa`,
+/// `wagner_residual_max`, `steps`, `dt`, and the dicts `nondimensional`, `scales`, `energy`,
+/// `case`, `numerics`; `summary` holds them all in one dict. A value the JSON writes as null
+/// (a non-finite number) is None.
+///
+/// The JSON's time series (`series`) are attributes too, as read-only NumPy arrays with one
+/// entry per recorded step: `t` (units L/U), `t_s` (s), `c` (wetted length, units L), `c_dot`,
+/// `force_kn_per_m`, and `a`, the modal amplitudes, of shape (steps, modes) (deflection
+/// alpha L sum_k a_k psi_k(s)); `series_names` lists them.
+#[pyclass(module = "plate_impact", frozen)]
+pub struct Run {
+    report: RunReport,
+    /// The report's JSON fields but `series` and `snapshots`, in the JSON's order.
+    summary: Vec<(String, Json)>,
+    /// The report's `series`, each as a read-only array, in the JSON's order.
+    series: Vec<(String, Py<PyAny>)>,
+    model: Model,
+    solution: Solution,
+    scales: Scales,
+}
+
+impl Run {
+    fn new(py: Python<'_>, s: Solved) -> PyResult<Self> {
+        let fields = Json::of(&RunReport {
+            series: None,
+            snapshots: None,
+            ..s.report.clone()
+        })
+        .into_fields();
+        let summary: Vec<(String, Json)> = fields
+            .into_iter()
+            .filter(|(k, _)| k != "series" && k != "snapshots")
+            .collect();
+        let mut series = Vec::new();
+        if let Some(x) = &s.report.series {
+            for (k, v) in Json::of(x).into_fields() {
+                let a = match from_json(py, &v, Access::ReadOnly)? {
+                    Some(a) => a,
+                    None => to_py(py, &v)?,
+                };
+                series.push((k, a.unbind()));
+            }
+        }
+        Ok(Self {
+            report: s.report,
+            summary,
+            series,
+            model: s.model,
+            solution: s.solution,
+            scales: s.scales,
+        })
+    }
+
+    /// The last recorded time (the end of an exit is interpolated and has no recorded state).
+    fn t_last(&self) -> f64 {
+        self.solution
+            .history
+            .as_ref()
+            .and_then(|h| h.t.last().copied())
+            .unwrap_or(0.0)
+    }
+
+    /// Checks that t lies in the recorded run, [0, t_last].
+    fn check_t(&self, py: Python<'_>, t: f64) -> PyResult<()> {
+        let last = self.t_last();
+        if t.is_finite() && (0.0..=last).contains(&t) {
+            Ok(())
+        } else {
+            Err(bad(
+                py,
+                "t",
+                t,
+                format!("must be in [0, {last}] (units L/U: the recorded run)"),
+            ))
+        }
+    }
+}
+
+#[pymethods]
+impl Run {
+    /// The names of the time series (the fields of the JSON's `series`).
+    #[getter]
+    fn series_names(&self) -> Vec<String> {
+        self.series.iter().map(|(k, _)| k.clone()).collect()
+    }
+
+    /// Every field of the run JSON except `series` and `snapshots`, as a new dict.
+    #[getter]
+    fn summary<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        for (k, v) in &self.summary {
+            d.set_item(k, to_py(py, v)?)?;
+        }
+        Ok(d)
+    }
+
+    /// The pressure snapshots of the run JSON (at the `snapshots` times given to `run`, by
+    /// default the time of peak force and the end): a list of dicts with `t`, `c` and the
+    /// arrays `s` (units L from the trailing edge) and `p_kpa`.
+    #[getter]
+    fn snapshots<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        let snaps = self.report.snapshots.as_deref().unwrap_or(&[]);
+        let items = snaps
+            .iter()
+            .map(|s| {
+                let d = PyDict::new(py);
+                d.set_item("t", s.t)?;
+                d.set_item("c", s.c)?;
+                d.set_item("s", array1(py, &s.s, Access::Writable)?)?;
+                d.set_item("p_kpa", array1(py, &s.p_kpa, Access::Writable)?)?;
+                Ok(d)
+            })
+            .collect::<PyResult<Vec<_>>>()?;
+        PyList::new(py, items)
+    }
+
+    /// The pressure along the wetted part at time `t` (units L/U, within the recorded run):
+    /// `(s, p_kpa)`, s in units L from the trailing edge (0 < s < c), gauge pressure in kPa.
+    /// Between two recorded steps the state is interpolated linearly in time, as for the
+    /// snapshots of the run JSON, which this reproduces exactly at their times.
+    fn pressure<'py>(&self, py: Python<'py>, t: f64) -> PyResult<Bound<'py, PyTuple>> {
+        self.check_t(py, t)?;
+        let (snaps, skipped) =
+            snapshots::pressure_snapshots(&self.model, &self.solution, &self.scales, &[t]);
+        match (snaps.first(), skipped.first()) {
+            (Some(s), _) => PyTuple::new(
+                py,
+                [
+                    array1(py, &s.s, Access::Writable)?,
+                    array1(py, &s.p_kpa, Access::Writable)?,
+                ],
+            ),
+            (None, Some(k)) => Err(bad(py, "t", t, k.why.clone())),
+            (None, None) => unreachable!("one time in, one snapshot or one skip out"),
+        }
+    }
+
+    /// The plate's shape at time `t` (units L/U, within the recorded run): `(s, zeta)` at 201
+    /// points 0 <= s <= 1 (units L from the trailing edge), zeta = sum_k a_k psi_k(s) in units
+    /// alpha L (deflection alpha L zeta; in the fluid frame the plate is at x = t + s).
+    fn shape<'py>(&self, py: Python<'py>, t: f64) -> PyResult<Bound<'py, PyTuple>> {
+        self.check_t(py, t)?;
+        let h = self
+            .solution
+            .history
+            .as_ref()
+            .expect("Record::Full keeps the history");
+        let shapes = snapshots::plate_shapes(&self.model, h, &[t]);
+        let p = shapes.first().expect("t is within the record");
+        let s: Vec<f64> = (0..PLATE_POINTS)
+            .map(|j| j as f64 / (PLATE_POINTS - 1) as f64)
+            .collect();
+        debug_assert_eq!(s.len(), p.zeta.len());
+        PyTuple::new(
+            py,
+            [
+                array1(py, &s, Access::Writable)?,
+                array1(py, &p.zeta, Access::Writable)?,
+            ],
+        )
+    }
+
+    /// The run JSON exactly as `plate-impact run --json FILE` writes it (with `--snapshots` if
+    /// `snapshots` was given to `run`).
+    fn to_json(&self) -> String {
+        serde_json::to_string_pretty(&self.report).expect("report serialises")
+    }
+
+    /// The time series as CSV exactly as `plate-impact run --csv FILE` writes it.
+    fn to_csv(&self) -> String {
+        self.report.csv()
+    }
+
+    /// The summary the CLI prints for `run`.
+    fn __str__(&self) -> String {
+        self.report.summary()
+    }
+
+    fn __repr__(&self) -> String {
+        let c = &self.report.case;
+        format!(
+            "<plate_impact.Run alpha_deg={} v_m_s={} modes={}: {} at t_end={:.5}, peak {:.1} kN/m>",
+            c.alpha_deg,
+            c.v_m_s,
+            c.modes,
+            self.report.termination,
+            self.report.t_end,
+            self.report.peak_force_kn_per_m
+        )
+    }
+
+    /// The JSON's series and fields as attributes (looked up only when no method has the name).
+    fn __getattr__<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyAny>> {
+        if let Some((_, a)) = self.series.iter().find(|(k, _)| k == name) {
+            return Ok(a.bind(py).clone());
+        }
+        match self.summary.iter().find(|(k, _)| k == name) {
+            Some((_, v)) => to_py(py, v),
+            None => Err(PyAttributeError::new_err(format!(
+                "'plate_impact.Run' object has no attribute '{name}'"
+            ))),
+        }
+    }
+
+    /// The methods, the series and the JSON fields (for tab completion).
+    fn __dir__<'py>(slf: &Bound<'py, Self>) -> PyResult<Vec<String>> {
+        let mut names: Vec<String> = slf.get_type().dir()?.extract()?;
+        let me = slf.get();
+        names.extend(me.series.iter().map(|(k, _)| k.clone()));
+        names.extend(me.summary.iter().map(|(k, _)| k.clone()));
+        names.sort();
+        names.dedup();
+        Ok(names)
+    }
+}
+
+/// Solves one impact from first touch to termination and returns its `Run`.
+///
+/// The names, units and defaults are the CLI's `plate-impact run` flags (without `--`, with
+/// `_`); the defaults are the paper's case: the steel plate, U = 24 m/s, alpha = 8.6 deg,
+/// V = 6 m/s, 7 modes.
+///
+/// - `alpha_deg`: initial angle of attack, degrees, in (0, 20].
+/// - `v_m_s`: initial descent speed V, m/s.
+/// - `plate`: a preset name (`"paper-steel"`: L = 2.4 m, h = 0.054 m, rho_S = 7850 kg/m3,
+///   D = 2860 kN m) or a dict with `length_m`, `thickness_m`, `density_kg_m3`, `rigidity_n_m`.
+/// - `modes`: number of dry modes, 2 = rigid plate, up to 12 (the paper: 7).
+/// - `u_m_s`: horizontal speed U, m/s.
+/// - `length_m`, `thickness_m`, `density_kg_m3`, `rigidity_n_m`: override the plate's values
+///   (m, m, kg/m3, N m).
+/// - `water_density_kg_m3`: rho_F, kg/m3. `gravity_m_s2`: g, m/s2 (acts on the plate only).
+/// - `dt`: time step, units L/U (None: min(1e-3, 0.25/omega_max)). `t_max`: largest time,
+///   units L/U. `quadrature`: Gauss-Legendre points. `sine_terms`: sine terms (None:
+///   ceil(lambda_max) + 16).
+/// - `snapshots`: times (units L/U) of the pressure snapshots of the JSON (None: the time of
+///   peak force and the end); a time after the end, or t = 0, is dropped with a warning.
+///
+/// Bad input raises `plate_impact.InputError` (a ValueError) naming the field, the value and
+/// the allowed range. A numerical failure is not an exception: the run ends with termination
+/// "failed" and says why in `failure`. The GIL is released while solving.
+#[pyfunction]
+#[pyo3(signature = (
+    *,
+    alpha_deg = 8.6,
+    v_m_s = 6.0,
+    plate = None,
+    modes = 7,
+    u_m_s = 24.0,
+    length_m = None,
+    thickness_m = None,
+    density_kg_m3 = None,
+    rigidity_n_m = None,
+    water_density_kg_m3 = 1000.0,
+    gravity_m_s2 = 9.81,
+    dt = None,
+    t_max = 3.0,
+    quadrature = 128,
+    sine_terms = None,
+    snapshots = None,
+),
+text_signature = "(*, alpha_deg=8.6, v_m_s=6.0, plate='paper-steel', modes=7, u_m_s=24.0, \
+    length_m=None, thickness_m=None, density_kg_m3=None, rigidity_n_m=None, \
+    water_density_kg_m3=1000.0, gravity_m_s2=9.81, dt=None, t_max=3.0, quadrature=128, \
+    sine_terms=None, snapshots=None)")]
+#[allow(clippy::too_many_arguments)]
+pub fn run<'py>(
+    py: Python<'py>,
+    alpha_deg: f64,
+    v_m_s: f64,
+    plate: Option<Bound<'py, PyAny>>,
+    modes: i64,
+    u_m_s: f64,
+    length_m: Option<f64>,
+    thickness_m: Option<f64>,
+    density_kg_m3: Option<f64>,
+    rigidity_n_m: Option<f64>,
+    water_density_kg_m3: f64,
+    gravity_m_s2: f64,
+    dt: Option<f64>,
+    t_max: f64,
+    quadrature: i64,
+    sine_terms: Option<i64>,
+    snapshots: Option<Vec<f64>>,
+) -> PyResult<Run> {
+    let plate = match plate {
+        Some(p) => p,
+        None => pyo3::types::PyString::new(py, "paper-steel").into_any(),
+    };
+    let case = CaseKw {
+        plate,
+        length_m,
+        thickness_m,
+        density_kg_m3,
+        rigidity_n_m,
+        u_m_s,
+        alpha_deg,
+        v_m_s,
+        water_density_kg_m3,
+        gravity_m_s2,
+        modes,
+    }
+    .to_case(py)?;
+    let numerics = NumericsKw {
+        dt,
+        t_max,
+        quadrature,
+        sine_terms,
+    }
+    .to_numerics(py, &case)?;
+    let times = snapshots.map(|t| snapshot_times(py, t)).transpose()?;
+    let solved = py.detach(|| solve_full(&case, &numerics, times.as_deref()));
+    for s in &solved.skipped {
+        let msg = format!(
+            "pressure snapshot at t = {} dropped ({} modes): {}",
+            (s.t * 1e4).round() / 1e4,
+            case.modes,
+            s.why
+        );
+        PyErr::warn(
+            py,
+            &py.get_type::<PyUserWarning>(),
+            &std::ffi::CString::new(msg)?,
+            1,
+        )?;
+    }
+    Run::new(py, solved)
+}
