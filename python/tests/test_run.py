@@ -203,3 +203,27 @@ def test_the_signature_shows_the_real_defaults(paper):
     assert params["plate"].default == "paper-steel"
     defaults = {k: p.default for k, p in params.items()}
     assert plate_impact.run(**defaults).to_json() == paper.to_json()
+
+
+def test_the_type_stub_lists_what_the_module_has():
+    # plate_impact/_core.pyi is written by hand: it must not name what does not exist.
+    import ast
+    from pathlib import Path
+
+    import plate_impact._core as core
+
+    tree = ast.parse((Path(plate_impact.__file__).parent / "_core.pyi").read_text())
+    top = {n.name for n in tree.body if isinstance(n, (ast.ClassDef, ast.FunctionDef))}
+    top |= {n.target.id for n in tree.body if isinstance(n, ast.AnnAssign)}
+    assert top == {k for k in dir(core) if not k.startswith("_")} | {"__version__"}
+    run_stub = next(n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == "Run")
+    r = plate_impact.run(modes=2)
+    for n in run_stub.body:
+        name = n.target.id if isinstance(n, ast.AnnAssign) else n.name
+        if not name.startswith("__"):
+            assert hasattr(r, name), name
+    import inspect
+
+    stub_run = next(n for n in tree.body if isinstance(n, ast.FunctionDef) and n.name == "run")
+    assert [a.arg for a in stub_run.args.kwonlyargs] == list(
+        inspect.signature(plate_impact.run).parameters)

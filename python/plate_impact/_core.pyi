@@ -1,0 +1,67 @@
+# Type stubs of the Rust extension (python/src/*.rs); the docstrings are in the extension.
+from typing import Any, Dict, List, Literal, Mapping, Optional, Sequence, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+PRESETS: List[str]
+TERMINATIONS: List[str]
+
+class InputError(ValueError):
+    field: str
+    value: str
+    allowed: str
+
+class Run:
+    # The JSON's series (read-only, one entry per recorded step).
+    t: npt.NDArray[np.float64]
+    t_s: npt.NDArray[np.float64]
+    c: npt.NDArray[np.float64]
+    c_dot: npt.NDArray[np.float64]
+    force_kn_per_m: npt.NDArray[np.float64]
+    a: npt.NDArray[np.float64]
+    # Some of the JSON's fields; every other field is an attribute too (see __getattr__).
+    termination: str
+    failure: Optional[str]
+    t_end: float
+    t_end_s: float
+    peak_force_kn_per_m: float
+    t_peak: float
+    min_pressure_kpa: float
+    max_bending_stress_mpa: float
+    steps: int
+    dt: float
+    case: Dict[str, Any]
+    numerics: Dict[str, Any]
+    @property
+    def series_names(self) -> List[str]: ...
+    @property
+    def summary(self) -> Dict[str, Any]: ...
+    @property
+    def snapshots(self) -> List[Dict[str, Any]]: ...
+    def pressure(self, t: float) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+    def shape(self, t: float) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+    def to_json(self) -> str: ...
+    def to_csv(self) -> str: ...
+    def __getattr__(self, name: str) -> Any: ...
+
+def run(
+    *,
+    alpha_deg: float = 8.6,
+    v_m_s: float = 6.0,
+    plate: Union[Literal["paper-steel"], str, Mapping[str, float]] = "paper-steel",
+    modes: int = 7,
+    u_m_s: float = 24.0,
+    length_m: Optional[float] = None,
+    thickness_m: Optional[float] = None,
+    density_kg_m3: Optional[float] = None,
+    rigidity_n_m: Optional[float] = None,
+    water_density_kg_m3: float = 1000.0,
+    gravity_m_s2: float = 9.81,
+    dt: Optional[float] = None,
+    t_max: float = 3.0,
+    quadrature: int = 128,
+    sine_terms: Optional[int] = None,
+    snapshots: Optional[Sequence[float]] = None,
+) -> Run: ...
