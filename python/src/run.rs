@@ -202,7 +202,15 @@ impl Run {
             .as_ref()
             .expect("Record::Full keeps the history");
         let shapes = snapshots::plate_shapes(&self.model, h, &[t]);
-        let p = shapes.first().expect("t is within the record");
+        let Some(p) = shapes.first() else {
+            // Only a run that failed before recording any state has none at t.
+            return Err(bad(
+                py,
+                "t",
+                t,
+                "no recorded state (the run recorded no step)",
+            ));
+        };
         let s: Vec<f64> = (0..PLATE_POINTS)
             .map(|j| j as f64 / (PLATE_POINTS - 1) as f64)
             .collect();
