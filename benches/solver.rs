@@ -13,7 +13,7 @@ fn paper(c: &mut Criterion) {
     for modes in [7usize, 2] {
         let mut case = Case::paper();
         case.modes = modes;
-        let model = Model::new(modes, &num);
+        let model = Model::new(modes, &num).expect("valid model");
         let s = solve(case.groups(), &model, &num, Record::Summary);
         if modes == 7 {
             let peak = s.peak.force * case.scales().force_n_per_m / 1e3;
@@ -25,7 +25,7 @@ fn paper(c: &mut Criterion) {
         });
         group.bench_function(format!("{label}_from_scratch"), |b| {
             b.iter(|| {
-                let model = Model::new(modes, &num);
+                let model = Model::new(modes, &num).expect("valid model");
                 solve(black_box(case.groups()), &model, &num, Record::Summary)
             })
         });

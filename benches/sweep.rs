@@ -20,7 +20,7 @@ fn throughput(c: &mut Criterion) {
     group.sample_size(10);
     for modes in [2usize, 7] {
         let p = plan(modes);
-        let model = Model::new(modes, &p.numerics);
+        let model = Model::new(modes, &p.numerics).expect("valid model");
         let points = run::grid_points(&p);
         group.throughput(Throughput::Elements(points.len() as u64));
         for threads in [1usize, 2] {

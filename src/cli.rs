@@ -295,7 +295,8 @@ fn solve_case(
     snapshot_times: Option<&[f64]>,
     motion_times: Option<&[f64]>,
 ) -> Solved {
-    let model = Model::new(case.modes, numerics);
+    let model =
+        Model::new(case.modes, numerics).expect("case and numerics validated by the caller");
     let solution = solve(case.groups(), &model, numerics, record);
     let mut report = RunReport::new(case, numerics, &solution);
     let scales = case.scales();
@@ -618,7 +619,7 @@ pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
     }
     let writer = store::CheckpointWriter::open(&ckpt, &stem, &plan.file, prior.valid_len)
         .map_err(CliError::Io)?;
-    let model = Model::new(plan.template.modes, &plan.numerics);
+    let model = Model::new(plan.template.modes, &plan.numerics).map_err(flag_error)?;
     let pb = progress_bar(todo.len());
     let done = pool.install(|| solve_with_checkpoint(&plan, &model, &todo, writer, &ckpt, &pb))?;
     pb.finish_and_clear();
@@ -787,7 +788,7 @@ pub fn merge(args: &MergeArgs) -> Result<i32, CliError> {
     } else {
         asked
     };
-    let model = Model::new(plan.template.modes, &plan.numerics);
+    let model = Model::new(plan.template.modes, &plan.numerics).map_err(flag_error)?;
     finish_map(
         &plan,
         &model,
@@ -826,7 +827,7 @@ pub fn check(args: &CheckArgs) -> Result<i32, CliError> {
         )));
     }
     let pool = thread_pool(args.threads)?;
-    let model = Model::new(plan.template.modes, &plan.numerics);
+    let model = Model::new(plan.template.modes, &plan.numerics).map_err(flag_error)?;
     let tol = plan.refine.unwrap_or_default().tolerance_m_s;
     let lines: Vec<ck::CheckLine> = pool.install(|| {
         plan.expect

@@ -18,7 +18,7 @@
 //! | c_dot from d/dt (11); ODE (13) | (11), (13); 2.6, 2.8 | [`dynamics`] |
 //! | pressure | 2.7 | [`fluid::pressure`] |
 //! | bulk fluid energy | 2.11 | [`fluid::energy`] |
-//! | modified Euler, events | section 3; 3.2 | [`solver`], [`termination`] |
+//! | modified Euler: start, step, events, monitors, history | section 3; 2.10, 3.2 | [`solver`], [`termination`] |
 //! | pressure snapshots, shapes, energy in time | 2.7, 2.11; Fig. 2(b)-(d) | [`snapshots`] |
 //! | SVG figures of one run | Fig. 2(b)-(d) | [`plot::run_figures`] |
 //!
@@ -44,5 +44,5 @@ pub mod termination;
 pub use model::Model;
 pub use numerics::Numerics;
 pub use params::{Case, Groups, Plate};
-pub use solver::{solve, Record, Solution};
+pub use solver::{simulate, solve, Failure, Record, Solution};
 pub use termination::Termination;

@@ -2,6 +2,7 @@
 //! the theta quadrature, the Chebyshev table of modal integrals and the sampling grids. Built
 //! once and shared by reference between all runs of a sweep.
 
+use crate::error::{check_count, InputError};
 use crate::fluid::modal::ModalTable;
 use crate::fluid::pressure::PressureGrid;
 use crate::fluid::quadrature::ThetaRule;
@@ -29,7 +30,17 @@ pub struct Model {
 }
 
 impl Model {
-    pub fn new(n_modes: usize, numerics: &Numerics) -> Self {
+    /// The model for `n_modes` dry modes (2 = rigid plate, up to [`MODES_MAX`]) and the
+    /// numerics' quadrature, sine terms and sampling grids, which are validated here.
+    ///
+    /// [`MODES_MAX`]: crate::params::MODES_MAX
+    pub fn new(n_modes: usize, numerics: &Numerics) -> Result<Self, InputError> {
+        check_count("modes", n_modes, 2, crate::params::MODES_MAX)?;
+        numerics.validate()?;
+        Ok(Self::build(n_modes, numerics))
+    }
+
+    fn build(n_modes: usize, numerics: &Numerics) -> Self {
         let modes = Modes::new(n_modes);
         let rule = ThetaRule::new(numerics.quadrature);
         let lmax = (0..n_modes).map(|k| modes.lambda(k)).fold(0.0, f64::max);
@@ -62,5 +73,28 @@ impl Model {
 
     pub fn n_modes(&self) -> usize {
         self.modes.len()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bad_mode_counts_and_numerics_are_input_errors_not_panics() {
+        let num = Numerics::default();
+        for n in [0, 1, crate::params::MODES_MAX + 1] {
+            let e = Model::new(n, &num).expect_err("out of range");
+            assert_eq!(e.field, "modes", "{e}");
+        }
+        let bad = Numerics {
+            quadrature: 3,
+            ..Numerics::default()
+        };
+        assert_eq!(
+            Model::new(2, &bad).expect_err("too few").field,
+            "quadrature"
+        );
+        assert_eq!(Model::new(2, &num).expect("valid").n_modes(), 2);
     }
 }

@@ -132,12 +132,8 @@ impl Case {
     /// Highest dry natural frequency sqrt(gamma/mu) lambda_max^2 (units U/L; 0 for a rigid
     /// plate). It depends on the plate, U and the mode count, not on alpha or V.
     pub fn omega_max(&self) -> f64 {
-        if self.modes < 3 {
-            return 0.0;
-        }
         let g = self.groups();
-        let l = crate::plate::modes::free_free_root(self.modes - 1);
-        l * l * (g.gamma / g.mu).sqrt()
+        crate::plate::modes::max_dry_frequency(self.modes, g.mu, g.gamma)
     }
 
     /// alpha in radians.

@@ -85,7 +85,7 @@ impl RunReport {
 
         RunReport {
             termination: s.termination,
-            failure: s.failure.clone(),
+            failure: s.failure.as_ref().map(ToString::to_string),
             t_end: s.t_end,
             t_end_s: s.t_end * sc.time_s,
             peak_force_kn_per_m: s.peak.force * kn,

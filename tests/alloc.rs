@@ -31,7 +31,7 @@ fn allocations(t_max: f64, record: Record) -> (usize, usize) {
         t_max,
         ..Numerics::default()
     };
-    let model = Model::new(7, &num);
+    let model = Model::new(7, &num).expect("valid model");
     let before = ALLOCS.load(Ordering::Relaxed);
     let s = solve(case.groups(), &model, &num, record);
     (ALLOCS.load(Ordering::Relaxed) - before, s.steps)

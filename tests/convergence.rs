@@ -11,7 +11,7 @@ fn state_at(modes: usize, dt: f64, t: f64) -> (f64, Vec<f64>) {
         t_max: t,
         ..Numerics::default()
     };
-    let model = Model::new(modes, &num);
+    let model = Model::new(modes, &num).expect("valid model");
     let s = solve(case.groups(), &model, &num, Record::Full);
     let h = s.history.unwrap();
     let i = h.len() - 1;
@@ -58,7 +58,7 @@ fn peak_settles_with_modes() {
         let mut c = case;
         c.modes = n;
         let num = Numerics::default();
-        let model = Model::new(n, &num);
+        let model = Model::new(n, &num).expect("valid model");
         let p = solve(c.groups(), &model, &num, Record::Summary).peak.force * kn;
         // 1 % covers the printed digits and dt = 5e-4 versus model.md's 2.5e-4.
         assert!((p / e - 1.0).abs() < 0.01, "N = {n}: {p} vs {e}");
@@ -81,7 +81,7 @@ fn an_unstable_step_is_a_failure_not_a_regime() {
         ..Numerics::default()
     };
     assert!(num.check_stability(case.omega_max()).is_err());
-    let model = Model::new(7, &num);
+    let model = Model::new(7, &num).expect("valid model");
     let s = solve(case.groups(), &model, &num, Record::Summary);
     assert_eq!(
         s.termination,
@@ -89,5 +89,14 @@ fn an_unstable_step_is_a_failure_not_a_regime() {
         "{:?}",
         s.failure
     );
-    assert!(s.failure.unwrap().contains("numerical instability"));
+    let failure = s.failure.expect("a failure");
+    assert!(
+        matches!(
+            failure.kind,
+            plate_impact::solver::FailureKind::Instability { .. }
+        ),
+        "{failure}"
+    );
+    // The text the JSON carries says what and when.
+    assert!(failure.to_string().starts_with("numerical instability"));
 }

@@ -42,7 +42,7 @@ fn integrate(s: &[f64], p: &[f64], c: f64) -> f64 {
 fn snapshots_integrate_to_the_force() {
     let case = Case::paper();
     let num = Numerics::default();
-    let model = Model::new(case.modes, &num);
+    let model = Model::new(case.modes, &num).expect("valid model");
     let sol = solve(case.groups(), &model, &num, Record::Full);
     let sc = case.scales();
     let l = case.plate.length_m;
@@ -98,7 +98,7 @@ fn t_zero_and_times_after_the_end_are_dropped() {
     let mut case = Case::paper();
     case.modes = 2;
     let num = Numerics::default();
-    let model = Model::new(2, &num);
+    let model = Model::new(2, &num).expect("valid model");
     let sol = solve(case.groups(), &model, &num, Record::Full);
     let (snaps, skipped) = pressure_snapshots(&model, &sol, &case.scales(), &[0.0, 0.3, 5.0]);
     assert_eq!(snaps.len(), 1);

@@ -7,7 +7,7 @@ fn run(modes: usize) -> (plate_impact::Solution, f64) {
     let mut case = Case::paper();
     case.modes = modes;
     let num = Numerics::default();
-    let model = Model::new(modes, &num);
+    let model = Model::new(modes, &num).expect("valid model");
     let kn = case.scales().force_n_per_m / 1e3;
     (solve(case.groups(), &model, &num, Record::Summary), kn)
 }
@@ -67,7 +67,7 @@ fn early_time_matches_self_similar_lambda() {
         t_max: 0.001,
         ..Numerics::default()
     };
-    let model = Model::new(7, &num);
+    let model = Model::new(7, &num).expect("valid model");
     let s = solve(case.groups(), &model, &num, Record::Full);
     let h = s.history.unwrap();
     let i = h.t.iter().position(|t| (t - 0.001).abs() < 1e-9).unwrap();
@@ -86,7 +86,7 @@ fn snapshots_match_model_4_2() {
     // model.md 4.2 snapshot table, elastic, printed to 3 digits: (t, c, a0, a1).
     let case = Case::paper();
     let num = Numerics::default();
-    let model = Model::new(7, &num);
+    let model = Model::new(7, &num).expect("valid model");
     let s = solve(case.groups(), &model, &num, Record::Full);
     let h = s.history.unwrap();
     for (t, c, a0, a1) in [

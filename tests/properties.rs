@@ -124,7 +124,7 @@ fn chebyshev_table_matches_direct_quadrature() {
     // over the range of c a run visits (degree rule in model.rs; 1e-11 leaves margin over the
     // ~1e-13 seen in examples/table_accuracy.rs).
     for n in [2usize, 7, 12] {
-        let model = Model::new(n, &Numerics::default());
+        let model = Model::new(n, &Numerics::default()).expect("valid model");
         let mut v = model.table.values();
         for i in 0..25 {
             let c = 0.02 + 1.06 * ((i as f64) * 0.618_034).fract();
@@ -146,7 +146,7 @@ fn chebyshev_table_matches_direct_quadrature() {
 fn bounded_pressure_matches_rigid_closed_form() {
     // model.md 5: for a rigid plate the bounded part of p is
     // -sqrt(s(c-s)) [a0'' - sqrt3 a1'' - 4 sqrt3 a1' + (sqrt3/2)(2s + c) a1''].
-    let model = Model::new(2, &Numerics::default());
+    let model = Model::new(2, &Numerics::default()).expect("valid model");
     let c = 0.63;
     let mut v = model.table.values();
     model.table.eval_into(c, Part::All, &mut v);
@@ -174,7 +174,7 @@ fn steady_planing_limit_model_5() {
     // A rigid plate held still with slope sigma0 = 2 sqrt3 a1 = 1 and c = 0.5: the force tends
     // to (pi/2) sigma0 c with the deficit of model.md 5 (ratio 0.758, 0.937, 0.970 at t = 1, 5,
     // 10). The piecewise-constant wake at dt = 0.005 reproduces the printed 3 digits to 2e-3.
-    let model = Model::new(2, &Numerics::default());
+    let model = Model::new(2, &Numerics::default()).expect("valid model");
     let groups = Groups {
         mu: 1.0,
         gamma: 0.0,

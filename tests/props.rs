@@ -10,7 +10,7 @@ use std::sync::OnceLock;
 
 fn model7() -> &'static Model {
     static M: OnceLock<Model> = OnceLock::new();
-    M.get_or_init(|| Model::new(7, &Numerics::default()))
+    M.get_or_init(|| Model::new(7, &Numerics::default()).expect("valid model"))
 }
 
 proptest! {

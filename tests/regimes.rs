@@ -11,7 +11,7 @@ fn class(alpha: f64, v: f64, dt: Option<f64>) -> (Termination, f64) {
         dt,
         ..Numerics::default()
     };
-    let model = Model::new(7, &num);
+    let model = Model::new(7, &num).expect("valid model");
     let s = solve(case.groups(), &model, &num, Record::Regime);
     (s.termination, s.t_end)
 }

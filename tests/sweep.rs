@@ -117,7 +117,7 @@ fn known_points_classify_as_the_paper_map() {
     // [P] Fig. 2(a), rigid: fully wetted at large V (region A), zero angle in a band below (B),
     // exit at small V for the larger angles (C). The paper case is fully wetted.
     let plan = spec::parse(GOOD, "x").unwrap();
-    let model = Model::new(2, &plan.numerics);
+    let model = Model::new(2, &plan.numerics).expect("valid model");
     for (a, v, t) in [
         (8.6, 6.0, Termination::FullyWetted),
         (2.0, 0.5, Termination::ZeroAngle),

@@ -109,12 +109,17 @@ impl Modes {
             }
         }
     }
+}
 
-    /// Largest dry natural frequency sqrt(gamma/mu) lambda_max^2 (nondimensional, units U/L).
-    pub fn max_dry_frequency(&self, mu: f64, gamma: f64) -> f64 {
-        let l = self.lambda.iter().cloned().fold(0.0, f64::max);
-        l * l * (gamma / mu).sqrt()
+/// Largest dry natural frequency sqrt(gamma/mu) lambda_max^2 of the first `n` modes
+/// (nondimensional, units U/L; 0 for the rigid plate, n = 2): it sets the stability limit of the
+/// explicit time step.
+pub fn max_dry_frequency(n: usize, mu: f64, gamma: f64) -> f64 {
+    if n < 3 {
+        return 0.0;
     }
+    let l = free_free_root(n - 1);
+    l * l * (gamma / mu).sqrt()
 }
 
 #[cfg(test)]

@@ -94,7 +94,7 @@ pub fn solve_cell(plan: &SweepPlan, model: &Model, alpha_deg: f64, v_m_s: f64) -
             alpha_deg,
             v_m_s,
             termination: s.termination,
-            failure: s.failure,
+            failure: s.failure.map(|f| f.to_string()),
             t_end: s.t_end,
             peak_force_kn_per_m: s.peak.force * sc.force_n_per_m / 1e3,
             min_pressure_kpa: s.min_pressure.value * sc.pressure_pa / 1e3,
