@@ -1,10 +1,11 @@
 //! Sweep throughput (runs per second) on 1 and 2 threads, rigid and elastic: a 6 x 8 grid
-//! over the paper's Figure 2(a) range, solved as `plate-impact sweep` does (pure parallel map).
-//! The target: 2 threads at least 1.7x faster than 1.
+//! over the paper's Figure 2(a) range, run by the shipped driver (`sweep::driver::execute`, as
+//! `plate-impact sweep` runs it: checkpoint, parallel map, JSON and SVG) into a temporary
+//! directory. The target: 2 threads at least 1.7x faster than 1.
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use plate_impact::sweep::{run, spec};
-use plate_impact::Model;
+use plate_impact::sweep::driver::{self, Options, Quiet};
+use plate_impact::sweep::spec;
 
 fn plan(modes: usize) -> spec::SweepPlan {
     let text = format!(
@@ -18,11 +19,20 @@ fn plan(modes: usize) -> spec::SweepPlan {
 fn throughput(c: &mut Criterion) {
     let mut group = c.benchmark_group("sweep");
     group.sample_size(10);
+    let dir = tempfile::tempdir().unwrap();
+    let options = Options {
+        out_dir: dir.path().to_path_buf(),
+        shard: None,
+        resume: false,
+        refine: None,
+        input: None,
+    };
     for modes in [2usize, 7] {
         let p = plan(modes);
-        let model = Model::new(modes, &p.numerics);
-        let points = run::grid_points(&p);
-        group.throughput(Throughput::Elements(points.len() as u64));
+        let model = p.model();
+        group.throughput(Throughput::Elements(
+            (p.alpha_deg.len() * p.v_m_s.len()) as u64,
+        ));
         for threads in [1usize, 2] {
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(threads)
@@ -30,11 +40,7 @@ fn throughput(c: &mut Criterion) {
                 .unwrap();
             let label = if modes == 2 { "rigid" } else { "elastic" };
             group.bench_function(format!("{label}_{threads}_threads"), |b| {
-                b.iter(|| {
-                    pool.install(|| {
-                        run::solve_points(&p, &model, &points, &indicatif::ProgressBar::hidden())
-                    })
-                })
+                b.iter(|| pool.install(|| driver::execute(&p, &model, &options, &Quiet).unwrap()))
             });
         }
     }

@@ -1,4 +1,7 @@
-//! Errors at the boundary: bad input (exit status 2) and I/O.
+//! Input values outside their allowed range, with the checks that produce them. Where a value
+//! came from (a flag, a field of a file) is added by the caller.
+
+#![deny(clippy::float_cmp)]
 
 use thiserror::Error;
 
@@ -59,15 +62,4 @@ pub fn check_count(field: &str, n: usize, lo: usize, hi: usize) -> Result<(), In
             format!("must be an integer in [{lo}, {hi}]"),
         ))
     }
-}
-
-/// Bad input or a failed write, as the command line reports it.
-#[derive(Debug, Error)]
-pub enum CliError {
-    /// Bad input: exit status 2.
-    #[error("{0}")]
-    Input(String),
-    /// Could not write an output: exit status 2 (nothing half-written is left).
-    #[error("{0}")]
-    Io(String),
 }

@@ -20,7 +20,8 @@
 //! | bulk fluid energy | 2.11 | [`fluid::energy`] |
 //! | modified Euler, events | section 3; 3.2 | [`solver`], [`termination`] |
 //! | pressure snapshots, shapes, energy in time | 2.7, 2.11; Fig. 2(b)-(d) | [`snapshots`] |
-//! | SVG figures of one run | Fig. 2(b)-(d) | [`plot::run_figures`] |
+//! | SVG figures of one run; the regime map | Fig. 2(a)-(d) | [`plot`] |
+//! | sweeps: spec, driver, checkpoint, shards | Fig. 2(a) | [`sweep`] |
 //!
 //! All quantities inside are nondimensional: lengths in L, time in L/U, pressure in
 //! alpha rho U^2, force per span in alpha rho U^2 L, energy per span in rho alpha^2 U^2 L^2.
@@ -29,9 +30,9 @@ pub mod cli;
 pub mod dynamics;
 pub mod error;
 pub mod fluid;
+pub mod io;
 pub mod model;
 pub mod numerics;
-pub mod output;
 pub mod params;
 pub mod plate;
 pub mod plot;

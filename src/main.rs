@@ -1,4 +1,5 @@
-//! `plate-impact`: exit codes and dispatch; everything else is in the library.
+//! `plate-impact`: parses the command line and exits with the status the command returns;
+//! everything else is in the library (`plate_impact::cli` and below).
 
 use clap::Parser;
 

@@ -1,12 +1,43 @@
 //! The result of one run in SI and nondimensional form, as written by `run --json` and
 //! `run --csv` and printed as a summary.
 
+#![deny(clippy::float_cmp)]
+
 use crate::numerics::Numerics;
 use crate::params::{Case, Groups, Scales};
 use crate::snapshots::PressureSnapshot;
 use crate::solver::Solution;
 use crate::termination::Termination;
 use serde::Serialize;
+
+/// The plate model in words, from its number of modes: 2 is the rigid plate (heave and pitch),
+/// more is elastic. The one source of the label of the run summary, the figures and the map.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ModelLabel(pub usize);
+
+impl ModelLabel {
+    fn kind(self) -> &'static str {
+        if self.0 == 2 {
+            "rigid"
+        } else {
+            "elastic"
+        }
+    }
+
+    /// "rigid, 2 modes" or "elastic, N modes" (the figures).
+    pub fn long(self) -> String {
+        format!("{}, {} modes", self.kind(), self.0)
+    }
+
+    /// "rigid" or "elastic, N modes" (the run summary and the map's title).
+    pub fn short(self) -> String {
+        if self.0 == 2 {
+            self.kind().to_string()
+        } else {
+            self.long()
+        }
+    }
+}
 
 /// The energy budget of the solver (t, plate_initial, towing, jet, fluid, plate_final,
 /// residual_rel; nondimensional) with the SI value of its unit.
@@ -143,11 +174,7 @@ impl RunReport {
     /// A human summary for the terminal.
     pub fn summary(&self) -> String {
         let c = &self.case;
-        let kind = if c.modes == 2 {
-            "rigid".to_string()
-        } else {
-            format!("elastic, {} modes", c.modes)
-        };
+        let kind = ModelLabel(c.modes).short();
         let (e, unit) = (&self.energy.budget, self.energy.unit_kj_per_m);
         let mut s = format!(
             "plate L = {} m, h = {} m, rho_S = {} kg/m3, D = {} N m ({kind})\n\

@@ -261,7 +261,7 @@ fn rigid_run_figures_and_dropped_snapshots() {
     assert!(stdout.contains("t = 9 dropped"), "{stdout}");
     let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
     assert_eq!(v["snapshots"].as_array().unwrap().len(), 1);
-    for name in plate_impact::plot::run_figures::FILES {
+    for name in plate_impact::plot::FIGURE_FILES {
         let texts = svg_texts(&plot.join(name));
         assert!(!texts.is_empty(), "{name}");
     }

@@ -3,7 +3,7 @@
 use plate_impact::fluid::modal::{ModalValues, Part};
 use plate_impact::fluid::wake::kernels;
 use plate_impact::sweep::spec::Axis;
-use plate_impact::sweep::store::Shard;
+use plate_impact::sweep::shard::Shard;
 use plate_impact::{Model, Numerics};
 use proptest::prelude::*;
 use std::sync::OnceLock;

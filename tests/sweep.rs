@@ -1,7 +1,7 @@
 //! Sweeps: file validation, classification of known points, determinism across thread counts,
 //! `check` exit codes, and the SVG map.
 
-use plate_impact::sweep::{run::solve_cell, spec};
+use plate_impact::sweep::{cell::solve_cell, spec};
 use plate_impact::{Model, Termination};
 use std::path::Path;
 use std::process::Command;

@@ -1,9 +1,16 @@
 //! The regime map of [P] Figure 2(a): termination class over (alpha, V), with the boundaries
 //! between regions, drawn from a [`SweepResult`] alone.
 
-use crate::sweep::run::SweepResult;
+use super::PlotError;
+use crate::sweep::result::{Boundary, SweepResult};
 use crate::termination::Termination;
+use plotters::coord::types::RangedCoordf64;
+use plotters::coord::Shift;
 use plotters::prelude::*;
+
+type Area<'b> = DrawingArea<SVGBackend<'b>, Shift>;
+type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+type Drawn = Result<(), Box<dyn std::error::Error>>;
 
 /// One colour per class (colour-blind-safe palette; failed cells black).
 pub fn class_colour(t: Termination) -> RGBColor {
@@ -27,23 +34,28 @@ fn spacing(v: &[f64]) -> f64 {
 }
 
 /// The map as an SVG document.
-pub fn regime_map_svg(r: &SweepResult) -> Result<String, String> {
+pub fn regime_map_svg(r: &SweepResult) -> Result<String, PlotError> {
     let mut svg = String::new();
-    draw(r, &mut svg).map_err(|e| format!("drawing the map: {e}"))?;
+    draw(r, &mut svg).map_err(PlotError::map)?;
     Ok(svg)
 }
 
-fn draw(r: &SweepResult, svg: &mut String) -> Result<(), Box<dyn std::error::Error>> {
+/// Half a cell in alpha and in V.
+fn half_cell(r: &SweepResult) -> (f64, f64) {
+    (0.5 * spacing(&r.alpha_deg), 0.5 * spacing(&r.v_m_s))
+}
+
+fn draw(r: &SweepResult, svg: &mut String) -> Drawn {
     let (w, h) = (1000u32, 700u32);
     let root = SVGBackend::with_string(svg, (w, h)).into_drawing_area();
     root.fill(&WHITE)?;
     let (plot_area, legend_area) = root.split_horizontally(790);
     let (na, nv) = (r.alpha_deg.len(), r.v_m_s.len());
-    let (da, dv) = (spacing(&r.alpha_deg), spacing(&r.v_m_s));
-    let x0 = r.alpha_deg[0] - 0.5 * da;
-    let x1 = r.alpha_deg[na - 1] + 0.5 * da;
-    let y0 = r.v_m_s[0] - 0.5 * dv;
-    let y1 = r.v_m_s[nv - 1] + 0.5 * dv;
+    let (ha, hv) = half_cell(r);
+    let x0 = r.alpha_deg[0] - ha;
+    let x1 = r.alpha_deg[na - 1] + ha;
+    let y0 = r.v_m_s[0] - hv;
+    let y1 = r.v_m_s[nv - 1] + hv;
     let p = &r.plate;
     let title = format!(
         "Regime map: {} plate (L = {} m, h = {} m), U = {} m/s, {}",
@@ -67,31 +79,46 @@ fn draw(r: &SweepResult, svg: &mut String) -> Result<(), Box<dyn std::error::Err
         .axis_desc_style(("sans-serif", 16))
         .label_style(("sans-serif", 13))
         .draw()?;
-    // Cells.
+    cells(&mut chart, r)?;
+    grid_edges(&mut chart, r)?;
+    if let Some(bs) = &r.boundaries {
+        refined(&mut chart, bs, spacing(&r.alpha_deg))?;
+    }
+    legend(&legend_area, r)?;
+    root.present()?;
+    Ok(())
+}
+
+/// One rectangle per cell in the colour of its class.
+fn cells(chart: &mut Chart<'_, '_>, r: &SweepResult) -> Drawn {
+    let (ha, hv) = half_cell(r);
     chart.draw_series(r.cells.iter().map(|c| {
         Rectangle::new(
             [
-                (c.alpha_deg - 0.5 * da, c.v_m_s - 0.5 * dv),
-                (c.alpha_deg + 0.5 * da, c.v_m_s + 0.5 * dv),
+                (c.alpha_deg - ha, c.v_m_s - hv),
+                (c.alpha_deg + ha, c.v_m_s + hv),
             ],
             class_colour(c.termination).filled(),
         )
     }))?;
-    // Region boundaries on the grid: the edges between neighbouring cells of different class.
+    Ok(())
+}
+
+/// Region boundaries on the grid: the edges between neighbouring cells of different class.
+fn grid_edges(chart: &mut Chart<'_, '_>, r: &SweepResult) -> Drawn {
+    let (na, nv) = (r.alpha_deg.len(), r.v_m_s.len());
+    let (ha, hv) = half_cell(r);
     let mut edges = Vec::new();
     for i in 0..na {
         for j in 0..nv {
             let c = r.cell(i, j);
             if j + 1 < nv && r.cell(i, j + 1).termination != c.termination {
-                let y = c.v_m_s + 0.5 * dv;
-                edges.push(vec![
-                    (c.alpha_deg - 0.5 * da, y),
-                    (c.alpha_deg + 0.5 * da, y),
-                ]);
+                let y = c.v_m_s + hv;
+                edges.push(vec![(c.alpha_deg - ha, y), (c.alpha_deg + ha, y)]);
             }
             if i + 1 < na && r.cell(i + 1, j).termination != c.termination {
-                let x = c.alpha_deg + 0.5 * da;
-                edges.push(vec![(x, c.v_m_s - 0.5 * dv), (x, c.v_m_s + 0.5 * dv)]);
+                let x = c.alpha_deg + ha;
+                edges.push(vec![(x, c.v_m_s - hv), (x, c.v_m_s + hv)]);
             }
         }
     }
@@ -99,54 +126,63 @@ fn draw(r: &SweepResult, svg: &mut String) -> Result<(), Box<dyn std::error::Err
     for e in edges {
         chart.draw_series(std::iter::once(PathElement::new(e, edge_style)))?;
     }
-    // Refined boundaries: points joined across neighbouring alphas, per pair of classes (and
-    // per rank, where the same pair changes more than once at one alpha).
+    Ok(())
+}
+
+/// Refined boundaries: points joined across neighbouring alphas (no further apart than 1.5
+/// grid spacings `da`), per pair of classes (and per rank, where the same pair changes more
+/// than once at one alpha).
+fn refined(chart: &mut Chart<'_, '_>, bs: &[Boundary], da: f64) -> Drawn {
     type Key = (Termination, Termination, usize);
-    if let Some(bs) = &r.boundaries {
-        let mut lines: Vec<(Key, Vec<(f64, f64)>)> = Vec::new();
-        let mut i = 0;
-        while i < bs.len() {
-            let a = bs[i].alpha_deg;
-            let mut seen: Vec<(Termination, Termination)> = Vec::new();
-            while i < bs.len() && bs[i].alpha_deg == a {
-                let b = &bs[i];
-                let rank = seen.iter().filter(|s| **s == (b.lower, b.upper)).count();
-                seen.push((b.lower, b.upper));
-                let key = (b.lower, b.upper, rank);
-                match lines.iter_mut().find(|(kk, pts)| {
-                    *kk == key && pts.last().is_some_and(|p| (a - p.0) <= 1.5 * da)
-                }) {
-                    Some((_, pts)) => pts.push((a, b.v_m_s)),
-                    None => lines.push((key, vec![(a, b.v_m_s)])),
-                }
-                i += 1;
+    let mut lines: Vec<(Key, Vec<(f64, f64)>)> = Vec::new();
+    let mut i = 0;
+    while i < bs.len() {
+        let a = bs[i].alpha_deg;
+        let mut seen: Vec<(Termination, Termination)> = Vec::new();
+        // The boundaries of one alpha carry that grid value itself: identity, not closeness.
+        while i < bs.len() && bs[i].alpha_deg.to_bits() == a.to_bits() {
+            let b = &bs[i];
+            let rank = seen.iter().filter(|s| **s == (b.lower, b.upper)).count();
+            seen.push((b.lower, b.upper));
+            let key = (b.lower, b.upper, rank);
+            match lines
+                .iter_mut()
+                .find(|(kk, pts)| *kk == key && pts.last().is_some_and(|p| (a - p.0) <= 1.5 * da))
+            {
+                Some((_, pts)) => pts.push((a, b.v_m_s)),
+                None => lines.push((key, vec![(a, b.v_m_s)])),
             }
-        }
-        for (_, pts) in &lines {
-            chart.draw_series(std::iter::once(PathElement::new(
-                pts.clone(),
-                BLACK.stroke_width(2),
-            )))?;
-            chart.draw_series(pts.iter().map(|p| Circle::new(*p, 2, BLACK.filled())))?;
+            i += 1;
         }
     }
-    // Legend, in words, beside the plot: every class, with its count (so that an absent class,
-    // failed in particular, is visibly absent).
+    for (_, pts) in &lines {
+        chart.draw_series(std::iter::once(PathElement::new(
+            pts.clone(),
+            BLACK.stroke_width(2),
+        )))?;
+        chart.draw_series(pts.iter().map(|p| Circle::new(*p, 2, BLACK.filled())))?;
+    }
+    Ok(())
+}
+
+/// Legend, in words, beside the plot: every class, with its count (so that an absent class,
+/// failed in particular, is visibly absent), the two kinds of boundary and the solve counts.
+fn legend(area: &Area<'_>, r: &SweepResult) -> Drawn {
     let present: Vec<Termination> = Termination::ALL.to_vec();
     let font = ("sans-serif", 15).into_font();
-    legend_area.draw(&Text::new("termination", (10, 70), font.clone()))?;
+    area.draw(&Text::new("termination", (10, 70), font.clone()))?;
     for (k, t) in present.iter().enumerate() {
         let y = 100 + 28 * k as i32;
-        legend_area.draw(&Rectangle::new(
+        area.draw(&Rectangle::new(
             [(10, y), (32, y + 18)],
             class_colour(*t).filled(),
         ))?;
-        legend_area.draw(&Rectangle::new(
+        area.draw(&Rectangle::new(
             [(10, y), (32, y + 18)],
             BLACK.stroke_width(1),
         ))?;
         let n = r.counts.get(t).copied().unwrap_or(0);
-        legend_area.draw(&Text::new(
+        area.draw(&Text::new(
             format!("{} ({n})", t.words()),
             (40, y + 2),
             font.clone(),
@@ -154,31 +190,35 @@ fn draw(r: &SweepResult, svg: &mut String) -> Result<(), Box<dyn std::error::Err
     }
     let y = 110 + 28 * present.len() as i32;
     if r.boundaries.is_some() {
-        legend_area.draw(&PathElement::new(
+        area.draw(&PathElement::new(
             vec![(10, y + 9), (32, y + 9)],
             BLACK.stroke_width(2),
         ))?;
-        legend_area.draw(&Text::new("refined boundary", (40, y + 2), font.clone()))?;
+        area.draw(&Text::new("refined boundary", (40, y + 2), font.clone()))?;
     }
-    legend_area.draw(&PathElement::new(
+    area.draw(&PathElement::new(
         vec![(10, y + 37), (32, y + 37)],
         BLACK.mix(0.55).stroke_width(1),
     ))?;
-    legend_area.draw(&Text::new("grid boundary", (40, y + 30), font.clone()))?;
+    area.draw(&Text::new("grid boundary", (40, y + 30), font.clone()))?;
     let small = ("sans-serif", 12).into_font();
     let s = &r.solves;
-    let mut note = vec![format!("{} x {} grid: {} solves", na, nv, s.grid)];
+    let mut note = vec![format!(
+        "{} x {} grid: {} solves",
+        r.alpha_deg.len(),
+        r.v_m_s.len(),
+        s.grid
+    )];
     if let Some(d) = s.dense_equivalent {
         note.push(format!("refinement: {} solves", s.refine));
         note.push(format!("(dense grid: {d})"));
     }
     for (k, line) in note.iter().enumerate() {
-        legend_area.draw(&Text::new(
+        area.draw(&Text::new(
             line.clone(),
             (10, y + 70 + 18 * k as i32),
             small.clone(),
         ))?;
     }
-    root.present()?;
     Ok(())
 }

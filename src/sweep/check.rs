@@ -2,7 +2,8 @@
 //! located by bisection inside its bracket (not read off the grid), after checking on evenly
 //! spaced samples that the class changes exactly once there, from `lower` to `upper`.
 
-use super::run::{bisect, solve_cell};
+use super::cell::solve_cell;
+use super::refine::bisect;
 use super::spec::{Expect, SweepPlan};
 use crate::model::Model;
 use crate::termination::Termination;

@@ -1,0 +1,295 @@
+//! The arguments: clap structs, then their conversion into validated values once, at the
+//! boundary. An [`InputError`](crate::error::InputError) of the library is named by its flag
+//! here ([`flag_error`]).
+
+use super::error::{flag_error, CliError};
+use crate::numerics::Numerics;
+use crate::params::{Case, Environment, Plate};
+use crate::snapshots::PAPER_MOTION_TIMES;
+use crate::solver::Record;
+use crate::sweep::shard::Shard;
+use clap::Args;
+use std::path::PathBuf;
+
+/// The default sweep: the rigid plate's Figure 2(a).
+pub const DEFAULT_SWEEP: &str = "sweeps/fig2a-rigid.json";
+
+#[derive(Debug, Clone, Args)]
+pub struct SweepArgs {
+    /// Sweep file (JSON).
+    #[arg(default_value = DEFAULT_SWEEP)]
+    pub file: PathBuf,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Output directory for <name>.json and <name>.svg.
+    #[arg(long, default_value = "output")]
+    pub out_dir: PathBuf,
+    /// Refine every boundary along V by bisection (tolerance from the file, default 0.005 m/s).
+    #[arg(long)]
+    pub refine: bool,
+    /// Continue an interrupted sweep from DIR/<name>.partial.jsonl, solving only missing cells.
+    #[arg(long)]
+    pub resume: bool,
+    /// Compute only shard K of N (cells with index % N == K - 1) into
+    /// DIR/<name>.shard-K-of-N.json; combine the shards with `merge`.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct MergeArgs {
+    /// Shard files DIR/<name>.shard-K-of-N.json, all N of them.
+    #[arg(required = true)]
+    pub shards: Vec<PathBuf>,
+    /// Output directory for <name>.json and <name>.svg.
+    #[arg(long, default_value = "output")]
+    pub out_dir: PathBuf,
+    /// Worker threads for the boundary refinement (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Refine boundaries (as `sweep --refine`).
+    #[arg(long)]
+    pub refine: bool,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct CheckArgs {
+    /// Sweep file with an `expect` list.
+    pub file: PathBuf,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct PlotArgs {
+    /// A sweep result, DIR/<name>.json; the SVG is written beside it as DIR/<name>.svg.
+    pub file: PathBuf,
+}
+
+/// Inputs of one impact, in SI; the defaults are the paper's case.
+#[derive(Debug, Clone, Args)]
+pub struct CaseArgs {
+    /// Plate preset giving the defaults of the four plate flags (paper-steel: L = 2.4 m,
+    /// h = 0.054 m, rho_S = 7850 kg/m3, D = 2860 kN m).
+    #[arg(long, default_value = "paper-steel")]
+    pub preset: String,
+    /// Plate length L, m.
+    #[arg(long, allow_hyphen_values = true)]
+    pub length_m: Option<f64>,
+    /// Plate thickness h, m.
+    #[arg(long, allow_hyphen_values = true)]
+    pub thickness_m: Option<f64>,
+    /// Plate density rho_S, kg/m3.
+    #[arg(long, allow_hyphen_values = true)]
+    pub density_kg_m3: Option<f64>,
+    /// Flexural rigidity D = E h^3 / (12 (1 - nu^2)), N m.
+    #[arg(long, allow_hyphen_values = true)]
+    pub rigidity_n_m: Option<f64>,
+    /// Horizontal speed U, m/s.
+    #[arg(long, default_value_t = 24.0, allow_hyphen_values = true)]
+    pub u_m_s: f64,
+    /// Initial angle of attack alpha, degrees, in (0, 20].
+    #[arg(long, default_value_t = 8.6, allow_hyphen_values = true)]
+    pub alpha_deg: f64,
+    /// Initial descent speed V, m/s.
+    #[arg(long, default_value_t = 6.0, allow_hyphen_values = true)]
+    pub v_m_s: f64,
+    /// Water density rho_F, kg/m3.
+    #[arg(long, default_value_t = 1000.0, allow_hyphen_values = true)]
+    pub water_density_kg_m3: f64,
+    /// Gravity g, m/s2 (acts on the plate only).
+    #[arg(long, default_value_t = 9.81, allow_hyphen_values = true)]
+    pub gravity_m_s2: f64,
+    /// Number of dry modes, 2 = rigid plate, up to 12 (the paper: 7).
+    #[arg(long, default_value_t = 7, allow_hyphen_values = true)]
+    pub modes: i64,
+}
+
+/// Numerical settings; see `Numerics` for the reasons behind each default.
+#[derive(Debug, Clone, Args)]
+pub struct NumericsArgs {
+    /// Time step, units L/U [default: min(1e-3, 0.25/omega_max)].
+    #[arg(long, allow_hyphen_values = true)]
+    pub dt: Option<f64>,
+    /// Largest time, units L/U.
+    #[arg(long, default_value_t = 3.0, allow_hyphen_values = true)]
+    pub t_max: f64,
+    /// Gauss-Legendre points for the modal integrals.
+    #[arg(long, default_value_t = 128)]
+    pub quadrature: usize,
+    /// Sine terms in the added-mass form and the pressure [default: ceil(lambda_max) + 16].
+    #[arg(long)]
+    pub sine_terms: Option<usize>,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct RunArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    #[command(flatten)]
+    pub numerics: NumericsArgs,
+    /// Write the result as JSON to FILE.
+    #[arg(long, value_name = "FILE")]
+    pub json: Option<PathBuf>,
+    /// Write the time series as CSV to FILE.
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// Write SVG figures of the run into DIR (created if needed): motion.svg, force.svg,
+    /// pressure.svg, energy.svg ([P] Figure 2(b)-(d)).
+    #[arg(long, value_name = "DIR")]
+    pub plot: Option<PathBuf>,
+    /// Also solve the same case with 2 modes (rigid plate) and overlay it, dashed, on the force
+    /// and pressure figures.
+    #[arg(long)]
+    pub compare_rigid: bool,
+    /// Times (units L/U) of the pressure snapshots in the JSON (with --json, --csv or --plot) and
+    /// pressure.svg, comma-separated [default: the time of peak force and the end; the rigid
+    /// comparison uses the same times]. Times after the end, and t = 0 (c = 0), are dropped.
+    #[arg(long, value_name = "T1,T2,...", allow_hyphen_values = true)]
+    pub snapshots: Option<String>,
+    /// Times (units L/U) of the plate shapes in motion.svg, comma-separated [default: the paper's
+    /// 0, 0.10, 0.19, 0.29, 0.39, 0.48]; a time after the end is moved to the end.
+    #[arg(long, value_name = "T1,T2,...", allow_hyphen_values = true)]
+    pub motion_times: Option<String>,
+}
+
+impl CaseArgs {
+    pub fn to_case(&self) -> Result<Case, CliError> {
+        let base = Plate::preset(&self.preset).ok_or_else(|| {
+            CliError::Input(format!(
+                "--preset = {}: must be one of {}",
+                self.preset,
+                Plate::PRESETS.join(", ")
+            ))
+        })?;
+        if self.modes < 0 {
+            return Err(CliError::Input(format!(
+                "--modes = {}: must be an integer in [2, {}]",
+                self.modes,
+                crate::params::MODES_MAX
+            )));
+        }
+        let case = Case {
+            plate: Plate {
+                length_m: self.length_m.unwrap_or(base.length_m),
+                thickness_m: self.thickness_m.unwrap_or(base.thickness_m),
+                density_kg_m3: self.density_kg_m3.unwrap_or(base.density_kg_m3),
+                rigidity_n_m: self.rigidity_n_m.unwrap_or(base.rigidity_n_m),
+            },
+            u_m_s: self.u_m_s,
+            alpha_deg: self.alpha_deg,
+            v_m_s: self.v_m_s,
+            environment: Environment {
+                water_density_kg_m3: self.water_density_kg_m3,
+                gravity_m_s2: self.gravity_m_s2,
+            },
+            modes: self.modes as usize,
+        };
+        case.validate().map_err(flag_error)?;
+        Ok(case)
+    }
+}
+
+impl NumericsArgs {
+    pub fn to_numerics(&self) -> Result<Numerics, CliError> {
+        let n = Numerics {
+            dt: self.dt,
+            t_max: self.t_max,
+            quadrature: self.quadrature,
+            sine_terms: self.sine_terms,
+            ..Numerics::default()
+        };
+        n.validate().map_err(flag_error)?;
+        Ok(n)
+    }
+}
+
+/// A comma-separated list of times (units L/U) for `flag`: finite, >= 0; sorted, without
+/// repeats.
+pub fn parse_times(text: &str, flag: &str) -> Result<Vec<f64>, CliError> {
+    let bad = |v: &str| {
+        CliError::Input(format!(
+            "{flag} = {v}: must be comma-separated finite times >= 0 (units L/U), e.g. 0.45,0.48"
+        ))
+    };
+    let mut out = Vec::new();
+    for part in text.split(',') {
+        let v = part.trim();
+        let t: f64 = v
+            .parse()
+            .map_err(|_| bad(if v.is_empty() { text } else { v }))?;
+        if !t.is_finite() || t < 0.0 {
+            return Err(bad(v));
+        }
+        out.push(t);
+    }
+    out.sort_by(f64::total_cmp);
+    out.dedup();
+    Ok(out)
+}
+
+/// A validated `run`: the case, the numerics (stable for it) and the times asked for.
+#[derive(Debug, Clone)]
+pub struct RunRequest {
+    pub case: Case,
+    pub numerics: Numerics,
+    /// `--snapshots`, if given.
+    pub snapshot_times: Option<Vec<f64>>,
+    /// `--motion-times`, or the paper's.
+    pub motion_times: Vec<f64>,
+    /// The full series when any file is written.
+    pub record: Record,
+}
+
+impl RunArgs {
+    pub fn request(&self) -> Result<RunRequest, CliError> {
+        let case = self.case.to_case()?;
+        let numerics = self.numerics.to_numerics()?;
+        numerics
+            .check_stability(case.omega_max())
+            .map_err(flag_error)?;
+        let snapshot_times = match &self.snapshots {
+            Some(s) => Some(parse_times(s, "--snapshots")?),
+            None => None,
+        };
+        let motion_times = match &self.motion_times {
+            Some(s) => parse_times(s, "--motion-times")?,
+            None => PAPER_MOTION_TIMES.to_vec(),
+        };
+        let record = if self.json.is_some() || self.csv.is_some() || self.plot.is_some() {
+            Record::Full
+        } else {
+            Record::Summary
+        };
+        Ok(RunRequest {
+            case,
+            numerics,
+            snapshot_times,
+            motion_times,
+            record,
+        })
+    }
+}
+
+/// `--shard K/N`.
+pub fn parse_shard(text: Option<&str>) -> Result<Option<Shard>, CliError> {
+    text.map(|s| s.parse::<Shard>().map_err(flag_error))
+        .transpose()
+}
+
+/// The worker pool of `--threads N` (default: all cores).
+pub fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool, CliError> {
+    let mut b = rayon::ThreadPoolBuilder::new();
+    if let Some(n) = threads {
+        if !(1..=1024).contains(&n) {
+            return Err(CliError::Input(format!(
+                "--threads = {n}: must be an integer in [1, 1024]"
+            )));
+        }
+        b = b.num_threads(n);
+    }
+    b.build()
+        .map_err(|e| CliError::Input(format!("--threads: cannot start the pool: {e}")))
+}

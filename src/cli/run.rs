@@ -1,0 +1,204 @@
+//! `plate-impact run`: one impact, its summary, and the JSON, CSV and figures asked for; with
+//! `--compare-rigid` the same case with 2 modes beside it.
+
+use super::args::{RunArgs, RunRequest};
+use super::error::{output_error, CliError};
+use crate::io::{ensure_writable_dir, ensure_writable_file, parent_dir, write_atomic};
+use crate::numerics::Numerics;
+use crate::params::Case;
+use crate::plot::{self, RunPanel, FIGURE_FILES};
+use crate::report::RunReport;
+use crate::snapshots::{self, FigureData};
+use crate::solver::{solve, Record};
+use crate::termination::Termination;
+use crate::Model;
+use std::path::Path;
+
+/// One solved run with what its outputs need.
+struct Solved {
+    report: RunReport,
+    /// Snapshot times that were dropped, as lines for the summary.
+    notes: Vec<String>,
+    figures: Option<FigureData>,
+}
+
+impl Solved {
+    fn panel(&self) -> Option<RunPanel<'_>> {
+        self.figures.as_ref().map(|data| RunPanel {
+            report: &self.report,
+            data,
+        })
+    }
+}
+
+/// Solves `case`, then post-processes it: the pressure snapshots (with a full record) and the
+/// figure data (when plotting).
+fn solve_case(
+    case: &Case,
+    numerics: &Numerics,
+    record: Record,
+    snapshot_times: Option<&[f64]>,
+    motion_times: Option<&[f64]>,
+) -> Solved {
+    let model = Model::new(case.modes, numerics);
+    let solution = solve(case.groups(), &model, numerics, record);
+    let mut report = RunReport::new(case, numerics, &solution);
+    let scales = case.scales();
+    let mut notes = Vec::new();
+    if record == Record::Full {
+        // The end: the last recorded state (an exit is detected by the corrector and its
+        // interpolated end time has no recorded state).
+        let last = solution
+            .history
+            .as_ref()
+            .and_then(|h| h.t.last().copied())
+            .unwrap_or(solution.t_end);
+        let default = [solution.peak.t, last];
+        let times = snapshot_times.unwrap_or(&default);
+        let (snaps, skipped) = snapshots::pressure_snapshots(&model, &solution, &scales, times);
+        for s in skipped {
+            notes.push(format!(
+                "pressure snapshot at t = {} dropped ({} modes): {}",
+                (s.t * 1e4).round() / 1e4,
+                case.modes,
+                s.why
+            ));
+        }
+        report.snapshots = Some(snaps);
+    }
+    let figures = motion_times.map(|m| snapshots::figure_data(&model, &solution, &scales, m));
+    Solved {
+        report,
+        notes,
+        figures,
+    }
+}
+
+/// Checks every output of `run` before solving: distinct paths, directories that exist (or, for
+/// --json and --csv inside the --plot directory, will be created) and can be written. Only
+/// then is the --plot directory created.
+fn check_run_outputs(args: &RunArgs) -> Result<(), CliError> {
+    if let (Some(j), Some(c)) = (&args.json, &args.csv) {
+        if j == c {
+            return Err(CliError::Input(format!(
+                "--json and --csv are the same file {}",
+                j.display()
+            )));
+        }
+    }
+    for (path, f) in [(&args.json, "--json"), (&args.csv, "--csv")] {
+        let Some(p) = path else { continue };
+        if let Some(dir) = &args.plot {
+            if parent_dir(p) == *dir {
+                let clash = p
+                    .file_name()
+                    .is_some_and(|n| FIGURE_FILES.iter().any(|f| n == *f));
+                if clash {
+                    return Err(CliError::Input(format!(
+                        "{f} {}: clashes with a figure that --plot writes",
+                        p.display()
+                    )));
+                }
+                // Its directory is the one --plot creates.
+                continue;
+            }
+        }
+        ensure_writable_file(p).map_err(|e| output_error(f, e))?;
+    }
+    if let Some(dir) = &args.plot {
+        ensure_writable_dir(dir).map_err(|e| CliError::Io(format!("--plot: {e}")))?;
+    }
+    Ok(())
+}
+
+/// `plate-impact run`: returns the exit status.
+pub fn run(args: &RunArgs) -> Result<i32, CliError> {
+    let req = args.request()?;
+    check_run_outputs(args)?;
+    let plot_times = args.plot.as_ref().map(|_| req.motion_times.as_slice());
+    let main = solve_case(
+        &req.case,
+        &req.numerics,
+        req.record,
+        req.snapshot_times.as_deref(),
+        plot_times,
+    );
+    {
+        use std::io::Write as _;
+        let _ = write!(std::io::stdout(), "{}", main.report.summary());
+    }
+    for n in &main.notes {
+        say!("{n}");
+    }
+    let rigid = args
+        .compare_rigid
+        .then(|| compare_rigid(&req, &main.report, plot_times));
+    write_outputs(args, &main, rigid.as_ref())?;
+    Ok(if main.report.termination == Termination::Failed {
+        1
+    } else {
+        0
+    })
+}
+
+/// The same case with 2 modes, at the main run's snapshot times (the paper's Fig. 2(d)).
+fn compare_rigid(req: &RunRequest, main: &RunReport, plot_times: Option<&[f64]>) -> Solved {
+    let rigid_case = Case {
+        modes: 2,
+        ..req.case
+    };
+    let main_times: Option<Vec<f64>> = main
+        .snapshots
+        .as_ref()
+        .map(|v| v.iter().map(|s| s.t).collect());
+    let r = solve_case(
+        &rigid_case,
+        &req.numerics,
+        req.record,
+        req.snapshot_times.as_deref().or(main_times.as_deref()),
+        plot_times,
+    );
+    say!(
+        "rigid comparison (2 modes): peak force {:.1} kN/m at t = {:.4}; {} at t = {:.4}",
+        r.report.peak_force_kn_per_m,
+        r.report.t_peak,
+        r.report.termination.words(),
+        r.report.t_end
+    );
+    for n in &r.notes {
+        say!("{n}");
+    }
+    r
+}
+
+/// Writes `--json`, `--csv` and the figures of `--plot`, each file whole.
+fn write_outputs(args: &RunArgs, main: &Solved, rigid: Option<&Solved>) -> Result<(), CliError> {
+    if let Some(p) = &args.json {
+        let text = serde_json::to_string_pretty(&main.report).expect("report serialises");
+        write_file("--json", p, text.as_bytes())?;
+    }
+    if let Some(p) = &args.csv {
+        write_file("--csv", p, main.report.csv().as_bytes())?;
+    }
+    if let (Some(dir), Some(panel)) = (&args.plot, main.panel()) {
+        let rigid_panel = rigid.and_then(|r| r.panel());
+        let figures = plot::render(&panel, rigid_panel.as_ref())?;
+        let mut paths = Vec::with_capacity(figures.len());
+        for (name, svg) in figures {
+            let p = dir.join(name);
+            write_atomic(&p, svg.as_bytes()).map_err(|e| output_error("--plot", e))?;
+            paths.push(p);
+        }
+        for p in paths {
+            say!("wrote {}", p.display());
+        }
+    }
+    Ok(())
+}
+
+/// Writes one output file of `flag` and says so.
+fn write_file(flag: &str, path: &Path, bytes: &[u8]) -> Result<(), CliError> {
+    write_atomic(path, bytes).map_err(|e| output_error(flag, e))?;
+    say!("wrote {}", path.display());
+    Ok(())
+}

@@ -1,0 +1,64 @@
+//! [P] Figure 2(b): the plate in the fluid frame at chosen times, contact points marked.
+
+use super::style::*;
+use super::{PlotError, RunPanel};
+use plotters::prelude::*;
+
+/// Figure 2(b): the plate in the fluid frame at the chosen times, contact points marked.
+pub fn motion(run: &RunPanel) -> Result<String, PlotError> {
+    const SIZE: (u32, u32) = (1100, 620);
+    let r = run.report;
+    let shapes = &run.data.shapes;
+    let mut svg = String::new();
+    {
+        let root = canvas(&mut svg, SIZE);
+        let times: Vec<String> = shapes.iter().map(|s| format!("{:.2}", s.t)).collect();
+        let area = titled(
+            &root,
+            &format!(
+                "(b) Plate position and contact point x = t + c at t = {} ({})",
+                times.join(", "),
+                run.label()
+            ),
+            r,
+        )?;
+        let (x_lo, x_hi) = min_max(shapes.iter().flat_map(|s| s.x.iter()));
+        let (z_lo, z_hi) = min_max(shapes.iter().flat_map(|s| s.zeta.iter()));
+        // Room on the right for the legend: the plate sinks as it moves right, so the upper
+        // right corner beyond the last trailing edge + L stays empty.
+        let (x_lo, x_hi) = (x_lo.min(0.0), x_hi.max(1.0));
+        let xr = (x_lo - 0.03 * (x_hi - x_lo), x_hi + 0.42 * (x_hi - x_lo));
+        let yr = padded(z_lo.min(0.0), z_hi.max(0.1), 0.06);
+        let l = r.case.plate.length_m;
+        let al = r.case.alpha_deg.to_radians() * l;
+        let mut ch = chart(
+            &area,
+            xr,
+            yr,
+            &format!("x = t + s, position in the fluid frame (units L = {l} m)"),
+            &format!("plate height zeta (units alpha L = {al:.3} m)"),
+            None,
+        )?;
+        hline(&mut ch, xr, 0.0, GREY, "undisturbed water level, zeta = 0")?;
+        for (i, s) in shapes.iter().enumerate() {
+            let color = PALETTE[i % PALETTE.len()];
+            line(
+                &mut ch,
+                &points(&s.x, &s.zeta),
+                yr,
+                color.stroke_width(sw(3)),
+                false,
+                Some(format!("t = {:.2}, c = {:.3}", s.t, s.c)),
+            )?;
+            marker(&mut ch, (s.contact_x, s.contact_zeta), 6, color.filled())?;
+        }
+        marker_legend(
+            &mut ch,
+            "contact point x = t + c (spray root)".into(),
+            BLACK.filled(),
+        )?;
+        legend(&mut ch, SeriesLabelPosition::UpperRight)?;
+        root.present().map_err(err)?;
+    }
+    Ok(display_size(svg, SIZE))
+}

@@ -1,0 +1,294 @@
+//! Distributed sweeps: shard K of N computes the cells with index i, i % N == K - 1, of the grid
+//! in order (alpha outer, V inner) into `DIR/<name>.shard-K-of-N.json`; merging checks that the
+//! shards come from one spec and cover its grid exactly once.
+
+use super::cell::{grid_points, Cell};
+use super::checkpoint::Indexed;
+use super::spec::{self, Refine, SpecError, SweepFile, SweepPlan};
+use crate::error::InputError;
+use crate::io::IoError;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use thiserror::Error;
+
+/// Which share of the grid a run computes: shard k of n (1-based).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Shard {
+    pub k: usize,
+    pub n: usize,
+}
+
+/// Largest number of shards of one sweep.
+pub const SHARDS_MAX: usize = 100_000;
+
+impl std::str::FromStr for Shard {
+    type Err = InputError;
+
+    /// Parses "K/N" with 1 <= K <= N <= [`SHARDS_MAX`]; the error's field is `shard`.
+    fn from_str(s: &str) -> Result<Shard, InputError> {
+        let bad = || {
+            InputError::new(
+                "shard",
+                s,
+                format!("must be K/N with integers 1 <= K <= N <= {SHARDS_MAX}"),
+            )
+        };
+        let (k, n) = s.split_once('/').ok_or_else(bad)?;
+        let k: usize = k.trim().parse().map_err(|_| bad())?;
+        let n: usize = n.trim().parse().map_err(|_| bad())?;
+        if k == 0 || k > n || n > SHARDS_MAX {
+            return Err(bad());
+        }
+        Ok(Shard { k, n })
+    }
+}
+
+impl Shard {
+    pub fn owns(&self, i: usize) -> bool {
+        i % self.n == self.k - 1
+    }
+
+    /// The stem of this shard's files: `<name>.shard-K-of-N`.
+    pub fn stem(&self, name: &str) -> String {
+        format!("{name}.shard-{}-of-{}", self.k, self.n)
+    }
+}
+
+/// A shard's result file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ShardFile {
+    pub name: String,
+    pub spec: SweepFile,
+    pub shard: Shard,
+    /// Cells in the whole grid.
+    pub total: usize,
+    /// Boundary refinement asked for by the shard's run (done on merge, which sees the whole
+    /// grid).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub refine: Option<Refine>,
+    pub cells: Vec<Indexed>,
+}
+
+/// Shards that cannot be merged. Each message names the shard file (the `name` it was given).
+#[derive(Debug, Error)]
+pub enum MergeError {
+    #[error(transparent)]
+    Read(#[from] IoError),
+    #[error("{}: a whole sweep result, not a shard file (merge takes DIR/<name>.shard-K-of-N.json)", path.display())]
+    WholeResult { path: PathBuf },
+    #[error("{}: not a shard file: {source}", path.display())]
+    NotShard {
+        path: PathBuf,
+        source: serde_json::Error,
+    },
+    #[error("merge: no shard files given")]
+    NoShards,
+    #[error("{name}: foreign shard: it is of sweep `{sweep}`, {first} of `{first_sweep}`")]
+    ForeignName {
+        name: String,
+        sweep: String,
+        first: String,
+        first_sweep: String,
+    },
+    #[error("{name}: foreign shard: sweep `{sweep}` with a spec that differs from {first}'s")]
+    ForeignSpec {
+        name: String,
+        sweep: String,
+        first: String,
+    },
+    #[error("{name}: shard {}/{} does not belong to a split in {n}", shard.k, shard.n)]
+    OtherSplit {
+        name: String,
+        shard: Shard,
+        n: usize,
+    },
+    #[error("shard {k}/{n} given twice: {first} and {name}")]
+    Twice {
+        k: usize,
+        n: usize,
+        first: String,
+        name: String,
+    },
+    #[error("missing shard(s) {}", missing.iter().map(|k| format!("{k}/{n}")).collect::<Vec<_>>().join(", "))]
+    Missing { missing: Vec<usize>, n: usize },
+    #[error("{name}: cell {i} does not belong to shard {}/{}", shard.k, shard.n)]
+    NotOwned {
+        name: String,
+        i: usize,
+        shard: Shard,
+    },
+    #[error("{name}: cell {i} appears twice")]
+    CellTwice { name: String, i: usize },
+    #[error("shards leave {count} cell(s) of the grid uncovered (first: index {first})")]
+    Uncovered { count: usize, first: usize },
+    #[error(transparent)]
+    Spec(#[from] SpecError),
+    #[error("{name}: the shards hold {cells} cells but their spec's grid has {points}")]
+    GridSize {
+        name: String,
+        cells: usize,
+        points: usize,
+    },
+    #[error("{name}: cell {i} is at (alpha, V) = ({}, {}) but the spec's grid point is ({}, {})", at.0, at.1, point.0, point.1)]
+    GridPoint {
+        name: String,
+        i: usize,
+        at: (f64, f64),
+        point: (f64, f64),
+    },
+    /// The shards were run with different refinement settings.
+    #[error("{name}: its refinement setting differs from {first}'s")]
+    RefineDiffers { name: String, first: String },
+}
+
+/// Reads a shard file; a whole sweep result given by mistake is named as such.
+pub fn read(path: &Path) -> Result<ShardFile, MergeError> {
+    let text = crate::io::read_regular_file(path)?;
+    serde_json::from_str(&text).map_err(|source| {
+        match serde_json::from_str::<serde_json::Value>(&text) {
+            Ok(v) if v.get("cells").is_some() && v.get("shard").is_none() => {
+                MergeError::WholeResult { path: path.into() }
+            }
+            _ => MergeError::NotShard {
+                path: path.into(),
+                source,
+            },
+        }
+    })
+}
+
+/// Merged shards: the plan of their spec, its cells in grid order, and the refinement the
+/// shards were asked for.
+#[derive(Debug)]
+pub struct Merged {
+    pub plan: SweepPlan,
+    pub cells: Vec<Cell>,
+    pub refine: Option<Refine>,
+}
+
+/// Merges shards, each labelled by a name for messages: one spec, one split, every shard once,
+/// every cell of the spec's grid once and at its grid point, one refinement setting.
+pub fn merge(shards: &[(String, ShardFile)]) -> Result<Merged, MergeError> {
+    let (spec_file, cells) = merge_cells(shards)?;
+    let first = &shards[0].0;
+    let text = serde_json::to_string(&spec_file).expect("spec serialises");
+    let plan = spec::parse(&text, first)?;
+    check_grid(&plan, &cells, first)?;
+    let refine = shards[0].1.refine;
+    if let Some((name, _)) = shards.iter().find(|(_, s)| s.refine != refine) {
+        return Err(MergeError::RefineDiffers {
+            name: name.clone(),
+            first: first.clone(),
+        });
+    }
+    Ok(Merged {
+        plan,
+        cells,
+        refine,
+    })
+}
+
+/// The cells must be the spec's grid, point for point.
+fn check_grid(plan: &SweepPlan, cells: &[Cell], name: &str) -> Result<(), MergeError> {
+    let points = grid_points(plan);
+    if points.len() != cells.len() {
+        return Err(MergeError::GridSize {
+            name: name.into(),
+            cells: cells.len(),
+            points: points.len(),
+        });
+    }
+    // Identity, not closeness: a shard's cells are the spec's grid values serialised and read
+    // back, which round-trips every bit (serde_json's float_roundtrip).
+    let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
+    match points
+        .iter()
+        .zip(cells)
+        .position(|((a, v), c)| !same(*a, c.alpha_deg) || !same(*v, c.v_m_s))
+    {
+        Some(i) => Err(MergeError::GridPoint {
+            name: name.into(),
+            i,
+            at: (cells[i].alpha_deg, cells[i].v_m_s),
+            point: points[i],
+        }),
+        None => Ok(()),
+    }
+}
+
+/// Checks that shards come from one spec and one split and name each shard once.
+fn check_shards(shards: &[(String, ShardFile)]) -> Result<(), MergeError> {
+    let (first_name, first) = shards.first().ok_or(MergeError::NoShards)?;
+    let n = first.shard.n;
+    let mut by_k: BTreeMap<usize, &str> = BTreeMap::new();
+    for (name, s) in shards {
+        if s.name != first.name {
+            return Err(MergeError::ForeignName {
+                name: name.clone(),
+                sweep: s.name.clone(),
+                first: first_name.clone(),
+                first_sweep: first.name.clone(),
+            });
+        }
+        if s.spec != first.spec || s.total != first.total {
+            return Err(MergeError::ForeignSpec {
+                name: name.clone(),
+                sweep: s.name.clone(),
+                first: first_name.clone(),
+            });
+        }
+        if s.shard.n != n {
+            return Err(MergeError::OtherSplit {
+                name: name.clone(),
+                shard: s.shard,
+                n,
+            });
+        }
+        if let Some(other) = by_k.insert(s.shard.k, name) {
+            return Err(MergeError::Twice {
+                k: s.shard.k,
+                n,
+                first: other.to_string(),
+                name: name.clone(),
+            });
+        }
+    }
+    let missing: Vec<usize> = (1..=n).filter(|k| !by_k.contains_key(k)).collect();
+    if !missing.is_empty() {
+        return Err(MergeError::Missing { missing, n });
+    }
+    Ok(())
+}
+
+/// Checks the shards and returns their spec and the cells in grid order, each exactly once.
+fn merge_cells(shards: &[(String, ShardFile)]) -> Result<(SweepFile, Vec<Cell>), MergeError> {
+    check_shards(shards)?;
+    let first = &shards[0].1;
+    let mut cells: Vec<Option<Cell>> = vec![None; first.total];
+    for (name, s) in shards {
+        for c in &s.cells {
+            if c.i >= first.total || !s.shard.owns(c.i) {
+                return Err(MergeError::NotOwned {
+                    name: name.clone(),
+                    i: c.i,
+                    shard: s.shard,
+                });
+            }
+            if cells[c.i].replace(c.cell.clone()).is_some() {
+                return Err(MergeError::CellTwice {
+                    name: name.clone(),
+                    i: c.i,
+                });
+            }
+        }
+    }
+    let holes: Vec<usize> = (0..cells.len()).filter(|i| cells[*i].is_none()).collect();
+    if let Some(first) = holes.first() {
+        return Err(MergeError::Uncovered {
+            count: holes.len(),
+            first: *first,
+        });
+    }
+    Ok((first.spec.clone(), cells.into_iter().flatten().collect()))
+}
