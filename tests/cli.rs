@@ -1,10 +1,8 @@
 //! The command line: exit codes, messages naming the flag and range, files written or not.
 
-use std::process::Command;
+mod common;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_plate-impact"))
-}
+use common::bin;
 
 #[test]
 fn bad_input_exits_2_naming_the_flag() {

@@ -5,11 +5,9 @@
 use plate_impact::snapshots::{pressure_snapshots, state_at, PressureSnapshot, SNAPSHOT_POINTS};
 use plate_impact::{solve, Case, Model, Numerics, Record};
 use std::path::Path;
-use std::process::Command;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_plate-impact"))
-}
+mod common;
+use common::bin;
 
 /// int_0^c p ds from the returned (s, p) alone, in the units of p times L.
 ///

@@ -1,15 +1,19 @@
 //! Properties of the building blocks: modes, modal integrals, added mass, kernels, steady
-//! planing (model.md 1.4, 2.8, 5).
+//! planing (model.md 1.4, 2.8, 5); and, with proptest, identities that must hold for any
+//! admissible input (wake antiderivatives, sweep axes, shards).
 
 use nalgebra::DVector;
 use plate_impact::dynamics::{Rates, System, Workspace};
 use plate_impact::fluid::modal::{ModalTable, ModalValues, Part};
 use plate_impact::fluid::pressure::PressureGrid;
 use plate_impact::fluid::quadrature::{gauss_legendre, ThetaRule};
-use plate_impact::fluid::wake::Wake;
+use plate_impact::fluid::wake::{kernels, Wake};
 use plate_impact::params::Groups;
 use plate_impact::plate::Modes;
+use plate_impact::sweep::shard::Shard;
+use plate_impact::sweep::spec::Axis;
 use plate_impact::{Model, Numerics};
+use proptest::prelude::*;
 use std::f64::consts::PI;
 
 #[test]
@@ -207,5 +211,49 @@ fn steady_planing_limit_model_5() {
             next += 1;
         }
         i += 1;
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    /// Each wake antiderivative K1..K6 differentiates to its integrand (model.md 3.2).
+    /// Central differences with a relative step 1e-6: error ~1e-8 relative.
+    #[test]
+    fn wake_kernels_are_antiderivatives(u in 1e-3f64..5.0, d in 1e-3f64..1.2) {
+        let h = 1e-6 * u;
+        let (kp, km) = (kernels(u + h, d), kernels(u - h, d));
+        let f = [
+            ((u + d) / u).sqrt(),
+            (u / (u + d)).sqrt(),
+            (u * (u + d)).sqrt(),
+            u.sqrt() * (u + d).powf(-1.5),
+            u.powf(1.5) * (u + d).powf(-1.5),
+            u.powf(1.5) * (u + d).powf(-0.5),
+        ];
+        for i in 0..6 {
+            let fd = (kp[i] - km[i]) / (2.0 * h);
+            prop_assert!((fd - f[i]).abs() <= 1e-6 * f[i].abs().max(1.0), "K{}", i + 1);
+        }
+    }
+
+    /// An axis has `count` increasing points from `from` to `to` inclusive.
+    #[test]
+    fn axis_is_inclusive_and_increasing(from in 0.1f64..10.0, span in 0.0f64..10.0, count in 2usize..200) {
+        let a = Axis { from, to: from + span, count };
+        let v = a.values();
+        prop_assert_eq!(v.len(), count);
+        prop_assert_eq!(v[0], from);
+        prop_assert_eq!(v[count - 1], from + span);
+        prop_assert!(v.windows(2).all(|w| w[1] >= w[0]));
+    }
+
+    /// The N shards of a grid cover every cell exactly once.
+    #[test]
+    fn shards_partition_the_grid(n in 1usize..40, total in 0usize..500) {
+        for i in 0..total {
+            let owners = (1..=n).filter(|k| Shard { k: *k, n }.owns(i)).count();
+            prop_assert_eq!(owners, 1);
+        }
     }
 }

@@ -3,11 +3,10 @@
 
 use std::io::BufRead;
 use std::path::Path;
-use std::process::{Command, Stdio};
+use std::process::Stdio;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_plate-impact"))
-}
+mod common;
+use common::{bin, run_ok};
 
 fn sweep_text(name: &str, na: usize, nv: usize, extra: &str) -> String {
     format!(
@@ -15,17 +14,6 @@ fn sweep_text(name: &str, na: usize, nv: usize, extra: &str) -> String {
   "alpha_deg": {{"from": 4.0, "to": 12.0, "count": {na}}},
   "v_m_s": {{"from": 1.0, "to": 9.0, "count": {nv}}}{extra}}}"#
     )
-}
-
-fn run_ok(args: &[&str], dir: &Path) -> String {
-    let out = bin().args(args).arg("--out-dir").arg(dir).output().unwrap();
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8_lossy(&out.stdout).into_owned()
 }
 
 #[test]

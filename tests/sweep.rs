@@ -4,11 +4,9 @@
 use plate_impact::sweep::{cell::solve_cell, spec};
 use plate_impact::{Model, Termination};
 use std::path::Path;
-use std::process::Command;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_plate-impact"))
-}
+mod common;
+use common::{bin, run_ok};
 
 const GOOD: &str = r#"{"name": "t", "plate": "paper-steel", "u_m_s": 24.0, "modes": 2,
   "alpha_deg": {"from": 6.0, "to": 10.0, "count": 3},
@@ -130,23 +128,7 @@ fn known_points_classify_as_the_paper_map() {
 }
 
 fn run_sweep(file: &str, threads: usize, dir: &Path) {
-    let out = bin()
-        .args([
-            "sweep",
-            file,
-            "--threads",
-            &threads.to_string(),
-            "--out-dir",
-        ])
-        .arg(dir)
-        .output()
-        .unwrap();
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    run_ok(&["sweep", file, "--threads", &threads.to_string()], dir);
 }
 
 #[test]
