@@ -26,6 +26,7 @@
 //! All quantities inside are nondimensional: lengths in L, time in L/U, pressure in
 //! alpha rho U^2, force per span in alpha rho U^2 L, energy per span in rho alpha^2 U^2 L^2.
 
+#[cfg(feature = "cli")]
 pub mod cli;
 pub mod dynamics;
 pub mod error;
