@@ -25,6 +25,10 @@
 //!
 //! All quantities inside are nondimensional: lengths in L, time in L/U, pressure in
 //! alpha rho U^2, force per span in alpha rho U^2 L, energy per span in rho alpha^2 U^2 L^2.
+//!
+//! The modules and the two data paths (one run -> record -> figures; sweep file -> plan ->
+//! parallel cells -> JSON -> SVG) are mapped in `docs/architecture.md`. The command line
+//! ([`cli`], feature `cli`, on by default) is the only place that knows flag names.
 
 #[cfg(feature = "cli")]
 pub mod cli;
