@@ -1,5 +1,5 @@
 //! The sweep file: JSON parsed with serde (unknown fields rejected) and validated once into a
-//! [`SweepPlan`] ([`super::validate`]), with errors naming the file, the field, the value and
+//! [`SweepPlan`] (`validate.rs`), with errors naming the file, the field, the value and
 //! the allowed range.
 
 use crate::error::InputError;
