@@ -5,11 +5,9 @@
 use plate_impact::snapshots::{pressure_snapshots, state_at, PressureSnapshot, SNAPSHOT_POINTS};
 use plate_impact::{solve, Case, Model, Numerics, Record};
 use std::path::Path;
-use std::process::Command;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_plate-impact"))
-}
+mod common;
+use common::bin;
 
 /// int_0^c p ds from the returned (s, p) alone, in the units of p times L.
 ///
@@ -261,7 +259,7 @@ fn rigid_run_figures_and_dropped_snapshots() {
     assert!(stdout.contains("t = 9 dropped"), "{stdout}");
     let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
     assert_eq!(v["snapshots"].as_array().unwrap().len(), 1);
-    for name in plate_impact::plot::run_figures::FILES {
+    for name in plate_impact::plot::FIGURE_FILES {
         let texts = svg_texts(&plot.join(name));
         assert!(!texts.is_empty(), "{name}");
     }

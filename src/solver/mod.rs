@@ -79,10 +79,7 @@ pub struct Solution {
 /// assert_eq!(e.field, "alpha_deg");
 /// ```
 pub fn simulate(case: &Case, numerics: &Numerics, record: Record) -> Result<Solution, InputError> {
-    case.validate()?;
-    numerics.validate()?;
-    numerics.check_stability(case.omega_max())?;
-    let model = Model::new(case.modes, numerics)?;
+    let model = crate::analysis::prepare(case, numerics)?;
     Ok(solve(case.groups(), &model, numerics, record))
 }
 

@@ -1,0 +1,84 @@
+//! One impact from its inputs to its report: validate, build the model, solve, and (with a full
+//! record) take the pressure snapshots. The shared path of `plate-impact run` and of the Python
+//! package's `plate_impact.run`, so that both write the same JSON.
+
+use crate::error::InputError;
+use crate::model::Model;
+use crate::numerics::Numerics;
+use crate::params::Case;
+use crate::report::RunReport;
+use crate::snapshots::{self, Skipped};
+use crate::solver::{solve, Record, Solution};
+
+/// A solved impact with its report and the model it was solved with (for post-processing:
+/// pressure profiles, plate shapes, figures).
+#[derive(Debug, Clone)]
+pub struct Analysis {
+    pub model: Model,
+    pub solution: Solution,
+    /// The run JSON; with `Record::Full` it holds the pressure snapshots.
+    pub report: RunReport,
+    /// Snapshot times that were not used, and why.
+    pub skipped: Vec<Skipped>,
+}
+
+impl Analysis {
+    /// The lines a run prints for its dropped pressure snapshots.
+    pub fn notes(&self) -> Vec<String> {
+        let modes = self.model.n_modes();
+        self.skipped
+            .iter()
+            .map(|s| {
+                format!(
+                    "pressure snapshot at t = {} dropped ({modes} modes): {}",
+                    (s.t * 1e4).round() / 1e4,
+                    s.why
+                )
+            })
+            .collect()
+    }
+}
+
+/// Validates the case and the numerics (the ranges of [`Case::validate`] and
+/// [`Numerics::validate`], the step's stability for this plate) and builds the model.
+pub fn prepare(case: &Case, numerics: &Numerics) -> Result<Model, InputError> {
+    case.validate()?;
+    numerics.validate()?;
+    numerics.check_stability(case.omega_max())?;
+    Model::new(case.modes, numerics)
+}
+
+/// Solves `case` and reports it. With `Record::Full` the report gains pressure snapshots at
+/// `snapshot_times`, by default at the time of peak force and at the end of the record.
+pub fn analyse(
+    case: &Case,
+    numerics: &Numerics,
+    record: Record,
+    snapshot_times: Option<&[f64]>,
+) -> Result<Analysis, InputError> {
+    let model = prepare(case, numerics)?;
+    let solution = solve(case.groups(), &model, numerics, record);
+    let mut report = RunReport::new(case, numerics, &solution);
+    let mut skipped = Vec::new();
+    if record == Record::Full {
+        // The end: the last recorded state (an exit is detected by the corrector and its
+        // interpolated end time has no recorded state).
+        let last = solution
+            .history
+            .as_ref()
+            .and_then(|h| h.t.last().copied())
+            .unwrap_or(solution.t_end);
+        let default = [solution.peak.t, last];
+        let times = snapshot_times.unwrap_or(&default);
+        let (snaps, dropped) =
+            snapshots::pressure_snapshots(&model, &solution, &case.scales(), times);
+        report.snapshots = Some(snaps);
+        skipped = dropped;
+    }
+    Ok(Analysis {
+        model,
+        solution,
+        report,
+        skipped,
+    })
+}
