@@ -371,8 +371,9 @@ mod tests {
         assert!((st.c - 0.3).abs() < 1e-15);
         assert!((st.force - 2.0).abs() < 1e-15);
         assert!((st.a[0] - 0.3).abs() < 1e-15 && (st.a[1] - 0.1).abs() < 1e-15);
-        assert_eq!(state_at(&h, 0.3).unwrap().c, 0.4);
-        assert_eq!(state_at(&h, 0.0).unwrap().c, 0.0);
+        // The record's own points come back exactly (the interpolation weight is 0 or 1).
+        assert_eq!(state_at(&h, 0.3).unwrap().c.to_bits(), 0.4f64.to_bits());
+        assert_eq!(state_at(&h, 0.0).unwrap().c.to_bits(), 0.0f64.to_bits());
         assert!(state_at(&h, 0.30001).is_none());
         assert!(state_at(&h, -0.1).is_none());
     }

@@ -5,11 +5,9 @@
 use plate_impact::snapshots::{pressure_snapshots, state_at, PressureSnapshot, SNAPSHOT_POINTS};
 use plate_impact::{solve, Case, Model, Numerics, Record};
 use std::path::Path;
-use std::process::Command;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_plate-impact"))
-}
+mod common;
+use common::bin;
 
 /// int_0^c p ds from the returned (s, p) alone, in the units of p times L.
 ///
@@ -42,7 +40,7 @@ fn integrate(s: &[f64], p: &[f64], c: f64) -> f64 {
 fn snapshots_integrate_to_the_force() {
     let case = Case::paper();
     let num = Numerics::default();
-    let model = Model::new(case.modes, &num);
+    let model = Model::new(case.modes, &num).expect("valid model");
     let sol = solve(case.groups(), &model, &num, Record::Full);
     let sc = case.scales();
     let l = case.plate.length_m;
@@ -98,7 +96,7 @@ fn t_zero_and_times_after_the_end_are_dropped() {
     let mut case = Case::paper();
     case.modes = 2;
     let num = Numerics::default();
-    let model = Model::new(2, &num);
+    let model = Model::new(2, &num).expect("valid model");
     let sol = solve(case.groups(), &model, &num, Record::Full);
     let (snaps, skipped) = pressure_snapshots(&model, &sol, &case.scales(), &[0.0, 0.3, 5.0]);
     assert_eq!(snaps.len(), 1);
@@ -261,7 +259,7 @@ fn rigid_run_figures_and_dropped_snapshots() {
     assert!(stdout.contains("t = 9 dropped"), "{stdout}");
     let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
     assert_eq!(v["snapshots"].as_array().unwrap().len(), 1);
-    for name in plate_impact::plot::run_figures::FILES {
+    for name in plate_impact::plot::FIGURE_FILES {
         let texts = svg_texts(&plot.join(name));
         assert!(!texts.is_empty(), "{name}");
     }
