@@ -3,52 +3,16 @@
 
 use crate::arrays::{array1, from_json, Access};
 use crate::convert::{to_py, Json};
-use crate::errors::bad;
+use crate::errors::{bad, input_error};
 use crate::inputs::{snapshot_times, CaseKw, NumericsKw};
+use plate_impact::analysis::{self, Analysis};
 use plate_impact::params::Scales;
 use plate_impact::report::RunReport;
-use plate_impact::snapshots::{self, Skipped, PLATE_POINTS};
-use plate_impact::{solve, Case, Model, Numerics, Record, Solution};
+use plate_impact::snapshots::{self, PLATE_POINTS};
+use plate_impact::{Model, Record, Solution};
 use pyo3::exceptions::{PyAttributeError, PyUserWarning};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyTuple};
-
-/// A solved run with its report, as the CLI's `run` builds it for `--json`.
-///
-/// This mirrors the main crate's private `cli::solve_case` for `Record::Full` (model, solve,
-/// report, pressure snapshots at the given times or at the peak and the end). Once the library
-/// has a public entry point for it (issue 8), this becomes a call to that.
-struct Solved {
-    report: RunReport,
-    skipped: Vec<Skipped>,
-    model: Model,
-    solution: Solution,
-    scales: Scales,
-}
-
-fn solve_full(case: &Case, numerics: &Numerics, times: Option<&[f64]>) -> Solved {
-    let model = Model::new(case.modes, numerics);
-    let solution = solve(case.groups(), &model, numerics, Record::Full);
-    let mut report = RunReport::new(case, numerics, &solution);
-    let scales = case.scales();
-    // The end: the last recorded state (an exit's interpolated end time has no recorded state).
-    let last = solution
-        .history
-        .as_ref()
-        .and_then(|h| h.t.last().copied())
-        .unwrap_or(solution.t_end);
-    let default = [solution.peak.t, last];
-    let (snaps, skipped) =
-        snapshots::pressure_snapshots(&model, &solution, &scales, times.unwrap_or(&default));
-    report.snapshots = Some(snaps);
-    Solved {
-        report,
-        skipped,
-        model,
-        solution,
-        scales,
-    }
-}
 
 /// The result of one impact (`plate_impact.run`).
 ///
@@ -76,7 +40,7 @@ pub struct Run {
 }
 
 impl Run {
-    fn new(py: Python<'_>, s: Solved) -> PyResult<Self> {
+    fn new(py: Python<'_>, s: Analysis) -> PyResult<Self> {
         let fields = Json::of(&RunReport {
             series: None,
             snapshots: None,
@@ -98,12 +62,12 @@ impl Run {
             }
         }
         Ok(Self {
+            scales: s.report.scales,
             report: s.report,
             summary,
             series,
             model: s.model,
             solution: s.solution,
-            scales: s.scales,
         })
     }
 
@@ -372,14 +336,11 @@ pub fn run<'py>(
     }
     .to_numerics(py, &case)?;
     let times = snapshots.map(|t| snapshot_times(py, t)).transpose()?;
-    let solved = py.detach(|| solve_full(&case, &numerics, times.as_deref()));
-    for s in &solved.skipped {
-        let msg = format!(
-            "pressure snapshot at t = {} dropped ({} modes): {}",
-            (s.t * 1e4).round() / 1e4,
-            case.modes,
-            s.why
-        );
+    // The CLI's path (analysis::analyse): the same validation, solve, report and snapshots.
+    let solved = py
+        .detach(|| analysis::analyse(&case, &numerics, Record::Full, times.as_deref()))
+        .map_err(|e| input_error(py, &e))?;
+    for msg in solved.notes() {
         PyErr::warn(
             py,
             &py.get_type::<PyUserWarning>(),
