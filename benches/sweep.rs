@@ -22,10 +22,7 @@ fn throughput(c: &mut Criterion) {
     let dir = tempfile::tempdir().unwrap();
     let options = Options {
         out_dir: dir.path().to_path_buf(),
-        shard: None,
-        resume: false,
-        refine: None,
-        input: None,
+        ..Options::default()
     };
     for modes in [2usize, 7] {
         let p = plan(modes);

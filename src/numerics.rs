@@ -5,7 +5,7 @@ use serde::{Deserialize, Serialize};
 
 /// Numerical settings of a run. Every default gives a converged answer for the paper's case
 /// (see `tests/convergence.rs` and the README).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct Numerics {
     /// Time step in units of L/U; `None` = automatic: min(1e-3, 0.25 / omega_max), omega_max

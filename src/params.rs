@@ -18,7 +18,7 @@ pub const ALPHA_MAX_DEG: f64 = 20.0;
 pub const MODES_MAX: usize = 12;
 
 /// The plate's material and size.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Plate {
     /// L, m.
@@ -53,7 +53,7 @@ impl Plate {
 }
 
 /// Water and gravity; the defaults are the paper's presumed values (model.md 1.3).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Environment {
     /// rho_F, kg/m^3 (default 1000: 1025 moves the paper case further from [P], model.md 1.3).
     pub water_density_kg_m3: f64,
@@ -71,7 +71,7 @@ impl Default for Environment {
 }
 
 /// One impact: plate, speeds, angle, environment and the number of modes.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Case {
     pub plate: Plate,
     /// U, horizontal speed, m/s.
@@ -171,7 +171,7 @@ impl Case {
 }
 
 /// The nondimensional groups of [P] section 2.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Groups {
     pub mu: f64,
     pub gamma: f64,
@@ -180,7 +180,7 @@ pub struct Groups {
 }
 
 /// SI values of the nondimensional units (model.md 1.2).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Scales {
     /// L / U.
     pub time_s: f64,

@@ -41,7 +41,7 @@ impl ModelLabel {
 
 /// The energy budget of the solver (t, plate_initial, towing, jet, fluid, plate_final,
 /// residual_rel; nondimensional) with the SI value of its unit.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct EnergyReport {
     /// All terms in units of rho alpha^2 U^2 L^2 = `unit_kj_per_m`.
     pub unit_kj_per_m: f64,
@@ -49,7 +49,7 @@ pub struct EnergyReport {
     pub budget: crate::solver::EnergyBudget,
 }
 
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct Series {
     /// Nondimensional time, units L/U.
     pub t: Vec<f64>,
@@ -61,8 +61,12 @@ pub struct Series {
     pub a: Vec<Vec<f64>>,
 }
 
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct RunReport {
+    /// The layout of this document ([`crate::provenance`]).
+    pub format_version: u32,
+    /// "plate-impact X.Y.Z".
+    pub generator: String,
     pub termination: Termination,
     pub failure: Option<String>,
     /// End time, units L/U, and in seconds.
@@ -115,6 +119,8 @@ impl RunReport {
         });
 
         RunReport {
+            format_version: crate::provenance::FORMAT_VERSION,
+            generator: crate::provenance::generator(),
             termination: s.termination,
             failure: s.failure.as_ref().map(ToString::to_string),
             t_end: s.t_end,

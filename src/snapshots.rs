@@ -34,7 +34,7 @@ pub const PLATE_POINTS: usize = 201;
 pub const ENERGY_SAMPLES: usize = 80;
 
 /// The pressure along the wetted part at one time (the `snapshots` of the run JSON).
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct PressureSnapshot {
     /// Time, units L/U.
     pub t: f64,

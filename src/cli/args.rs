@@ -7,17 +7,18 @@ use crate::numerics::Numerics;
 use crate::params::{Case, Environment, Plate};
 use crate::snapshots::PAPER_MOTION_TIMES;
 use crate::solver::Record;
-use crate::sweep::shard::Shard;
 use clap::Args;
 use std::path::PathBuf;
 
-/// The default sweep: the rigid plate's Figure 2(a).
-pub const DEFAULT_SWEEP: &str = "sweeps/fig2a-rigid.json";
+/// The default sweep: the rigid plate's Figure 2(a), shipped inside the program.
+pub const DEFAULT_SWEEP: &str = crate::sweep::shipped::DEFAULT;
 
 #[derive(Debug, Clone, Args)]
+#[command(after_help = SWEEP_HELP)]
 pub struct SweepArgs {
-    /// Sweep file (JSON).
-    #[arg(default_value = DEFAULT_SWEEP)]
+    /// Sweep file (JSON), or the name of a shipped sweep (`plate-impact sweeps` lists them); a
+    /// path that exists wins over a shipped name.
+    #[arg(default_value = DEFAULT_SWEEP, value_name = "FILE|NAME")]
     pub file: PathBuf,
     /// Worker threads (default: all cores).
     #[arg(long)]
@@ -29,12 +30,47 @@ pub struct SweepArgs {
     #[arg(long)]
     pub refine: bool,
     /// Continue an interrupted sweep from DIR/<name>.partial.jsonl, solving only missing cells.
-    #[arg(long)]
+    /// Without --resume or --fresh an existing checkpoint is refused (exit 2, left untouched).
+    #[arg(long, conflicts_with = "fresh")]
     pub resume: bool,
+    /// Discard an existing checkpoint DIR/<name>.partial.jsonl and start over.
+    #[arg(long)]
+    pub fresh: bool,
     /// Compute only shard K of N (cells with index % N == K - 1) into
-    /// DIR/<name>.shard-K-of-N.json; combine the shards with `merge`.
-    #[arg(long, value_name = "K/N")]
+    /// DIR/<name>.shard-K-of-N.json; combine the shards with `merge`. `auto` takes K and N
+    /// from SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT; `auto:ID/COUNT` from the
+    /// environment variables ID and COUNT (K from 1); `auto0:ID/COUNT` with K from 0
+    /// (HTCondor's $(Process)).
+    #[arg(long, value_name = "K/N|auto|auto:ID/COUNT|auto0:ID/COUNT")]
     pub shard: Option<String>,
+    /// No progress lines on stderr (errors and warnings still appear).
+    #[arg(short, long)]
+    pub quiet: bool,
+}
+
+const SWEEP_HELP: &str = "\
+Progress goes to stderr: a bar on a terminal, else a plain line at most every 10 % or 30 s.
+SIGINT (Ctrl-C) or SIGTERM (Slurm's time limit) stops the sweep: the cells in flight finish,
+the checkpoint is flushed, it says how many cells are saved, and the exit status is 130 or 143;
+rerun with --resume. A second signal ends the program at once.
+
+Examples:
+  plate-impact sweep                                # shipped fig2a-rigid into output/
+  plate-impact sweep fig2a-elastic --refine --out-dir maps
+  plate-impact sweep my.json --shard auto --resume  # one task of a Slurm job array";
+
+/// `completions SHELL`.
+#[derive(Debug, Clone, Args)]
+pub struct CompletionsArgs {
+    /// The shell to complete for.
+    pub shell: clap_complete::Shell,
+}
+
+/// `man [COMMAND]`.
+#[derive(Debug, Clone, Args)]
+pub struct ManArgs {
+    /// A subcommand's page (`plate-impact man sweep`); the main page without it.
+    pub command: Option<String>,
 }
 
 #[derive(Debug, Clone, Args)]
@@ -51,15 +87,22 @@ pub struct MergeArgs {
     /// Refine boundaries (as `sweep --refine`).
     #[arg(long)]
     pub refine: bool,
+    /// No progress lines on stderr.
+    #[arg(short, long)]
+    pub quiet: bool,
 }
 
 #[derive(Debug, Clone, Args)]
 pub struct CheckArgs {
-    /// Sweep file with an `expect` list.
+    /// Sweep file with an `expect` list, or a shipped sweep's name.
+    #[arg(value_name = "FILE|NAME")]
     pub file: PathBuf,
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
+    /// No progress lines on stderr.
+    #[arg(short, long)]
+    pub quiet: bool,
 }
 
 #[derive(Debug, Clone, Args)]
@@ -271,12 +314,6 @@ impl RunArgs {
             record,
         })
     }
-}
-
-/// `--shard K/N`.
-pub fn parse_shard(text: Option<&str>) -> Result<Option<Shard>, CliError> {
-    text.map(|s| s.parse::<Shard>().map_err(flag_error))
-        .transpose()
 }
 
 /// The worker pool of `--threads N` (default: all cores).

@@ -70,6 +70,10 @@ impl From<SweepError> for CliError {
                 CliError::Io(format!("{e}; wait for it or use another --out-dir"))
             }
             SweepError::Plot(e) => e.into(),
+            SweepError::CheckpointExists { .. } => CliError::Input(format!(
+                "{e}; rerun with --resume to continue it, or with --fresh to discard it and start over"
+            )),
+            SweepError::Interrupted { .. } | SweepError::Cancelled => CliError::Io(e.to_string()),
         }
     }
 }
@@ -77,8 +81,10 @@ impl From<SweepError> for CliError {
 impl From<CheckpointError> for CliError {
     fn from(e: CheckpointError) -> Self {
         match e {
-            CheckpointError::ForeignSpec { .. } => {
-                CliError::Input(format!("{e}; delete it or use another --out-dir"))
+            CheckpointError::ForeignSpec { .. } | CheckpointError::OtherGenerator { .. } => {
+                CliError::Input(format!(
+                    "{e}; rerun with --fresh to discard it, or use another --out-dir"
+                ))
             }
             CheckpointError::Write { .. } | CheckpointError::WriterPanicked => {
                 CliError::Io(e.to_string())

@@ -4,7 +4,7 @@
 use super::args::{RunArgs, RunRequest};
 use super::error::{flag_error, output_error, CliError};
 use crate::analysis;
-use crate::io::{ensure_writable_dir, ensure_writable_file, parent_dir, write_atomic};
+use crate::io::{ensure_writable_dir, ensure_writable_file, parent_dir, write_all_atomic};
 use crate::numerics::Numerics;
 use crate::params::Case;
 use crate::plot::{self, RunPanel, FIGURE_FILES};
@@ -12,7 +12,7 @@ use crate::report::RunReport;
 use crate::snapshots::{self, FigureData};
 use crate::solver::Record;
 use crate::termination::Termination;
-use std::path::Path;
+use std::path::PathBuf;
 
 /// One solved run with what its outputs need.
 struct Solved {
@@ -84,6 +84,9 @@ fn check_run_outputs(args: &RunArgs) -> Result<(), CliError> {
     }
     if let Some(dir) = &args.plot {
         ensure_writable_dir(dir).map_err(|e| CliError::Io(format!("--plot: {e}")))?;
+        for f in FIGURE_FILES {
+            ensure_writable_file(&dir.join(f)).map_err(|e| output_error("--plot", e))?;
+        }
     }
     Ok(())
 }
@@ -100,10 +103,7 @@ pub fn run(args: &RunArgs) -> Result<i32, CliError> {
         req.snapshot_times.as_deref(),
         plot_times,
     )?;
-    {
-        use std::io::Write as _;
-        let _ = write!(std::io::stdout(), "{}", main.report.summary());
-    }
+    super::output::out(format_args!("{}", main.report.summary()));
     for n in &main.notes {
         say!("{n}");
     }
@@ -153,34 +153,35 @@ fn compare_rigid(
     Ok(r)
 }
 
-/// Writes `--json`, `--csv` and the figures of `--plot`, each file whole.
+/// Writes `--json`, `--csv` and the figures of `--plot` all together or none of them.
 fn write_outputs(args: &RunArgs, main: &Solved, rigid: Option<&Solved>) -> Result<(), CliError> {
+    let mut files: Vec<(PathBuf, Vec<u8>, &str)> = Vec::new();
     if let Some(p) = &args.json {
         let text = serde_json::to_string_pretty(&main.report).expect("report serialises");
-        write_file("--json", p, text.as_bytes())?;
+        files.push((p.clone(), text.into_bytes(), "--json"));
     }
     if let Some(p) = &args.csv {
-        write_file("--csv", p, main.report.csv().as_bytes())?;
+        files.push((p.clone(), main.report.csv().into_bytes(), "--csv"));
     }
     if let (Some(dir), Some(panel)) = (&args.plot, main.panel()) {
         let rigid_panel = rigid.and_then(|r| r.panel());
-        let figures = plot::render(&panel, rigid_panel.as_ref())?;
-        let mut paths = Vec::with_capacity(figures.len());
-        for (name, svg) in figures {
-            let p = dir.join(name);
-            write_atomic(&p, svg.as_bytes()).map_err(|e| output_error("--plot", e))?;
-            paths.push(p);
-        }
-        for p in paths {
-            say!("wrote {}", p.display());
+        for (name, svg) in plot::render(&panel, rigid_panel.as_ref())? {
+            files.push((dir.join(name), svg.into_bytes(), "--plot"));
         }
     }
-    Ok(())
-}
-
-/// Writes one output file of `flag` and says so.
-fn write_file(flag: &str, path: &Path, bytes: &[u8]) -> Result<(), CliError> {
-    write_atomic(path, bytes).map_err(|e| output_error(flag, e))?;
-    say!("wrote {}", path.display());
+    let refs: Vec<(&std::path::Path, &[u8])> = files
+        .iter()
+        .map(|(p, b, _)| (p.as_path(), b.as_slice()))
+        .collect();
+    write_all_atomic(&refs).map_err(|e| {
+        let flag = files
+            .iter()
+            .find(|(p, _, _)| p == e.path())
+            .map_or("run", |(_, _, f)| *f);
+        output_error(flag, e)
+    })?;
+    for (p, _, _) in &files {
+        say!("wrote {}", p.display());
+    }
     Ok(())
 }

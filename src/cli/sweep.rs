@@ -1,81 +1,91 @@
 //! `plate-impact sweep` and `plate-impact merge`: validated requests handed to the library's
-//! driver ([`crate::sweep::driver`]), a progress bar on a terminal, and the summary lines.
+//! driver ([`crate::sweep::driver`]), progress on stderr, signals turned into the driver's stop
+//! flag, and the summary lines.
 
-use super::args::{parse_shard, thread_pool, MergeArgs, SweepArgs};
+use super::args::{thread_pool, MergeArgs, SweepArgs};
 use super::error::CliError;
-use crate::io::ensure_writable_dir;
-use crate::sweep::driver::{self, Finished, MapWritten, Observer, Options};
+use super::progress::Progress;
+use super::shard::parse_shard;
+use super::signals::Signals;
+use crate::sweep::driver::{self, Finished, MapWritten, Options, SweepError};
 use crate::sweep::shard::{self, ShardFile};
-use crate::sweep::spec::{self, Refine};
+use crate::sweep::shipped;
+use crate::sweep::spec::{self, Refine, SweepPlan};
 use crate::termination::Termination;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-/// A progress bar on stderr when it is a terminal (hidden otherwise), and the resume line.
-struct Progress {
-    bar: indicatif::ProgressBar,
-}
-
-impl Progress {
-    fn new() -> Self {
-        use std::io::IsTerminal;
-        let bar = if std::io::stderr().is_terminal() {
-            let pb = indicatif::ProgressBar::new(0);
-            pb.set_style(
-                indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} solves, eta {eta}")
-                    .expect("valid template"),
-            );
-            pb
-        } else {
-            indicatif::ProgressBar::hidden()
-        };
-        Self { bar }
+/// The sweep `arg` names: the file at that path if there is one, else the shipped sweep of that
+/// name. Returns the plan and the input file (none for a shipped sweep).
+pub fn load_sweep(arg: &Path) -> Result<(SweepPlan, Option<PathBuf>), CliError> {
+    if std::fs::symlink_metadata(arg).is_ok() {
+        return Ok((spec::load(arg)?, Some(arg.to_path_buf())));
+    }
+    let name = arg.to_string_lossy();
+    match shipped::find(&name) {
+        Some(s) => Ok((spec::parse(s.text, &format!("{} (shipped)", s.name))?, None)),
+        None => Err(CliError::Input(format!(
+            "{name}: no such file, and no shipped sweep of that name (`plate-impact sweeps` lists: {})",
+            shipped::SHIPPED.map(|s| s.name).join(", ")
+        ))),
     }
 }
 
-impl Observer for Progress {
-    fn resumed(&self, checkpoint: &Path, done: usize, mine: usize) {
-        say!(
-            "resuming {}: {} of {} cells already done",
-            checkpoint.display(),
-            done,
-            mine
-        );
-    }
-
-    fn solving(&self, cells: usize) {
-        self.bar.set_length(cells as u64);
-    }
-
-    fn solved(&self) {
-        self.bar.inc(1);
-    }
-
-    fn grid_done(&self) {
-        self.bar.finish_and_clear();
+/// What the command line says when the driver was stopped or refused a checkpoint; `None` for
+/// any other error.
+fn stopped(e: &SweepError, signals: &Signals) -> Option<(String, i32)> {
+    match e {
+        SweepError::Interrupted {
+            checkpoint,
+            saved,
+            total,
+        } => Some((
+            format!(
+                "interrupted by {}: {saved} of {total} cells saved in {}; rerun with --resume",
+                signals.name(),
+                checkpoint.display()
+            ),
+            signals.exit_status(),
+        )),
+        SweepError::Cancelled => Some((
+            format!("interrupted by {}: {e}", signals.name()),
+            signals.exit_status(),
+        )),
+        _ => None,
     }
 }
 
 /// `plate-impact sweep`.
 pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
-    let plan = spec::load(&args.file)?;
+    let (plan, input) = load_sweep(&args.file)?;
     let shard = parse_shard(args.shard.as_deref())?;
     let pool = thread_pool(args.threads)?;
+    let signals = Signals::install()?;
     let options = Options {
         out_dir: args.out_dir.clone(),
         shard,
         resume: args.resume,
+        fresh: args.fresh,
         refine: Refine::resolve(plan.refine, args.refine),
-        input: Some(args.file.clone()),
+        input,
+        cancel: signals.cancel.clone(),
     };
     let started = Instant::now();
     let model = plan.model();
-    let finished = pool.install(|| driver::execute(&plan, &model, &options, &Progress::new()))?;
+    let progress = Progress::new(&plan.file.name, args.quiet);
+    let finished = pool.install(|| driver::execute(&plan, &model, &options, &progress));
     let threads = pool.current_num_threads();
     match finished {
-        Finished::Map(map) => map_summary(&map, started, threads),
-        Finished::Shard { file, path, stem } => {
+        Ok(Finished::Map(map)) => map_summary(&map, started, threads),
+        Ok(Finished::Shard { file, path, stem }) => {
             shard_summary(&file, &stem, &path, started, threads)
+        }
+        Err(e) => {
+            if let Some((text, code)) = stopped(&e, &signals) {
+                tell!("{text}");
+                return Ok(code);
+            }
+            return Err(e.into());
         }
     }
     Ok(0)
@@ -137,13 +147,22 @@ pub fn merge(args: &MergeArgs) -> Result<i32, CliError> {
     }
     let merged = shard::merge(&shards)?;
     let pool = thread_pool(args.threads)?;
-    ensure_writable_dir(&args.out_dir)?;
+    let signals = Signals::install()?;
     let refine = Refine::resolve(merged.refine, args.refine);
     let started = Instant::now();
     let model = merged.plan.model();
-    let map = pool.install(|| {
-        driver::complete_map(&merged.plan, &model, merged.cells, refine, &args.out_dir)
-    })?;
-    map_summary(&map, started, pool.current_num_threads());
+    let progress = Progress::new(&merged.plan.file.name, args.quiet);
+    let observed = (&signals.cancel, &progress as &dyn driver::Observer);
+    let map = pool.install(|| driver::merge_map(merged, &model, refine, &args.out_dir, observed));
+    match map {
+        Ok(map) => map_summary(&map, started, pool.current_num_threads()),
+        Err(e) => {
+            if let Some((text, code)) = stopped(&e, &signals) {
+                tell!("{text}");
+                return Ok(code);
+            }
+            return Err(e.into());
+        }
+    }
     Ok(0)
 }

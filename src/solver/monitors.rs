@@ -27,7 +27,7 @@ pub struct Extremum {
 
 /// Energy budget (model.md 2.11), units rho alpha^2 U^2 L^2, at time `t`. The residual is
 /// |(plate_initial + towing) - (jet + fluid + plate_final)| / (plate_initial + towing).
-#[derive(Debug, Clone, Copy, Default, Serialize)]
+#[derive(Debug, Clone, Copy, Default, Serialize, schemars::JsonSchema)]
 pub struct EnergyBudget {
     /// Time at which the budget is evaluated (the last step within the regime).
     pub t: f64,

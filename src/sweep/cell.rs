@@ -9,7 +9,7 @@ use crate::termination::Termination;
 use serde::{Deserialize, Serialize};
 
 /// One grid point's result.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Cell {
     pub alpha_deg: f64,
     pub v_m_s: f64,
@@ -17,10 +17,13 @@ pub struct Cell {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub failure: Option<String>,
     #[serde(with = "nan_as_null")]
+    #[schemars(with = "Option<f64>")]
     pub t_end: f64,
     #[serde(with = "nan_as_null")]
+    #[schemars(with = "Option<f64>")]
     pub peak_force_kn_per_m: f64,
     #[serde(with = "nan_as_null")]
+    #[schemars(with = "Option<f64>")]
     pub min_pressure_kpa: f64,
 }
 

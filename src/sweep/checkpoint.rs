@@ -1,9 +1,12 @@
-//! The checkpoint of a running sweep, `DIR/<stem>.partial.jsonl`: a header line naming the sweep
-//! and its spec, then one `{"i": index, ...cell}` line per finished cell, appended and flushed as
-//! cells complete. A torn last line (a kill mid-write) is ignored on resume.
+//! The checkpoint of a running sweep, `DIR/<stem>.partial.jsonl`: a header line naming the sweep,
+//! its spec and the build that wrote it, then one `{"i": index, ...cell}` line per finished
+//! cell, appended and flushed as cells complete. A torn last line (a kill mid-write) is ignored
+//! on resume; every other line must be the cell of the grid point it claims (its alpha and V
+//! bit for bit), and a cell that is not `failed` must have all its numbers.
 
 use super::cell::Cell;
 use super::spec::SweepFile;
+use crate::error::show;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::io::Write;
@@ -11,7 +14,7 @@ use std::path::{Path, PathBuf};
 use thiserror::Error;
 
 /// A cell with its index in the grid.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Indexed {
     pub i: usize,
     #[serde(flatten)]
@@ -20,6 +23,9 @@ pub struct Indexed {
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 struct Header {
+    format_version: u32,
+    /// Cells of another build may differ (its numerics): a resume does not mix them.
+    generator: String,
     checkpoint_of: String,
     spec: SweepFile,
 }
@@ -46,6 +52,30 @@ pub enum CheckpointError {
         line: usize,
         index: usize,
         total: usize,
+    },
+    /// A checkpoint written by another build (or layout) of this program.
+    #[error("{}: checkpoint written by {found}, not by this {ours}", path.display())]
+    OtherGenerator {
+        path: PathBuf,
+        found: String,
+        ours: String,
+    },
+    /// A line whose cell is not at the grid point its index names (an edited or foreign line).
+    #[error("{}: line {line}: cell {index} is at (alpha, V) = ({}, {}) but that grid point is ({}, {})", path.display(), show(at.0), show(at.1), show(point.0), show(point.1))]
+    GridPoint {
+        path: PathBuf,
+        line: usize,
+        index: usize,
+        at: (f64, f64),
+        point: (f64, f64),
+    },
+    /// A cell that is not `failed` but lacks a number (null in the file).
+    #[error("{}: line {line}: cell {index} ends `{termination}` but has null values", path.display())]
+    NullValues {
+        path: PathBuf,
+        line: usize,
+        index: usize,
+        termination: crate::termination::Termination,
     },
     /// A bad line before the last one (the last one may be torn).
     #[error("{}: line {line}: {source}", path.display())]
@@ -79,6 +109,59 @@ fn same_cells(a: &SweepFile, b: &SweepFile) -> bool {
     strip(a) == strip(b)
 }
 
+/// The number of cell lines in the checkpoint at `path` (for a message; 0 if unreadable).
+pub fn saved_cells(path: &Path) -> usize {
+    std::fs::read(path)
+        .map(|b| b.iter().filter(|c| **c == b'\n').count().saturating_sub(1))
+        .unwrap_or(0)
+}
+
+/// Whether a cell read back is whole: a cell that is not `failed` has all its numbers.
+pub fn is_whole(c: &Cell) -> bool {
+    c.termination == crate::termination::Termination::Failed
+        || [c.t_end, c.peak_force_kn_per_m, c.min_pressure_kpa]
+            .iter()
+            .all(|x| x.is_finite())
+}
+
+/// Checks a cell read from line `line` against the grid point `points[i]` it claims.
+fn check_cell(
+    path: &Path,
+    line: usize,
+    c: &Indexed,
+    points: &[(f64, f64)],
+) -> Result<(), CheckpointError> {
+    let Some(&point) = points.get(c.i) else {
+        return Err(CheckpointError::OutsideGrid {
+            path: path.into(),
+            line,
+            index: c.i,
+            total: points.len(),
+        });
+    };
+    // Identity, not closeness: the grid values are serialised and read back, which round-trips
+    // every bit (serde_json's float_roundtrip).
+    let at = (c.cell.alpha_deg, c.cell.v_m_s);
+    if at.0.to_bits() != point.0.to_bits() || at.1.to_bits() != point.1.to_bits() {
+        return Err(CheckpointError::GridPoint {
+            path: path.into(),
+            line,
+            index: c.i,
+            at,
+            point,
+        });
+    }
+    if !is_whole(&c.cell) {
+        return Err(CheckpointError::NullValues {
+            path: path.into(),
+            line,
+            index: c.i,
+            termination: c.cell.termination,
+        });
+    }
+    Ok(())
+}
+
 /// What a checkpoint on disk holds: the finished cells, and where its valid part ends.
 #[derive(Debug, Default)]
 pub struct Checkpoint {
@@ -88,13 +171,14 @@ pub struct Checkpoint {
     pub valid_len: Option<u64>,
 }
 
-/// Reads a checkpoint of `spec`. A torn last line (a kill in mid-write) and blank lines are
-/// skipped; a checkpoint of another spec, or a bad line in the middle, is an error (it would
-/// silently mix two sweeps).
+/// Reads a checkpoint of `spec`, whose grid is `points`. A torn last line (a kill in
+/// mid-write) and blank lines are skipped; a checkpoint of another spec or build, a bad line in
+/// the middle, or a cell that is not the one of its grid point is an error (it would silently
+/// mix two sweeps).
 pub fn read_checkpoint(
     path: &Path,
     spec: &SweepFile,
-    total: usize,
+    points: &[(f64, f64)],
 ) -> Result<Checkpoint, CheckpointError> {
     let bytes = std::fs::read(path).map_err(|source| CheckpointError::Read {
         path: path.into(),
@@ -108,7 +192,15 @@ pub fn read_checkpoint(
     let Some((_, first)) = lines.next() else {
         return Ok(out);
     };
+    let ours = crate::provenance::generator();
     match serde_json::from_str::<Header>(first.trim_end()) {
+        Ok(h) if h.generator != ours || h.format_version != crate::provenance::FORMAT_VERSION => {
+            return Err(CheckpointError::OtherGenerator {
+                path: path.into(),
+                found: format!("{} (format_version {})", h.generator, h.format_version),
+                ours,
+            })
+        }
         Ok(h) if same_cells(&h.spec, spec) => {}
         Ok(_) => return Err(CheckpointError::ForeignSpec { path: path.into() }),
         Err(_) if lines.peek().is_none() => return Ok(out),
@@ -129,17 +221,10 @@ pub fn read_checkpoint(
             continue;
         }
         match serde_json::from_str::<Indexed>(body) {
-            Ok(c) if c.i < total => {
+            Ok(c) => {
+                check_cell(path, n + 1, &c, points)?;
                 out.cells.insert(c.i, c.cell);
                 out.valid_len = Some(offset);
-            }
-            Ok(c) => {
-                return Err(CheckpointError::OutsideGrid {
-                    path: path.into(),
-                    line: n + 1,
-                    index: c.i,
-                    total,
-                })
             }
             // A complete but unreadable last line: torn too (a kill between write and flush).
             Err(_) if lines.peek().is_none() => {}
@@ -194,12 +279,25 @@ impl CheckpointWriter {
     fn create(path: &Path, name: &str, spec: &SweepFile) -> std::io::Result<std::fs::File> {
         let mut f = std::fs::File::create(path)?;
         let h = Header {
+            format_version: crate::provenance::FORMAT_VERSION,
+            generator: crate::provenance::generator(),
             checkpoint_of: name.to_string(),
             spec: spec.clone(),
         };
         let line = serde_json::to_string(&h).expect("header serialises");
         writeln!(f, "{line}")?;
         Ok(f)
+    }
+
+    /// Flushes and syncs the file (at the end of the grid, or when it stops early).
+    pub fn finish(mut self) -> Result<(), CheckpointError> {
+        self.file
+            .flush()
+            .and_then(|_| self.file.get_ref().sync_data())
+            .map_err(|source| CheckpointError::Write {
+                path: self.path.clone(),
+                source,
+            })
     }
 
     pub fn append(&mut self, i: usize, cell: &Cell) -> Result<(), CheckpointError> {
@@ -218,103 +316,4 @@ impl CheckpointWriter {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::termination::Termination;
-
-    fn spec(modes: usize) -> SweepFile {
-        let text = format!(
-            r#"{{"name": "t", "plate": "paper-steel", "u_m_s": 24.0, "modes": {modes},
-            "alpha_deg": {{"from": 6.0, "to": 10.0, "count": 2}},
-            "v_m_s": {{"from": 2.0, "to": 6.0, "count": 2}}}}"#
-        );
-        super::super::spec::parse(&text, "t.json").unwrap().file
-    }
-
-    fn cell(v: f64) -> Cell {
-        Cell {
-            alpha_deg: 6.0,
-            v_m_s: v,
-            termination: Termination::Exit,
-            failure: None,
-            t_end: 0.25,
-            peak_force_kn_per_m: 1.5,
-            min_pressure_kpa: -3.0,
-        }
-    }
-
-    /// A checkpoint of `spec(2)` with cells 0 and 2, and whatever `tail` adds.
-    fn written(tail: &str) -> (tempfile::TempDir, PathBuf) {
-        let dir = tempfile::tempdir().unwrap();
-        let p = checkpoint_path(dir.path(), "t");
-        let mut w = CheckpointWriter::open(&p, "t", &spec(2), None).unwrap();
-        w.append(0, &cell(2.0)).unwrap();
-        w.append(2, &cell(6.0)).unwrap();
-        drop(w);
-        let mut f = std::fs::OpenOptions::new().append(true).open(&p).unwrap();
-        f.write_all(tail.as_bytes()).unwrap();
-        (dir, p)
-    }
-
-    #[test]
-    fn cells_round_trip_and_a_torn_last_line_is_dropped() {
-        let (_d, p) = written("");
-        let full = std::fs::metadata(&p).unwrap().len();
-        let c = read_checkpoint(&p, &spec(2), 4).unwrap();
-        assert_eq!(c.cells.keys().copied().collect::<Vec<_>>(), vec![0, 2]);
-        assert_eq!(c.cells[&2], cell(6.0));
-        assert_eq!(c.valid_len, Some(full));
-        // Torn without a newline, and torn with one (killed between write and flush).
-        for tail in [r#"{"i": 1, "alpha_de"#, "{\"i\": 1, \"alpha_de\n"] {
-            let (_d, p) = written(tail);
-            let c = read_checkpoint(&p, &spec(2), 4).unwrap();
-            assert_eq!(c.cells.len(), 2, "{tail:?}");
-            assert_eq!(c.valid_len, Some(full), "{tail:?}");
-        }
-    }
-
-    #[test]
-    fn a_torn_header_starts_afresh() {
-        let dir = tempfile::tempdir().unwrap();
-        let p = checkpoint_path(dir.path(), "t");
-        std::fs::write(&p, "{\"checkpoint_of\": \"t\", \"sp\n").unwrap();
-        let c = read_checkpoint(&p, &spec(2), 4).unwrap();
-        assert!(c.cells.is_empty() && c.valid_len.is_none());
-    }
-
-    #[test]
-    fn a_checkpoint_of_another_spec_is_refused() {
-        let (_d, p) = written("");
-        let e = read_checkpoint(&p, &spec(7), 4).unwrap_err();
-        assert!(matches!(e, CheckpointError::ForeignSpec { .. }), "{e}");
-        // `refine` and `expect` do not change the cells: still the same sweep.
-        let mut s = spec(2);
-        s.refine = Some(Default::default());
-        assert!(read_checkpoint(&p, &s, 4).is_ok());
-    }
-
-    #[test]
-    fn a_bad_line_in_the_middle_is_an_error() {
-        let (_d, p) = written("not json\n{\"i\": 3}\n");
-        let e = read_checkpoint(&p, &spec(2), 4).unwrap_err();
-        assert!(matches!(e, CheckpointError::BadLine { line: 4, .. }), "{e}");
-    }
-
-    #[test]
-    fn an_index_outside_the_grid_is_an_error() {
-        let (_d, p) = written("");
-        let e = read_checkpoint(&p, &spec(2), 2).unwrap_err();
-        assert!(
-            matches!(
-                e,
-                CheckpointError::OutsideGrid {
-                    line: 3,
-                    index: 2,
-                    total: 2,
-                    ..
-                }
-            ),
-            "{e}"
-        );
-    }
-}
+mod tests;

@@ -1,30 +1,36 @@
 //! The sweep driver: plan -> this shard's cells -> the ones a checkpoint does not hold yet ->
-//! a pure parallel map of solves (each finished cell appended to the checkpoint by a writer
-//! thread; no I/O inside the map) -> cells in grid order -> refinement -> the map document, its
-//! JSON and SVG written as a pair, or a shard file. The checkpoint is removed once the result is
-//! in place.
+//! a pure parallel map of solves (`grid.rs`: each finished cell appended to the checkpoint by a
+//! writer thread; no I/O inside the map) -> cells in grid order -> refinement -> the map
+//! document, its JSON and SVG written as a pair, or a shard file. The checkpoint is removed
+//! once the result is in place.
+//!
+//! Every path the sweep writes is checked before it solves; `DIR/<stem>.lock` is held
+//! throughout and checked before each write (a directory deleted and recreated under a running
+//! sweep stops it instead of letting two sweeps write one place). An existing checkpoint is
+//! refused unless the options say to resume it or to start afresh. [`Options::cancel`] stops
+//! the sweep between cells: [`SweepError::Interrupted`] says how many cells the checkpoint
+//! holds.
 //!
 //! Runs on the current rayon pool (`pool.install(|| execute(..))` to choose the threads) and
-//! reports progress through an [`Observer`]; it prints nothing.
+//! reports progress through an [`Observer`]; it prints nothing and installs no signal handler.
 
-use super::cell::{grid_points, solve_cell, Cell};
-use super::checkpoint::{checkpoint_path, read_checkpoint, Checkpoint, CheckpointError};
+use super::cancel::Cancel;
+use super::cell::{grid_points, Cell};
+use super::checkpoint::{self, checkpoint_path, read_checkpoint, Checkpoint, CheckpointError};
 use super::checkpoint::{CheckpointWriter, Indexed};
-use super::refine::refine;
+use super::grid::{missing, owned, solve_grid};
+use super::refine::refine_observed;
 use super::result::SweepResult;
-use super::shard::{Shard, ShardFile};
+use super::shard::{Merged, Shard, ShardFile};
 use super::spec::{Refine, SweepPlan};
-use crate::io::{self, IoError, LockFile};
+use crate::io::{self, IoError, LockFile, LockProbe};
 use crate::model::Model;
 use crate::plot::PlotError;
-use rayon::prelude::*;
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, Ordering};
 use thiserror::Error;
 
 /// Where and how a sweep runs.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct Options {
     /// Directory of the result, the checkpoint and the lock.
     pub out_dir: PathBuf,
@@ -32,10 +38,15 @@ pub struct Options {
     pub shard: Option<Shard>,
     /// Continue from the checkpoint, solving only the cells it does not hold.
     pub resume: bool,
+    /// Discard an existing checkpoint and start over. With neither this nor `resume`, an
+    /// existing checkpoint is refused ([`SweepError::CheckpointExists`]) and left untouched.
+    pub fresh: bool,
     /// Boundary refinement after the grid (not for a shard: merging refines).
     pub refine: Option<Refine>,
     /// The sweep file, which no output may overwrite.
     pub input: Option<PathBuf>,
+    /// Set to stop the sweep (see [`Cancel`]).
+    pub cancel: Cancel,
 }
 
 /// What a sweep tells its caller while it runs. [`Observer::solved`] is called from the
@@ -49,6 +60,13 @@ pub trait Observer: Sync {
     fn solved(&self) {}
     /// The grid is solved (refinement may follow).
     fn grid_done(&self) {}
+    /// `boundaries` changes of class are about to be bisected.
+    fn refining(&self, _boundaries: usize) {}
+    /// One boundary is refined (called from the worker threads).
+    fn refined(&self) {}
+    /// The lock file could not be locked because the file system has no locks (`why`); the
+    /// sweep goes on without one.
+    fn unlocked(&self, _lock: &Path, _why: &std::io::Error) {}
 }
 
 /// An observer that wants to hear nothing.
@@ -73,6 +91,27 @@ pub enum SweepError {
     },
     #[error(transparent)]
     Plot(#[from] PlotError),
+    /// A checkpoint is there and the options say neither to resume it nor to start afresh.
+    #[error("{}: a checkpoint of an interrupted sweep is there ({cells} cells saved)", path.display())]
+    CheckpointExists { path: PathBuf, cells: usize },
+    /// Cancelled: the checkpoint holds `saved` of this run's `total` cells.
+    #[error("interrupted: {saved} of {total} cells saved in {}", checkpoint.display())]
+    Interrupted {
+        checkpoint: PathBuf,
+        saved: usize,
+        total: usize,
+    },
+    /// Cancelled before the result was written, with no checkpoint (a merge): nothing written.
+    #[error("interrupted before the result was written; nothing written")]
+    Cancelled,
+}
+
+/// What the end of a sweep or a merge needs besides the cells: the stop flag, the lock that
+/// must still hold when the files are written, and the observer.
+pub struct Context<'a> {
+    pub cancel: &'a Cancel,
+    pub lock: LockProbe,
+    pub observer: &'a dyn Observer,
 }
 
 /// A finished sweep: the map written as `<name>.json` and `<name>.svg`, or a shard file.
@@ -104,12 +143,16 @@ pub fn execute(
     let name = &plan.file.name;
     let stem = options.shard.map_or(name.clone(), |s| s.stem(name));
     let targets = prepare_outputs(options, name, &stem)?;
-    let _lock = lock(&options.out_dir, &stem)?;
+    let lock = lock(&options.out_dir, &stem, observer)?;
+    let ckpt = checkpoint_path(&options.out_dir, &stem);
+    if ckpt.exists() && !options.resume && !options.fresh {
+        let cells = checkpoint::saved_cells(&ckpt);
+        return Err(SweepError::CheckpointExists { path: ckpt, cells });
+    }
     let points = grid_points(plan);
     let mine = owned(&points, options.shard);
-    let ckpt = checkpoint_path(&options.out_dir, &stem);
     let prior = if options.resume && ckpt.exists() {
-        read_checkpoint(&ckpt, &plan.file, points.len())?
+        read_checkpoint(&ckpt, &plan.file, &points)?
     } else {
         Checkpoint::default()
     };
@@ -120,11 +163,27 @@ pub fn execute(
         observer.resumed(&ckpt, have.len(), mine.len());
     }
     let writer = CheckpointWriter::open(&ckpt, &stem, &plan.file, prior.valid_len)?;
-    have.extend(solve_with_checkpoint(plan, model, &todo, writer, observer)?);
+    let guard = (&options.cancel, lock.probe());
+    have.extend(solve_grid(plan, model, &todo, writer, guard, observer)?);
     observer.grid_done();
+    let interrupted = |saved| SweepError::Interrupted {
+        checkpoint: ckpt.clone(),
+        saved,
+        total: mine.len(),
+    };
+    if options.cancel.is_cancelled() {
+        return Err(interrupted(have.len()));
+    }
+    let ctx = Context {
+        cancel: &options.cancel,
+        lock: lock.probe(),
+        observer,
+    };
     let finished = match options.shard {
         Some(shard) => {
             let file = ShardFile {
+                format_version: crate::provenance::FORMAT_VERSION,
+                generator: crate::provenance::generator(),
                 name: name.clone(),
                 spec: plan.file.clone(),
                 shard,
@@ -136,6 +195,7 @@ pub fn execute(
                     .collect(),
             };
             let json = serde_json::to_string_pretty(&file).expect("shard serialises");
+            ctx.lock.check()?;
             io::write_all_atomic(&[(targets[0].as_path(), json.as_bytes())])?;
             Finished::Shard {
                 file,
@@ -144,23 +204,25 @@ pub fn execute(
             }
         }
         None => {
+            let saved = have.len();
             let cells = have.into_values().collect();
-            Finished::Map(complete_map(
-                plan,
-                model,
-                cells,
-                options.refine,
-                &options.out_dir,
-            )?)
+            let map = complete_map(plan, model, cells, options.refine, &options.out_dir, &ctx);
+            Finished::Map(map.map_err(|e| match e {
+                SweepError::Cancelled => interrupted(saved),
+                e => e,
+            })?)
         }
     };
-    let _ = std::fs::remove_file(&ckpt);
+    if lock.probe().holds() {
+        let _ = std::fs::remove_file(&ckpt);
+    }
     Ok(finished)
 }
 
-/// Checks before any work that the outputs can be written: the directory (created if need
-/// be), no directory in the way of a result file, and no result over the input file. Returns
-/// the result files.
+/// Checks before any work that every file the sweep writes can be written: the directory
+/// (created if need be), names the file system takes (the checkpoint's and the lock's too), no
+/// directory or special file in the way of a result file, and no result over the input file.
+/// Returns the result files.
 fn prepare_outputs(options: &Options, name: &str, stem: &str) -> Result<Vec<PathBuf>, IoError> {
     let dir = &options.out_dir;
     io::ensure_writable_dir(dir)?;
@@ -171,8 +233,10 @@ fn prepare_outputs(options: &Options, name: &str, stem: &str) -> Result<Vec<Path
             dir.join(format!("{name}.svg")),
         ],
     };
-    if let Some(t) = targets.iter().find(|t| t.is_dir()) {
-        return Err(IoError::IsDir { path: t.clone() });
+    io::check_name_length(&checkpoint_path(dir, stem))?;
+    io::check_name_length(&lock_path(dir, stem))?;
+    for t in &targets {
+        io::ensure_writable_file(t)?;
     }
     if let Some(input) = &options.input {
         let refs: Vec<&Path> = targets.iter().map(|p| p.as_path()).collect();
@@ -181,94 +245,62 @@ fn prepare_outputs(options: &Options, name: &str, stem: &str) -> Result<Vec<Path
     Ok(targets)
 }
 
-/// `DIR/<stem>.lock`, held while a sweep writes that stem's files: a second sweep into the same
-/// place fails at once instead of corrupting the checkpoint.
-fn lock(dir: &Path, stem: &str) -> Result<LockFile, SweepError> {
-    LockFile::acquire(&dir.join(format!("{stem}.lock"))).map_err(|e| match e {
+fn lock_path(dir: &Path, stem: &str) -> PathBuf {
+    dir.join(format!("{stem}.lock"))
+}
+
+/// `DIR/<stem>.lock`, held while a sweep (or a merge) writes that stem's files: a second one
+/// into the same place fails at once instead of corrupting the checkpoint. On a file system
+/// without locks the observer hears of it and the sweep goes on.
+fn lock(dir: &Path, stem: &str, observer: &dyn Observer) -> Result<LockFile, SweepError> {
+    let lock = LockFile::acquire(&lock_path(dir, stem)).map_err(|e| match e {
         IoError::Locked { path } => SweepError::Busy {
             lock: path,
             stem: stem.to_string(),
             dir: dir.to_path_buf(),
         },
         e => e.into(),
-    })
-}
-
-/// The grid points (index, alpha, V) that `shard` computes; all of them without a shard.
-fn owned(points: &[(f64, f64)], shard: Option<Shard>) -> Vec<(usize, f64, f64)> {
-    points
-        .iter()
-        .enumerate()
-        .filter(|(i, _)| shard.is_none_or(|s| s.owns(*i)))
-        .map(|(i, (a, v))| (i, *a, *v))
-        .collect()
-}
-
-/// The points of `mine` that `have` does not hold yet.
-fn missing(mine: &[(usize, f64, f64)], have: &BTreeMap<usize, Cell>) -> Vec<(usize, f64, f64)> {
-    mine.iter()
-        .filter(|(i, _, _)| !have.contains_key(i))
-        .copied()
-        .collect()
-}
-
-/// Solves the grid points `todo` (index, alpha, V) in parallel, appending each finished cell to
-/// the checkpoint from a writer thread (the parallel map itself does no I/O). If the checkpoint
-/// cannot be written (a full disk), the remaining cells are skipped and the error is returned
-/// at once rather than after hours of unrecorded work.
-fn solve_with_checkpoint(
-    plan: &SweepPlan,
-    model: &Model,
-    todo: &[(usize, f64, f64)],
-    mut writer: CheckpointWriter,
-    observer: &dyn Observer,
-) -> Result<Vec<(usize, Cell)>, CheckpointError> {
-    let broken = std::sync::Arc::new(AtomicBool::new(false));
-    let (tx, rx) = std::sync::mpsc::channel::<(usize, Cell)>();
-    let flag = broken.clone();
-    let appender = std::thread::spawn(move || -> Result<(), CheckpointError> {
-        for (i, c) in rx {
-            if let Err(e) = writer.append(i, &c) {
-                flag.store(true, Ordering::Relaxed);
-                return Err(e);
-            }
-        }
-        Ok(())
-    });
-    observer.solving(todo.len());
-    let done: Vec<Option<(usize, Cell)>> = todo
-        .par_iter()
-        .map_with(tx, |tx, (i, a, v)| {
-            if broken.load(Ordering::Relaxed) {
-                return None;
-            }
-            let c = solve_cell(plan, model, *a, *v);
-            let _ = tx.send((*i, c.clone()));
-            observer.solved();
-            Some((*i, c))
-        })
-        .collect();
-    appender
-        .join()
-        .map_err(|_| CheckpointError::WriterPanicked)??;
-    Ok(done.into_iter().flatten().collect())
+    })?;
+    if let Some(why) = lock.unsupported() {
+        observer.unlocked(lock.probe().path(), why);
+    }
+    Ok(lock)
 }
 
 /// Refines (if asked), assembles and writes `<name>.json` and `<name>.svg` into `out_dir`
-/// together. Used by [`execute`] and by a merge of shards.
+/// together, if the lock still holds. Used by [`execute`] and by [`merge_map`]. Cancelled
+/// during the refinement: [`SweepError::Cancelled`], nothing written.
 pub fn complete_map(
     plan: &SweepPlan,
     model: &Model,
     cells: Vec<Cell>,
     refinement: Option<Refine>,
     out_dir: &Path,
+    ctx: &Context,
 ) -> Result<MapWritten, SweepError> {
-    let refined = refinement.map(|r| refine(plan, model, &cells, r.tolerance_m_s));
+    let refined = match refinement {
+        Some(r) => Some(
+            refine_observed(
+                plan,
+                model,
+                &cells,
+                r.tolerance_m_s,
+                ctx.observer,
+                ctx.cancel,
+            )
+            .ok_or(SweepError::Cancelled)?,
+        ),
+        None => None,
+    };
+    if ctx.cancel.is_cancelled() {
+        return Err(SweepError::Cancelled);
+    }
     let result = SweepResult::assemble(plan, cells, refined);
     let json = serde_json::to_string_pretty(&result).expect("result serialises");
     let svg = crate::plot::map::regime_map_svg(&result)?;
     let jp = out_dir.join(format!("{}.json", result.name));
     let sp = out_dir.join(format!("{}.svg", result.name));
+    ctx.lock.check()?;
     io::write_all_atomic(&[
         (jp.as_path(), json.as_bytes()),
         (sp.as_path(), svg.as_bytes()),
@@ -280,112 +312,29 @@ pub fn complete_map(
     })
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::termination::Termination;
-    use std::sync::atomic::AtomicUsize;
-
-    /// A rigid 2 x 2 grid (four solves of about 10 ms).
-    fn plan() -> SweepPlan {
-        super::super::spec::parse(
-            r#"{"name": "d", "plate": "paper-steel", "u_m_s": 24.0, "modes": 2,
-            "alpha_deg": {"from": 6.0, "to": 10.0, "count": 2},
-            "v_m_s": {"from": 2.0, "to": 6.0, "count": 2}}"#,
-            "d.json",
-        )
-        .unwrap()
+/// Writes the map of merged shards into `out_dir` as a single sweep would, holding
+/// `DIR/<name>.lock` meanwhile: a merge never writes over the result of a sweep that is
+/// running there, nor a sweep over a merge.
+pub fn merge_map(
+    merged: Merged,
+    model: &Model,
+    refinement: Option<Refine>,
+    out_dir: &Path,
+    (cancel, observer): (&Cancel, &dyn Observer),
+) -> Result<MapWritten, SweepError> {
+    let name = merged.plan.file.name.clone();
+    io::ensure_writable_dir(out_dir)?;
+    for ext in ["json", "svg"] {
+        io::ensure_writable_file(&out_dir.join(format!("{name}.{ext}")))?;
     }
-
-    fn options(dir: &Path) -> Options {
-        Options {
-            out_dir: dir.to_path_buf(),
-            shard: None,
-            resume: false,
-            refine: None,
-            input: None,
-        }
-    }
-
-    #[derive(Default)]
-    struct Count {
-        resumed: std::sync::Mutex<Option<(usize, usize)>>,
-        solving: AtomicUsize,
-        solved: AtomicUsize,
-    }
-
-    impl Observer for Count {
-        fn resumed(&self, _: &Path, done: usize, mine: usize) {
-            *self.resumed.lock().unwrap() = Some((done, mine));
-        }
-        fn solving(&self, n: usize) {
-            self.solving.store(n, Ordering::Relaxed);
-        }
-        fn solved(&self) {
-            self.solved.fetch_add(1, Ordering::Relaxed);
-        }
-    }
-
-    #[test]
-    fn the_shards_partition_the_grid() {
-        let points: Vec<(f64, f64)> = (0..11).map(|i| (i as f64, 0.0)).collect();
-        for n in 1..5 {
-            let mut seen: Vec<usize> = (1..=n)
-                .flat_map(|k| owned(&points, Some(Shard { k, n })))
-                .map(|(i, _, _)| i)
-                .collect();
-            seen.sort_unstable();
-            assert_eq!(seen, (0..11).collect::<Vec<_>>(), "n = {n}");
-        }
-        // Shard 2 of 3 of a 2 x 2 grid holds cell 1 alone, and its file says so.
-        let dir = tempfile::tempdir().unwrap();
-        let opts = Options {
-            shard: Some(Shard { k: 2, n: 3 }),
-            ..options(dir.path())
-        };
-        let Finished::Shard { file, path, .. } =
-            execute(&plan(), &plan().model(), &opts, &Quiet).unwrap()
-        else {
-            panic!("not a shard")
-        };
-        assert_eq!(file.cells.iter().map(|c| c.i).collect::<Vec<_>>(), vec![1]);
-        assert_eq!(file.total, 4);
-        assert!(path.ends_with("d.shard-2-of-3.json") && path.exists());
-    }
-
-    #[test]
-    fn resume_solves_only_the_cells_the_checkpoint_lacks() {
-        let dir = tempfile::tempdir().unwrap();
-        let plan = plan();
-        // A checkpoint holding cell 1 with values no solve gives.
-        let mark = Cell {
-            alpha_deg: 6.0,
-            v_m_s: 6.0,
-            termination: Termination::TimeLimit,
-            failure: None,
-            t_end: 123.0,
-            peak_force_kn_per_m: 0.0,
-            min_pressure_kpa: 0.0,
-        };
-        let ckpt = checkpoint_path(dir.path(), "d");
-        let mut w = CheckpointWriter::open(&ckpt, "d", &plan.file, None).unwrap();
-        w.append(1, &mark).unwrap();
-        drop(w);
-        let count = Count::default();
-        let opts = Options {
-            resume: true,
-            ..options(dir.path())
-        };
-        let Finished::Map(map) = execute(&plan, &plan.model(), &opts, &count).unwrap() else {
-            panic!("not a map")
-        };
-        assert_eq!(*count.resumed.lock().unwrap(), Some((1, 4)));
-        assert_eq!(count.solving.load(Ordering::Relaxed), 3);
-        assert_eq!(count.solved.load(Ordering::Relaxed), 3);
-        assert_eq!(map.result.cells[1], mark);
-        assert_ne!(map.result.cells[0].termination, Termination::TimeLimit);
-        assert!(map.json.exists() && map.svg.exists());
-        assert!(!ckpt.exists(), "checkpoint left after success");
-        assert!(!dir.path().join("d.lock").exists(), "lock left");
-    }
+    let lock = lock(out_dir, &name, observer)?;
+    let ctx = Context {
+        cancel,
+        lock: lock.probe(),
+        observer,
+    };
+    complete_map(&merged.plan, model, merged.cells, refinement, out_dir, &ctx)
 }
+
+#[cfg(test)]
+mod tests;

@@ -10,12 +10,16 @@
 
 #![deny(clippy::float_cmp)]
 
+pub mod cancel;
 pub mod cell;
 pub mod check;
 pub mod checkpoint;
 pub mod driver;
+mod grid;
 pub mod refine;
 pub mod result;
 pub mod shard;
+pub mod shipped;
 pub mod spec;
 mod validate;
+pub mod verify;

@@ -1,7 +1,9 @@
 //! Boundary refinement: every change of class between neighbouring grid points along V is
 //! bisected down to the tolerance, in parallel over the changes.
 
+use super::cancel::Cancel;
 use super::cell::{solve_cell, Cell};
+use super::driver::{Observer, Quiet};
 use super::result::{Boundary, Refined};
 use super::spec::SweepPlan;
 use crate::model::Model;
@@ -67,13 +69,38 @@ fn brackets(plan: &SweepPlan, cells: &[Cell]) -> Vec<Bracket> {
 /// Refines every change of class between neighbouring grid points along V, in parallel over
 /// the changes (on the current rayon pool). The boundaries come alpha outer, V inner.
 pub fn refine(plan: &SweepPlan, model: &Model, cells: &[Cell], tol: f64) -> Refined {
-    let found: Vec<(Boundary, usize)> = brackets(plan, cells)
+    refine_observed(plan, model, cells, tol, &Quiet, &Cancel::default())
+        .expect("a flag nobody sets never stops the refinement")
+}
+
+/// As [`refine`], telling `observer` how many boundaries there are and when each is found.
+/// Once `cancel` is set, bisections in flight finish, the others are skipped, and the result
+/// is `None`.
+pub fn refine_observed(
+    plan: &SweepPlan,
+    model: &Model,
+    cells: &[Cell],
+    tol: f64,
+    observer: &dyn Observer,
+    cancel: &Cancel,
+) -> Option<Refined> {
+    let todo = brackets(plan, cells);
+    observer.refining(todo.len());
+    let found: Vec<Option<(Boundary, usize)>> = todo
         .par_iter()
-        .map(|(a, lo, hi)| bisect(plan, model, *a, *lo, *hi, tol))
+        .map(|(a, lo, hi)| {
+            if cancel.is_cancelled() {
+                return None;
+            }
+            let found = bisect(plan, model, *a, *lo, *hi, tol);
+            observer.refined();
+            Some(found)
+        })
         .collect();
-    Refined {
+    let found: Vec<(Boundary, usize)> = found.into_iter().collect::<Option<_>>()?;
+    Some(Refined {
         solves: found.iter().map(|(_, n)| n).sum(),
         boundaries: found.into_iter().map(|(b, _)| b).collect(),
         tolerance_m_s: tol,
-    }
+    })
 }

@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
 /// A refined boundary: at alpha, going up in V, `lower` changes to `upper` inside `bracket`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Boundary {
     pub alpha_deg: f64,
     /// Midpoint of the final bracket.
@@ -22,7 +22,7 @@ pub struct Boundary {
 
 /// How many solves the map took, and how many a uniform grid as fine as the refinement
 /// tolerance would have taken.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Solves {
     pub grid: usize,
     pub refine: usize,
@@ -31,8 +31,12 @@ pub struct Solves {
 }
 
 /// The document written to `DIR/<name>.json`: spec, axes, cells in order (alpha outer, V inner).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct SweepResult {
+    /// The layout of this document ([`crate::provenance`]).
+    pub format_version: u32,
+    /// "plate-impact X.Y.Z".
+    pub generator: String,
     pub name: String,
     pub spec: SweepFile,
     pub plate_name: String,
@@ -86,6 +90,8 @@ impl SweepResult {
             None => (None, 0, None),
         };
         SweepResult {
+            format_version: crate::provenance::FORMAT_VERSION,
+            generator: crate::provenance::generator(),
             name: plan.file.name.clone(),
             spec: plan.file.clone(),
             plate_name: plan.plate_name.clone(),

@@ -5,18 +5,44 @@
 use super::cell::{grid_points, Cell};
 use super::checkpoint::Indexed;
 use super::spec::{self, Refine, SpecError, SweepFile, SweepPlan};
-use crate::error::InputError;
+use crate::error::{show, InputError};
 use crate::io::IoError;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use thiserror::Error;
 
-/// Which share of the grid a run computes: shard k of n (1-based).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+/// Which share of the grid a run computes: shard k of n (1-based). Read back from a shard
+/// file it is checked like the command line's `K/N` (an edited `"n": 0` once divided by zero).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
+#[serde(try_from = "RawShard")]
 pub struct Shard {
+    #[schemars(range(min = 1))]
     pub k: usize,
+    #[schemars(range(min = 1, max = 100000))]
     pub n: usize,
+}
+
+#[derive(Deserialize, schemars::JsonSchema)]
+struct RawShard {
+    #[schemars(range(min = 1))]
+    k: usize,
+    #[schemars(range(min = 1, max = 100000))]
+    n: usize,
+}
+
+impl TryFrom<RawShard> for Shard {
+    type Error = String;
+
+    fn try_from(r: RawShard) -> Result<Shard, String> {
+        if r.k == 0 || r.k > r.n || r.n > SHARDS_MAX {
+            return Err(format!(
+                "shard {}/{}: must be K/N with integers 1 <= K <= N <= {SHARDS_MAX}",
+                r.k, r.n
+            ));
+        }
+        Ok(Shard { k: r.k, n: r.n })
+    }
 }
 
 /// Largest number of shards of one sweep.
@@ -56,8 +82,12 @@ impl Shard {
 }
 
 /// A shard's result file.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct ShardFile {
+    /// The layout of this document ([`crate::provenance`]).
+    pub format_version: u32,
+    /// "plate-impact X.Y.Z"; shards of different builds are not merged.
+    pub generator: String,
     pub name: String,
     pub spec: SweepFile,
     pub shard: Shard,
@@ -130,7 +160,7 @@ pub enum MergeError {
         cells: usize,
         points: usize,
     },
-    #[error("{name}: cell {i} is at (alpha, V) = ({}, {}) but the spec's grid point is ({}, {})", at.0, at.1, point.0, point.1)]
+    #[error("{name}: cell {i} is at (alpha, V) = ({}, {}) but the spec's grid point is ({}, {})", show(at.0), show(at.1), show(point.0), show(point.1))]
     GridPoint {
         name: String,
         i: usize,
@@ -140,6 +170,31 @@ pub enum MergeError {
     /// The shards were run with different refinement settings.
     #[error("{name}: its refinement setting differs from {first}'s")]
     RefineDiffers { name: String, first: String },
+    /// A shard written by another build or layout: its cells may differ.
+    #[error("{name}: written by {found}, not by this {ours}; rerun that shard")]
+    OtherGenerator {
+        name: String,
+        found: String,
+        ours: String,
+    },
+    #[error("{name}: field `total` = {total}, but the spec's grid has {points} cells")]
+    Total {
+        name: String,
+        total: usize,
+        points: usize,
+    },
+    #[error("{name}: field `name` = {found:?}, but its spec is of sweep {spec:?}")]
+    NameDiffers {
+        name: String,
+        found: String,
+        spec: String,
+    },
+    #[error("{name}: cell {i} ends `{termination}` but has null values")]
+    NullValues {
+        name: String,
+        i: usize,
+        termination: crate::termination::Termination,
+    },
 }
 
 /// Reads a shard file; a whole sweep result given by mistake is named as such.
@@ -167,13 +222,24 @@ pub struct Merged {
     pub refine: Option<Refine>,
 }
 
-/// Merges shards, each labelled by a name for messages: one spec, one split, every shard once,
-/// every cell of the spec's grid once and at its grid point, one refinement setting.
+/// Merges shards, each labelled by a name for messages: one build, one spec (valid as a sweep
+/// file), one split, every shard once, every cell of the spec's grid once, at its grid point
+/// and whole, one refinement setting. The header of each shard is checked before anything is
+/// allocated from it.
 pub fn merge(shards: &[(String, ShardFile)]) -> Result<Merged, MergeError> {
-    let (spec_file, cells) = merge_cells(shards)?;
-    let first = &shards[0].0;
-    let text = serde_json::to_string(&spec_file).expect("spec serialises");
+    check_shards(shards)?;
+    let (first, file) = &shards[0];
+    let text = serde_json::to_string(&file.spec).expect("spec serialises");
     let plan = spec::parse(&text, first)?;
+    let points = grid_points(&plan).len();
+    if file.total != points {
+        return Err(MergeError::Total {
+            name: first.clone(),
+            total: file.total,
+            points,
+        });
+    }
+    let cells = merge_cells(shards)?;
     check_grid(&plan, &cells, first)?;
     let refine = shards[0].1.refine;
     if let Some((name, _)) = shards.iter().find(|(_, s)| s.refine != refine) {
@@ -217,12 +283,27 @@ fn check_grid(plan: &SweepPlan, cells: &[Cell], name: &str) -> Result<(), MergeE
     }
 }
 
-/// Checks that shards come from one spec and one split and name each shard once.
+/// Checks that shards come from this build, one spec and one split and name each shard once.
 fn check_shards(shards: &[(String, ShardFile)]) -> Result<(), MergeError> {
     let (first_name, first) = shards.first().ok_or(MergeError::NoShards)?;
     let n = first.shard.n;
     let mut by_k: BTreeMap<usize, &str> = BTreeMap::new();
+    let ours = crate::provenance::generator();
     for (name, s) in shards {
+        if s.generator != ours || s.format_version != crate::provenance::FORMAT_VERSION {
+            return Err(MergeError::OtherGenerator {
+                name: name.clone(),
+                found: format!("{} (format_version {})", s.generator, s.format_version),
+                ours,
+            });
+        }
+        if s.name != s.spec.name {
+            return Err(MergeError::NameDiffers {
+                name: name.clone(),
+                found: s.name.clone(),
+                spec: s.spec.name.clone(),
+            });
+        }
         if s.name != first.name {
             return Err(MergeError::ForeignName {
                 name: name.clone(),
@@ -261,9 +342,9 @@ fn check_shards(shards: &[(String, ShardFile)]) -> Result<(), MergeError> {
     Ok(())
 }
 
-/// Checks the shards and returns their spec and the cells in grid order, each exactly once.
-fn merge_cells(shards: &[(String, ShardFile)]) -> Result<(SweepFile, Vec<Cell>), MergeError> {
-    check_shards(shards)?;
+/// The cells of checked shards (whose `total` is their spec's grid size) in grid order, each
+/// exactly once and whole.
+fn merge_cells(shards: &[(String, ShardFile)]) -> Result<Vec<Cell>, MergeError> {
     let first = &shards[0].1;
     let mut cells: Vec<Option<Cell>> = vec![None; first.total];
     for (name, s) in shards {
@@ -273,6 +354,13 @@ fn merge_cells(shards: &[(String, ShardFile)]) -> Result<(SweepFile, Vec<Cell>),
                     name: name.clone(),
                     i: c.i,
                     shard: s.shard,
+                });
+            }
+            if !super::checkpoint::is_whole(&c.cell) {
+                return Err(MergeError::NullValues {
+                    name: name.clone(),
+                    i: c.i,
+                    termination: c.cell.termination,
                 });
             }
             if cells[c.i].replace(c.cell.clone()).is_some() {
@@ -290,5 +378,5 @@ fn merge_cells(shards: &[(String, ShardFile)]) -> Result<(SweepFile, Vec<Cell>),
             first: *first,
         });
     }
-    Ok((first.spec.clone(), cells.into_iter().flatten().collect()))
+    Ok(cells.into_iter().flatten().collect())
 }

@@ -17,7 +17,7 @@ use thiserror::Error;
 pub const MAX_CELLS: usize = 1_000_000;
 
 /// An evenly spaced axis: `count` points from `from` to `to` inclusive.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Axis {
     pub from: f64,
@@ -44,7 +44,7 @@ impl Axis {
 }
 
 /// Boundary refinement settings.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct Refine {
     /// Bisection stops when the bracket in V is at most this wide, m/s.
@@ -75,7 +75,7 @@ impl Refine {
 /// The `plate` of a sweep file: a preset's name or the four numbers. Deserialised by hand so
 /// that the object form keeps serde's checks (unknown, missing or duplicate fields, with their
 /// path) instead of an untagged enum's "did not match any variant".
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 #[serde(untagged)]
 pub enum PlateSpec {
     Preset(String),
@@ -105,7 +105,7 @@ impl<'de> Deserialize<'de> for PlateSpec {
 }
 
 /// One `expect` entry as written.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ExpectEntry {
     pub alpha_deg: f64,
@@ -120,7 +120,7 @@ pub struct ExpectEntry {
 }
 
 /// The sweep file as written.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SweepFile {
     pub name: String,

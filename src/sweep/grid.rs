@@ -1,0 +1,87 @@
+//! The grid part of a sweep: which points a shard owns, which of them a checkpoint lacks, and
+//! the parallel map that solves them, a writer thread appending each finished cell to the
+//! checkpoint (the map itself does no I/O). The map stops early, finishing the cells in flight,
+//! when the sweep is cancelled, when the checkpoint cannot be written, or when the lock file is
+//! found deleted or replaced (another sweep may own the directory then).
+
+use super::cancel::Cancel;
+use super::cell::{solve_cell, Cell};
+use super::checkpoint::CheckpointWriter;
+use super::driver::{Observer, SweepError};
+use super::shard::Shard;
+use super::spec::SweepPlan;
+use crate::io::LockProbe;
+use crate::model::Model;
+use rayon::prelude::*;
+use std::collections::BTreeMap;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+
+/// The grid points (index, alpha, V) that `shard` computes; all of them without a shard.
+pub(super) fn owned(points: &[(f64, f64)], shard: Option<Shard>) -> Vec<(usize, f64, f64)> {
+    points
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| shard.is_none_or(|s| s.owns(*i)))
+        .map(|(i, (a, v))| (i, *a, *v))
+        .collect()
+}
+
+/// The points of `mine` that `have` does not hold yet.
+pub(super) fn missing(
+    mine: &[(usize, f64, f64)],
+    have: &BTreeMap<usize, Cell>,
+) -> Vec<(usize, f64, f64)> {
+    mine.iter()
+        .filter(|(i, _, _)| !have.contains_key(i))
+        .copied()
+        .collect()
+}
+
+/// Solves the grid points `todo` (index, alpha, V) in parallel, appending each finished cell to
+/// the checkpoint from a writer thread. If the checkpoint cannot be written (a full disk) or the
+/// lock is lost, the remaining cells are skipped and the error is returned at once rather than
+/// after hours of unrecorded work. Once `cancel` is set the remaining cells are skipped too;
+/// the cells solved so far are returned (and are in the checkpoint, flushed and synced).
+pub(super) fn solve_grid(
+    plan: &SweepPlan,
+    model: &Model,
+    todo: &[(usize, f64, f64)],
+    mut writer: CheckpointWriter,
+    (cancel, lock): (&Cancel, LockProbe),
+    observer: &dyn Observer,
+) -> Result<Vec<(usize, Cell)>, SweepError> {
+    let broken = Arc::new(AtomicBool::new(false));
+    let (tx, rx) = std::sync::mpsc::channel::<(usize, Cell)>();
+    let flag = broken.clone();
+    let appender = std::thread::spawn(move || -> Result<(), SweepError> {
+        let mut append = |i, c: &Cell| -> Result<(), SweepError> {
+            lock.check()?;
+            Ok(writer.append(i, c)?)
+        };
+        for (i, c) in rx {
+            if let Err(e) = append(i, &c) {
+                flag.store(true, Ordering::Relaxed);
+                return Err(e);
+            }
+        }
+        Ok(writer.finish()?)
+    });
+    observer.solving(todo.len());
+    let done: Vec<Option<(usize, Cell)>> = todo
+        .par_iter()
+        .map_with(tx, |tx, (i, a, v)| {
+            if broken.load(Ordering::Relaxed) || cancel.is_cancelled() {
+                return None;
+            }
+            let c = solve_cell(plan, model, *a, *v);
+            let _ = tx.send((*i, c.clone()));
+            observer.solved();
+            Some((*i, c))
+        })
+        .collect();
+    appender
+        .join()
+        .map_err(|_| super::checkpoint::CheckpointError::WriterPanicked)??;
+    Ok(done.into_iter().flatten().collect())
+}
