@@ -391,7 +391,7 @@ fn outputs_are_named_after_the_whole_name_and_written_as_a_pair() {
     let leftovers: Vec<_> = std::fs::read_dir(&out2)
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .filter(|n| n.contains(".tmp-") || n.contains(".write-probe-"))
+        .filter(|n| n.starts_with(".plate-impact-") || n.ends_with(".tmp"))
         .collect();
     assert!(leftovers.is_empty(), "{leftovers:?}");
 }

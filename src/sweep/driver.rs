@@ -194,14 +194,7 @@ pub fn execute(
                     .map(|(i, cell)| Indexed { i, cell })
                     .collect(),
             };
-            let json = serde_json::to_string_pretty(&file).expect("shard serialises");
-            ctx.lock.check()?;
-            io::write_all_atomic(&[(targets[0].as_path(), json.as_bytes())])?;
-            Finished::Shard {
-                file,
-                path: targets[0].clone(),
-                stem,
-            }
+            write_shard(file, &targets[0], stem, &ctx.lock)?
         }
         None => {
             let saved = have.len();
@@ -217,6 +210,23 @@ pub fn execute(
         let _ = std::fs::remove_file(&ckpt);
     }
     Ok(finished)
+}
+
+/// Writes a shard file, if the lock still holds.
+fn write_shard(
+    file: ShardFile,
+    path: &Path,
+    stem: String,
+    lock: &LockProbe,
+) -> Result<Finished, SweepError> {
+    let json = serde_json::to_string_pretty(&file).expect("shard serialises");
+    lock.check()?;
+    io::write_all_atomic(&[(path, json.as_bytes())])?;
+    Ok(Finished::Shard {
+        file,
+        path: path.to_path_buf(),
+        stem,
+    })
 }
 
 /// Checks before any work that every file the sweep writes can be written: the directory

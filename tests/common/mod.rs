@@ -20,9 +20,63 @@ pub fn stdout(out: &Output) -> String {
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
 
-/// Runs `args` with `--out-dir dir`, asserts exit status 0 and returns standard output.
+/// Runs `args` with `--out-dir dir`, asserts exit status 0, validates every JSON output in
+/// `dir` against the committed schemas, and returns standard output.
 pub fn run_ok(args: &[&str], dir: &Path) -> String {
     let out = bin().args(args).arg("--out-dir").arg(dir).output().unwrap();
     assert_eq!(out.status.code(), Some(0), "{args:?}: {}", stderr(&out));
+    validate_outputs_in(dir);
     stdout(&out)
+}
+
+/// The committed schema (`docs/schema/<file>`) a JSON output of this program must satisfy,
+/// chosen by its shape; `None` for JSON that is not an output (a sweep file in the same place).
+fn schema_file_for(v: &serde_json::Value) -> Option<&'static str> {
+    if v.get("shard").is_some() {
+        Some("shard.schema.json")
+    } else if v.get("cells").is_some() && v.get("counts").is_some() {
+        Some("sweep-result.schema.json")
+    } else if v.get("c_dot_initial").is_some() {
+        Some("run.schema.json")
+    } else {
+        None
+    }
+}
+
+/// Validates one JSON output against the committed schema of its kind (panics naming the
+/// file and the first violations); returns the schema's file name.
+pub fn validate_output(path: &Path) -> Option<&'static str> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let file = schema_file_for(&v)?;
+    let schema_path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("docs/schema")
+        .join(file);
+    let schema: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&schema_path).unwrap()).unwrap();
+    let validator = jsonschema::validator_for(&schema).expect("the schema is valid");
+    let errors: Vec<String> = validator
+        .iter_errors(&v)
+        .take(5)
+        .map(|e| format!("{} at {}", e, e.instance_path))
+        .collect();
+    assert!(
+        errors.is_empty(),
+        "{} does not validate against {file}: {errors:#?}",
+        path.display()
+    );
+    Some(file)
+}
+
+/// Validates every JSON output in `dir` (not below it) against its schema.
+pub fn validate_outputs_in(dir: &Path) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for e in entries {
+        let p = e.unwrap().path();
+        if p.extension().is_some_and(|x| x == "json") && p.is_file() {
+            validate_output(&p);
+        }
+    }
 }

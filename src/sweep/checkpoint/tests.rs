@@ -16,6 +16,9 @@ fn spec(modes: usize) -> SweepFile {
 /// The grid of `spec`: alpha outer, V inner.
 const POINTS: [(f64, f64); 4] = [(6.0, 2.0), (6.0, 6.0), (10.0, 2.0), (10.0, 6.0)];
 
+/// Last lines torn without a newline, and with one (killed between write and flush).
+const TORN: [&str; 2] = [r#"{"i": 1, "alpha_de"#, "{\"i\": 1, \"alpha_de\n"];
+
 /// A made-up cell at grid point `i`.
 fn cell(i: usize) -> Cell {
     Cell {
@@ -58,7 +61,7 @@ fn cells_round_trip_and_a_torn_last_line_is_dropped() {
     assert_eq!(c.valid_len, Some(full));
     assert_eq!(saved_cells(&p), 2);
     // Torn without a newline, and torn with one (killed between write and flush).
-    for tail in [r#"{"i": 1, "alpha_de"#, "{\"i\": 1, \"alpha_de\n"] {
+    for tail in TORN {
         let (_d, p) = written(tail);
         let c = read_checkpoint(&p, &spec(2), &POINTS).unwrap();
         assert_eq!(c.cells.len(), 2, "{tail:?}");

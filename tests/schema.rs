@@ -1,0 +1,98 @@
+//! The data contract (issue 11): the JSON Schemas committed in `docs/schema/` are the ones the
+//! Rust types generate (rewrite them with `PLATE_IMPACT_BLESS=1 cargo test --test schema`), and
+//! every kind of output validates against them: run JSON (rigid, elastic, with snapshots), sweep
+//! results with and without refinement and with failed cells, shard files, a merged map. The
+//! other tests validate what they write through `common::run_ok`.
+
+mod common;
+use common::{bin, run_ok, validate_output};
+use std::path::Path;
+
+#[test]
+fn committed_schemas_are_the_generated_ones() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/schema");
+    let bless = std::env::var_os("PLATE_IMPACT_BLESS").is_some();
+    let mut stale = Vec::new();
+    for f in plate_impact::schema::FILES {
+        let text = serde_json::to_string_pretty(&(f.schema)()).unwrap() + "\n";
+        let path = dir.join(f.file);
+        if bless {
+            std::fs::create_dir_all(&dir).unwrap();
+            std::fs::write(&path, &text).unwrap();
+        } else if std::fs::read_to_string(&path).ok().as_deref() != Some(text.as_str()) {
+            stale.push(f.file);
+        }
+    }
+    assert!(
+        stale.is_empty(),
+        "docs/schema/{stale:?} are stale: PLATE_IMPACT_BLESS=1 cargo test --test schema rewrites them"
+    );
+}
+
+fn run_json(args: &[&str], path: &Path) {
+    let out = bin()
+        .arg("run")
+        .args(args)
+        .arg("--json")
+        .arg(path)
+        .output()
+        .unwrap();
+    assert!(out.status.code().is_some_and(|c| c <= 1), "{args:?}");
+    assert_eq!(validate_output(path), Some("run.schema.json"));
+}
+
+#[test]
+fn every_kind_of_output_validates() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    run_json(&["--modes", "2"], &d.join("rigid.json"));
+    run_json(&["--snapshots", "0.3,0.45"], &d.join("elastic.json"));
+    // A run that does not reach a regime by t_max.
+    run_json(&["--modes", "2", "--t-max", "0.01"], &d.join("short.json"));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(d.join("rigid.json")).unwrap()).unwrap();
+    assert_eq!(v["format_version"], 1);
+    assert_eq!(
+        v["generator"],
+        format!("plate-impact {}", env!("CARGO_PKG_VERSION"))
+    );
+    // A sweep with refinement and failed cells (a step bound of 500 stops the longer runs).
+    let file = d.join("s.json");
+    std::fs::write(
+        &file,
+        r#"{"name": "s", "plate": "paper-steel", "u_m_s": 24.0, "modes": 2,
+        "alpha_deg": {"from": 4.0, "to": 12.0, "count": 3},
+        "v_m_s": {"from": 1.0, "to": 9.0, "count": 3},
+        "numerics": {"max_steps": 500}, "refine": {"tolerance_m_s": 0.5}}"#,
+    )
+    .unwrap();
+    let f = file.display().to_string();
+    let out = d.join("out");
+    run_ok(&["sweep", &f], &out);
+    assert_eq!(
+        validate_output(&out.join("s.json")),
+        Some("sweep-result.schema.json")
+    );
+    let text = std::fs::read_to_string(out.join("s.json")).unwrap();
+    assert!(text.contains("\"failed\"") && text.contains("\"boundaries\""));
+    let shards = d.join("shards");
+    for k in ["1/2", "2/2"] {
+        run_ok(&["sweep", &f, "--shard", k], &shards);
+    }
+    assert_eq!(
+        validate_output(&shards.join("s.shard-1-of-2.json")),
+        Some("shard.schema.json")
+    );
+    let merged = d.join("merged");
+    let sp = |k| {
+        shards
+            .join(format!("s.shard-{k}-of-2.json"))
+            .display()
+            .to_string()
+    };
+    run_ok(&["merge", &sp(1), &sp(2)], &merged);
+    assert_eq!(
+        validate_output(&merged.join("s.json")),
+        Some("sweep-result.schema.json")
+    );
+}
