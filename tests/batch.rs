@@ -302,39 +302,37 @@ fn shard_auto_reads_slurm_and_named_variables_and_says_when_they_are_absent() {
         }
         c.envs(vars.iter().copied()).output().unwrap()
     };
-    let r = sweep("auto", &[]);
-    assert_eq!(r.status.code(), Some(2));
-    assert!(
-        stderr(&r).contains("SLURM_ARRAY_TASK_ID is not set"),
-        "{}",
-        stderr(&r)
-    );
-    let r = sweep(
-        "auto",
-        &[
-            ("SLURM_ARRAY_TASK_ID", "2"),
-            ("SLURM_ARRAY_TASK_COUNT", "3"),
-        ],
-    );
-    assert_eq!(r.status.code(), Some(0), "{}", stderr(&r));
-    assert!(out.join("a.shard-2-of-3.json").exists());
-    // HTCondor: $(Process) counts from 0.
-    let r = sweep("auto0:PROC/NPROC", &[("PROC", "0"), ("NPROC", "3")]);
-    assert_eq!(r.status.code(), Some(0), "{}", stderr(&r));
-    assert!(out.join("a.shard-1-of-3.json").exists());
-    let r = sweep("auto:K/N", &[("K", "3")]);
-    assert_eq!(r.status.code(), Some(2));
-    assert!(
-        stderr(&r).contains("environment variable N is not set"),
-        "{}",
-        stderr(&r)
-    );
-    let r = sweep(
-        "auto",
-        &[
-            ("SLURM_ARRAY_TASK_ID", "4"),
-            ("SLURM_ARRAY_TASK_COUNT", "3"),
-        ],
-    );
-    assert_eq!(r.status.code(), Some(2), "{}", stderr(&r));
+    // (--shard, environment, exit status, text in stderr or the shard file written)
+    let slurm = |id| vec![("SLURM_ARRAY_TASK_ID", id), ("SLURM_ARRAY_TASK_COUNT", "3")];
+    let table: Vec<(&str, Vec<(&str, &str)>, i32, &str)> = vec![
+        ("auto", vec![], 2, "SLURM_ARRAY_TASK_ID is not set"),
+        ("auto", slurm("2"), 0, "a.shard-2-of-3.json"),
+        ("auto", slurm("4"), 2, "is not one of 3 tasks"),
+        // HTCondor: $(Process) counts from 0.
+        (
+            "auto0:PROC/NPROC",
+            vec![("PROC", "0"), ("NPROC", "3")],
+            0,
+            "a.shard-1-of-3.json",
+        ),
+        (
+            "auto:K/N",
+            vec![("K", "3")],
+            2,
+            "environment variable N is not set",
+        ),
+    ];
+    for (shard, vars, code, needle) in table {
+        let r = sweep(shard, &vars);
+        assert_eq!(
+            r.status.code(),
+            Some(code),
+            "{shard} {vars:?}: {}",
+            stderr(&r)
+        );
+        match code {
+            0 => assert!(out.join(needle).exists(), "{shard} {vars:?}: no {needle}"),
+            _ => assert!(stderr(&r).contains(needle), "{shard}: {}", stderr(&r)),
+        }
+    }
 }
