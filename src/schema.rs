@@ -55,9 +55,26 @@ fn schema_of<T: JsonSchema>(title: &str) -> serde_json::Value {
     v
 }
 
-/// `run --json`.
+/// `run --json`. Every number may be `null`: serde_json writes a value that is not finite as
+/// `null`, and a failed run has such values (its energy terms, its pressure minimum).
 pub fn run() -> serde_json::Value {
-    schema_of::<RunReport>("plate-impact run result")
+    let mut v = schema_of::<RunReport>("plate-impact run result");
+    nullable_numbers(&mut v);
+    v
+}
+
+/// Turns every `"type": "number"` below `v` into `["number", "null"]`.
+fn nullable_numbers(v: &mut serde_json::Value) {
+    match v {
+        serde_json::Value::Object(o) => {
+            if o.get("type").and_then(|t| t.as_str()) == Some("number") {
+                o.insert("type".into(), serde_json::json!(["number", "null"]));
+            }
+            o.values_mut().for_each(nullable_numbers);
+        }
+        serde_json::Value::Array(a) => a.iter_mut().for_each(nullable_numbers),
+        _ => {}
+    }
 }
 
 /// `DIR/<name>.json` of `sweep` and `merge`.

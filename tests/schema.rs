@@ -47,8 +47,12 @@ fn every_kind_of_output_validates() {
     let d = dir.path();
     run_json(&["--modes", "2"], &d.join("rigid.json"));
     run_json(&["--snapshots", "0.3,0.45"], &d.join("elastic.json"));
-    // A run that does not reach a regime by t_max.
+    // A run that does not reach a regime by t_max, and a failed run (exit 1), whose energy
+    // terms and pressure minimum are not finite: null in the JSON.
     run_json(&["--modes", "2", "--t-max", "0.01"], &d.join("short.json"));
+    run_json(&["--alpha-deg", "0.001"], &d.join("failed.json"));
+    let failed = std::fs::read_to_string(d.join("failed.json")).unwrap();
+    assert!(failed.contains("\"termination\": \"failed\"") && failed.contains("null"));
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(d.join("rigid.json")).unwrap()).unwrap();
     assert_eq!(v["format_version"], 1);
