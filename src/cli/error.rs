@@ -81,11 +81,11 @@ impl From<SweepError> for CliError {
 impl From<CheckpointError> for CliError {
     fn from(e: CheckpointError) -> Self {
         match e {
-            CheckpointError::ForeignSpec { .. } | CheckpointError::OtherGenerator { .. } => {
-                CliError::Input(format!(
-                    "{e}; rerun with --fresh to discard it, or use another --out-dir"
-                ))
-            }
+            CheckpointError::ForeignSpec { .. }
+            | CheckpointError::OtherGenerator { .. }
+            | CheckpointError::Header { .. } => CliError::Input(format!(
+                "{e}; rerun with --fresh to discard it, or use another --out-dir"
+            )),
             CheckpointError::Write { .. } | CheckpointError::WriterPanicked => {
                 CliError::Io(e.to_string())
             }

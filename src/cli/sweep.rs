@@ -74,6 +74,7 @@ pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
     let model = plan.model();
     let progress = Progress::new(&plan.file.name, args.quiet);
     let finished = pool.install(|| driver::execute(&plan, &model, &options, &progress));
+    progress.end();
     let threads = pool.current_num_threads();
     match finished {
         Ok(Finished::Map(map)) => map_summary(&map, started, threads),
@@ -154,6 +155,7 @@ pub fn merge(args: &MergeArgs) -> Result<i32, CliError> {
     let progress = Progress::new(&merged.plan.file.name, args.quiet);
     let observed = (&signals.cancel, &progress as &dyn driver::Observer);
     let map = pool.install(|| driver::merge_map(merged, &model, refine, &args.out_dir, observed));
+    progress.end();
     match map {
         Ok(map) => map_summary(&map, started, pool.current_num_threads()),
         Err(e) => {

@@ -5,7 +5,7 @@
 use super::spec::{
     Axis, Expect, ExpectEntry, PlateSpec, SpecError, SweepFile, SweepPlan, MAX_CELLS,
 };
-use crate::error::{check_count, check_open_closed, InputError};
+use crate::error::{check_count, check_open_closed, show, InputError};
 use crate::params::{Case, Environment, Plate, ALPHA_MAX_DEG};
 use crate::termination::Termination;
 
@@ -98,7 +98,7 @@ fn check_axis(name: &str, ax: &Axis, hi: f64) -> Result<(), InputError> {
         return Err(InputError::new(
             format!("{name}.from"),
             ax.from,
-            format!("must be <= {name}.to = {}", ax.to),
+            format!("must be <= {name}.to = {}", show(ax.to)),
         ));
     }
     // Both ends are finite and positive here, so equal bits are equal values: the ends as
@@ -108,14 +108,14 @@ fn check_axis(name: &str, ax: &Axis, hi: f64) -> Result<(), InputError> {
         return Err(InputError::new(
             format!("{name}.to"),
             ax.to,
-            format!("must be > {name}.from = {} when count > 1", ax.from),
+            format!("must be > {name}.from = {} when count > 1", show(ax.from)),
         ));
     }
     if ax.count == 1 && !same {
         return Err(InputError::new(
             format!("{name}.to"),
             ax.to,
-            format!("must equal {name}.from = {} when count is 1", ax.from),
+            format!("must equal {name}.from = {} when count is 1", show(ax.from)),
         ));
     }
     Ok(())
