@@ -360,6 +360,16 @@ fn huge_values_print_as_written_and_long_names_fail_before_solving() {
         "{}",
         stderr(&r)
     );
+    std::fs::write(&f, text.replace("\"to\": 12.0", "\"to\": 1e-300")).unwrap();
+    let r = bin()
+        .arg("sweep")
+        .arg(&f)
+        .arg("--out-dir")
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    let err = stderr(&r);
+    assert!(err.contains("must be <= alpha_deg.to = 1e-300\n"), "{err}");
     // 245 characters: DIR/<name>.partial.jsonl would be 259 bytes long.
     let name = "n".repeat(245);
     std::fs::write(
