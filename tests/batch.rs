@@ -304,7 +304,8 @@ fn shard_auto_reads_slurm_and_named_variables_and_says_when_they_are_absent() {
     };
     // (--shard, environment, exit status, text in stderr or the shard file written)
     let slurm = |id| vec![("SLURM_ARRAY_TASK_ID", id), ("SLURM_ARRAY_TASK_COUNT", "3")];
-    let table: Vec<(&str, Vec<(&str, &str)>, i32, &str)> = vec![
+    type Row<'a> = (&'a str, Vec<(&'a str, &'a str)>, i32, &'a str);
+    let table: Vec<Row> = vec![
         ("auto", vec![], 2, "SLURM_ARRAY_TASK_ID is not set"),
         ("auto", slurm("2"), 0, "a.shard-2-of-3.json"),
         ("auto", slurm("4"), 2, "is not one of 3 tasks"),

@@ -65,6 +65,7 @@ fn run_writes_json_with_the_documented_fields() {
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(0));
+    common::validate_output(&json);
     let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
     assert_eq!(v["termination"], "fully_wetted");
     for k in [

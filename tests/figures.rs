@@ -146,6 +146,7 @@ fn paper_case_figures_and_json() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
+    common::validate_output(&json);
 
     // Four figures, valid XML, each with its axis titles, a legend and a title.
     let svgs: Vec<_> = std::fs::read_dir(dir.path())
@@ -257,6 +258,7 @@ fn rigid_run_figures_and_dropped_snapshots() {
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(stdout.contains("t = 0 dropped"), "{stdout}");
     assert!(stdout.contains("t = 9 dropped"), "{stdout}");
+    common::validate_output(&json);
     let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
     assert_eq!(v["snapshots"].as_array().unwrap().len(), 1);
     for name in plate_impact::plot::FIGURE_FILES {
@@ -279,6 +281,7 @@ fn json_without_snapshots_flag_has_peak_and_end() {
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(0));
+    common::validate_output(&json);
     let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
     let snaps = v["snapshots"].as_array().unwrap();
     assert_eq!(snaps.len(), 2);
