@@ -85,6 +85,18 @@ fn a_shipped_name_runs_from_any_directory_and_a_file_of_that_name_wins() {
         err.contains("fig9: no such file, and no shipped sweep") && err.contains("fig2a-elastic"),
         "{err}"
     );
+    // In the source tree, a shipped sweep's result never overwrites its source file.
+    let r = bin()
+        .args(["sweep", "ci-small", "--out-dir", "sweeps"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(2), "{}", stderr(&r));
+    assert!(
+        stderr(&r).contains("would overwrite the input"),
+        "{}",
+        stderr(&r)
+    );
     // check takes shipped names too.
     let r = bin().args(["check", "nope"]).output().unwrap();
     assert_eq!(r.status.code(), Some(2));

@@ -16,14 +16,18 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// The sweep `arg` names: the file at that path if there is one, else the shipped sweep of that
-/// name. Returns the plan and the input file (none for a shipped sweep).
+/// name. Returns the plan and the file no output may overwrite (for a shipped sweep, its source
+/// `sweeps/<name>.json`, in case this is the source tree).
 pub fn load_sweep(arg: &Path) -> Result<(SweepPlan, Option<PathBuf>), CliError> {
     if std::fs::symlink_metadata(arg).is_ok() {
         return Ok((spec::load(arg)?, Some(arg.to_path_buf())));
     }
     let name = arg.to_string_lossy();
     match shipped::find(&name) {
-        Some(s) => Ok((spec::parse(s.text, &format!("{} (shipped)", s.name))?, None)),
+        Some(s) => {
+            let plan = spec::parse(s.text, &format!("{} (shipped)", s.name))?;
+            Ok((plan, Some(PathBuf::from(s.source))))
+        }
         None => Err(CliError::Input(format!(
             "{name}: no such file, and no shipped sweep of that name (`plate-impact sweeps` lists: {})",
             shipped::SHIPPED.map(|s| s.name).join(", ")
