@@ -111,7 +111,7 @@ pub fn main_with(cli: Cli) -> i32 {
 pub fn finish(code: i32) -> i32 {
     match output::stdout_error() {
         Some(e) => {
-            tell!("error: standard output: {e}");
+            tell!("error: standard output: {e} (files already written are kept)");
             if code == 0 {
                 2
             } else {
