@@ -159,28 +159,30 @@ fn sigterm_and_sigint_save_the_cells_and_resume_gives_the_uninterrupted_bytes() 
 
 #[test]
 fn a_second_signal_ends_the_program_at_once() {
-    // Cells of a few seconds each (dt 100 times below the default): the first SIGTERM waits for
-    // the cells in flight, the second does not.
+    // One cell of several seconds (alpha = 4 deg, V = 1 m/s ends zero_angle late; dt 12 times
+    // below the default: 8.7 s on the 2-core machine): the first SIGTERM waits for the cell in
+    // flight, which would then be saved and reported; the second ends the program before that
+    // cell is done, so nothing more is saved or said.
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("k.json");
-    let slow = r#", "numerics": {"dt": 1e-5, "max_steps": 400000}"#;
-    std::fs::write(&file, sweep_text("k", 7, 2, 2, slow)).unwrap();
+    let text = r#"{"name": "k", "plate": "paper-steel", "u_m_s": 24.0, "modes": 7,
+        "alpha_deg": {"from": 4.0, "to": 4.0, "count": 1},
+        "v_m_s": {"from": 1.0, "to": 1.0, "count": 1}, "numerics": {"dt": 5e-5}}"#;
+    std::fs::write(&file, text).unwrap();
     let out = dir.path().join("out");
+    let partial = out.join("k.partial.jsonl");
     let mut child = spawn_sweep(&file, &out, &["--threads", "1"]);
-    wait_for_lines(&out.join("k.partial.jsonl"), 1);
+    wait_for_lines(&partial, 1);
     std::thread::sleep(Duration::from_millis(300));
     signal(&child, "-TERM");
     std::thread::sleep(Duration::from_millis(200));
-    let t = Instant::now();
     signal(&child, "-TERM");
     let status = child.wait().unwrap();
-    assert_eq!(status.code(), Some(143));
-    // "At once": well under the seconds one such cell takes.
-    assert!(
-        t.elapsed() < Duration::from_millis(500),
-        "{:?}",
-        t.elapsed()
-    );
+    let mut err = String::new();
+    std::io::Read::read_to_string(child.stderr.as_mut().unwrap(), &mut err).unwrap();
+    assert_eq!(status.code(), Some(143), "{err}");
+    assert_eq!(lines_in(&partial), 1, "the cell in flight was waited for");
+    assert!(!err.contains("cells saved"), "{err}");
 }
 
 #[test]
