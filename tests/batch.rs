@@ -41,6 +41,12 @@ fn signal(child: &Child, sig: &str) {
     assert!(ok.success());
 }
 
+/// Waits for `child` to end (reading its output meanwhile); its stderr and exit status.
+fn finish(child: Child) -> (String, Option<i32>) {
+    let out = child.wait_with_output().unwrap();
+    (stderr(&out), out.status.code())
+}
+
 fn spawn_sweep(file: &Path, out: &Path, extra: &[&str]) -> Child {
     bin()
         .arg("sweep")
@@ -101,13 +107,10 @@ fn a_rerun_without_resume_refuses_and_leaves_the_checkpoint_byte_identical() {
 
 /// Interrupts a sweep with `sig` after `lines` checkpoint lines; returns its stderr and status.
 fn interrupt(file: &Path, out: &Path, sig: &str, lines: usize) -> (String, Option<i32>) {
-    let mut child = spawn_sweep(file, out, &["--threads", "2"]);
+    let child = spawn_sweep(file, out, &["--threads", "2"]);
     wait_for_lines(&out.join("k.partial.jsonl"), lines);
     signal(&child, sig);
-    let status = child.wait().unwrap();
-    let mut err = String::new();
-    std::io::Read::read_to_string(child.stderr.as_mut().unwrap(), &mut err).unwrap();
-    (err, status.code())
+    finish(child)
 }
 
 #[test]
@@ -171,16 +174,14 @@ fn a_second_signal_ends_the_program_at_once() {
     std::fs::write(&file, text).unwrap();
     let out = dir.path().join("out");
     let partial = out.join("k.partial.jsonl");
-    let mut child = spawn_sweep(&file, &out, &["--threads", "1"]);
+    let child = spawn_sweep(&file, &out, &["--threads", "1"]);
     wait_for_lines(&partial, 1);
     std::thread::sleep(Duration::from_millis(300));
     signal(&child, "-TERM");
     std::thread::sleep(Duration::from_millis(200));
     signal(&child, "-TERM");
-    let status = child.wait().unwrap();
-    let mut err = String::new();
-    std::io::Read::read_to_string(child.stderr.as_mut().unwrap(), &mut err).unwrap();
-    assert_eq!(status.code(), Some(143), "{err}");
+    let (err, code) = finish(child);
+    assert_eq!(code, Some(143), "{err}");
     assert_eq!(lines_in(&partial), 1, "the cell in flight was waited for");
     assert!(!err.contains("cells saved"), "{err}");
 }
@@ -193,16 +194,14 @@ fn a_recreated_output_directory_does_not_let_two_sweeps_write_one_place() {
     let file = dir.path().join("k.json");
     std::fs::write(&file, sweep_text("k", 7, 10, 20, "")).unwrap();
     let out = dir.path().join("out");
-    let mut first = spawn_sweep(&file, &out, &["--threads", "1"]);
+    let first = spawn_sweep(&file, &out, &["--threads", "1"]);
     wait_for_lines(&out.join("k.partial.jsonl"), 3);
     std::fs::remove_dir_all(&out).unwrap();
     std::fs::create_dir(&out).unwrap();
     let mut second = spawn_sweep(&file, &out, &["--threads", "1"]);
     wait_for_lines(&out.join("k.partial.jsonl"), 3);
-    let status = first.wait().unwrap();
-    let mut err = String::new();
-    std::io::Read::read_to_string(first.stderr.as_mut().unwrap(), &mut err).unwrap();
-    assert_eq!(status.code(), Some(2), "{err}");
+    let (err, code) = finish(first);
+    assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("deleted or replaced"), "{err}");
     // The second sweep's lock and checkpoint are still there, and it finishes alone.
     assert!(out.join("k.lock").exists() && out.join("k.partial.jsonl").exists());
