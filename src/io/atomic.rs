@@ -2,8 +2,9 @@
 //! (`tempfile`), synced, and renamed over the target (`NamedTempFile::persist`), then the
 //! directory is synced. Several files are replaced together: every temporary file is written
 //! first; then each old file is kept as a hard link until all renames have succeeded, and a
-//! failed rename (or a failed write to a device) puts the old files back. On failure no result
-//! file and no temporary file remain.
+//! failed rename (or a failed write to a device) puts the old files back (on a file system
+//! without hard links an old file cannot be kept, and a failure after its rename leaves the new
+//! one). On failure no result file and no temporary file remain.
 //!
 //! A rename replaces only a regular file (or creates a new one): a character device such as
 //! `/dev/null` or a FIFO is written straight, after the regular files are in place, and a write
