@@ -27,7 +27,12 @@ pub fn input_error(py: Python<'_>, e: &plate_impact::error::InputError) -> PyErr
 
 /// An input error built here (for inputs the library's validation never sees: the plate preset,
 /// a plate dict's keys, negative counts, snapshot times).
-pub fn bad(py: Python<'_>, field: &str, value: impl ToString, allowed: impl Into<String>) -> PyErr {
+pub fn bad(
+    py: Python<'_>,
+    field: &str,
+    value: impl plate_impact::error::Shown,
+    allowed: impl Into<String>,
+) -> PyErr {
     input_error(
         py,
         &plate_impact::error::InputError::new(field, value, allowed),
