@@ -87,12 +87,117 @@ impl std::fmt::Display for EvalError {
     }
 }
 
+/// The parts of one evaluation before c_dot and a_ddot are formed: what a stepper that treats
+/// the structural stiffness implicitly, or that changes the independent variable, needs
+/// (docs/numerics.md). With it, 1 + c_dot = -h / bracket, beta = (1 + c_dot) / (pi c) and
+/// M(c) a_ddot = r0 - beta h I - gamma lambda^4 a.
+#[derive(Debug, Clone)]
+pub struct Split {
+    /// H = sum (a_dot_k I_k - a_k J_k) + Q (model.md 2.5).
+    pub h: f64,
+    /// sum a_k dI_k/dc - E/2 (model.md 2.6).
+    pub bracket: f64,
+    /// Q, the wake integral of (13).
+    pub q: f64,
+    /// g1, g2 on the open wake cell [xi_n, t] (0 if none).
+    pub g1_open: f64,
+    pub g2_open: f64,
+    /// Residual of (11), left minus right side.
+    pub wagner_residual: f64,
+    /// Generalised force without the spray-root term and the structural stiffness:
+    /// r0 = 2 n a_dot - r a - mu kappa e_0.
+    pub r0: DVector<f64>,
+    /// I_k(c): the spray-root term of the generalised force is -beta H I.
+    pub i: DVector<f64>,
+    /// J_k(c) (for the towing power's spray-root term).
+    pub j: DVector<f64>,
+    /// The mass matrix M(c) = mu 1 + m(c), column-major, unfactored.
+    pub mass: DMatrix<f64>,
+}
+
+impl Split {
+    pub fn zeros(n: usize) -> Self {
+        Self {
+            h: 0.0,
+            bracket: 0.0,
+            q: 0.0,
+            g1_open: 0.0,
+            g2_open: 0.0,
+            wagner_residual: 0.0,
+            r0: DVector::zeros(n),
+            i: DVector::zeros(n),
+            j: DVector::zeros(n),
+            mass: DMatrix::zeros(n, n),
+        }
+    }
+
+    pub fn copy_from(&mut self, o: &Split) {
+        self.h = o.h;
+        self.bracket = o.bracket;
+        self.q = o.q;
+        self.g1_open = o.g1_open;
+        self.g2_open = o.g2_open;
+        self.wagner_residual = o.wagner_residual;
+        self.r0.copy_from(&o.r0);
+        self.i.copy_from(&o.i);
+        self.j.copy_from(&o.j);
+        self.mass.copy_from(&o.mass);
+    }
+}
+
+/// Cholesky factorisation in place of the symmetric positive definite n x n matrix `a`
+/// (column-major; the lower triangle is read and overwritten by L, the upper one is left).
+/// False if a pivot is not positive. For the small mass matrices of (13) (n <= 12) this is a
+/// few hundred flops and allocates nothing.
+pub fn cholesky_in_place(n: usize, a: &mut [f64]) -> bool {
+    debug_assert!(a.len() >= n * n);
+    for j in 0..n {
+        let mut d = a[j + n * j];
+        for k in 0..j {
+            d -= a[j + n * k] * a[j + n * k];
+        }
+        if !(d > 0.0) {
+            return false;
+        }
+        let d = d.sqrt();
+        a[j + n * j] = d;
+        for i in j + 1..n {
+            let mut s = a[i + n * j];
+            for k in 0..j {
+                s -= a[i + n * k] * a[j + n * k];
+            }
+            a[i + n * j] = s / d;
+        }
+    }
+    true
+}
+
+/// Solves L L^T x = b in place, L from [`cholesky_in_place`].
+pub fn cholesky_solve(n: usize, l: &[f64], b: &mut [f64]) {
+    for i in 0..n {
+        let mut s = b[i];
+        for k in 0..i {
+            s -= l[i + n * k] * b[k];
+        }
+        b[i] = s / l[i + n * i];
+    }
+    for i in (0..n).rev() {
+        let mut s = b[i];
+        for k in i + 1..n {
+            s -= l[k + n * i] * b[k];
+        }
+        b[i] = s / l[i + n * i];
+    }
+}
+
 /// Preallocated scratch of the evaluation.
 #[derive(Debug, Clone)]
 pub struct Workspace {
     pub vals: ModalValues,
-    mass: DMatrix<f64>,
-    rhs: DVector<f64>,
+    /// The split evaluation behind [`System::evaluate`].
+    pub split: Split,
+    /// Cholesky factor of the last mass matrix (scratch).
+    chol: DMatrix<f64>,
 }
 
 impl Workspace {
@@ -100,8 +205,8 @@ impl Workspace {
         let n = model.n_modes();
         Self {
             vals: model.table.values(),
-            mass: DMatrix::zeros(n, n),
-            rhs: DVector::zeros(n),
+            split: Split::zeros(n),
+            chol: DMatrix::zeros(n, n),
         }
     }
 }
@@ -112,6 +217,10 @@ pub struct System<'m> {
     pub groups: Groups,
     /// gamma lambda_k^4.
     pub stiffness: Vec<f64>,
+}
+
+fn dot(x: &[f64], y: &[f64]) -> f64 {
+    x.iter().zip(y.iter()).map(|(x, y)| x * y).sum()
 }
 
 impl<'m> System<'m> {
@@ -141,9 +250,84 @@ impl<'m> System<'m> {
         kinetic + strain + g.mu * g.kappa * a[0]
     }
 
+    /// The split evaluation at (t, c, a, a_dot) with the frozen `wake` (ending at or before t):
+    /// Kutta (9) and Wagner (10) for the open cell, H, the bracket of model.md 2.6, the non-stiff
+    /// generalised force r0 and the mass matrix. Evaluates only the `Part::Dynamics` entries of
+    /// the table into `ws.vals`; nothing is divided by the bracket, so this is finite through
+    /// the wetting jump (bracket -> 0).
+    #[allow(clippy::too_many_arguments)] // the state (t, c, a, a_dot) is spelt out as in [P]
+    pub fn evaluate_split(
+        &self,
+        t: f64,
+        c: f64,
+        a: &DVector<f64>,
+        a_dot: &DVector<f64>,
+        wake: &Wake,
+        ws: &mut Workspace,
+        out: &mut Split,
+    ) -> Result<(), EvalError> {
+        self.split_with(t, c, a, a_dot, wake, ws, out, Part::Dynamics)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn split_with(
+        &self,
+        t: f64,
+        c: f64,
+        a: &DVector<f64>,
+        a_dot: &DVector<f64>,
+        wake: &Wake,
+        ws: &mut Workspace,
+        out: &mut Split,
+        part: Part,
+    ) -> Result<(), EvalError> {
+        if !(c > 0.0 && c <= self.model.table.c_hi) {
+            return Err(EvalError::WettedLengthOutOfRange(c));
+        }
+        let g = &self.groups;
+        self.model.table.eval_into(c, part, &mut ws.vals);
+        let v = &ws.vals;
+        let (a_s, ad_s) = (a.as_slice(), a_dot.as_slice());
+        let mut sums = wake.sums(t, c);
+        // Kutta (9) and Wagner (10) for the open cell: its weights are sums.open.
+        let (g1, g2) = if t > wake.end() {
+            let kutta_rhs = dot(v.p(), ad_s) - dot(v.p_prime(), a_s);
+            let w10_rhs = dot(v.p(), a_s);
+            let w = sums.open;
+            let g1 = (kutta_rhs - sums.kutta) / w[0];
+            let g2 = (w10_rhs - sums.wagner10 - g1 * w[2]) / w[0];
+            sums.close_open_cell(g1, g2);
+            (g1, g2)
+        } else {
+            (0.0, 0.0)
+        };
+        let h = dot(v.i(), ad_s) - dot(v.j(), a_s) + sums.q;
+        let bracket = dot(v.di_dc(), a_s) - 0.5 * sums.e;
+        if !(h.is_finite() && bracket.is_finite()) {
+            return Err(EvalError::NonFinite("spray-root strength H"));
+        }
+        out.mass.copy_from(&v.added_mass());
+        for k in 0..out.mass.nrows() {
+            out.mass[(k, k)] += g.mu;
+        }
+        out.r0.gemv(2.0, &v.n(), a_dot, 0.0);
+        out.r0.gemv(-1.0, &v.r(), a, 1.0);
+        out.r0[0] -= g.mu * g.kappa;
+        out.i.copy_from_slice(v.i());
+        out.j.copy_from_slice(v.j());
+        out.h = h;
+        out.bracket = bracket;
+        out.q = sums.q;
+        out.g1_open = g1;
+        out.g2_open = g2;
+        out.wagner_residual = sums.wagner11 + dot(v.i(), a_s);
+        Ok(())
+    }
+
     /// Evaluates the rates at (t, c, a, a_dot) with the frozen `wake` (ending at or before t).
     /// If t is beyond the wake's end, the open cell [end, t] is solved from (9) and (10) and
     /// returned in `out.g1_open`, `out.g2_open` (the caller freezes it when the step is final).
+    /// Leaves the `Part::Core` table entries at c in `ws.vals` (for [`System::towing_power`]).
     #[allow(clippy::too_many_arguments)] // the state (t, c, a, a_dot) is spelt out as in [P]
     pub fn evaluate(
         &self,
@@ -155,73 +339,42 @@ impl<'m> System<'m> {
         ws: &mut Workspace,
         out: &mut Rates,
     ) -> Result<(), EvalError> {
-        if !(c > 0.0 && c <= self.model.table.c_hi) {
-            return Err(EvalError::WettedLengthOutOfRange(c));
-        }
         let g = &self.groups;
-        self.model.table.eval_into(c, Part::Core, &mut ws.vals);
-        let v = &ws.vals;
-        let dot = |x: &[f64], y: &DVector<f64>| -> f64 {
-            x.iter().zip(y.iter()).map(|(x, y)| x * y).sum()
-        };
-        let mut sums = wake.sums(t, c);
-        // Kutta (9) and Wagner (10) for the open cell: its weights are sums.open.
-        let (g1, g2) = if t > wake.end() {
-            let kutta_rhs = dot(v.p(), a_dot) - dot(v.p_prime(), a);
-            let w10_rhs = dot(v.p(), a);
-            let w = sums.open;
-            let g1 = (kutta_rhs - sums.kutta) / w[0];
-            let g2 = (w10_rhs - sums.wagner10 - g1 * w[2]) / w[0];
-            sums.close_open_cell(g1, g2);
-            (g1, g2)
-        } else {
-            (0.0, 0.0)
-        };
-        let h = dot(v.i(), a_dot) - dot(v.j(), a) + sums.q;
-        let bracket = dot(v.di_dc(), a) - 0.5 * sums.e;
-        let one_plus_c_dot = -h / bracket;
-        let beta = one_plus_c_dot / (PI * c);
-        if !(one_plus_c_dot.is_finite() && h.is_finite()) {
-            return Err(EvalError::NonFinite("contact-point speed 1 + c_dot"));
-        }
-        // Mass matrix and right side of (13).
-        ws.mass.copy_from(&v.added_mass());
-        for k in 0..ws.mass.nrows() {
-            ws.mass[(k, k)] += g.mu;
-        }
-        ws.rhs.gemv(2.0, &v.n(), a_dot, 0.0);
-        ws.rhs.gemv(-1.0, &v.r(), a, 1.0);
-        for (k, r) in ws.rhs.iter_mut().enumerate() {
-            *r += -self.stiffness[k] * a[k] - beta * h * v.i()[k];
-        }
-        ws.rhs[0] -= g.mu * g.kappa;
-        let mass = std::mem::replace(&mut ws.mass, DMatrix::zeros(0, 0));
-        match nalgebra::linalg::Cholesky::new(mass) {
-            Some(ch) => {
-                ch.solve_mut(&mut ws.rhs);
-                ws.mass = ch.unpack();
+        let mut sp = std::mem::replace(&mut ws.split, Split::zeros(0));
+        let r = self.split_with(t, c, a, a_dot, wake, ws, &mut sp, Part::Core);
+        let r = r.and_then(|()| {
+            let one_plus_c_dot = -sp.h / sp.bracket;
+            let beta = one_plus_c_dot / (PI * c);
+            if !one_plus_c_dot.is_finite() {
+                return Err(EvalError::NonFinite("contact-point speed 1 + c_dot"));
             }
-            None => {
-                let n = ws.rhs.len();
-                ws.mass = DMatrix::zeros(n, n);
+            // Right side of (13), then M a_ddot = rhs by Cholesky.
+            let n = a.len();
+            for k in 0..n {
+                out.a_ddot[k] = sp.r0[k] - self.stiffness[k] * a[k] - beta * sp.h * sp.i[k];
+            }
+            ws.chol.copy_from(&sp.mass);
+            if !cholesky_in_place(n, ws.chol.as_mut_slice()) {
                 return Err(EvalError::MassNotPositive);
             }
-        }
-        out.a_ddot.copy_from(&ws.rhs);
-        if out.a_ddot.iter().any(|x| !x.is_finite()) {
-            return Err(EvalError::NonFinite("modal acceleration"));
-        }
-        out.c_dot = one_plus_c_dot - 1.0;
-        out.h = h;
-        out.bracket = bracket;
-        out.beta = beta;
-        out.q = sums.q;
-        // F_0 from the heave equation: mu a_ddot_0 + mu kappa (lambda_0 = 0).
-        out.force = g.mu * (out.a_ddot[0] + g.kappa);
-        out.g1_open = g1;
-        out.g2_open = g2;
-        out.wagner_residual = sums.wagner11 + dot(v.i(), a);
-        Ok(())
+            cholesky_solve(n, ws.chol.as_slice(), out.a_ddot.as_mut_slice());
+            if out.a_ddot.iter().any(|x| !x.is_finite()) {
+                return Err(EvalError::NonFinite("modal acceleration"));
+            }
+            out.c_dot = one_plus_c_dot - 1.0;
+            out.h = sp.h;
+            out.bracket = sp.bracket;
+            out.beta = beta;
+            out.q = sp.q;
+            // F_0 from the heave equation: mu a_ddot_0 + mu kappa (lambda_0 = 0).
+            out.force = g.mu * (out.a_ddot[0] + g.kappa);
+            out.g1_open = sp.g1_open;
+            out.g2_open = sp.g2_open;
+            out.wagner_residual = sp.wagner_residual;
+            Ok(())
+        });
+        ws.split = sp;
+        r
     }
 
     /// Towing power P_tow = int p zeta_s ds = sum_k a_k G_k with G_k = int p psi_k' ds
@@ -242,6 +395,37 @@ impl<'m> System<'m> {
             let mut gk = -r.beta * r.h * v.j()[k];
             for j in 0..n {
                 gk += -nm[(j, k)] * r.a_ddot[j] + 2.0 * qm[(k, j)] * a_dot[j] - wm[(k, j)] * a[j];
+            }
+            p += a[k] * gk;
+        }
+        p
+    }
+
+    /// The towing power scaled by a factor tau (e.g. dt/ds of a time transformation):
+    /// tau P_tow = sum_k a_k [-(n^T acc)_k + tau (2 q a_dot - w a)_k - bh J_k] with acc =
+    /// tau a_ddot and bh = tau beta H, finite where a_ddot and beta are not (tau = 1: P_tow).
+    /// Evaluates the `Part::Towing` entries at `ws.vals.c`: call it right after
+    /// [`System::evaluate_split`] at the same state.
+    pub fn towing_power_scaled(
+        &self,
+        ws: &mut Workspace,
+        a: &[f64],
+        a_dot: &[f64],
+        acc: &[f64],
+        tau: f64,
+        bh: f64,
+    ) -> f64 {
+        let c = ws.vals.c;
+        self.model.table.eval_into(c, Part::Towing, &mut ws.vals);
+        let v = &ws.vals;
+        let (nm, qm, wm) = (v.n(), v.q(), v.w());
+        let n = a.len();
+        let mut p = 0.0;
+        for k in 0..n {
+            let mut gk = -bh * v.j()[k];
+            for j in 0..n {
+                gk +=
+                    -nm[(j, k)] * acc[j] + tau * (2.0 * qm[(k, j)] * a_dot[j] - wm[(k, j)] * a[j]);
             }
             p += a[k] * gk;
         }

@@ -264,11 +264,7 @@ impl ModalTable {
         for k in 2..self.degree {
             t[k] = 2.0 * x * t[k - 1] - t[k - 2];
         }
-        let range = match part {
-            Part::Core => 0..self.layout.core_len(),
-            Part::Spectral => self.layout.core_len()..self.layout.len(),
-            Part::All => 0..self.layout.len(),
-        };
+        let range = part.range(&self.layout);
         let len = self.layout.len();
         let dst = &mut out.flat[range.clone()];
         dst.fill(0.0);
@@ -285,11 +281,28 @@ impl ModalTable {
 /// Which entries of the table to evaluate.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Part {
-    /// Vectors and matrices of the dynamics.
+    /// Vectors and matrices of the dynamics and the towing power: `Dynamics` + `Towing`.
     Core,
+    /// What one evaluation of the rates needs: P, P', I, J, dI/dc, m, n, r.
+    Dynamics,
+    /// q and w, needed only for the towing power (at accepted steps, for the energy budget).
+    Towing,
     /// The sine coefficients C_n of the modes, for the pressure and the flow potential.
     Spectral,
     All,
+}
+
+impl Part {
+    /// The entries of this part, a contiguous range of the layout.
+    pub fn range(&self, l: &Layout) -> std::ops::Range<usize> {
+        match self {
+            Part::Core => 0..l.core_len(),
+            Part::Dynamics => 0..l.mat_off(3),
+            Part::Towing => l.mat_off(3)..l.core_len(),
+            Part::Spectral => l.core_len()..l.len(),
+            Part::All => 0..l.len(),
+        }
+    }
 }
 
 #[cfg(test)]
