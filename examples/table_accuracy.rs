@@ -1,30 +1,51 @@
-//! Accuracy of the Chebyshev modal table against direct quadrature, by degree.
+//! Accuracy of the Chebyshev modal table against direct quadrature: the global interpolant by
+//! degree, and the piecewise interpolant (midpoint-rule sampling) by pieces and degree.
+//! `cargo run --release --example table_accuracy`
 use plate_impact::fluid::modal::{ModalTable, ModalValues, Part};
 use plate_impact::fluid::quadrature::ThetaRule;
 use plate_impact::plate::Modes;
+
+fn worst(t: &ModalTable, modes: &Modes, rule: &ThetaRule, nc: usize) -> f64 {
+    let mut v = t.values();
+    let mut worst: f64 = 0.0;
+    for i in 0..60 {
+        let c = 0.002 + 1.096 * (i as f64 * 0.618_034).fract();
+        t.eval_into(c, Part::All, &mut v);
+        let d = ModalValues::direct(modes, rule, nc, c);
+        let scale = d.flat().iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let err = v
+            .flat()
+            .iter()
+            .zip(d.flat())
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        worst = worst.max(err / scale);
+    }
+    worst
+}
+
 fn main() {
+    let rule = ThetaRule::new(128);
     for n in [2usize, 5, 7, 9, 12] {
         let modes = Modes::new(n);
-        let rule = ThetaRule::new(128);
         let lmax = modes.lambda(n - 1);
-        for extra in [22usize, 26, 30] {
+        let nc = (lmax.ceil() as usize + 16).max(16);
+        for extra in [26usize, 30] {
             let deg = extra + (lmax * 1.05).ceil() as usize;
-            let t = ModalTable::build(&modes, &rule, 48, 1.1, deg);
-            let mut v = t.values();
-            let mut worst: f64 = 0.0;
-            for i in 0..40 {
-                let c = 0.02 + 1.08 * (i as f64 * 0.618).fract();
-                t.eval_into(c, Part::All, &mut v);
-                let d = ModalValues::direct(&modes, &rule, 48, c);
-                let scale = d.flat().iter().fold(0.0f64, |m, x| m.max(x.abs()));
-                let err = v
-                    .flat()
-                    .iter()
-                    .zip(d.flat())
-                    .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
-                worst = worst.max(err / scale);
-            }
-            println!("n={n} deg={deg} worst rel err {worst:.2e}");
+            let t = ModalTable::build(&modes, &rule, nc, 1.1, deg);
+            println!(
+                "n={n} global deg={deg} worst rel err {:.2e}",
+                worst(&t, &modes, &rule, nc)
+            );
+        }
+        for (deg, rho) in [(12usize, 0.36f64), (14, 0.6), (16, 0.75)] {
+            let pieces = ((1.1 * 2.0 * lmax / (4.0 * rho)).ceil() as usize).max(1);
+            let t0 = std::time::Instant::now();
+            let t = ModalTable::build_piecewise(&modes, nc, 1.1, pieces, deg);
+            let ms = t0.elapsed().as_secs_f64() * 1e3;
+            println!(
+                "n={n} pieces={pieces} deg={deg} (rho {rho}) worst rel err {:.2e}  build {ms:.1} ms",
+                worst(&t, &modes, &rule, nc)
+            );
         }
     }
 }

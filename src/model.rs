@@ -13,6 +13,20 @@ use crate::plate::Modes;
 /// the analytic continuation of psi_k grows like e^{lambda_k (s - 1)} and would dominate the fit.
 pub const C_HI: f64 = 1.1;
 
+/// Chebyshev degree per piece of the modal table.
+pub const TABLE_DEGREE: usize = 14;
+
+/// Pieces and degree of the modal table for the highest wavenumber lambda_max. The entries
+/// oscillate in c at up to 2 lambda_max (the bilinear forms multiply two modes); on a piece of
+/// width w the interpolation error of degree d is ~ rho^d / d! with rho = 2 lambda_max w / 4,
+/// so rho = 0.6 and d = 14 give ~1e-14 relative to the largest entry for every allowed mode
+/// count (16 pieces for 7 modes, 31 for 12; examples/table_accuracy.rs, tests/properties.rs).
+pub fn table_pieces(lambda_max: f64) -> (usize, usize) {
+    let rho = 0.6;
+    let pieces = ((C_HI * 2.0 * lambda_max / (4.0 * rho)).ceil() as usize).max(1);
+    (pieces, TABLE_DEGREE)
+}
+
 #[derive(Debug, Clone)]
 pub struct Model {
     pub modes: Modes,
@@ -33,12 +47,9 @@ impl Model {
         let modes = Modes::new(n_modes);
         let rule = ThetaRule::new(numerics.quadrature);
         let lmax = (0..n_modes).map(|k| modes.lambda(k)).fold(0.0, f64::max);
-        // Chebyshev degree in c: the entries oscillate like cos(lambda c) on (0, C_HI); with
-        // 30 + 1.05 lambda_max terms the interpolant matches direct quadrature to ~1e-13 for
-        // every mode count allowed (examples/table_accuracy.rs, tests/properties.rs).
-        let degree = 30 + (1.05 * lmax).ceil() as usize;
         let sine_terms = numerics.sine_terms_for(lmax);
-        let table = ModalTable::build(&modes, &rule, sine_terms, C_HI, degree);
+        let (pieces, degree) = table_pieces(lmax);
+        let table = ModalTable::build_piecewise(&modes, sine_terms, C_HI, pieces, degree);
         let pressure_grid = PressureGrid::midpoints(numerics.pressure_points, sine_terms);
         let ns = numerics.stress_points;
         let stress_s: Vec<f64> = (0..ns).map(|j| j as f64 / (ns - 1) as f64).collect();

@@ -69,7 +69,61 @@ impl WakeSums {
     }
 }
 
+/// ln x for finite x > 0 (normal range), branch-free so that the loop over the wake cells
+/// vectorises: x = 2^e m with m in [sqrt(1/2), sqrt(2)), ln m = 2 atanh((m - 1)/(m + 1)) by its
+/// series to f^23 (|f| <= 0.1716, truncation < 1e-17). Agrees with `f64::ln` to a few ulp
+/// (tests below).
+#[inline(always)]
+pub fn ln_fast(x: f64) -> f64 {
+    const LN2_HI: f64 = 6.931_471_803_691_238e-1;
+    const LN2_LO: f64 = 1.908_214_929_270_587_7e-10;
+    let bits = x.to_bits();
+    let e = ((bits >> 52) as i64 - 1023) as f64;
+    let m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
+    let big = m > std::f64::consts::SQRT_2;
+    let m = if big { 0.5 * m } else { m };
+    let e = if big { e + 1.0 } else { e };
+    let f = (m - 1.0) / (m + 1.0);
+    let z = f * f;
+    // sum_{k=0}^{11} z^k / (2k + 1), Horner.
+    let p = 1.0 / 23.0;
+    let p = p * z + 1.0 / 21.0;
+    let p = p * z + 1.0 / 19.0;
+    let p = p * z + 1.0 / 17.0;
+    let p = p * z + 1.0 / 15.0;
+    let p = p * z + 1.0 / 13.0;
+    let p = p * z + 1.0 / 11.0;
+    let p = p * z + 1.0 / 9.0;
+    let p = p * z + 1.0 / 7.0;
+    let p = p * z + 1.0 / 5.0;
+    let p = p * z + 1.0 / 3.0;
+    let tail = 2.0 * f * z * p;
+    e * LN2_HI + (2.0 * f + (tail + e * LN2_LO))
+}
+
+/// The six antiderivatives of [`kernels`] at u >= 0, d > 0, with [`ln_fast`].
+#[inline(always)]
+fn kernels_fast(u: f64, d: f64) -> [f64; 6] {
+    let su = u.sqrt();
+    let sd = (u + d).sqrt();
+    let root = su * sd;
+    let l = ln_fast(su + sd);
+    let k1 = root + d * l;
+    let k2 = root - d * l;
+    let k3 = 0.25 * (2.0 * u + d) * root - 0.25 * d * d * l;
+    let k4 = -2.0 * su / sd + 2.0 * l;
+    let k5 = k2 - d * k4;
+    let k6 = k3 - d * k2;
+    [k1, k2, k3, k4, k5, k6]
+}
+
 /// Piecewise-constant wake: cell i spans [xi_{i-1}, xi_i] with xi_0 = 0.
+///
+/// The sums over the cells are evaluated by parts: sum_i g_i [K(t - xi_{i-1}) - K(t - xi_i)]
+/// = sum_b K(t - x_b) dg_b over the cell boundaries x_b = 0, xi_1, ..., xi_n with weights
+/// dg = (g_1, g_2 - g_1, ..., g_n - g_{n-1}, -g_n), kept up to date as cells are frozen. Each
+/// boundary is then one independent term (two square roots and one logarithm, no difference
+/// of neighbours), and the loop vectorises.
 #[derive(Debug, Clone, Default)]
 pub struct Wake {
     /// Right ends xi_i of the cells (the time levels).
@@ -78,6 +132,10 @@ pub struct Wake {
     pub g1: Vec<f64>,
     /// g2 = Phi_x(x, 0, x) on each cell.
     pub g2: Vec<f64>,
+    /// Boundaries x_b = 0, xi_1, .., xi_n and the by-parts weights of g1 and g2 on them.
+    xb: Vec<f64>,
+    dg1: Vec<f64>,
+    dg2: Vec<f64>,
 }
 
 impl Wake {
@@ -86,6 +144,9 @@ impl Wake {
             xi: Vec::with_capacity(n),
             g1: Vec::with_capacity(n),
             g2: Vec::with_capacity(n),
+            xb: Vec::with_capacity(n + 1),
+            dg1: Vec::with_capacity(n + 1),
+            dg2: Vec::with_capacity(n + 1),
         }
     }
 
@@ -104,6 +165,17 @@ impl Wake {
 
     /// Freezes a new cell [end, xi] with values g1, g2.
     pub fn push(&mut self, xi: f64, g1: f64, g2: f64) {
+        if self.xb.is_empty() {
+            self.xb.push(0.0);
+            self.dg1.push(0.0);
+            self.dg2.push(0.0);
+        }
+        // The last weight was -g_n; it becomes g_{n+1} - g_n, and -g_{n+1} follows.
+        *self.dg1.last_mut().expect("boundary") += g1;
+        *self.dg2.last_mut().expect("boundary") += g2;
+        self.xb.push(xi);
+        self.dg1.push(-g1);
+        self.dg2.push(-g2);
         self.xi.push(xi);
         self.g1.push(g1);
         self.g2.push(g2);
@@ -111,13 +183,80 @@ impl Wake {
 
     /// Drops cells beyond the first `n`.
     pub fn truncate(&mut self, n: usize) {
+        if n >= self.xi.len() {
+            return;
+        }
         self.xi.truncate(n);
         self.g1.truncate(n);
         self.g2.truncate(n);
+        if n == 0 {
+            self.xb.clear();
+            self.dg1.clear();
+            self.dg2.clear();
+            return;
+        }
+        self.xb.truncate(n + 1);
+        self.dg1.truncate(n + 1);
+        self.dg2.truncate(n + 1);
+        self.dg1[n] = -self.g1[n - 1];
+        self.dg2[n] = -self.g2[n - 1];
     }
 
     /// The wake integrals at time t >= end() and wetted length c > 0 (one pass, no allocation).
     pub fn sums(&self, t: f64, c: f64) -> WakeSums {
+        let mut s = WakeSums::default();
+        // Accumulators: kutta = sum K1 dg1; wagner10 = sum K3 dg1 + K1 dg2;
+        // wagner11 = sum K6 dg1 + K2 dg2; q = sum K2 dg1; e = sum K5 dg1 + K4 dg2.
+        // Four independent lanes (a fixed summation order, so the result does not depend on
+        // the machine), which lets the compiler vectorise the kernels.
+        const L: usize = 4;
+        let mut acc = [[0.0f64; L]; 5];
+        let xb = self.xb.chunks_exact(L);
+        let d1 = self.dg1.chunks_exact(L);
+        let d2 = self.dg2.chunks_exact(L);
+        let (rx, r1, r2) = (xb.remainder(), d1.remainder(), d2.remainder());
+        for ((x, g1), g2) in xb.zip(d1).zip(d2) {
+            for l in 0..L {
+                let k = kernels_fast(t - x[l], c);
+                acc[0][l] += k[0] * g1[l];
+                acc[1][l] += k[2] * g1[l] + k[0] * g2[l];
+                acc[2][l] += k[5] * g1[l] + k[1] * g2[l];
+                acc[3][l] += k[1] * g1[l];
+                acc[4][l] += k[4] * g1[l] + k[3] * g2[l];
+            }
+        }
+        for l in 0..rx.len() {
+            let k = kernels_fast(t - rx[l], c);
+            acc[0][l] += k[0] * r1[l];
+            acc[1][l] += k[2] * r1[l] + k[0] * r2[l];
+            acc[2][l] += k[5] * r1[l] + k[1] * r2[l];
+            acc[3][l] += k[1] * r1[l];
+            acc[4][l] += k[4] * r1[l] + k[3] * r2[l];
+        }
+        let total = |a: &[f64; L]| (a[0] + a[1]) + (a[2] + a[3]);
+        let (kutta, w10, w11, q, e) = (
+            total(&acc[0]),
+            total(&acc[1]),
+            total(&acc[2]),
+            total(&acc[3]),
+            total(&acc[4]),
+        );
+        s.kutta = kutta;
+        s.wagner10 = w10;
+        s.wagner11 = w11;
+        s.q = q;
+        s.e = e;
+        let k_last = kernels_fast(t - self.end(), c);
+        let k0 = kernels_fast(0.0, c);
+        for (o, (kp, k0)) in s.open.iter_mut().zip(k_last.iter().zip(k0.iter())) {
+            *o = kp - k0;
+        }
+        s
+    }
+
+    /// The wake integrals by the direct cell-by-cell differences with `f64::ln` (the reference
+    /// that [`Wake::sums`] is tested against).
+    pub fn sums_direct(&self, t: f64, c: f64) -> WakeSums {
         let mut s = WakeSums::default();
         let mut k_prev = kernels(t, c);
         for i in 0..self.xi.len() {
@@ -190,6 +329,66 @@ mod tests {
     use super::*;
 
     // The antiderivatives K1..K6 are checked against their integrands in tests/props.rs.
+
+    #[test]
+    fn ln_fast_matches_ln() {
+        // Relative error within a few ulp over the range the kernels see (sqrt(c) .. ~10) and
+        // far beyond; exactly 0 at 1.
+        assert_eq!(ln_fast(1.0), 0.0);
+        let mut x = 1e-12;
+        while x < 1e12 {
+            let (a, b) = (ln_fast(x), x.ln());
+            let tol = 4.0 * f64::EPSILON * b.abs().max(1e-300) + 1e-300;
+            assert!((a - b).abs() <= tol.max(2e-16), "x = {x}: {a} vs {b}");
+            x *= 1.0137;
+        }
+    }
+
+    #[test]
+    fn sums_by_parts_match_direct_sums() {
+        // The by-parts sums equal the cell-by-cell differences to round-off (relative 1e-12 of
+        // the largest term, g ~ 1 on ~400 uneven cells), also after truncation.
+        let mut w = Wake::default();
+        let mut x = 0.0;
+        for i in 0..400 {
+            x += 1e-4 * (1.0 + (i as f64 * 0.37).sin().abs() * 20.0);
+            w.push(
+                x,
+                (i as f64 * 0.01).cos() - 2.0,
+                0.3 * (i as f64 * 0.02).sin(),
+            );
+        }
+        for cut in [400usize, 237, 1] {
+            w.truncate(cut);
+            for (t, c) in [
+                (w.end() + 1e-3, 0.5),
+                (w.end() + 1e-6, 1.05),
+                (w.end() + 0.1, 1e-3),
+            ] {
+                let (a, b) = (w.sums(t, c), w.sums_direct(t, c));
+                let pairs = [
+                    (a.kutta, b.kutta),
+                    (a.wagner10, b.wagner10),
+                    (a.wagner11, b.wagner11),
+                    (a.q, b.q),
+                    (a.e, b.e),
+                ];
+                for (p, q) in pairs {
+                    assert!(
+                        (p - q).abs() <= 1e-12 * (1.0 + q.abs()),
+                        "{cut} {t} {c}: {p} vs {q}"
+                    );
+                }
+                for k in 0..6 {
+                    assert!((a.open[k] - b.open[k]).abs() <= 1e-13 * (1.0 + b.open[k].abs()));
+                }
+            }
+        }
+        // Continue after truncation.
+        w.push(w.end() + 2e-3, 0.7, -0.2);
+        let t = w.end() + 1e-3;
+        assert!((w.sums(t, 0.4).q - w.sums_direct(t, 0.4).q).abs() < 1e-12);
+    }
 
     #[test]
     fn potential_is_running_integral() {
