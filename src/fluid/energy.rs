@@ -30,49 +30,70 @@ pub struct EnergyResolution {
 }
 
 impl Default for EnergyResolution {
+    /// 512 and 64: within 1e-7 of E_f (relative) against 16384 and 384 at the end of the
+    /// paper's runs, elastic and rigid (examples/energy_accuracy.rs); the energy residual needs
+    /// ~1e-5.
     fn default() -> Self {
         Self {
-            points: 2048,
-            wake_points: 96,
+            points: 512,
+            wake_points: 64,
         }
     }
 }
 
-/// Potential on the wetted part at local coordinate s in (0, c).
-/// `cw[n-1]` = C_n[W]; `gl` = Gauss-Legendre rule on (-1, 1) for the wake remainder.
-fn wetted_potential(
-    s: f64,
-    t: f64,
-    c: f64,
-    cw: &[f64],
-    wake: &Wake,
-    table: &[f64],
-    gl: &(Vec<f64>, Vec<f64>),
-) -> f64 {
-    let theta = (1.0 - 2.0 * s / c).clamp(-1.0, 1.0).acos();
-    let mut phi: f64 = cw
-        .iter()
-        .enumerate()
-        .map(|(i, cn)| {
-            let n = (i + 1) as f64;
-            c / (2.0 * n) * cn * (n * theta).sin()
-        })
-        .sum();
-    if t > 0.0 {
+/// The wake term of the wetted potential, prepared once per evaluation: the Gauss-Legendre
+/// nodes w_j in w = sqrt(t - xi) do not depend on the point s, so phi~(t - w_j^2) and
+/// sqrt(c + w_j^2) are taken once and each point costs one division per node.
+struct WakeTerm {
+    /// phi~(t).
+    pa: f64,
+    /// w_j^2.
+    w2: Vec<f64>,
+    /// weight_j (sqrt(t)/2) 2 (phi~(t - w_j^2) - phi~(t)) / sqrt(c + w_j^2).
+    amp: Vec<f64>,
+}
+
+impl WakeTerm {
+    fn new(t: f64, c: f64, wake: &Wake, table: &[f64], gl: &(Vec<f64>, Vec<f64>)) -> Self {
         let pa = wake.potential_from(table, t);
-        let r = (s * (c - s)).sqrt();
-        // Constant part: (2/pi) phi~(t) arctan( sqrt(t (c-s)) / sqrt(s (t+c)) ).
-        phi += 2.0 / PI * pa * ((t * (c - s)).sqrt() / (s * (t + c)).sqrt()).atan();
-        // Remainder: -(R/pi) int_0^sqrt(t) 2 (phi~(t-w^2) - phi~(t)) / (sqrt(c+w^2) (-(w^2+s))) dw.
         let half = 0.5 * t.sqrt();
-        let mut acc = 0.0;
+        let mut w2 = Vec::with_capacity(gl.0.len());
+        let mut amp = Vec::with_capacity(gl.0.len());
         for (x, w) in gl.0.iter().zip(&gl.1) {
             let ww = half * (x + 1.0);
             let xi = t - ww * ww;
-            let f = 2.0 * (wake.potential_from(table, xi) - pa)
-                / ((c + ww * ww).sqrt() * (-(ww * ww + s)));
-            acc += w * half * f;
+            w2.push(ww * ww);
+            amp.push(w * half * 2.0 * (wake.potential_from(table, xi) - pa) / (c + ww * ww).sqrt());
         }
+        Self { pa, w2, amp }
+    }
+}
+
+/// Potential on the wetted part at local coordinate s in (0, c).
+/// `cw[n-1]` = C_n[W].
+fn wetted_potential(s: f64, t: f64, c: f64, cw: &[f64], wt: &WakeTerm) -> f64 {
+    let theta = (1.0 - 2.0 * s / c).clamp(-1.0, 1.0).acos();
+    // sum_n (c / 2n) C_n[W] sin(n theta), sin(n theta) by the recurrence.
+    let (s1, c1) = theta.sin_cos();
+    let (mut prev, mut cur) = (0.0, s1);
+    let mut phi = 0.0;
+    for (i, cn) in cw.iter().enumerate() {
+        phi += c / (2.0 * (i + 1) as f64) * cn * cur;
+        let next = 2.0 * c1 * cur - prev;
+        prev = cur;
+        cur = next;
+    }
+    if t > 0.0 {
+        let r = (s * (c - s)).sqrt();
+        // Constant part: (2/pi) phi~(t) arctan( sqrt(t (c-s)) / sqrt(s (t+c)) ).
+        phi += 2.0 / PI * wt.pa * ((t * (c - s)).sqrt() / (s * (t + c)).sqrt()).atan();
+        // Remainder: -(R/pi) int_0^sqrt(t) 2 (phi~(t-w^2) - phi~(t)) / (sqrt(c+w^2) (-(w^2+s))) dw.
+        let acc: f64 = wt
+            .w2
+            .iter()
+            .zip(&wt.amp)
+            .map(|(w2, a)| a / (-(w2 + s)))
+            .sum();
         phi -= r / PI * acc;
     }
     phi
@@ -101,6 +122,7 @@ pub fn bulk_energy(
         .collect();
     let gl = gauss_legendre(res.wake_points);
     let table = wake.potential_table();
+    let wt = WakeTerm::new(t, c, wake, &table, &gl);
     let b = t + c;
     let m = res.points;
     let phi: Vec<f64> = (0..m)
@@ -110,33 +132,43 @@ pub fn bulk_energy(
             if x < t {
                 wake.potential_from(&table, x)
             } else {
-                wetted_potential(x - t, t, c, &cw, wake, &table, &gl)
+                wetted_potential(x - t, t, c, &cw, &wt)
             }
         })
         .collect();
-    // Sine coefficients by the midpoint rule, phi_n = (2/m) sum phi(v_i) sin(n v_i).
+    // Sine coefficients by the midpoint rule, phi_n = (2/m) sum phi(v_i) sin(n v_i), n < m/2:
+    // for each n the recurrence sin(n v_{i+1}) = 2 cos(n dv) sin(n v_i) - sin(n v_{i-1}) runs
+    // over i; four n at a time, so that the chains interleave.
     let nmax = m / 2;
-    let mut sums = vec![0.0; nmax + 1];
-    for (i, p) in phi.iter().enumerate() {
-        let v = PI * (i as f64 + 0.5) / m as f64;
-        // sin(n v) by the recurrence sin((n+1)v) = 2 cos v sin(nv) - sin((n-1)v).
-        let (s1, c1) = v.sin_cos();
-        let (mut prev, mut cur) = (0.0, s1);
-        for s in sums.iter_mut().skip(1) {
-            *s += p * cur;
-            let next = 2.0 * c1 * cur - prev;
-            prev = cur;
-            cur = next;
+    let dv = PI / m as f64;
+    let mut e = 0.0;
+    let mut n0 = 1;
+    while n0 <= nmax {
+        let lanes = (nmax + 1 - n0).min(4);
+        let mut two_cos = [0.0; 4];
+        let mut prev = [0.0; 4];
+        let mut cur = [0.0; 4];
+        let mut acc = [0.0; 4];
+        for l in 0..lanes {
+            let n = (n0 + l) as f64;
+            two_cos[l] = 2.0 * (n * dv).cos();
+            // sin(n v_{-1}) and sin(n v_0), v_i = (i + 1/2) dv.
+            prev[l] = (-0.5 * n * dv).sin();
+            cur[l] = (0.5 * n * dv).sin();
         }
+        for p in &phi {
+            for l in 0..4 {
+                acc[l] += p * cur[l];
+                let next = two_cos[l] * cur[l] - prev[l];
+                prev[l] = cur[l];
+                cur[l] = next;
+            }
+        }
+        for l in 0..lanes {
+            let pn = 2.0 * acc[l] / m as f64;
+            e += (n0 + l) as f64 * pn * pn;
+        }
+        n0 += 4;
     }
-    let e: f64 = sums
-        .iter()
-        .enumerate()
-        .skip(1)
-        .map(|(n, s)| {
-            let pn = 2.0 * s / m as f64;
-            n as f64 * pn * pn
-        })
-        .sum();
     PI / 4.0 * e
 }
