@@ -24,6 +24,10 @@
 //!   deviation of a_ddot from the self-similar one, times t_1/2, is below tol/10 (no absolute
 //!   threshold).
 
+// Numerical kernels below advance several arrays index by index in lockstep, and
+// comparisons like `!(x > 0.0)` deliberately treat NaN as failure.
+#![allow(clippy::needless_range_loop, clippy::neg_cmp_op_on_partial_ord)]
+
 use nalgebra::{DMatrix, DVector};
 use plate_impact::dynamics::{cholesky_in_place, cholesky_solve, Split, System, Workspace};
 use plate_impact::fluid::energy::{bulk_energy, EnergyResolution};
@@ -37,11 +41,15 @@ use std::time::Instant;
 
 /// Eigen-decomposition of the symmetric n x n matrix `a` (column-major) by cyclic Jacobi:
 /// eigenvalues left on the diagonal of `a`, eigenvectors in the columns of `v`.
+static SWEEPS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+static BUILDS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
 fn jacobi_eigen(n: usize, a: &mut [f64], v: &mut [f64]) {
     v.fill(0.0);
     for i in 0..n {
         v[i + n * i] = 1.0;
     }
+    BUILDS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     for _sweep in 0..50 {
         let mut off = 0.0;
         let mut diag = 0.0;
@@ -51,9 +59,11 @@ fn jacobi_eigen(n: usize, a: &mut [f64], v: &mut [f64]) {
                 off += a[i + n * j] * a[i + n * j];
             }
         }
-        if off <= 1e-32 * diag {
+        // Off-diagonal below 1e-12 of the diagonal (relative coupling left in the operator).
+        if off <= 1e-24 * diag {
             break;
         }
+        SWEEPS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         for p in 0..n {
             for q in p + 1..n {
                 let apq = a[p + n * q];
@@ -95,6 +105,10 @@ struct Oscillator {
     u: Vec<f64>,
     omega: Vec<f64>,
     s: Vec<f64>,
+    /// Scratch of the builds.
+    tmp: Vec<f64>,
+    v: Vec<f64>,
+    col: Vec<f64>,
 }
 
 impl Oscillator {
@@ -105,8 +119,21 @@ impl Oscillator {
             u: vec![0.0; n * n],
             omega: vec![0.0; n],
             s: vec![0.0; n * n],
+            tmp: vec![0.0; n * n],
+            v: vec![0.0; n * n],
+            col: vec![0.0; n],
         }
     }
+    /// The identity (L = U = 1, omega = 0): for a rigid plate (K = 0) every basis is modal.
+    fn identity(n: usize) -> Self {
+        let mut o = Self::new(n);
+        for i in 0..n {
+            o.l[i + n * i] = 1.0;
+            o.u[i + n * i] = 1.0;
+        }
+        o
+    }
+
     /// Decomposes for mass `m` (column-major) and diagonal stiffness k, starting the Jacobi
     /// iteration from the eigenvectors `warm` (e.g. the last step's; S is then nearly diagonal).
     fn build_warm(&mut self, m: &[f64], k: &[f64], warm: &[f64]) -> bool {
@@ -114,35 +141,34 @@ impl Oscillator {
             return false;
         }
         let n = self.n;
-        // S' = W^T S W
-        let mut t = vec![0.0; n * n]; // prototype allocation
+        // S' = W^T S W (column-major: column j of S W is S times column j of W).
+        let t = &mut self.tmp;
         for j in 0..n {
-            for i in 0..n {
-                let mut acc = 0.0;
-                for l in 0..n {
-                    acc += self.s[i + n * l] * warm[l + n * j];
+            let wj = &warm[n * j..n * j + n];
+            let tj = &mut t[n * j..n * j + n];
+            tj.fill(0.0);
+            for (l, w) in wj.iter().enumerate() {
+                for (ti, si) in tj.iter_mut().zip(&self.s[n * l..n * l + n]) {
+                    *ti += si * w;
                 }
-                t[i + n * j] = acc;
             }
         }
         for j in 0..n {
+            let tj = &t[n * j..n * j + n];
             for i in 0..n {
-                let mut acc = 0.0;
-                for l in 0..n {
-                    acc += warm[l + n * i] * t[l + n * j];
-                }
-                self.s[i + n * j] = acc;
+                let wi = &warm[n * i..n * i + n];
+                self.s[i + n * j] = wi.iter().zip(tj).map(|(a, b)| a * b).sum::<f64>();
             }
         }
-        let mut v = vec![0.0; n * n];
-        jacobi_eigen(n, &mut self.s, &mut v);
+        jacobi_eigen(n, &mut self.s, &mut self.v);
+        // U = W V.
         for j in 0..n {
-            for i in 0..n {
-                let mut acc = 0.0;
-                for l in 0..n {
-                    acc += warm[i + n * l] * v[l + n * j];
+            let uj = &mut self.u[n * j..n * j + n];
+            uj.fill(0.0);
+            for (l, vl) in self.v[n * j..n * j + n].iter().enumerate() {
+                for (ui, wi) in uj.iter_mut().zip(&warm[n * l..n * l + n]) {
+                    *ui += wi * vl;
                 }
-                self.u[i + n * j] = acc;
             }
         }
         for i in 0..n {
@@ -177,7 +203,7 @@ impl Oscillator {
             }
         }
         // S = L^-1 K L^-T: columns e_j -> L^-T e_j, scale by K, L^-1.
-        let mut col = vec![0.0; n]; // prototype allocation
+        let mut col = std::mem::take(&mut self.col);
         for j in 0..n {
             col.fill(0.0);
             col[j] = 1.0;
@@ -188,6 +214,7 @@ impl Oscillator {
             self.l_solve(&mut col);
             self.s[n * j..n * j + n].copy_from_slice(&col);
         }
+        self.col = col;
         // Symmetrise.
         for j in 0..n {
             for i in 0..j {
@@ -238,7 +265,7 @@ impl Oscillator {
         }
     }
     /// x = L^-T U q.
-    fn from_modal(&self, q: &[f64], x: &mut [f64]) {
+    fn to_physical(&self, q: &[f64], x: &mut [f64]) {
         let n = self.n;
         for i in 0..n {
             let mut s = 0.0;
@@ -379,6 +406,15 @@ struct Opts {
     trace: bool,
     /// Largest step growth factor.
     grow: f64,
+    /// What a regime map needs: no towing power, no bulk energy.
+    regime: bool,
+    /// Largest step in t (the wake cells' length).
+    hmax: f64,
+    /// Tolerance factor of the wake-resolution indicator |g1 jump| dt (0: off).
+    w_factor: f64,
+    /// PEC mode: no evaluation at the corrected state; the predicted point's evaluation (its
+    /// wake cell, rates) stands for it.
+    pec: bool,
     /// Fixed step (no error control) if > 0.
     fixed: f64,
     /// Tolerance factors of the elastic (curvature-energy) group and of the derived force.
@@ -399,6 +435,10 @@ impl Default for Opts {
             el_factor: 1.0,
             f_factor: 1.0,
             grow: 4.0,
+            regime: false,
+            hmax: f64::INFINITY,
+            w_factor: 0.0,
+            pec: false,
             fixed: 0.0,
         }
     }
@@ -528,6 +568,14 @@ struct Stepper<'m> {
     sigma_prev: f64,
     /// Milne factor r / (3 (1 + r)) of the last attempt (1 for the Euler-type estimates).
     milne: f64,
+    /// gamma lambda^4 (copy), and whether the plate is rigid (K = 0).
+    kvec: Vec<f64>,
+    rigid: bool,
+    /// Monitor scratch.
+    kbuf: Vec<f64>,
+    accbuf: Vec<f64>,
+    /// c of the Dynamics entries now in ws.vals (for the towing power).
+    dyn_c: f64,
     /// Curvature scale of the elastic error norm: the largest curvature norm so far, at least
     /// the quasi-static curvature of a unit load on the first elastic mode / 100.
     kappa_ref: f64,
@@ -535,6 +583,9 @@ struct Stepper<'m> {
     force_ref: f64,
     /// Largest c so far.
     c_max: f64,
+    /// max(1, |phi~|) at the end of the frozen wake, and phi~ there.
+    phi_ref: f64,
+    phi_end: f64,
     /// Which component limited the last error norm (0 t, 1 c, 2+k a_k, 2+n+k v_k).
     lim: usize,
     /// Error estimates of a and v of the last attempt.
@@ -543,6 +594,7 @@ struct Stepper<'m> {
 }
 
 #[derive(Debug)]
+#[allow(dead_code)] // the message is for debugging
 enum Fail {
     Eval(String),
 }
@@ -578,11 +630,26 @@ impl<'m> Stepper<'m> {
             an_buf: vec![0.0; model.sine_terms],
             wa,
             wv,
-            osc_prev: Oscillator::new(n),
-            osc: Oscillator::new(n),
+            osc_prev: if n <= 2 {
+                Oscillator::identity(n)
+            } else {
+                Oscillator::new(n)
+            },
+            osc: if n <= 2 {
+                Oscillator::identity(n)
+            } else {
+                Oscillator::new(n)
+            },
             prev: Point::new(n),
             sigma_prev: 0.0,
             milne: 1.0,
+            kvec: (0..n)
+                .map(|k| groups.gamma * model.modes.lambda(k).powi(4))
+                .collect(),
+            rigid: n <= 2,
+            kbuf: vec![0.0; model.stress_s.len()],
+            accbuf: vec![0.0; n],
+            dyn_c: f64::NAN,
             lim: 0,
             kappa_ref: if n > 2 {
                 1.0 / (groups.gamma * model.modes.lambda(2).powi(2))
@@ -591,6 +658,8 @@ impl<'m> Stepper<'m> {
             },
             force_ref: 0.0,
             c_max: 0.0,
+            phi_ref: 1.0,
+            phi_end: 0.0,
             ea: vec![0.0; n],
             ev: vec![0.0; n],
         }
@@ -602,6 +671,7 @@ impl<'m> Stepper<'m> {
         self.sys
             .evaluate_split(p.t, p.c, &p.a, &p.v, &self.wake, &mut self.ws, &mut p.sp)
             .map_err(|e| Fail::Eval(e.to_string()))?;
+        self.dyn_c = p.c;
         let (b, h) = (p.sp.bracket, p.sp.h);
         let n = self.n;
         if self.opts.time_param {
@@ -674,8 +744,8 @@ impl<'m> Stepper<'m> {
                 q1[j] = cth * q0[j] + tau * sigma * f1 * p0m[j] + tau * sigma * sigma * f2 * gp[j];
                 p1[j] = -tau * w * w * sigma * f1 * q0[j] + cth * p0m[j] + sigma * f1 * gp[j];
             }
-            o.from_modal(&q1[..n], st.a.as_mut_slice());
-            o.from_modal(&p1[..n], st.v.as_mut_slice());
+            o.to_physical(&q1[..n], st.a.as_mut_slice());
+            o.to_physical(&p1[..n], st.v.as_mut_slice());
         } else if self.opts.explicit {
             st.a.copy_from(&p0.a);
             st.a.axpy(e, &p0.v, 1.0);
@@ -753,10 +823,10 @@ impl<'m> Stepper<'m> {
                     + sigma * f1 * gp0[j]
                     + ep[j];
             }
-            o.from_modal(&q1[..n], out.a.as_mut_slice());
-            o.from_modal(&p1[..n], out.v.as_mut_slice());
-            o.from_modal(&eq[..n], &mut self.ea);
-            o.from_modal(&ep[..n], &mut self.ev);
+            o.to_physical(&q1[..n], out.a.as_mut_slice());
+            o.to_physical(&p1[..n], out.v.as_mut_slice());
+            o.to_physical(&eq[..n], &mut self.ea);
+            o.to_physical(&ep[..n], &mut self.ev);
             exp_err = true;
         } else if self.opts.explicit {
             out.a.copy_from(&p0.a);
@@ -871,31 +941,33 @@ impl<'m> Stepper<'m> {
         for i in 0..n * n {
             mbar[i] = m0[i] + hr * (m0[i] - m1[i]);
         }
-        let k = self.sys.stiffness.clone(); // prototype allocation
-        let warm = self.osc_prev.u.clone();
-        if !self.osc.build_warm(&mbar[..n * n], &k, &warm) {
-            self.osc.build(m0, &k);
+        if !self.rigid
+            && !self
+                .osc
+                .build_warm(&mbar[..n * n], &self.kvec, &self.osc_prev.u)
+        {
+            self.osc.build(m0, &self.kvec);
         }
+        let k = &self.kvec;
         st.t = p0.t + sigma * (p0.tau + hr * (p0.tau - pm.tau));
         st.c = p0.c + sigma * (p0.dc + hr * (p0.dc - pm.dc));
+        // cos, sin/theta, ... of theta_j = tau omega_j sigma: the same in both stages.
+        let mut fns = [(0.0f64, 0.0f64, 0.0f64, 0.0f64); 16];
+        // Modal coordinates and forcing of the start point: shared by both stages.
+        let (mut q0, mut v0m, mut gp0) = ([0.0f64; 16], [0.0f64; 16], [0.0f64; 16]);
         {
             let o = &self.osc;
-            let (mut q0, mut v0m, mut v1m, mut gp0, mut gp1) = (
-                [0.0f64; 16],
-                [0.0f64; 16],
-                [0.0f64; 16],
-                [0.0f64; 16],
-                [0.0f64; 16],
-            );
+            let (mut v1m, mut gp1) = ([0.0f64; 16], [0.0f64; 16]);
             o.to_modal(p0.a.as_slice(), &mut q0);
             o.to_modal(p0.v.as_slice(), &mut v0m);
             o.to_modal(pm.v.as_slice(), &mut v1m);
-            o.forcing(p0.dv.as_slice(), p0.a.as_slice(), &k, taup, &mut gp0);
-            o.forcing(pm.dv.as_slice(), pm.a.as_slice(), &k, taup, &mut gp1);
+            o.forcing(p0.dv.as_slice(), p0.a.as_slice(), k, taup, &mut gp0);
+            o.forcing(pm.dv.as_slice(), pm.a.as_slice(), k, taup, &mut gp1);
             let (mut q1, mut p1) = ([0.0f64; 16], [0.0f64; 16]);
             for j in 0..n {
                 let w = o.omega[j];
                 let (cth, f1, f2, f3) = osc_fns(taup * w * sigma);
+                fns[j] = (cth, f1, f2, f3);
                 let gq0 = (p0.tau - taup) * v0m[j];
                 let gq1 = (pm.tau - taup) * v1m[j];
                 let dgq = r * (gq0 - gq1);
@@ -912,40 +984,29 @@ impl<'m> Stepper<'m> {
                     - w2 * sigma * sigma * f3 * dgq
                     + sigma * f2 * dgp;
             }
-            o.from_modal(&q1[..n], st.a.as_mut_slice());
-            o.from_modal(&p1[..n], st.v.as_mut_slice());
+            o.to_physical(&q1[..n], st.a.as_mut_slice());
+            o.to_physical(&p1[..n], st.v.as_mut_slice());
         }
         if !(st.c > 0.0) {
             return Err(Fail::Eval("predicted c <= 0".into()));
         }
         self.eval(st)?;
-        // Corrector: ETD2 with the midpoint mass and tau from the two stages.
-        let tb = 0.5 * (p0.tau + st.tau);
-        let ms = st.sp.mass.as_slice();
-        for i in 0..n * n {
-            mbar[i] = 0.5 * (m0[i] + ms[i]);
-        }
-        let warm = self.osc.u.clone();
-        if !self.osc.build_warm(&mbar[..n * n], &k, &warm) {
-            return Err(Fail::Eval("corrector mass".into()));
-        }
-        out.t = p0.t + sigma * tb;
+        let k = &self.kvec;
+        // Corrector: ETD2 with the predictor's operator (mass and tau extrapolated to the
+        // midpoint); the splitting remainder is in the forcing, evaluated at both stages.
+        let tb = taup;
+        out.t = p0.t + 0.5 * sigma * (p0.tau + st.tau);
         out.c = p0.c + 0.5 * sigma * (p0.dc + st.dc);
         let o = &self.osc;
-        let mut q0 = [0.0f64; 16];
-        let mut pm0 = [0.0f64; 16];
+        let pm0 = v0m;
         let mut pms = [0.0f64; 16];
-        let mut gp0 = [0.0f64; 16];
         let mut gps = [0.0f64; 16];
-        o.to_modal(p0.a.as_slice(), &mut q0);
-        o.to_modal(p0.v.as_slice(), &mut pm0);
         o.to_modal(st.v.as_slice(), &mut pms);
-        o.forcing(p0.dv.as_slice(), p0.a.as_slice(), &k, tb, &mut gp0);
-        o.forcing(st.dv.as_slice(), st.a.as_slice(), &k, tb, &mut gps);
+        o.forcing(st.dv.as_slice(), st.a.as_slice(), k, tb, &mut gps);
         let (mut q1, mut p1) = ([0.0f64; 16], [0.0f64; 16]);
         for j in 0..n {
             let w = o.omega[j];
-            let (cth, f1, f2, f3) = osc_fns(tb * w * sigma);
+            let (cth, f1, f2, f3) = fns[j];
             let gq0 = (p0.tau - tb) * pm0[j];
             let dgq = (st.tau - tb) * pms[j] - gq0;
             let dgp = gps[j] - gp0[j];
@@ -961,8 +1022,8 @@ impl<'m> Stepper<'m> {
                 - w2 * sigma * sigma * f3 * dgq
                 + sigma * f2 * dgp;
         }
-        o.from_modal(&q1[..n], out.a.as_mut_slice());
-        o.from_modal(&p1[..n], out.v.as_mut_slice());
+        o.to_physical(&q1[..n], out.a.as_mut_slice());
+        o.to_physical(&p1[..n], out.v.as_mut_slice());
         for i in 0..n {
             self.ea[i] = out.a[i] - st.a[i];
             self.ev[i] = out.v[i] - st.v[i];
@@ -976,19 +1037,14 @@ impl<'m> Stepper<'m> {
         let n = self.n;
         let mut kmax = (0.0, 0.0);
         if n > 2 {
-            let ns = model.stress_s.len();
-            let mut kv = vec![0.0; ns]; // allocation: prototype only
-            for (j, kj) in kv.iter_mut().enumerate() {
-                let row = &model.stress_psi2[j * n..(j + 1) * n];
-                *kj = row
-                    .iter()
-                    .zip(p.a.iter())
-                    .map(|(q, a)| q * a)
-                    .sum::<f64>()
-                    .abs();
+            let mut kv = std::mem::take(&mut self.kbuf);
+            model.curvature_into(p.a.as_slice(), &mut kv);
+            for k in kv.iter_mut() {
+                *k = k.abs();
             }
             let (s, v) = refine_max(&model.stress_s, &kv);
             kmax = (v, s);
+            self.kbuf = kv;
         }
         if !(p.tau > 0.0) {
             return ((f64::NAN, f64::NAN), kmax);
@@ -997,28 +1053,37 @@ impl<'m> Stepper<'m> {
         model
             .table
             .eval_into(p.c, Part::Spectral, &mut self.ws.vals);
-        let mut add = p.dv.clone(); // prototype only
-        add /= p.tau;
+        for (o, d) in self.accbuf.iter_mut().zip(p.dv.iter()) {
+            *o = d / p.tau;
+        }
         let beta_h = p.tb / p.tau * p.sp.h;
         pg.profile(
             &self.ws.vals,
             p.a.as_slice(),
             p.v.as_slice(),
-            add.as_slice(),
+            &self.accbuf,
             beta_h,
             &mut self.an_buf,
             &mut self.p_buf,
         );
-        let neg: Vec<f64> = self.p_buf.iter().map(|x| -x).collect();
-        let (th, v) = refine_max(&pg.theta, &neg);
+        for x in self.p_buf.iter_mut() {
+            *x = -*x;
+        }
+        let (th, v) = refine_max(&pg.theta, &self.p_buf);
         ((-v, 0.5 * (1.0 - th.cos()) * p.c), kmax)
     }
 
     fn towing(&mut self, p: &Point) -> f64 {
-        // Needs the Dynamics entries at p.c in ws.vals: re-evaluate them (prototype).
-        self.model
-            .table
-            .eval_into(p.c, Part::Dynamics, &mut self.ws.vals);
+        if self.opts.regime {
+            return 0.0;
+        }
+        // Needs the Dynamics entries at p.c in ws.vals (left by the last evaluation, normally).
+        if self.dyn_c != p.c {
+            self.model
+                .table
+                .eval_into(p.c, Part::Dynamics, &mut self.ws.vals);
+            self.dyn_c = p.c;
+        }
         self.sys.towing_power_scaled(
             &mut self.ws,
             p.a.as_slice(),
@@ -1027,6 +1092,23 @@ impl<'m> Stepper<'m> {
             p.tau,
             p.tb * p.sp.h,
         )
+    }
+
+    /// The end point of a step: evaluated at the corrected state, or in PEC mode the
+    /// predicted point's evaluation (time, wake cell, rates) with the corrected c, a, v.
+    fn finish(&mut self, st: &Point, out: &mut Point) -> bool {
+        if !self.opts.pec {
+            return self.eval(out).is_ok();
+        }
+        out.t = st.t;
+        out.sp.copy_from(&st.sp);
+        out.tau = st.tau;
+        out.dc = st.dc;
+        out.tb = st.tb;
+        out.fs.copy_from(&st.fs);
+        out.dv.copy_from(&st.dv);
+        out.chol.copy_from(&st.chol);
+        true
     }
 
     /// Event functions, each an event where it changes from < 0 to >= 0: c - 1 (fully
@@ -1073,7 +1155,7 @@ impl<'m> Stepper<'m> {
             if !(x > xa && x < xb) {
                 x = 0.5 * (xa + xb);
             }
-            let ok = self.attempt(p0, x, st, out).is_ok() && self.eval(out).is_ok();
+            let ok = self.attempt(p0, x, st, out).is_ok() && self.finish(st, out);
             let fx = if ok {
                 self.events(out, true)[i]
             } else {
@@ -1106,7 +1188,7 @@ impl<'m> Stepper<'m> {
         // Land on the side where the event has happened (fx >= 0).
         if x != xb {
             x = xb;
-            let _ = self.attempt(p0, x, st, out).is_ok() && self.eval(out).is_ok();
+            let _ = self.attempt(p0, x, st, out).is_ok() && self.finish(st, out);
         }
         x
     }
@@ -1147,7 +1229,11 @@ impl<'m> Stepper<'m> {
                 }
                 dev = dev.max((self.wv[k] * acc).abs());
             }
-            let err = dev * t1 / 2.0 / (0.1 * tol);
+            let sf: f64 = std::env::var("STARTF")
+                .ok()
+                .and_then(|v| v.parse().ok())
+                .unwrap_or(0.1);
+            let err = dev * t1 / 2.0 / (sf * tol);
             if err <= 1.0 {
                 break;
             }
@@ -1155,8 +1241,12 @@ impl<'m> Stepper<'m> {
         }
         self.wake.push(p.t, p.sp.g1_open, p.sp.g2_open);
         self.c_max = p.c;
-        let kk = self.sys.stiffness.clone();
-        self.osc_prev.build(p.sp.mass.as_slice(), &kk);
+        self.phi_end = p.sp.g1_open * p.t;
+        self.phi_ref = self.phi_end.abs().max(1.0);
+        if !self.rigid {
+            let kk = self.sys.stiffness.clone();
+            self.osc_prev.build(p.sp.mass.as_slice(), &kk);
+        }
         // The point at t = 0 (c = 0, no force: a_ddot = -kappa e_0, M = mu 1), for the AB2
         // predictor of the first step.
         {
@@ -1206,8 +1296,8 @@ impl<'m> Stepper<'m> {
         let mut steps = 1usize;
         let mut rejected = 0usize;
         let mut prev_cdot = p.one_plus_c_dot() - 1.0;
-        let mut class = Termination::TimeLimit;
-        let mut t_end = self.opts.t_max;
+        let class;
+        let t_end;
         let mut note = String::new();
         loop {
             if steps > 40_000 {
@@ -1245,9 +1335,9 @@ impl<'m> Stepper<'m> {
             // End point evaluation (FSAL); then the derived quantities' error (force, c rate:
             // corrected minus predicted), then the event functions, each normalised so that
             // the event is a change from < 0 to >= 0.
-            let fsal_ok = self.eval(&mut nx).is_ok();
+            let fsal_ok = self.finish(&st, &mut nx);
             let mut err = err;
-            if fsal_ok && self.opts.fixed == 0.0 {
+            if fsal_ok && self.opts.fixed == 0.0 && !self.opts.pec {
                 let f_ref = nx.dv[0].abs().max(st.dv[0].abs()).max(0.1 * self.force_ref);
                 let m = self.milne;
                 let ef = (m * (nx.dv[0] - st.dv[0])
@@ -1257,6 +1347,28 @@ impl<'m> Stepper<'m> {
                 if ef.max(ec) > err {
                     self.lim = if ef > ec { 90 } else { 91 };
                     err = ef.max(ec);
+                }
+            }
+            if fsal_ok && self.opts.fixed == 0.0 {
+                // Wake resolution: the new cell's g1 against the last frozen one, times its
+                // length (~ g1' dt^2, the piecewise-constant error of phi~ on the cell), relative
+                // to max(1, |phi~|). Second order in the step: mapped to the Milne scale by the
+                // power 3/2 so that one controller exponent serves both.
+                if self.opts.w_factor > 0.0 {
+                    if let (Some(g_last), Some(g2_last)) =
+                        (self.wake.g1.last(), self.wake.g2.last())
+                    {
+                        let dt = nx.t - p.t;
+                        let jump = (nx.sp.g1_open - g_last)
+                            .abs()
+                            .max((nx.sp.g2_open - g2_last).abs());
+                        let ew = (jump * dt) / (tol * self.opts.w_factor * self.phi_ref);
+                        let ew = ew.powf(1.5);
+                        if ew > err {
+                            self.lim = 92;
+                            err = ew;
+                        }
+                    }
                 }
                 if err > 1.0 {
                     rejected += 1;
@@ -1380,9 +1492,13 @@ impl<'m> Stepper<'m> {
                 t_end = p.t;
                 break;
             }
-            sigma = sigma_next;
+            sigma = sigma_next.min(self.opts.hmax / p.tau.max(1e-300));
             self.force_ref = self.force_ref.max(p.dv[0].abs());
             self.c_max = self.c_max.max(p.c);
+            let phi_end =
+                self.phi_end + self.wake.g1.last().copied().unwrap_or(0.0) * (p.t - prev_t_tr);
+            self.phi_end = phi_end;
+            self.phi_ref = phi_end.abs().max(1.0);
             if n > 2 {
                 let mut k2 = 0.0;
                 for i in 2..n {
@@ -1394,7 +1510,7 @@ impl<'m> Stepper<'m> {
         }
         // Energy budget at the last point.
         let plate_final = self.sys.plate_energy(&p.a, &p.v);
-        let fluid = if p.c > 0.0 && class != Termination::Failed {
+        let fluid = if p.c > 0.0 && class != Termination::Failed && !self.opts.regime {
             self.model
                 .table
                 .eval_into(p.c, Part::Spectral, &mut self.ws.vals);
@@ -1474,9 +1590,10 @@ fn print_row(label: &str, case: &Case, o: &Outcome, us: f64) {
     let kpa = sc.pressure_pa / 1e3;
     let mpa = sc.stress_pa / 1e6;
     println!(
-        "  {label:<14} {:<16} t_end {:.6}  F {:8.3} kN/m at {:.5} (c {:.4})  pmin {:8.2} kPa at {:.4}  \
+        "  {label:<14} {:<16} c_dot(0) {:.5} t_end {:.6}  F {:8.3} kN/m at {:.5} (c {:.4})  pmin {:8.2} kPa at {:.4}  \
          stress {:7.2} MPa at {:.4}  res {:.1e}  steps {:5} rej {:3} evals {:5} cells {:5}  {:8.0} us {}",
         o.class.name(),
+        o.c_dot0,
         o.t_end,
         o.peak.0 * kn,
         o.peak.1,
@@ -1580,11 +1697,69 @@ fn cases() -> Vec<(&'static str, Case)> {
             }),
         ),
         (
-            "revers r a12 V2",
+            "exit r a12 V2",
             with(&|c| {
                 c.modes = 2;
                 c.alpha_deg = 12.0;
                 c.v_m_s = 2.0
+            }),
+        ),
+        (
+            "revers r a10 V3",
+            with(&|c| {
+                c.modes = 2;
+                c.alpha_deg = 10.0;
+                c.v_m_s = 3.0
+            }),
+        ),
+        (
+            "revers r a12 V3.5",
+            with(&|c| {
+                c.modes = 2;
+                c.alpha_deg = 12.0;
+                c.v_m_s = 3.5
+            }),
+        ),
+        (
+            "jump a5.5 V8.7",
+            with(&|c| {
+                c.alpha_deg = 5.5;
+                c.v_m_s = 8.7
+            }),
+        ),
+        (
+            "jump a2 V6",
+            with(&|c| {
+                c.alpha_deg = 2.0;
+                c.v_m_s = 6.0
+            }),
+        ),
+        (
+            "full a10 V6",
+            with(&|c| {
+                c.alpha_deg = 10.0;
+                c.v_m_s = 6.0
+            }),
+        ),
+        (
+            "alu U40 e",
+            with(&|c| {
+                // Aluminium, thinner: h 20 mm, rho 2700, D = E h^3 / (12 (1 - nu^2)), E 70 GPa.
+                c.plate.thickness_m = 0.02;
+                c.plate.density_kg_m3 = 2700.0;
+                c.plate.rigidity_n_m = 70e9 * 0.02f64.powi(3) / (12.0 * (1.0 - 0.33 * 0.33));
+                c.u_m_s = 40.0;
+            }),
+        ),
+        (
+            "alu U40 a6 V3",
+            with(&|c| {
+                c.plate.thickness_m = 0.02;
+                c.plate.density_kg_m3 = 2700.0;
+                c.plate.rigidity_n_m = 70e9 * 0.02f64.powi(3) / (12.0 * (1.0 - 0.33 * 0.33));
+                c.u_m_s = 40.0;
+                c.alpha_deg = 6.0;
+                c.v_m_s = 3.0;
             }),
         ),
     ]
@@ -1604,6 +1779,9 @@ fn main() {
     let grow = getf("grow=", 4.0);
     let tparam = args.iter().any(|a| a == "tparam");
     let fixed = getf("fixed=", 0.0);
+    let hmax = getf("hmax=", f64::INFINITY);
+    let wf = getf("wf=", 0.0);
+    let pec = args.iter().any(|a| a == "pec");
     let method = |o: Opts| -> Opts {
         let o = Opts {
             el_factor: elf,
@@ -1611,6 +1789,9 @@ fn main() {
             grow,
             time_param: tparam,
             fixed,
+            hmax,
+            w_factor: wf,
+            pec,
             ..o
         };
         if args.iter().any(|a| a == "expeuler") {
@@ -1661,6 +1842,66 @@ fn main() {
         return;
     }
     let list = cases();
+    if let Some(reps) = args.iter().find_map(|a| {
+        a.strip_prefix("bench=")
+            .and_then(|v| v.parse::<usize>().ok())
+    }) {
+        // Wall time of repeated runs with the model prebuilt (as in a sweep): min and median.
+        for (label, case) in &list[..2] {
+            let model = Model::new(case.modes, &Numerics::default());
+            for (what, regime) in [("summary", false), ("regime", true)] {
+                let mut times = Vec::new();
+                let mut steps = 0;
+                for _ in 0..reps {
+                    let t0 = Instant::now();
+                    let mut s = Stepper::new(
+                        &model,
+                        case.groups(),
+                        method(Opts {
+                            tol,
+                            regime,
+                            ..Opts::default()
+                        }),
+                    );
+                    let o = s.run();
+                    times.push(t0.elapsed().as_secs_f64() * 1e6);
+                    steps = o.steps;
+                }
+                times.sort_by(|a, b| a.partial_cmp(b).unwrap());
+                println!(
+                    "{label:<14} {what:<8} steps {steps:4}  min {:8.0} us  median {:8.0} us",
+                    times[0],
+                    times[reps / 2]
+                );
+            }
+        }
+        return;
+    }
+    if let Some(i) = args
+        .iter()
+        .find_map(|a| a.strip_prefix("one=").and_then(|v| v.parse::<usize>().ok()))
+    {
+        let (label, case) = &list[i];
+        let model = Model::new(case.modes, &Numerics::default());
+        let regime = args.iter().any(|a| a == "regime");
+        let mut s = Stepper::new(
+            &model,
+            case.groups(),
+            method(Opts {
+                tol,
+                regime,
+                ..Opts::default()
+            }),
+        );
+        let o = s.run();
+        print_row(label, case, &o, 0.0);
+        println!(
+            "jacobi builds {} sweeps {}",
+            BUILDS.load(std::sync::atomic::Ordering::Relaxed),
+            SWEEPS.load(std::sync::atomic::Ordering::Relaxed)
+        );
+        return;
+    }
     let list = if quick { &list[..2] } else { &list[..] };
     if args.iter().any(|a| a == "conv") {
         // Default vs 100x tighter: class, t_end, peak force, min pressure, max stress.

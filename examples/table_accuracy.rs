@@ -37,13 +37,20 @@ fn main() {
                 worst(&t, &modes, &rule, nc)
             );
         }
-        for (deg, rho) in [(12usize, 0.36f64), (14, 0.6), (16, 0.75)] {
+        for (deg, rho, spec) in [
+            (12usize, 0.36f64, 12usize),
+            (14, 0.6, 14),
+            (14, 0.6, 10),
+            (14, 0.6, 9),
+            (16, 0.75, 16),
+        ] {
             let pieces = ((1.1 * 2.0 * lmax / (4.0 * rho)).ceil() as usize).max(1);
             let t0 = std::time::Instant::now();
-            let t = ModalTable::build_piecewise(&modes, nc, 1.1, pieces, deg);
+            let t =
+                ModalTable::build_piecewise(&modes, nc, 1.1, pieces, deg).with_spectral_terms(spec);
             let ms = t0.elapsed().as_secs_f64() * 1e3;
             println!(
-                "n={n} pieces={pieces} deg={deg} (rho {rho}) worst rel err {:.2e}  build {ms:.1} ms",
+                "n={n} pieces={pieces} deg={deg} spectral terms {spec} (rho {rho}) worst rel err {:.2e}  build {ms:.1} ms",
                 worst(&t, &modes, &rule, nc)
             );
         }

@@ -156,7 +156,8 @@ pub fn cholesky_in_place(n: usize, a: &mut [f64]) -> bool {
         for k in 0..j {
             d -= a[j + n * k] * a[j + n * k];
         }
-        if !(d > 0.0) {
+        // Not positive, or NaN.
+        if d.is_nan() || d <= 0.0 {
             return false;
         }
         let d = d.sqrt();

@@ -16,6 +16,11 @@ pub const C_HI: f64 = 1.1;
 /// Chebyshev degree per piece of the modal table.
 pub const TABLE_DEGREE: usize = 14;
 
+/// Chebyshev terms used for the spectral entries C_n[psi_k^(d)] (pressure, bulk energy): they
+/// involve one mode, so on the same pieces their rho is half the core's (0.3) and 10 terms
+/// leave 0.3^10 / 10! ~ 2e-12 (examples/table_accuracy.rs measures the whole table).
+pub const TABLE_SPECTRAL_TERMS: usize = 10;
+
 /// Pieces and degree of the modal table for the highest wavenumber lambda_max. The entries
 /// oscillate in c at up to 2 lambda_max (the bilinear forms multiply two modes); on a piece of
 /// width w the interpolation error of degree d is ~ rho^d / d! with rho = 2 lambda_max w / 4,
@@ -38,6 +43,8 @@ pub struct Model {
     pub stress_s: Vec<f64>,
     /// psi_k''(s_j), row-major j * n + k.
     pub stress_psi2: Vec<f64>,
+    /// The same by mode, k * n_s + j (for [`Model::curvature_into`]).
+    stress_psi2_by_mode: Vec<f64>,
     pub sine_terms: usize,
     pub quadrature: usize,
 }
@@ -49,7 +56,8 @@ impl Model {
         let lmax = (0..n_modes).map(|k| modes.lambda(k)).fold(0.0, f64::max);
         let sine_terms = numerics.sine_terms_for(lmax);
         let (pieces, degree) = table_pieces(lmax);
-        let table = ModalTable::build_piecewise(&modes, sine_terms, C_HI, pieces, degree);
+        let table = ModalTable::build_piecewise(&modes, sine_terms, C_HI, pieces, degree)
+            .with_spectral_terms(TABLE_SPECTRAL_TERMS);
         let pressure_grid = PressureGrid::midpoints(numerics.pressure_points, sine_terms);
         let ns = numerics.stress_points;
         let stress_s: Vec<f64> = (0..ns).map(|j| j as f64 / (ns - 1) as f64).collect();
@@ -59,6 +67,12 @@ impl Model {
                 stress_psi2.push(modes.eval(k, *s)[2]);
             }
         }
+        let mut stress_psi2_by_mode = vec![0.0; ns * n_modes];
+        for j in 0..ns {
+            for k in 0..n_modes {
+                stress_psi2_by_mode[k * ns + j] = stress_psi2[j * n_modes + k];
+            }
+        }
         Self {
             modes,
             rule,
@@ -66,6 +80,7 @@ impl Model {
             pressure_grid,
             stress_s,
             stress_psi2,
+            stress_psi2_by_mode,
             sine_terms,
             quadrature: numerics.quadrature,
         }
@@ -73,5 +88,19 @@ impl Model {
 
     pub fn n_modes(&self) -> usize {
         self.modes.len()
+    }
+
+    /// The curvature zeta_ss(s_j) = sum_k a_k psi_k''(s_j) at the stress points into `out`
+    /// (length `stress_s.len()`): one contiguous axpy per mode, the same sums in the same order
+    /// as a row-by-row dot product.
+    pub fn curvature_into(&self, a: &[f64], out: &mut [f64]) {
+        let ns = self.stress_s.len();
+        out.fill(0.0);
+        for (k, ak) in a.iter().enumerate() {
+            let col = &self.stress_psi2_by_mode[k * ns..(k + 1) * ns];
+            for (o, p) in out.iter_mut().zip(col) {
+                *o += p * ak;
+            }
+        }
     }
 }

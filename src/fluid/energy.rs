@@ -157,6 +157,7 @@ pub fn bulk_energy(
             cur[l] = (0.5 * n * dv).sin();
         }
         for p in &phi {
+            #[allow(clippy::needless_range_loop)] // four recurrences advanced in lockstep
             for l in 0..4 {
                 acc[l] += p * cur[l];
                 let next = two_cos[l] * cur[l] - prev[l];
@@ -164,8 +165,8 @@ pub fn bulk_energy(
                 cur[l] = next;
             }
         }
-        for l in 0..lanes {
-            let pn = 2.0 * acc[l] / m as f64;
+        for (l, a) in acc.iter().enumerate().take(lanes) {
+            let pn = 2.0 * a / m as f64;
             e += (n0 + l) as f64 * pn * pn;
         }
         n0 += 4;

@@ -274,8 +274,8 @@ impl Sampler {
                 flat[2 * n + k] += wm * p[0];
                 flat[3 * n + k] += wm * p[1];
                 flat[4 * n + k] += 0.5 * w * p[0];
-                for d in 0..3 {
-                    self.psi[q * 3 * n + d * n + k] = p[d];
+                for (d, pd) in p.iter().take(3).enumerate() {
+                    self.psi[q * 3 * n + d * n + k] = *pd;
                 }
             }
         }
@@ -351,6 +351,9 @@ pub struct ModalTable {
     /// Number of pieces of (0, c_hi) and Chebyshev coefficients per entry and piece.
     pieces: usize,
     degree: usize,
+    /// Terms used for the spectral entries (<= degree): they are functions of one mode, which
+    /// oscillate at lambda rather than 2 lambda in c, so their series converge faster.
+    spec_terms: usize,
     /// Coefficients, piece- then degree-major: coef[(p * degree + k) * len + e], so that
     /// evaluation is a sequence of vectorisable axpy over the entries.
     coef: Vec<f64>,
@@ -421,8 +424,16 @@ impl ModalTable {
             c_hi,
             pieces,
             degree,
+            spec_terms: degree,
             coef,
         }
+    }
+
+    /// Evaluates the spectral entries with only the first `terms` Chebyshev terms per piece
+    /// (the rest of their series is below round-off; see [`crate::model::table_pieces`]).
+    pub fn with_spectral_terms(mut self, terms: usize) -> Self {
+        self.spec_terms = terms.clamp(1, self.degree);
+        self
     }
 
     /// A value holder sized for this table.
@@ -430,6 +441,37 @@ impl ModalTable {
         let mut v = ModalValues::zeros(self.layout);
         v.cheb = vec![0.0; self.degree];
         v
+    }
+
+    /// dst = sum_k t_k coef[p, k, range] over the given terms.
+    fn accumulate(&self, p: usize, t: &[f64], range: std::ops::Range<usize>, dst: &mut [f64]) {
+        let len = self.layout.len();
+        let base = p * self.degree * len + range.start;
+        // Blocks of B entries accumulated over all terms in registers, stored once; the
+        // summation order per entry is k = 0, 1, ... as in a plain loop.
+        const B: usize = 8;
+        let coef = &self.coef;
+        let mut blocks = dst.chunks_exact_mut(B);
+        let mut off = base;
+        for chunk in &mut blocks {
+            let mut acc = [0.0f64; B];
+            for (k, tk) in t.iter().enumerate() {
+                let row = &coef[off + k * len..off + k * len + B];
+                for j in 0..B {
+                    acc[j] += row[j] * tk;
+                }
+            }
+            chunk.copy_from_slice(&acc);
+            off += B;
+        }
+        let rest = blocks.into_remainder();
+        for (j, d) in rest.iter_mut().enumerate() {
+            let mut acc = 0.0;
+            for (k, tk) in t.iter().enumerate() {
+                acc += coef[off + k * len + j] * tk;
+            }
+            *d = acc;
+        }
     }
 
     /// Evaluates the chosen entries at c in [0, c_hi] into `out` (no allocation).
@@ -447,15 +489,15 @@ impl ModalTable {
             t[k] = 2.0 * x * t[k - 1] - t[k - 2];
         }
         let range = part.range(&self.layout);
-        let len = self.layout.len();
-        let dst = &mut out.flat[range.clone()];
-        dst.fill(0.0);
-        for (k, tk) in t.iter().enumerate() {
-            let row = (p * self.degree + k) * len;
-            let src = &self.coef[row + range.start..row + range.end];
-            for (d, s) in dst.iter_mut().zip(src) {
-                *d += s * tk;
-            }
+        let core_end = self.layout.core_len();
+        // Core entries with all terms, spectral entries with spec_terms.
+        if range.start < core_end {
+            let r = range.start..range.end.min(core_end);
+            self.accumulate(p, &out.cheb[..self.degree], r.clone(), &mut out.flat[r]);
+        }
+        if range.end > core_end {
+            let r = range.start.max(core_end)..range.end;
+            self.accumulate(p, &out.cheb[..self.spec_terms], r.clone(), &mut out.flat[r]);
         }
         out.c = c;
     }

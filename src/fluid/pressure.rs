@@ -18,8 +18,9 @@ pub struct PressureGrid {
     /// s / c = (1 - cos theta)/2 at each point.
     pub s_over_c: Vec<f64>,
     nc: usize,
-    /// sin(n theta_j), row j, n = 1..nc.
-    sin_n: Vec<f64>,
+    /// sin(n theta_j), stored by n: row n-1 holds sin(n theta_j) for all j (so that the
+    /// profile is a sequence of contiguous axpy over the points).
+    sin_t: Vec<f64>,
     tan_half: Vec<f64>,
 }
 
@@ -39,10 +40,10 @@ impl PressureGrid {
     }
 
     fn at(theta: &[f64], nc: usize) -> Self {
-        let mut sin_n = Vec::with_capacity(theta.len() * nc);
-        for t in theta {
-            for n in 1..=nc {
-                sin_n.push((n as f64 * t).sin());
+        let mut sin_t = Vec::with_capacity(theta.len() * nc);
+        for n in 1..=nc {
+            for t in theta {
+                sin_t.push((n as f64 * t).sin());
             }
         }
         Self {
@@ -50,7 +51,7 @@ impl PressureGrid {
             tan_half: theta.iter().map(|t| (0.5 * t).tan()).collect(),
             theta: theta.to_vec(),
             nc,
-            sin_n,
+            sin_t,
         }
     }
 
@@ -76,18 +77,33 @@ impl PressureGrid {
         out: &mut [f64],
     ) {
         let c = vals.c;
+        let nc = self.nc;
         let (c0, c1, c2) = (vals.spectral(0), vals.spectral(1), vals.spectral(2));
-        for (n, an) in an.iter_mut().enumerate().take(self.nc) {
-            let mut s = 0.0;
-            for k in 0..a.len() {
-                s += a_ddot[k] * c0[(n, k)] - 2.0 * a_dot[k] * c1[(n, k)] + a[k] * c2[(n, k)];
+        // A_n = sum_k (a_ddot_k C_n[psi_k] - 2 a_dot_k C_n[psi_k'] + a_k C_n[psi_k'']), mode by
+        // mode over contiguous columns; then divided by n.
+        let an = &mut an[..nc];
+        an.fill(0.0);
+        for k in 0..a.len() {
+            let (x0, x1, x2) = (a_ddot[k], -2.0 * a_dot[k], a[k]);
+            let (col0, col1, col2) = (c0.column(k), c1.column(k), c2.column(k));
+            for (n, v) in an.iter_mut().enumerate() {
+                *v += x0 * col0[n] + x1 * col1[n] + x2 * col2[n];
             }
-            *an = s / (n + 1) as f64;
+        }
+        for (n, v) in an.iter_mut().enumerate() {
+            *v /= (n + 1) as f64;
+        }
+        // p_0(theta_j) = -(c/2) sum_n A_n/n sin(n theta_j): one axpy per n over the points.
+        out.fill(0.0);
+        let m = out.len();
+        for (n, v) in an.iter().enumerate() {
+            let row = &self.sin_t[n * m..(n + 1) * m];
+            for (o, s) in out.iter_mut().zip(row) {
+                *o += s * v;
+            }
         }
         for (j, o) in out.iter_mut().enumerate() {
-            let row = &self.sin_n[j * self.nc..(j + 1) * self.nc];
-            let p0: f64 = row.iter().zip(an.iter()).map(|(s, a)| s * a).sum();
-            *o = -0.5 * c * p0 - beta_h * self.tan_half[j];
+            *o = -0.5 * c * *o - beta_h * self.tan_half[j];
         }
     }
 }
