@@ -425,32 +425,34 @@ struct Opts {
 impl Default for Opts {
     fn default() -> Self {
         Self {
-            tol: 1e-5,
+            tol: 2e-6,
             t_max: 3.0,
             time_param: false,
             explicit: false,
             exponential: true,
             pece: true,
             trace: false,
-            el_factor: 1.0,
-            f_factor: 1.0,
+            el_factor: 30.0,
+            f_factor: 3.0,
             grow: 4.0,
             regime: false,
             hmax: f64::INFINITY,
-            w_factor: 0.0,
+            w_factor: 5.0,
             pec: false,
             fixed: 0.0,
         }
     }
 }
 
-/// A tracked extremum over the accepted points with 3-point parabolic refinement in t.
+/// A tracked extremum over the accepted points with 3-point parabolic refinement in t; the
+/// third component (c at the force peak, s at a pressure or stress extremum) is interpolated
+/// linearly to the refined time.
 #[derive(Debug, Clone, Copy, Default)]
 struct Track {
     best: Option<(f64, f64, f64)>, // t, value, s
-    before: Option<(f64, f64)>,
-    after: Option<(f64, f64)>,
-    last: Option<(f64, f64)>,
+    before: Option<(f64, f64, f64)>,
+    after: Option<(f64, f64, f64)>,
+    last: Option<(f64, f64, f64)>,
     best_is_last: bool,
 }
 
@@ -465,18 +467,25 @@ impl Track {
             self.best = Some((t, v, s));
             self.best_is_last = true;
         } else if self.best_is_last {
-            self.after = Some((t, v));
+            self.after = Some((t, v, s));
             self.best_is_last = false;
         }
-        self.last = Some((t, v));
+        self.last = Some((t, v, s));
     }
     fn value(&self) -> (f64, f64, f64) {
         let Some((t1, f1, s1)) = self.best else {
             return (f64::NAN, f64::NAN, f64::NAN);
         };
-        if let (Some((t0, f0)), Some((t2, f2))) = (self.before, self.after) {
+        if let (Some((t0, f0, s0)), Some((t2, f2, s2))) = (self.before, self.after) {
             let (tv, fv) = parabola_vertex(t0, f0, t1, f1, t2, f2);
-            return (tv, fv, s1);
+            let sv = if tv < t1 {
+                s1 + (s0 - s1) * (tv - t1) / (t0 - t1)
+            } else if tv > t1 {
+                s1 + (s2 - s1) * (tv - t1) / (t2 - t1)
+            } else {
+                s1
+            };
+            return (tv, fv, sv);
         }
         (t1, f1, s1)
     }
@@ -1300,7 +1309,7 @@ impl<'m> Stepper<'m> {
         let t_end;
         let mut note = String::new();
         loop {
-            if steps > 40_000 {
+            if steps > 2_000_000 {
                 class = Termination::Failed;
                 note = "step bound".into();
                 t_end = p.t;
@@ -1774,13 +1783,13 @@ fn main() {
             .find_map(|a| a.strip_prefix(k).and_then(|v| v.parse().ok()))
             .unwrap_or(d)
     };
-    let elf = getf("elf=", 1.0);
-    let ff = getf("ff=", 1.0);
+    let elf = getf("elf=", Opts::default().el_factor);
+    let ff = getf("ff=", Opts::default().f_factor);
     let grow = getf("grow=", 4.0);
     let tparam = args.iter().any(|a| a == "tparam");
     let fixed = getf("fixed=", 0.0);
     let hmax = getf("hmax=", f64::INFINITY);
-    let wf = getf("wf=", 0.0);
+    let wf = getf("wf=", Opts::default().w_factor);
     let pec = args.iter().any(|a| a == "pec");
     let method = |o: Opts| -> Opts {
         let o = Opts {
@@ -1902,7 +1911,97 @@ fn main() {
         );
         return;
     }
-    let list = if quick { &list[..2] } else { &list[..] };
+    let first = args
+        .iter()
+        .find_map(|a| {
+            a.strip_prefix("first=")
+                .and_then(|v| v.parse::<usize>().ok())
+        })
+        .unwrap_or(list.len());
+    let list = if quick { &list[..2] } else { &list[..first] };
+    if let Some(modes) = args.iter().find_map(|a| {
+        a.strip_prefix("grid=")
+            .and_then(|v| v.parse::<usize>().ok())
+    }) {
+        // The 6 x 8 grid of benches/sweep.rs, Regime record: prototype vs old solver, runs
+        // interleaved (same load), class agreement.
+        let num = Numerics::default();
+        let model = Model::new(modes, &num);
+        let (mut t_new, mut t_old, mut steps_new, mut steps_old, mut agree, mut total) =
+            (0.0, 0.0, 0usize, 0usize, 0usize, 0usize);
+        for ia in 0..6 {
+            for iv in 0..8 {
+                let mut case = Case::paper();
+                case.modes = modes;
+                case.alpha_deg = 2.0 + 14.0 * ia as f64 / 5.0;
+                case.v_m_s = 0.5 + 9.5 * iv as f64 / 7.0;
+                let t0 = Instant::now();
+                let mut st = Stepper::new(
+                    &model,
+                    case.groups(),
+                    method(Opts {
+                        tol,
+                        regime: true,
+                        ..Opts::default()
+                    }),
+                );
+                let o = st.run();
+                t_new += t0.elapsed().as_secs_f64();
+                let t0 = Instant::now();
+                let s = solve(case.groups(), &model, &num, Record::Regime);
+                t_old += t0.elapsed().as_secs_f64();
+                steps_new += o.steps;
+                steps_old += s.steps;
+                total += 1;
+                if o.class == s.termination {
+                    agree += 1;
+                } else {
+                    println!(
+                        "  differ at alpha {:.1} V {:.2}: new {} (t {:.4}) old {} (t {:.4})",
+                        case.alpha_deg,
+                        case.v_m_s,
+                        o.class.name(),
+                        o.t_end,
+                        s.termination.name(),
+                        s.t_end
+                    );
+                }
+            }
+        }
+        println!(
+            "grid {modes} modes: new {:.1} ms ({} steps), old {:.1} ms ({} steps), classes agree {agree}/{total}",
+            t_new * 1e3, steps_new, t_old * 1e3, steps_old
+        );
+        return;
+    }
+    if args.iter().any(|a| a == "fixedcheck") {
+        // Fixed steps (no error control), t as the variable: the class must not depend on dt.
+        for (label, case) in list {
+            let model = Model::new(case.modes, &Numerics::default());
+            let mut row = format!("{label:<18}");
+            for dt in [1e-3, 1e-4, 1e-5] {
+                let opts = Opts {
+                    fixed: dt,
+                    time_param: true,
+                    ..method(Opts::default())
+                };
+                let o = proto(case, &model, opts).0;
+                row += &format!(
+                    " dt {dt:.0e}: {:<16} t_end {:.5} |",
+                    o.class.name(),
+                    o.t_end
+                );
+            }
+            let old = old_heun(case, Some(1e-5)).0;
+            row += &format!(
+                " old Heun dt 1e-5: {} t_end {:.5}",
+                old.class.name(),
+                old.t_end
+            );
+            println!("{row}");
+        }
+        return;
+    }
     if args.iter().any(|a| a == "conv") {
         // Default vs 100x tighter: class, t_end, peak force, min pressure, max stress.
         println!(
