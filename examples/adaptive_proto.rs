@@ -1386,7 +1386,10 @@ impl<'m> Stepper<'m> {
                 }
             }
             let sigma_next = if self.opts.fixed > 0.0 {
-                self.opts.fixed / if self.opts.time_param { 1.0 } else { 0.4 }
+                // Uniform dt, reached from the start's t_1 by growth of at most 4 per step
+                // (the AB2 extrapolation needs bounded step ratios).
+                (self.opts.fixed / if self.opts.time_param { 1.0 } else { 0.4 })
+                    .min(self.opts.grow * sigma)
             } else {
                 sigma * (0.9 * err.max(1e-10).powf(-expo)).min(self.opts.grow)
             };
@@ -1502,6 +1505,11 @@ impl<'m> Stepper<'m> {
                 break;
             }
             sigma = sigma_next.min(self.opts.hmax / p.tau.max(1e-300));
+            // Leaving the water: c may at most halve in a step (relative to the state; the
+            // limit c -> 0 is singular, and a fixed step must not jump across it).
+            if p.dc < 0.0 {
+                sigma = sigma.min(0.5 * p.c / (-p.dc));
+            }
             self.force_ref = self.force_ref.max(p.dv[0].abs());
             self.c_max = self.c_max.max(p.c);
             let phi_end =
@@ -1979,7 +1987,14 @@ fn main() {
         for (label, case) in list {
             let model = Model::new(case.modes, &Numerics::default());
             let mut row = format!("{label:<18}");
-            for dt in [1e-3, 1e-4, 1e-5] {
+            let dts: Vec<f64> = args
+                .iter()
+                .find_map(|a| {
+                    a.strip_prefix("dts=")
+                        .map(|v| v.split(',').filter_map(|x| x.parse().ok()).collect())
+                })
+                .unwrap_or_else(|| vec![1e-3, 1e-4, 1e-5]);
+            for dt in dts {
                 let opts = Opts {
                     fixed: dt,
                     time_param: true,
