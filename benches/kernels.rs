@@ -15,7 +15,7 @@ fn kernels(c: &mut Criterion) {
     let num = Numerics::default();
     let mut g = c.benchmark_group("kernels");
     g.sample_size(30);
-    let model = Model::new(7, &num);
+    let model = Model::new(7, &num).expect("valid model");
     let lmax = model.modes.lambda(6);
     let global = ModalTable::build(
         &model.modes,
@@ -74,7 +74,7 @@ fn kernels(c: &mut Criterion) {
     g.sample_size(10);
     for n in [7usize, 2] {
         g.bench_function(format!("model_new_{n}modes"), |b| {
-            b.iter(|| Model::new(black_box(n), &num))
+            b.iter(|| Model::new(black_box(n), &num).expect("valid model"))
         });
     }
     g.finish();

@@ -1634,7 +1634,7 @@ fn old_heun(case: &Case, dt: Option<f64>) -> (Outcome, f64) {
         dt,
         ..Numerics::default()
     };
-    let model = Model::new(case.modes, &num);
+    let model = Model::new(case.modes, &num).expect("valid model");
     let t0 = Instant::now();
     let s = solve(case.groups(), &model, &num, Record::Summary);
     let us = t0.elapsed().as_secs_f64() * 1e6;
@@ -1844,7 +1844,7 @@ fn main() {
         if args.iter().any(|a| a == "rigid") {
             case.modes = 2;
         }
-        let model = Model::new(case.modes, &Numerics::default());
+        let model = Model::new(case.modes, &Numerics::default()).expect("valid model");
         let mut s = Stepper::new(
             &model,
             case.groups(),
@@ -1865,7 +1865,7 @@ fn main() {
     }) {
         // Wall time of repeated runs with the model prebuilt (as in a sweep): min and median.
         for (label, case) in &list[..2] {
-            let model = Model::new(case.modes, &Numerics::default());
+            let model = Model::new(case.modes, &Numerics::default()).expect("valid model");
             for (what, regime) in [("summary", false), ("regime", true)] {
                 let mut times = Vec::new();
                 let mut steps = 0;
@@ -1899,7 +1899,7 @@ fn main() {
         .find_map(|a| a.strip_prefix("one=").and_then(|v| v.parse::<usize>().ok()))
     {
         let (label, case) = &list[i];
-        let model = Model::new(case.modes, &Numerics::default());
+        let model = Model::new(case.modes, &Numerics::default()).expect("valid model");
         let regime = args.iter().any(|a| a == "regime");
         let mut s = Stepper::new(
             &model,
@@ -1934,7 +1934,7 @@ fn main() {
         // The 6 x 8 grid of benches/sweep.rs, Regime record: prototype vs old solver, runs
         // interleaved (same load), class agreement.
         let num = Numerics::default();
-        let model = Model::new(modes, &num);
+        let model = Model::new(modes, &num).expect("valid model");
         let (mut t_new, mut t_old, mut steps_new, mut steps_old, mut agree, mut total) =
             (0.0, 0.0, 0usize, 0usize, 0usize, 0usize);
         for ia in 0..6 {
@@ -1985,7 +1985,7 @@ fn main() {
     if args.iter().any(|a| a == "fixedcheck") {
         // Fixed steps (no error control), t as the variable: the class must not depend on dt.
         for (label, case) in list {
-            let model = Model::new(case.modes, &Numerics::default());
+            let model = Model::new(case.modes, &Numerics::default()).expect("valid model");
             let mut row = format!("{label:<18}");
             let dts: Vec<f64> = args
                 .iter()
@@ -2025,7 +2025,7 @@ fn main() {
         );
         let mut tot = (0usize, 0usize, 0.0f64);
         for (label, case) in list {
-            let model = Model::new(case.modes, &Numerics::default());
+            let model = Model::new(case.modes, &Numerics::default()).expect("valid model");
             let (o1, us) = proto(
                 case,
                 &model,
@@ -2097,7 +2097,7 @@ fn main() {
             case.plate.rigidity_n_m,
             case.plate.density_kg_m3
         );
-        let model = Model::new(case.modes, &Numerics::default());
+        let model = Model::new(case.modes, &Numerics::default()).expect("valid model");
         for (name, opts) in [
             (
                 "tol",

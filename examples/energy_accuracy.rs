@@ -9,7 +9,7 @@ fn main() {
         let mut case = Case::paper();
         case.modes = modes;
         let num = Numerics::default();
-        let model = Model::new(modes, &num);
+        let model = Model::new(modes, &num).expect("valid model");
         let s = solve(case.groups(), &model, &num, Record::Full);
         let h = s.history.unwrap();
         let wake = s.wake.unwrap();

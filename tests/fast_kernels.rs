@@ -14,7 +14,7 @@ use std::f64::consts::PI;
 fn paper_model(n: usize) -> (Case, Model) {
     let mut case = Case::paper();
     case.modes = n;
-    (case, Model::new(n, &Numerics::default()))
+    (case, Model::new(n, &Numerics::default()).expect("valid model"))
 }
 
 /// A wake like an error-controlled run leaves: cells growing geometrically from 1e-5, with
