@@ -40,11 +40,10 @@ impl Analysis {
 }
 
 /// Validates the case and the numerics (the ranges of [`Case::validate`] and
-/// [`Numerics::validate`], the step's stability for this plate) and builds the model.
+/// [`Numerics::validate`]) and builds the model.
 pub fn prepare(case: &Case, numerics: &Numerics) -> Result<Model, InputError> {
     case.validate()?;
     numerics.validate()?;
-    numerics.check_stability(case.omega_max())?;
     Model::new(case.modes, numerics)
 }
 
@@ -61,8 +60,8 @@ pub fn analyse(
     let mut report = RunReport::new(case, numerics, &solution);
     let mut skipped = Vec::new();
     if record == Record::Full {
-        // The end: the last recorded state (an exit is detected by the corrector and its
-        // interpolated end time has no recorded state).
+        // The end: the last recorded state (the event's point, except at a wetting jump, whose
+        // pressure is singular there: the last point before it).
         let last = solution
             .history
             .as_ref()

@@ -18,7 +18,7 @@
 //! | c_dot from d/dt (11); ODE (13) | (11), (13); 2.6, 2.8 | [`dynamics`] |
 //! | pressure | 2.7 | [`fluid::pressure`] |
 //! | bulk fluid energy | 2.11 | [`fluid::energy`] |
-//! | modified Euler: start, step, events, monitors, history | section 3; 2.10, 3.2 | [`solver`], [`termination`] |
+//! | exponential predictor-corrector: start, step, control, events, monitors, history | section 3; 2.10 | [`solver`], [`termination`] |
 //! | pressure snapshots, shapes, energy in time | 2.7, 2.11; Fig. 2(b)-(d) | [`snapshots`] |
 //! | one run to its report (validate, solve, snapshots) | | [`analysis`] |
 //! | SVG figures of one run; the regime map | Fig. 2(a)-(d) | [`plot`] |

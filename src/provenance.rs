@@ -4,7 +4,7 @@
 //! the JSON Schemas in `docs/schema/` ([`crate::schema`]).
 
 /// The layout of the JSON documents; raised whenever a field changes meaning or disappears.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
 /// "plate-impact X.Y.Z", the version of this build.
 pub fn generator() -> String {

@@ -73,6 +73,10 @@ pub struct RunReport {
     pub t_end: f64,
     pub t_end_s: f64,
     pub peak_force_kn_per_m: f64,
+    /// False when the peak is the rising end of a wetting jump, whose force is singular
+    /// (model.md 2.6): then `peak_force_kn_per_m` depends on the numerics and is no load to
+    /// design for; `impulse_kn_s_per_m` is converged.
+    pub peak_force_converged: bool,
     pub t_peak: f64,
     pub t_peak_s: f64,
     pub c_at_peak: f64,
@@ -87,14 +91,21 @@ pub struct RunReport {
     pub min_pressure_kpa: f64,
     pub min_pressure_t: f64,
     pub min_pressure_s: f64,
+    /// False when the lowest pressure is the singular end of a wetting jump (as for the force).
+    pub min_pressure_converged: bool,
+    /// The impulse of the hydrodynamic force over the run, int F dt, kN s per metre span.
+    pub impulse_kn_s_per_m: f64,
     /// Largest bending stress 6 D |kappa| / h^2 along the plate over the run.
     pub max_bending_stress_mpa: f64,
     pub max_bending_stress_t: f64,
     pub max_bending_stress_s: f64,
     /// Largest |residual of [P] eq. (11)| over the run: a drift monitor.
     pub wagner_residual_max: f64,
+    /// Accepted steps and rejected attempts.
     pub steps: usize,
-    pub dt: f64,
+    pub rejected_steps: usize,
+    /// The fixed time step (`--dt`), units L/U; null under error control (`--tolerance`).
+    pub dt: Option<f64>,
     pub case: Case,
     pub numerics: Numerics,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -126,6 +137,7 @@ impl RunReport {
             t_end: s.t_end,
             t_end_s: s.t_end * sc.time_s,
             peak_force_kn_per_m: s.peak.force * kn,
+            peak_force_converged: s.peak.converged,
             t_peak: s.peak.t,
             t_peak_s: s.peak.t * sc.time_s,
             c_at_peak: s.peak.c,
@@ -139,11 +151,14 @@ impl RunReport {
             min_pressure_kpa: s.min_pressure.value * sc.pressure_pa / 1e3,
             min_pressure_t: s.min_pressure.t,
             min_pressure_s: s.min_pressure.s,
+            min_pressure_converged: s.min_pressure_converged,
+            impulse_kn_s_per_m: s.impulse * kn * sc.time_s,
             max_bending_stress_mpa: s.max_curvature.value * sc.stress_pa / 1e6,
             max_bending_stress_t: s.max_curvature.t,
             max_bending_stress_s: s.max_curvature.s,
             wagner_residual_max: s.wagner_residual_max,
             steps: s.steps,
+            rejected_steps: s.rejected,
             dt: s.dt,
             case: *case,
             numerics: *numerics,
@@ -186,9 +201,9 @@ impl RunReport {
             "plate L = {} m, h = {} m, rho_S = {} kg/m3, D = {} N m ({kind})\n\
              U = {} m/s, alpha = {} deg, V = {} m/s; mu = {:.6}, gamma = {:.6}, kappa = {:.6}, v0 = {:.6}\n\
              termination: {}{}\n\
-             t_end = {:.5} L/U ({:.5} s), {} steps of dt = {:.3e}\n\
-             peak force {:.1} kN/m at t = {:.4} (c = {:.3}); c_dot(0) = {:.5}\n\
-             min pressure {:.1} kPa at t = {:.4}, s = {:.3}; max bending stress {:.1} MPa at t = {:.4}, s = {:.3}\n\
+             t_end = {:.5} L/U ({:.5} s), {} steps ({} rejected), {}\n\
+             peak force {:.1} kN/m{} at t = {:.4} (c = {:.3}); impulse {:.2} kN s/m; c_dot(0) = {:.5}\n\
+             min pressure {:.1} kPa{} at t = {:.4}, s = {:.3}; max bending stress {:.1} MPa at t = {:.4}, s = {:.3}\n\
              energy at t = {:.4} (units {:.2} kJ/m): plate {:.4} + towing {:.4} -> jet {:.4} + fluid {:.4} + plate {:.4}; residual {:.1e}\n",
             c.plate.length_m,
             c.plate.thickness_m,
@@ -209,12 +224,27 @@ impl RunReport {
             self.t_end,
             self.t_end_s,
             self.steps,
-            self.dt,
+            self.rejected_steps,
+            match self.dt {
+                Some(dt) => format!("fixed dt = {dt:.3e}"),
+                None => format!("tolerance {:.1e}", self.numerics.tolerance),
+            },
             self.peak_force_kn_per_m,
+            if self.peak_force_converged {
+                ""
+            } else {
+                " (not converged: wetting-jump spike)"
+            },
             self.t_peak,
             self.c_at_peak,
+            self.impulse_kn_s_per_m,
             self.c_dot_initial,
             self.min_pressure_kpa,
+            if self.min_pressure_converged {
+                ""
+            } else {
+                " (not converged: wetting-jump spike)"
+            },
             self.min_pressure_t,
             self.min_pressure_s,
             self.max_bending_stress_mpa,

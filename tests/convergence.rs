@@ -1,43 +1,99 @@
-//! Convergence: observed order of the time stepping, and the peak force settling with the
-//! number of modes (model.md 4.2).
+//! Convergence: observed order of the fixed-step integrator, the error-controlled runs settling
+//! with the tolerance, stability far beyond the explicit method's limit, and the peak force
+//! settling with the number of modes (model.md 4.2). The full study (every class, default
+//! against 100 times tighter, fixed steps down to 1e-6) is `examples/convergence.rs`.
 
-use plate_impact::{solve, Case, Model, Numerics, Record};
+use plate_impact::{solve, Case, Model, Numerics, Record, Termination};
 
-fn state_at(modes: usize, dt: f64, t: f64) -> (f64, Vec<f64>) {
+fn state_at(modes: usize, num: Numerics) -> (f64, Vec<f64>) {
     let mut case = Case::paper();
     case.modes = modes;
-    let num = Numerics {
-        dt: Some(dt),
-        t_max: t,
-        ..Numerics::default()
-    };
     let model = Model::new(modes, &num).expect("valid model");
     let s = solve(case.groups(), &model, &num, Record::Full);
+    assert_eq!(s.termination, Termination::TimeLimit, "{:?}", s.failure);
     let h = s.history.unwrap();
     let i = h.len() - 1;
-    assert!((h.t[i] - t).abs() < 1e-9, "ended at {}", h.t[i]);
+    // The last step lands on t_max (root-found, to 1e-13 of the step).
+    assert!((h.t[i] - num.t_max).abs() < 1e-12, "ended at {}", h.t[i]);
     (h.c[i], h.a_at(i).to_vec())
 }
 
+fn distance(x: &(f64, Vec<f64>), y: &(f64, Vec<f64>)) -> f64 {
+    let da: f64 = x.1.iter().zip(&y.1).map(|(a, b)| (a - b).powi(2)).sum();
+    ((x.0 - y.0).powi(2) + da).sqrt()
+}
+
 #[test]
-fn heun_is_second_order() {
-    // Rigid plate, state at t = 0.3 for dt = 2e-3, 1e-3, 5e-4: successive differences shrink
-    // by 2^p with p ~ 2 for modified Euler; [1.7, 2.4] allows for the O(dt^2) start.
-    let dts = [2e-3, 1e-3, 5e-4];
-    let s: Vec<_> = dts.iter().map(|dt| state_at(2, *dt, 0.3)).collect();
-    let d = |i: usize| {
-        let dc = s[i].0 - s[i + 1].0;
-        let da: f64 = s[i]
-            .1
+fn fixed_steps_are_second_order() {
+    // State at t = 0.3 for dt = 2e-3, 1e-3, 5e-4, rigid and elastic: successive differences
+    // shrink by 2^p with p ~ 2 for the AB2/trapezoid pair; [1.7, 2.5] allows for the start
+    // (its t_1 is set by the tolerance, not by dt) and the piecewise-constant wake.
+    for modes in [2usize, 7] {
+        let s: Vec<_> = [2e-3, 1e-3, 5e-4]
             .iter()
-            .zip(&s[i + 1].1)
-            .map(|(a, b)| (a - b).powi(2))
-            .sum();
-        (dc * dc + da).sqrt()
+            .map(|dt| {
+                let num = Numerics {
+                    dt: Some(*dt),
+                    t_max: 0.3,
+                    ..Numerics::default()
+                };
+                state_at(modes, num)
+            })
+            .collect();
+        let p = (distance(&s[0], &s[1]) / distance(&s[1], &s[2])).log2();
+        eprintln!("{modes} modes: observed order {p}");
+        assert!(
+            (1.7..=2.5).contains(&p),
+            "{modes} modes: observed order {p}"
+        );
+    }
+}
+
+#[test]
+fn error_control_converges_with_the_tolerance() {
+    // Elastic state at t = 0.3 at tolerance 2e-5, 2e-6, 2e-7 against 2e-9: the error falls
+    // with the tolerance (for a second-order method, like tol^(2/3) per decade: 4.6x); each
+    // decade must gain at least 2x, and the default must be within 1e-4 of the reference.
+    let at = |tol: f64| {
+        state_at(
+            7,
+            Numerics {
+                tolerance: tol,
+                t_max: 0.3,
+                ..Numerics::default()
+            },
+        )
     };
-    let p = (d(0) / d(1)).log2();
-    eprintln!("observed order {p}");
-    assert!((1.7..=2.4).contains(&p), "observed order {p}");
+    let reference = at(2e-9);
+    let e: Vec<f64> = [2e-5, 2e-6, 2e-7]
+        .iter()
+        .map(|t| distance(&at(*t), &reference))
+        .collect();
+    eprintln!("errors {e:?}");
+    assert!(e[0] > 2.0 * e[1] && e[1] > 2.0 * e[2], "{e:?}");
+    assert!(e[1] < 1e-4, "{e:?}");
+}
+
+#[test]
+fn a_step_far_beyond_the_explicit_limit_is_stable() {
+    // dt = 2e-3 puts the top mode at omega dt = 0.85, where the old explicit Heun blew up
+    // (model.md 3.2); the stiff part is now integrated exactly: the paper's class, and the peak
+    // within 1 % of 432.7 kN/m (second order at dt = 2e-3).
+    let case = Case::paper();
+    let num = Numerics {
+        dt: Some(2e-3),
+        ..Numerics::default()
+    };
+    let model = Model::new(7, &num).expect("valid model");
+    let s = solve(case.groups(), &model, &num, Record::Summary);
+    assert_eq!(s.termination, Termination::FullyWetted, "{:?}", s.failure);
+    let kn = case.scales().force_n_per_m / 1e3;
+    assert!(
+        (s.peak.force * kn / 432.7 - 1.0).abs() < 0.01,
+        "{}",
+        s.peak.force * kn
+    );
+    assert!(s.energy.residual_rel < 1e-3, "{}", s.energy.residual_rel);
 }
 
 #[test]
@@ -59,8 +115,8 @@ fn peak_settles_with_modes() {
         c.modes = n;
         let num = Numerics::default();
         let model = Model::new(n, &num).expect("valid model");
-        let p = solve(c.groups(), &model, &num, Record::Summary).peak.force * kn;
-        // 1 % covers the printed digits and dt = 5e-4 versus model.md's 2.5e-4.
+        let p = solve(c.groups(), &model, &num, Record::Regime).peak.force * kn;
+        // 1 % covers the printed digits of model.md (dt = 2.5e-4 there).
         assert!((p / e - 1.0).abs() < 0.01, "N = {n}: {p} vs {e}");
         peaks.push(p);
     }
@@ -68,35 +124,4 @@ fn peak_settles_with_modes() {
     for w in peaks[3..].windows(2) {
         assert!((w[1] / w[0] - 1.0).abs() < 0.01);
     }
-}
-
-#[test]
-fn an_unstable_step_is_a_failure_not_a_regime() {
-    // dt = 2e-3 puts the top mode at omega dt = 0.85, where Heun blows up (model.md 3.2). The
-    // command line refuses it (omega_max dt <= 0.5); called directly, the solver's energy guard
-    // (E_p <= E_p(0) + towing work, model.md 2.11) must report a failure, never a class.
-    let case = Case::paper();
-    let num = Numerics {
-        dt: Some(2e-3),
-        ..Numerics::default()
-    };
-    assert!(num.check_stability(case.omega_max()).is_err());
-    let model = Model::new(7, &num).expect("valid model");
-    let s = solve(case.groups(), &model, &num, Record::Summary);
-    assert_eq!(
-        s.termination,
-        plate_impact::Termination::Failed,
-        "{:?}",
-        s.failure
-    );
-    let failure = s.failure.expect("a failure");
-    assert!(
-        matches!(
-            failure.kind,
-            plate_impact::solver::FailureKind::Instability { .. }
-        ),
-        "{failure}"
-    );
-    // The text the JSON carries says what and when.
-    assert!(failure.to_string().starts_with("numerical instability"));
 }

@@ -1,5 +1,6 @@
 //! Classification at the edges of the regimes: the wetting jump of model.md 2.6 must be
-//! caught as such, whatever the time step, and never be reported as exit or reversal.
+//! caught as such, under error control and at any fixed step, and never be reported as exit
+//! or reversal.
 
 use plate_impact::{solve, Case, Model, Numerics, Record, Termination};
 
@@ -18,10 +19,11 @@ fn class(alpha: f64, v: f64, dt: Option<f64>) -> (Termination, f64) {
 
 #[test]
 fn predictor_crossing_the_bracket_zero_is_a_wetting_jump_not_an_exit() {
-    // Review finding B1: at these points the predictor stepped past the bracket's zero, the
-    // corrector averaged through 1 + c_dot -> -infinity, c moved backwards below c_exit and the
-    // run was reported as `exit` with a force of 11617 kN/m. At dt = 5e-4 .. 1.25e-4 all of
-    // them are wetting jumps at the same time.
+    // Review finding B1: at these points the old predictor stepped past the bracket's zero,
+    // the corrector averaged through 1 + c_dot -> -infinity, c moved backwards below the exit
+    // threshold and the run was reported as `exit` with a force of 11617 kN/m. The jump is now
+    // a regular root in the arc length: a wetting jump at the same time under error control
+    // and at fixed steps of 5e-4 and 2.5e-4.
     for (a, v) in [(2.0, 8.7), (5.5, 8.7), (2.0, 6.0)] {
         let mut times = Vec::new();
         for dt in [None, Some(5e-4), Some(2.5e-4)] {
@@ -29,17 +31,25 @@ fn predictor_crossing_the_bracket_zero_is_a_wetting_jump_not_an_exit() {
             assert_eq!(c, Termination::WettingJump, "alpha {a}, V {v}, dt {dt:?}");
             times.push(t);
         }
-        // The jump time settles to 3 digits (the event is located to O(dt^2)).
+        // The jump time agrees to 1e-5 (fixed steps: second order, 1e-6 at 5e-4 for these).
         let spread = times.iter().cloned().fold(f64::MIN, f64::max)
             - times.iter().cloned().fold(f64::MAX, f64::min);
-        assert!(spread < 2e-3, "alpha {a}, V {v}: t_end {times:?}");
+        assert!(spread < 1e-5, "alpha {a}, V {v}: t_end {times:?}");
+        // The peak is the singular spike before the jump: not converged, and said so.
+        let mut case = Case::paper();
+        case.alpha_deg = a;
+        case.v_m_s = v;
+        let num = Numerics::default();
+        let model = Model::new(7, &num).expect("valid model");
+        let s = solve(case.groups(), &model, &num, Record::Regime);
+        assert!(!s.peak.converged, "alpha {a}, V {v}");
     }
 }
 
 #[test]
 fn band_above_zero_angle_is_robust_to_the_step() {
     // alpha = 10 deg: zero angle up to V ~ 5.25, a thin wetting-jump band, then fully wetted
-    // from V ~ 5.6 (README, elastic map). The class must not depend on dt.
+    // from V ~ 5.6 (README, elastic map). The class must not depend on the numerics.
     for (v, expect) in [
         (5.0, Termination::ZeroAngle),
         (5.4, Termination::WettingJump),

@@ -50,12 +50,14 @@ fn every_kind_of_output_validates() {
     // A run that does not reach a regime by t_max, and a failed run (exit 1), whose energy
     // terms and pressure minimum are not finite: null in the JSON.
     run_json(&["--modes", "2", "--t-max", "0.01"], &d.join("short.json"));
-    run_json(&["--alpha-deg", "0.001"], &d.join("failed.json"));
+    // A plate of (almost) no mass: M = mu + m(c) is singular at small c (the added mass of
+    // every mode tends to one rank-one matrix), so the start fails.
+    run_json(&["--thickness-m", "1e-300"], &d.join("failed.json"));
     let failed = std::fs::read_to_string(d.join("failed.json")).unwrap();
     assert!(failed.contains("\"termination\": \"failed\"") && failed.contains("null"));
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(d.join("rigid.json")).unwrap()).unwrap();
-    assert_eq!(v["format_version"], 1);
+    assert_eq!(v["format_version"], 2);
     assert_eq!(
         v["generator"],
         format!("plate-impact {}", env!("CARGO_PKG_VERSION"))

@@ -66,10 +66,11 @@ fn sweep_file_validation_names_the_field_and_exits_2() {
         ),
         (with("name", "\"../escape\""), "name"),
         (
-            with("modes", "7")
-                .replace("\"numerics\"", "\"x\"")
-                .replace("\"modes\":7", "\"modes\":7,\"numerics\":{\"dt\":0.002}"),
-            "numerics.dt",
+            with("modes", "7").replace("\"numerics\"", "\"x\"").replace(
+                "\"modes\":7",
+                "\"modes\":7,\"numerics\":{\"tolerance\":0.1}",
+            ),
+            "numerics.tolerance",
         ),
     ];
     for (text, field) in &cases {

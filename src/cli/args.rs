@@ -153,7 +153,13 @@ pub struct CaseArgs {
 /// Numerical settings; see `Numerics` for the reasons behind each default.
 #[derive(Debug, Clone, Args)]
 pub struct NumericsArgs {
-    /// Time step, units L/U [default: min(1e-3, 0.25/omega_max)].
+    /// Local error tolerance of the error-controlled time stepping, in [1e-9, 1e-3]; every
+    /// reported number is converged at the default (README, "Convergence").
+    #[arg(long, default_value_t = Numerics::TOLERANCE, allow_hyphen_values = true)]
+    pub tolerance: f64,
+    /// Fixed time step, units L/U, in [1e-7, 0.01]: the same integrator without error control,
+    /// for convergence studies in dt (any dt is stable; the error falls like dt^2). Without it
+    /// the step is chosen by --tolerance.
     #[arg(long, allow_hyphen_values = true)]
     pub dt: Option<f64>,
     /// Largest time, units L/U.
@@ -238,6 +244,7 @@ impl CaseArgs {
 impl NumericsArgs {
     pub fn to_numerics(&self) -> Result<Numerics, CliError> {
         let n = Numerics {
+            tolerance: self.tolerance,
             dt: self.dt,
             t_max: self.t_max,
             quadrature: self.quadrature,
@@ -273,7 +280,7 @@ pub fn parse_times(text: &str, flag: &str) -> Result<Vec<f64>, CliError> {
     Ok(out)
 }
 
-/// A validated `run`: the case, the numerics (stable for it) and the times asked for.
+/// A validated `run`: the case, the numerics and the times asked for.
 #[derive(Debug, Clone)]
 pub struct RunRequest {
     pub case: Case,
@@ -290,9 +297,6 @@ impl RunArgs {
     pub fn request(&self) -> Result<RunRequest, CliError> {
         let case = self.case.to_case()?;
         let numerics = self.numerics.to_numerics()?;
-        numerics
-            .check_stability(case.omega_max())
-            .map_err(flag_error)?;
         let snapshot_times = match &self.snapshots {
             Some(s) => Some(parse_times(s, "--snapshots")?),
             None => None,

@@ -334,7 +334,7 @@ mod tests {
     fn ln_fast_matches_ln() {
         // Relative error within a few ulp over the range the kernels see (sqrt(c) .. ~10) and
         // far beyond; exactly 0 at 1.
-        assert_eq!(ln_fast(1.0), 0.0);
+        assert!(ln_fast(1.0).abs() <= 0.0, "ln_fast(1) = {}", ln_fast(1.0));
         let mut x = 1e-12;
         while x < 1e12 {
             let (a, b) = (ln_fast(x), x.ln());

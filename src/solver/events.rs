@@ -1,20 +1,25 @@
 //! Every way a run ends, physical or numerical, as an [`Ending`]: the regimes of [P] Figure
-//! 2(a) and the two failures of 1 + c_dot > 0 (model.md 2.6) found by sign changes between
-//! steps (`first_event`), the checks on the predictor and the corrector within a step, the
-//! step guards, and numerical failure as a typed [`Failure`] that carries its time.
+//! 2(a) and the two failures of 1 + c_dot > 0 (model.md 2.6) as sign changes of event
+//! functions between accepted points, located by [`super::locate`] so that the last step lands
+//! on the event; numerical failure as a typed [`Failure`] that carries its time.
 
-use super::step::State;
-use crate::dynamics::{EvalError, Rates};
-use crate::numerics::Numerics;
+use super::point::Point;
+use crate::dynamics::EvalError;
 use crate::termination::Termination;
 
-/// The stage of a step at which an evaluation failed.
+/// c at which the plate has left the water, as a fraction of the run's largest c: the limit
+/// c -> 0 is singular (1 + c_dot ~ a + b ln c, model.md 2.10 in reverse), so exit is declared
+/// where c has fallen by three orders of magnitude; the time left to c = 0 is ~1e-3 c_max /
+/// |c_dot|, about 1e-4 (docs/numerics.md, "Events").
+pub const EXIT_FRACTION: f64 = 1e-3;
+
+/// The stage of a run at which an evaluation failed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Stage {
     /// The first evaluation, at the end of the self-similar stage.
     Start,
-    Predictor,
-    Corrector,
+    /// The point on which the run ends (an event).
+    Event,
 }
 
 /// What went wrong numerically.
@@ -24,13 +29,13 @@ pub enum FailureKind {
     NoSelfSimilarRoot,
     /// The coupled system could not be evaluated.
     Evaluation { stage: Stage, error: EvalError },
-    /// The corrected wetted length is not a number.
-    NonFiniteWettedLength,
-    /// `Numerics::max_steps` steps were taken.
+    /// The step bound (`Numerics::max_steps`, or room for t_max / dt) was reached.
     StepBound(usize),
-    /// The step shrank below 1e-9 of the nominal step.
+    /// Every attempt failed or was rejected until the step no longer changed the state.
     StepUnderflow,
-    /// The plate holds more energy than it was given (model.md 2.11): an unstable step.
+    /// This many attempts in a row failed or were rejected.
+    Rejected(usize),
+    /// The plate holds more energy than it was given (model.md 2.11).
     Instability { plate_energy: f64, supplied: f64 },
 }
 
@@ -41,13 +46,12 @@ impl std::fmt::Display for FailureKind {
                 "self-similar start: (11) has no root for this v0 (model.md 2.10)",
             ),
             FailureKind::Evaluation { stage, error } => match stage {
-                Stage::Start => write!(f, "{error}"),
-                Stage::Predictor => write!(f, "predictor: {error}"),
-                Stage::Corrector => write!(f, "corrector: {error}"),
+                Stage::Start => write!(f, "start: {error}"),
+                Stage::Event => write!(f, "event: {error}"),
             },
-            FailureKind::NonFiniteWettedLength => f.write_str("non-finite wetted length"),
             FailureKind::StepBound(n) => write!(f, "step bound {n} reached"),
             FailureKind::StepUnderflow => f.write_str("step size underflow"),
+            FailureKind::Rejected(n) => write!(f, "{n} attempts in a row rejected"),
             FailureKind::Instability {
                 plate_energy,
                 supplied,
@@ -75,7 +79,8 @@ impl std::fmt::Display for Failure {
 
 impl std::error::Error for Failure {}
 
-/// How a run ended: its class, the end time, and for `failed` the failure.
+/// How a run ended: its class, the end time, and for `failed` the failure (whose time is the
+/// end time).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Ending {
     pub class: Termination,
@@ -93,176 +98,92 @@ impl Ending {
         }
     }
 
-    /// A numerical failure of kind `kind` at the state y; the run's t_end is `t_end`.
-    pub fn failed(kind: FailureKind, y: &State, t_end: f64) -> Self {
-        Self::failed_at(kind, y.t, y.c, t_end)
-    }
-
-    /// A numerical failure at (t, c).
-    pub fn failed_at(kind: FailureKind, t: f64, c: f64, t_end: f64) -> Self {
+    /// A numerical failure at (t, c): the run ends there.
+    pub fn failed(kind: FailureKind, t: f64, c: f64) -> Self {
         Self {
             class: Termination::Failed,
-            t_end,
+            t_end: t,
             failure: Some(Failure { t, c, kind }),
         }
     }
 }
 
-/// Fraction of a step at which a linear interpolant from e0 to e1 crosses zero.
-fn crossing(e0: f64, e1: f64) -> f64 {
-    (e0 / (e0 - e1)).clamp(0.0, 1.0)
-}
+/// The events in the order of their functions.
+pub const EVENTS: [Termination; 6] = [
+    Termination::FullyWetted,
+    Termination::ZeroAngle,
+    Termination::TimeLimit,
+    Termination::ContactReversal,
+    Termination::WettingJump,
+    Termination::Exit,
+];
 
-/// Nothing happened by t_max: the run ends `time_limit` at the current state.
-pub fn time_limit(numerics: &Numerics, y: &State) -> Option<Ending> {
-    (y.t >= numerics.t_max * (1.0 - 1e-12)).then(|| Ending::regime(Termination::TimeLimit, y.t))
-}
-
-/// Guards before a step of size h: the step bound and step-size underflow.
-pub fn step_guard(numerics: &Numerics, steps: usize, h: f64, dt: f64, y: &State) -> Option<Ending> {
-    if steps >= numerics.max_steps {
-        return Some(Ending::failed(
-            FailureKind::StepBound(numerics.max_steps),
-            y,
-            y.t,
-        ));
-    }
-    (h < 1e-9 * dt).then(|| Ending::failed(FailureKind::StepUnderflow, y, y.t))
-}
-
-/// The predictor crossed the zero of the bracket (model.md 2.6): the contact point jumps within
-/// this step, unless c reaches 1 first. The corrector would average through the singularity
-/// (c could even move backwards), so the step ends here.
-pub fn predictor_jump(
-    y: &State,
-    f: &Rates,
-    y_star: &State,
-    f_star: &Rates,
-    h: f64,
-) -> Option<Ending> {
-    if !(f.bracket > 0.0 && f_star.bracket <= 0.0) {
-        return None;
-    }
-    let x = crossing(f.bracket, f_star.bracket);
-    let c_jump = y.c + x * (y_star.c - y.c);
-    Some(if c_jump >= 1.0 {
-        let to_one = ((1.0 - y.c) / (y_star.c - y.c)).clamp(0.0, 1.0);
-        Ending::regime(Termination::FullyWetted, y.t + h * to_one)
+/// The event functions at a point, each an event where it changes from < 0 to >= 0:
+///
+/// | event | function |
+/// |---|---|
+/// | fully wetted | c - 1 |
+/// | zero angle | -a_1 |
+/// | time limit | t - t_max |
+/// | contact reversal | H (1 + c_dot = -H/B falls through 0 with B > 0) |
+/// | wetting jump | -B (the bracket of model.md 2.6 falls through 0, c_dot -> infinity) |
+/// | exit | EXIT_FRACTION c_max - c |
+///
+/// The two that need the evaluation are NaN (never crossed) if the point is not evaluated.
+pub fn functions(p: &Point, evaluated: bool, t_max: f64, c_max: f64) -> [f64; 6] {
+    let (h, b) = if evaluated {
+        (p.sp.h, -p.sp.bracket)
     } else {
-        Ending::regime(Termination::WettingJump, y.t + x * h)
-    })
+        (f64::NAN, f64::NAN)
+    };
+    [
+        p.y.c - 1.0,
+        -p.y.a[1],
+        p.y.t - t_max,
+        h,
+        b,
+        EXIT_FRACTION * c_max - p.y.c,
+    ]
 }
 
-/// Checks the corrected wetted length before it is evaluated: not a number (failed), at or
-/// below `c_exit` (the plate left the water), or beyond the modal table's end `c_hi` (the
-/// contact point jumped past the leading edge within one step).
-pub fn corrected_length(
-    numerics: &Numerics,
-    c_hi: f64,
-    y: &State,
-    y_new: &State,
-    f_star: &Rates,
-    h: f64,
-) -> Option<Ending> {
-    if !y_new.c.is_finite() {
-        return Some(Ending::failed(
-            FailureKind::NonFiniteWettedLength,
-            y_new,
-            y.t,
-        ));
-    }
-    if y_new.c <= numerics.c_exit {
-        let x = ((y.c - numerics.c_exit) / (y.c - y_new.c)).clamp(0.0, 1.0);
-        return Some(Ending::regime(Termination::Exit, y.t + x * h));
-    }
-    if y_new.c > c_hi {
-        let x = ((1.0 - y.c) / (y_new.c - y.c)).clamp(0.0, 1.0);
-        let class = if 1.0 + f_star.c_dot >= numerics.jump_speed || f_star.bracket <= 0.0 {
-            Termination::WettingJump
-        } else {
-            Termination::FullyWetted
-        };
-        return Some(Ending::regime(class, y.t + x * h));
-    }
-    None
+/// Whether event i changed from < 0 at g0 to >= 0 at g1.
+pub fn crossed(g0: &[f64; 6], g1: &[f64; 6], i: usize) -> bool {
+    g0[i] < 0.0 && g1[i] >= 0.0
 }
 
-/// The health check of an accepted state: the plate can never hold more than it was given
-/// (model.md 2.11: jet and bulk fluid energy are non-negative), E_p <= E_p(0) + towing work. A
-/// run that breaks this by a quarter is numerically unstable (a step too long for its stiffest
-/// mode).
-pub fn instability(plate_energy: f64, supplied: f64, y: &State) -> Option<Ending> {
+/// The earliest event that crossed between g0 and g1, by linear interpolation of the event
+/// functions (a first guess for the root finder).
+pub fn earliest(g0: &[f64; 6], g1: &[f64; 6]) -> Option<usize> {
+    let mut pick: Option<(usize, f64)> = None;
+    for i in 0..6 {
+        if crossed(g0, g1, i) {
+            let x = if g1[i].is_finite() {
+                g0[i] / (g0[i] - g1[i])
+            } else {
+                1.0
+            };
+            if pick.is_none_or(|(_, b)| x < b) {
+                pick = Some((i, x));
+            }
+        }
+    }
+    pick.map(|(i, _)| i)
+}
+
+/// The health check of an accepted point: the plate can never hold more than it was given
+/// (model.md 2.11: jet and bulk fluid energy are non-negative), E_p <= E_p(0) + towing work; a
+/// run that breaks this by a quarter has gone numerically wrong.
+pub fn instability(plate_energy: f64, supplied: f64, p: &Point) -> Option<Ending> {
     (plate_energy > 1.25 * supplied.abs() + 1e-12).then(|| {
         Ending::failed(
             FailureKind::Instability {
                 plate_energy,
                 supplied,
             },
-            y,
-            y.t,
+            p.y.t,
+            p.y.c,
         )
     })
-}
-
-/// Where the bracket of model.md 2.6 vanishes, from two states near it: the bracket is nearly
-/// linear in c there, so 1/(1 + c_dot) = -bracket/H falls linearly in c to zero at c*.
-pub fn wetting_point(c0: f64, s0: f64, c1: f64, s1: f64) -> f64 {
-    let (r0, r1) = (1.0 / s0, 1.0 / s1);
-    if r0 > r1 && c1 > c0 {
-        c1 + r1 * (c1 - c0) / (r0 - r1)
-    } else {
-        c1
-    }
-}
-
-/// First event in a step from (y_n, f_n) to (y_{n+1}, f_{n+1}): class and fraction of the step,
-/// the time interpolated linearly in the event function.
-pub fn first_event(
-    numerics: &Numerics,
-    y0: &State,
-    f0: &Rates,
-    y1: &State,
-    f1: &Rates,
-) -> Option<(Termination, f64)> {
-    // The bracket of model.md 2.6 fell through zero within the step: c_dot went through
-    // infinity, and whatever else the corrected state shows was computed from that singular
-    // c_dot, so this takes precedence (a sign change of 1 + c_dot here is not a reversal).
-    if f0.bracket > 0.0 && f1.bracket <= 0.0 {
-        return Some((Termination::WettingJump, crossing(f0.bracket, f1.bracket)));
-    }
-    let mut best: Option<(Termination, f64)> = None;
-    let mut consider = |t: Termination, x: f64| {
-        if best.is_none_or(|(_, b)| x < b) {
-            best = Some((t, x));
-        }
-    };
-    if y1.c >= 1.0 {
-        consider(Termination::FullyWetted, crossing(y0.c - 1.0, y1.c - 1.0));
-    }
-    if y1.a[1] <= 0.0 {
-        consider(Termination::ZeroAngle, crossing(y0.a[1], y1.a[1]));
-    }
-    let (s0, s1) = (1.0 + f0.c_dot, 1.0 + f1.c_dot);
-    if s1 <= 0.0 {
-        consider(Termination::ContactReversal, crossing(s0, s1));
-    }
-    // The contact point runs away: a wetting jump if the bracket's zero c* lies on the plate;
-    // if c* >= 1 the run goes on and becomes fully wetted first (with a hard stop at 100 times
-    // the threshold). Interpolated in 1/(1 + c_dot), which is linear near the jump.
-    let threshold = if wetting_point(y0.c, s0, y1.c, s1) < 1.0 {
-        numerics.jump_speed
-    } else {
-        100.0 * numerics.jump_speed
-    };
-    if s1 >= threshold {
-        let x = if s0 < threshold {
-            crossing(1.0 / s0 - 1.0 / threshold, 1.0 / s1 - 1.0 / threshold)
-        } else {
-            1.0
-        };
-        consider(Termination::WettingJump, x);
-    }
-    best
 }
 
 #[cfg(test)]

@@ -1,9 +1,10 @@
 //! What a run keeps of its steps: [`Record`] chooses how much, [`History`] holds the time series
-//! of every accepted step (with `Record::Full`), ending with the point interpolated onto the
-//! event that ended the run.
+//! of every accepted point (with `Record::Full`), ending with the point on the event that ended
+//! the run (except a wetting jump, whose rates are singular there: the series ends at the last
+//! point before it).
 
+use super::point::Point;
 use super::step::State;
-use crate::dynamics::Rates;
 
 /// How much a run keeps.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -85,47 +86,33 @@ impl History {
         &self.a_ddot[i * self.n_modes..(i + 1) * self.n_modes]
     }
 
-    /// Appends an accepted state y with its rates f.
-    pub fn push(&mut self, y: &State, f: &Rates, e: Energies, wake_len: usize) {
+    /// Appends the accepted point p with its force, its energies and the number of frozen wake
+    /// cells.
+    pub fn push(&mut self, p: &Point, force: f64, e: Energies, wake_len: usize) {
+        let y = &p.y;
         self.t.push(y.t);
         self.c.push(y.c);
-        self.c_dot.push(f.c_dot);
-        self.force.push(f.force);
+        self.c_dot.push(p.one_plus_c_dot() - 1.0);
         self.a.extend(y.a.iter());
         self.a_dot.extend(y.a_dot.iter());
-        self.a_ddot.extend(f.a_ddot.iter());
-        self.beta_h.push(f.beta * f.h);
+        self.a_ddot.extend((0..y.a.len()).map(|k| p.a_ddot(k)));
+        self.force.push(force);
+        self.beta_h.push(p.beta_h());
         self.energy_columns(e, wake_len);
     }
 
-    /// Appends the end point at time `t_end`, a fraction x of the way through the step from
-    /// (y0, f0) to (y1, f1), where an event fell: every state and rate interpolated linearly,
-    /// the plate energy of the last accepted state, the work up to it.
-    #[allow(clippy::too_many_arguments)] // two ends of a step, where and the energies
-    pub fn push_interpolated(
-        &mut self,
-        t_end: f64,
-        x: f64,
-        (y0, f0): (&State, &Rates),
-        (y1, f1): (&State, &Rates),
-        towing: f64,
-        jet: f64,
-        wake_len: usize,
-        plate_initial: f64,
-    ) {
-        let lerp = |u: f64, v: f64| u + x * (v - u);
-        self.t.push(t_end);
-        self.c.push(lerp(y0.c, y1.c));
-        self.c_dot.push(lerp(f0.c_dot, f1.c_dot));
-        self.force.push(lerp(f0.force, f1.force));
-        for k in 0..self.n_modes {
-            self.a.push(lerp(y0.a[k], y1.a[k]));
-            self.a_dot.push(lerp(y0.a_dot[k], y1.a_dot[k]));
-            self.a_ddot.push(lerp(f0.a_ddot[k], f1.a_ddot[k]));
-        }
-        self.beta_h.push(lerp(f0.beta * f0.h, f1.beta * f1.h));
-        let plate = *self.plate_energy.last().unwrap_or(&plate_initial);
-        self.energy_columns(Energies { plate, towing, jet }, wake_len);
+    /// Appends the state at t = 0 (c = 0, no force: c_dot = lambda, a_ddot = -kappa e_0).
+    pub fn push_initial(&mut self, y: &State, lambda: f64, kappa: f64, e: Energies) {
+        self.t.push(y.t);
+        self.c.push(y.c);
+        self.c_dot.push(lambda);
+        self.force.push(0.0);
+        self.a.extend(y.a.iter());
+        self.a_dot.extend(y.a_dot.iter());
+        self.a_ddot
+            .extend((0..y.a.len()).map(|k| if k == 0 { -kappa } else { 0.0 }));
+        self.beta_h.push(0.0);
+        self.energy_columns(e, 0);
     }
 
     fn energy_columns(&mut self, e: Energies, wake_len: usize) {
@@ -133,44 +120,5 @@ impl History {
         self.towing.push(e.towing);
         self.jet.push(e.jet);
         self.wake_len.push(wake_len);
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use nalgebra::DVector;
-
-    #[test]
-    fn interpolated_end_point_lies_on_the_step() {
-        let n = 2;
-        let mut h = History::with_capacity(n, 4);
-        let y0 = State {
-            t: 0.1,
-            c: 0.5,
-            a: DVector::from_vec(vec![0.2, 0.1]),
-            a_dot: DVector::from_vec(vec![-1.0, -0.5]),
-        };
-        let mut y1 = y0.clone();
-        y1.t = 0.2;
-        y1.c = 0.7;
-        y1.a[1] = -0.1;
-        let (mut f0, mut f1) = (Rates::zeros(n), Rates::zeros(n));
-        f0.force = 1.0;
-        f1.force = 3.0;
-        let e = Energies {
-            plate: 0.25,
-            towing: 0.0,
-            jet: 0.0,
-        };
-        h.push(&y0, &f0, e, 1);
-        h.push_interpolated(0.15, 0.5, (&y0, &f0), (&y1, &f1), 0.1, 0.2, 1, 9.0);
-        assert_eq!(h.len(), 2);
-        assert!((h.c[1] - 0.6).abs() < 1e-15);
-        assert!((h.force[1] - 2.0).abs() < 1e-15);
-        assert!(h.a_at(1)[1].abs() < 1e-15);
-        // The plate energy is the last accepted state's, not the initial one.
-        assert!((h.plate_energy[1] - 0.25).abs() < 1e-15);
-        assert!((h.towing[1] - 0.1).abs() < 1e-15);
     }
 }

@@ -1,23 +1,32 @@
-//! The time loop: modified Euler (Heun) on a preallocated workspace, alternating with the
-//! integral equations (9)-(10) for the wake, as [P] section 3; model.md 3.2.
+//! The time loop of one impact (docs/numerics.md): an exponential predictor-corrector with
+//! error control in the arc length of the spray-root path, alternating with the integral
+//! equations (9)-(10) for the wake as [P] section 3 does, from the self-similar start (model.md
+//! 2.10) to the event that ends the run, located so that the last step lands on it.
 //!
-//! Each step: evaluate at t_n (already known), predict y* = y_n + h f_n, evaluate at t_n + h with
-//! a provisional wake cell, correct y_{n+1} = y_n + h (f_n + f*)/2, re-solve the cell with the
-//! corrected state and freeze it. The start is the self-similar solution (model.md 2.10).
-//! Events are found by sign changes between steps with the time interpolated linearly.
-//! Nothing in the loop allocates (vectors are reserved up front), prints or evaluates a mode.
-//!
-//! - [`start`]: the initial state and the self-similar first step;
-//! - [`step`]: step size, predictor, corrector;
-//! - [`events`]: every way a run ends ([`Ending`], [`Failure`]);
+//! The loop owner [`Run`] does set-up, the first point, steps (attempt, reject or accept, or
+//! land on an event) and the finish; the algorithm lives in the submodules:
+//! - [`start`]: the initial state and the self-similar first point;
+//! - [`point`]: an evaluated point and the independent variable;
+//! - [`flow`]: the hydrodynamic model behind each evaluation ([`flow::Flow`]);
+//! - [`oscillator`], [`step`]: the exponential predictor-corrector;
+//! - [`control`]: the error norm and the step size;
+//! - [`events`], [`locate`]: every way a run ends ([`Ending`], [`Failure`]) and the landing;
 //! - [`monitors`]: peak force, minimum pressure, curvature, Wagner residual, energy work;
 //! - [`history`]: what a run records ([`Record`], [`History`]).
+//!
+//! Nothing in the loop allocates (every buffer is reserved up front), prints or evaluates a
+//! mode.
 
 #![deny(clippy::float_cmp)]
 
+pub mod control;
 pub mod events;
+pub mod flow;
 pub mod history;
+mod locate;
 pub mod monitors;
+pub mod oscillator;
+pub mod point;
 pub mod start;
 pub mod step;
 
@@ -25,36 +34,57 @@ pub use events::{Ending, Failure, FailureKind, Stage};
 pub use history::{History, Record};
 pub use monitors::{EnergyBudget, Extremum, Peak};
 
-use crate::dynamics::{Rates, System, Workspace};
+use crate::dynamics::System;
 use crate::error::InputError;
-use crate::fluid::energy::{bulk_energy, EnergyResolution};
-use crate::fluid::modal::Part;
 use crate::fluid::wake::Wake;
 use crate::model::Model;
 use crate::numerics::Numerics;
 use crate::params::{Case, Groups};
 use crate::termination::Termination;
+use control::Control;
+use flow::{Flow, TrailingEdge};
 use history::Energies;
 use monitors::{Monitors, Work};
-use step::State;
+use point::{Point, Variable};
+use step::{Integrator, State};
+
+/// Most steps whose record is reserved up front; a fixed-step study beyond it (dt below
+/// t_max / 1e6) lets the record grow.
+const RESERVE_MAX: usize = 1 << 20;
+/// Attempts in a row that may fail or be rejected before the run is declared `failed` (a
+/// step that error control cannot make: the state is noise at this tolerance; CVODE stops at
+/// 7 error-test failures of one step, this allows shrinking by 4^20 from a fixed step).
+const REJECTIONS: usize = 20;
 
 /// The result of one run, nondimensional (see [`crate::params::Scales`]).
 #[derive(Debug, Clone)]
 pub struct Solution {
     pub termination: Termination,
-    /// For `failed`: what failed and when.
+    /// For `failed`: what failed and when (t_end is that time).
     pub failure: Option<Failure>,
     pub t_end: f64,
-    /// Nominal time step used.
-    pub dt: f64,
+    /// The fixed time step, or `None` under error control.
+    pub dt: Option<f64>,
+    /// Accepted steps, rejected attempts and evaluations of the system.
     pub steps: usize,
+    pub rejected: usize,
+    pub evaluations: usize,
     /// c_dot at t = 0, the self-similar lambda.
     pub c_dot_initial: f64,
     pub peak: Peak,
     /// Lowest pressure on the wetted part over the run.
     pub min_pressure: Extremum,
+    /// False in a run that ends in a wetting jump: the pressure is singular there (model.md
+    /// 2.6), and at the default tolerance the lowest sample may even come before the jump
+    /// (alpha 2 deg, V 8.7 m/s: -362 kPa at t = 0.0723 at 2e-6, -28 801 kPa at the jump at
+    /// 2e-7).
+    pub min_pressure_converged: bool,
     /// Largest |zeta_ss| along the plate over the run (bending).
     pub max_curvature: Extremum,
+    /// The impulse of the hydrodynamic force over the run, int F dt = mu (a_dot_0(t_end) -
+    /// a_dot_0(0)) + mu kappa t_end (units alpha rho U L^2): finite and converged also where
+    /// the force ends in the singular spike of a wetting jump.
+    pub impulse: f64,
     pub energy: EnergyBudget,
     /// Largest |residual of (11)| over the run.
     pub wagner_residual_max: f64,
@@ -86,7 +116,9 @@ pub fn simulate(case: &Case, numerics: &Numerics, record: Record) -> Result<Solu
 /// Integrates one impact from first touch to termination. The inputs are taken as valid (see
 /// [`simulate`] for the validating entry point).
 pub fn solve(groups: Groups, model: &Model, numerics: &Numerics, record: Record) -> Solution {
-    let mut run = Run::new(groups, model, numerics, record);
+    let sys = System::new(model, groups);
+    let flow = TrailingEdge::new(System::new(model, groups), numerics.step_bound() + 2);
+    let mut run = Run::new(sys, flow, numerics, record);
     let ending = match run.begin() {
         Some(ending) => ending,
         None => loop {
@@ -98,283 +130,340 @@ pub fn solve(groups: Groups, model: &Model, numerics: &Numerics, record: Record)
     run.finish(ending)
 }
 
-/// A run in progress: the system, the accepted state y with its rates f, the stages of the
-/// next step (y*, f*) and (y_new, f_new), the frozen wake, the monitors and the record.
-struct Run<'m> {
+/// A run in progress: the plate, the flow, the integrator and its control, the last two
+/// accepted points (p and the one before), the attempt's predictor and end point, the monitors
+/// and the record.
+struct Run<'m, F: Flow> {
     sys: System<'m>,
+    flow: F,
     numerics: &'m Numerics,
     record: Record,
-    /// Nominal time step.
-    dt: f64,
+    var: Variable,
+    int: Integrator,
+    control: Control,
     lambda: f64,
-    wake: Wake,
-    ws: Workspace,
-    history: Option<History>,
+    y0: State,
     plate_initial: f64,
-    y: State,
-    f: Rates,
-    y_star: State,
-    f_star: Rates,
-    y_new: State,
-    f_new: Rates,
+    p: Point,
+    prev: Point,
+    st: Point,
+    nx: Point,
+    /// Whether `nx` is evaluated.
+    nx_ok: bool,
+    /// The next step and the last one, in s.
+    sigma: f64,
+    sigma_prev: f64,
     monitors: Monitors,
     work: Work,
+    history: Option<History>,
     steps: usize,
+    rejected: usize,
+    evaluations: usize,
+    /// Attempts rejected since the last accepted step.
+    streak: usize,
 }
 
-impl<'m> Run<'m> {
-    /// Set-up: buffers sized for the whole run, the state at t = 0 recorded, and the state after
-    /// the self-similar stage at t_1 = dt (not yet evaluated).
-    fn new(groups: Groups, model: &'m Model, numerics: &'m Numerics, record: Record) -> Self {
-        let sys = System::new(model, groups);
+impl<'m, F: Flow> Run<'m, F> {
+    /// Set-up: every buffer sized for the whole run; nothing evaluated yet.
+    fn new(sys: System<'m>, flow: F, numerics: &'m Numerics, record: Record) -> Self {
+        let model = sys.model;
         let n = model.n_modes();
-        let dt = numerics.step(crate::plate::modes::max_dry_frequency(
-            n,
-            groups.mu,
-            groups.gamma,
-        ));
-        let lambda = start::self_similar(&groups).lambda;
-        let cap = ((numerics.t_max / dt).ceil() as usize + 64).min(numerics.max_steps + 2);
-        let y0 = start::initial_state(&groups, n);
-        let plate_initial = sys.plate_energy(&y0.a, &y0.a_dot);
-        let mut history = (record == Record::Full).then(|| History::with_capacity(n, cap + 2));
-        if let Some(h) = history.as_mut() {
-            let e = Energies {
-                plate: plate_initial,
-                towing: 0.0,
-                jet: 0.0,
-            };
-            h.push(&y0, &start::initial_rates(lambda, &groups, n), e, 0);
-        }
-        let y = start::self_similar_step(&y0, lambda, &groups, dt.min(numerics.t_max));
+        let lambda: Vec<f64> = (0..n).map(|k| model.modes.lambda(k)).collect();
+        let fixed = numerics.dt.is_some();
+        let control = Control::new(numerics.tolerance, fixed, &lambda, &sys.groups);
+        let var = Variable::ArcLength;
+        let y0 = start::initial_state(&sys.groups, n);
+        let reserve = numerics.step_bound().min(RESERVE_MAX) + 2;
         Self {
+            int: Integrator::new(&sys.stiffness),
+            plate_initial: sys.plate_energy(&y0.a, &y0.a_dot),
+            history: (record == Record::Full).then(|| History::with_capacity(n, reserve)),
+            monitors: Monitors::new(model),
+            flow,
             numerics,
             record,
-            dt,
-            lambda,
-            wake: Wake::with_capacity(cap),
-            ws: Workspace::new(model),
-            history,
-            plate_initial,
-            y_star: y.clone(),
-            y_new: y.clone(),
-            y,
-            f: Rates::zeros(n),
-            f_star: Rates::zeros(n),
-            f_new: Rates::zeros(n),
-            monitors: Monitors::new(model, lambda),
+            var,
+            control,
+            lambda: f64::NAN,
+            y0,
+            p: Point::new(n),
+            prev: Point::new(n),
+            st: Point::new(n),
+            nx: Point::new(n),
+            nx_ok: false,
+            sigma: 0.0,
+            sigma_prev: 0.0,
             work: Work::default(),
-            steps: 1,
+            steps: 0,
+            rejected: 0,
+            evaluations: 0,
+            streak: 0,
             sys,
         }
     }
 
-    /// The first evaluation, at t_1: freezes the first wake cell and starts the monitors and
-    /// the work integrals. A failure here ends the run (t_end stays t_max).
+    /// The start: the self-similar first point at t_1 (its cell frozen), the point at t = 0
+    /// behind it, the first decomposition, the monitors and the work integrals; the first step
+    /// is the start segment's length. A failure here ends the run.
     fn begin(&mut self) -> Option<Ending> {
-        let t_max = self.numerics.t_max;
-        let ending = if !self.lambda.is_finite() {
-            Some(Ending::failed_at(
-                FailureKind::NoSelfSimilarRoot,
-                0.0,
-                0.0,
-                t_max,
-            ))
-        } else {
-            step::evaluate_at(&self.sys, &self.y, &self.wake, &mut self.ws, &mut self.f)
-                .err()
-                .map(|error| {
-                    let kind = FailureKind::Evaluation {
-                        stage: Stage::Start,
-                        error,
-                    };
-                    Ending::failed(kind, &self.y, t_max)
-                })
-        };
-        self.wake.push(self.y.t, self.f.g1_open, self.f.g2_open);
-        let p_tow = self
-            .sys
-            .towing_power(&self.ws, &self.y.a, &self.y.a_dot, &self.f);
-        self.work = Work::start(self.y.t, p_tow, Work::jet_power(&self.f));
-        if ending.is_none() {
-            let model = self.sys.model;
-            self.monitors.observe(model, &self.y, &self.f, &mut self.ws);
-            self.record_accepted();
-        }
-        ending
-    }
-
-    /// One step: guards, predictor, corrector, events; `None` if the run goes on.
-    fn step(&mut self) -> Option<Ending> {
-        let (numerics, y) = (self.numerics, &self.y);
-        if let Some(e) = events::time_limit(numerics, y) {
-            return Some(e);
-        }
-        let h = step::step_size(numerics, self.dt, y, &self.f);
-        if let Some(e) = events::step_guard(numerics, self.steps, h, self.dt, y) {
-            return Some(e);
-        }
-        step::predict(&self.y, &self.f, h, &mut self.y_star);
-        let star = step::evaluate_at(
-            &self.sys,
-            &self.y_star,
-            &self.wake,
-            &mut self.ws,
-            &mut self.f_star,
-        );
-        if let Err(error) = star {
-            let kind = FailureKind::Evaluation {
-                stage: Stage::Predictor,
-                error,
-            };
-            return Some(Ending::failed(kind, &self.y_star, self.y.t));
-        }
-        if let Some(e) = events::predictor_jump(&self.y, &self.f, &self.y_star, &self.f_star, h) {
-            return Some(e);
-        }
-        step::correct(
-            &self.y,
-            &self.f,
-            &self.y_star,
-            &self.f_star,
-            h,
-            &mut self.y_new,
-        );
-        let c_hi = self.sys.model.table.c_hi;
-        let (y, y_new, f_star) = (&self.y, &self.y_new, &self.f_star);
-        if let Some(e) = events::corrected_length(numerics, c_hi, y, y_new, f_star, h) {
-            return Some(e);
-        }
-        self.freeze_corrected(h)
-    }
-
-    /// Evaluates the corrected state, freezes its wake cell and either ends the run on an event
-    /// within the step or accepts the step.
-    fn freeze_corrected(&mut self, h: f64) -> Option<Ending> {
-        let wake_before = self.wake.len();
-        let new = step::evaluate_at(
-            &self.sys,
-            &self.y_new,
-            &self.wake,
-            &mut self.ws,
-            &mut self.f_new,
-        );
-        if let Err(error) = new {
-            let kind = FailureKind::Evaluation {
-                stage: Stage::Corrector,
-                error,
-            };
-            return Some(Ending::failed(kind, &self.y_new, self.y.t));
-        }
-        self.wake
-            .push(self.y_new.t, self.f_new.g1_open, self.f_new.g2_open);
-        self.steps += 1;
-        let event = events::first_event(self.numerics, &self.y, &self.f, &self.y_new, &self.f_new);
-        match event {
-            Some((class, x)) => Some(self.end_within_step(class, x, h, wake_before)),
-            None => self.accept(h),
-        }
-    }
-
-    /// The run ends at fraction x of the step: the wake is cut back to the accepted state, and
-    /// the history gains the interpolated end point (not for a wetting jump, where c_dot and
-    /// the force are singular within the step and a straight line through them means nothing).
-    fn end_within_step(
-        &mut self,
-        class: Termination,
-        x: f64,
-        h: f64,
-        wake_before: usize,
-    ) -> Ending {
-        let t_end = self.y.t + x * h;
-        self.wake.truncate(wake_before);
-        if let Some(hs) = self.history.as_mut() {
-            if class != Termination::WettingJump {
-                hs.push_interpolated(
-                    t_end,
-                    x,
-                    (&self.y, &self.f),
-                    (&self.y_new, &self.f_new),
-                    self.work.towing,
-                    self.work.jet,
-                    wake_before,
-                    self.plate_initial,
-                );
-            }
-        }
-        Ending::regime(class, t_end)
-    }
-
-    /// Accepts the corrected state: work integrals, monitors, record, and the energy guard.
-    fn accept(&mut self, h: f64) -> Option<Ending> {
-        let p_tow = self
-            .sys
-            .towing_power(&self.ws, &self.y_new.a, &self.y_new.a_dot, &self.f_new);
-        self.work.advance(h, p_tow, Work::jet_power(&self.f_new));
-        std::mem::swap(&mut self.y, &mut self.y_new);
-        self.f.copy_from(&self.f_new);
-        let model = self.sys.model;
-        self.monitors.observe(model, &self.y, &self.f, &mut self.ws);
-        let e_p = self.record_accepted();
-        events::instability(e_p, self.plate_initial + self.work.towing, &self.y)
-    }
-
-    /// Records the accepted state (with `Record::Full`); returns its plate energy.
-    fn record_accepted(&mut self) -> f64 {
-        let e_p = self.sys.plate_energy(&self.y.a, &self.y.a_dot);
+        let ss = start::self_similar(&self.sys.groups);
+        self.lambda = ss.as_ref().map_or(f64::NAN, |s| s.lambda);
+        let energies = self.energies(self.plate_initial);
         if let Some(h) = self.history.as_mut() {
-            let e = Energies {
-                plate: e_p,
-                towing: self.work.towing,
-                jet: self.work.jet,
-            };
-            h.push(&self.y, &self.f, e, self.wake.len());
+            h.push_initial(&self.y0, self.lambda, self.sys.groups.kappa, energies);
         }
-        e_p
+        let ss = match ss {
+            Ok(ss) => ss,
+            Err(e) => return Some(e),
+        };
+        let (g, k) = (&self.sys.groups, &self.sys.stiffness);
+        let (t_max, var) = (self.numerics.t_max, self.var);
+        let first = start::first_point(
+            &mut self.flow,
+            &self.y0,
+            &ss,
+            g,
+            k,
+            &self.control,
+            t_max,
+            var,
+            &mut self.p,
+        );
+        self.evaluations += 1;
+        if let Err(e) = first {
+            return Some(e);
+        }
+        start::origin_point(&self.y0, ss.lambda, g, var, &mut self.prev);
+        if !self.int.start(&self.p) {
+            let kind = FailureKind::Evaluation {
+                stage: Stage::Start,
+                error: crate::dynamics::EvalError::MassNotPositive,
+            };
+            return Some(Ending::failed(kind, self.p.y.t, self.p.y.c));
+        }
+        self.control.begin(&self.p);
+        let t1 = self.p.y.t;
+        self.sigma_prev = t1 / (0.5 * (self.prev.tau + self.p.tau));
+        self.sigma = t1 / self.p.tau;
+        let powers = self.powers_at_p();
+        self.work = Work::start(t1, self.p.tau, powers, self.sigma_prev);
+        self.steps = 1;
+        self.observe();
+        None
     }
 
-    /// The solution: the energy budget at the last state within the regime (y, with the wake
-    /// frozen up to y.t) and the monitors' values.
+    /// One step: an attempt of length sigma, rejected, accepted, or landed on an event;
+    /// `Some` when the run ends.
+    fn step(&mut self) -> Option<Ending> {
+        if let Some(e) = self.step_guard() {
+            return Some(e);
+        }
+        let sigma = self.sigma;
+        let Ok(err) = self.attempt(sigma) else {
+            return self.retry(0.25);
+        };
+        if err > 1.0 {
+            return self.retry_after(err);
+        }
+        let err = self.end_point(err);
+        if err > 1.0 {
+            return self.retry_after(err);
+        }
+        let (g0, g1) = (self.event_values(&self.p, true), self.event_values_nx());
+        if events::earliest(&g0, &g1).is_some() {
+            return Some(self.land(g0, g1, sigma));
+        }
+        if !self.nx_ok {
+            return self.retry(0.25);
+        }
+        let next = self.control.grown(sigma, err, self.numerics.dt, &self.nx);
+        self.accept(sigma, next)
+    }
+
+    /// The attempt from p: predictor, its evaluation, corrector; the error norm (0 with a
+    /// fixed step). `Err` if the attempt could not be made or the predictor not evaluated.
+    fn attempt(&mut self, sigma: f64) -> Result<f64, ()> {
+        self.nx_ok = false;
+        let (p, prev) = (&self.p, &self.prev);
+        self.int
+            .predict(p, prev, sigma, self.sigma_prev, &mut self.st)
+            .map_err(|_| ())?;
+        self.evaluations += 1;
+        let k = &self.sys.stiffness;
+        self.st
+            .evaluate(&mut self.flow, k, self.var)
+            .map_err(|_| ())?;
+        self.int.correct(&self.p, &self.st, sigma, &mut self.nx);
+        Ok(if self.control.fixed {
+            0.0
+        } else {
+            self.control.state_error(&self.int, &self.st, &self.nx)
+        })
+    }
+
+    /// Evaluates the attempt's end point; with error control, `err` raised by the errors of
+    /// the force, of dc/ds and of the wake's resolution.
+    fn end_point(&mut self, err: f64) -> f64 {
+        self.evaluate_nx();
+        if !self.nx_ok || self.control.fixed {
+            return err;
+        }
+        let wake = self.flow.wake();
+        let e = self
+            .control
+            .end_error(self.int.milne, &self.st, &self.nx, wake, self.p.y.t);
+        err.max(e)
+    }
+
+    /// Evaluates the attempt's end point nx.
+    fn evaluate_nx(&mut self) {
+        self.evaluations += 1;
+        let k = &self.sys.stiffness;
+        self.nx_ok = self.nx.evaluate(&mut self.flow, k, self.var).is_ok();
+    }
+
+    /// A failed or rejected attempt: the step shrinks by `factor`; the run fails when
+    /// `REJECTIONS` attempts in a row fail, or when the step no longer changes t or c in
+    /// floating point (relative to the state).
+    fn retry(&mut self, factor: f64) -> Option<Ending> {
+        self.rejected += 1;
+        self.streak += 1;
+        self.sigma *= factor;
+        let p = &self.p;
+        let (t, c) = (p.y.t, p.y.c);
+        let change = self.sigma * (p.tau.abs() + p.dc.abs());
+        if change <= 16.0 * f64::EPSILON * (t.abs() + c.abs()) {
+            return Some(Ending::failed(FailureKind::StepUnderflow, t, c));
+        }
+        (self.streak >= REJECTIONS).then(|| Ending::failed(FailureKind::Rejected(REJECTIONS), t, c))
+    }
+
+    /// A rejected attempt with error `err` > 1.
+    fn retry_after(&mut self, err: f64) -> Option<Ending> {
+        let factor = self.control.shrunk(1.0, err);
+        self.retry(factor)
+    }
+
+    /// The step bound, counting every attempt.
+    fn step_guard(&self) -> Option<Ending> {
+        let bound = self.numerics.step_bound();
+        let y = &self.p.y;
+        (self.steps + self.rejected >= bound)
+            .then(|| Ending::failed(FailureKind::StepBound(bound), y.t, y.c))
+    }
+
+    /// Accepts the attempt's end point: its wake cell frozen, the work integrals, the points
+    /// moved on, the monitors and the record, the energy guard, the next step.
+    fn accept(&mut self, sigma: f64, next: f64) -> Option<Ending> {
+        self.advance_to_nx(sigma);
+        self.observe();
+        let e_p = self.sys.plate_energy(&self.p.y.a, &self.p.y.a_dot);
+        let supplied = self.plate_initial + self.work.towing;
+        if let Some(e) = events::instability(e_p, supplied, &self.p) {
+            return Some(e);
+        }
+        self.sigma = self.control.limited(next, &self.p);
+        let cell = self.p.y.t - self.prev.y.t;
+        self.control.observe(&self.p, self.flow.wake(), cell);
+        None
+    }
+
+    /// nx becomes the accepted point p (p the previous one): decomposition kept, cell frozen,
+    /// work integrated over the step sigma.
+    fn advance_to_nx(&mut self, sigma: f64) {
+        self.streak = 0;
+        self.int.accept();
+        self.flow.freeze(&self.nx.y, &self.nx.sp);
+        self.steps += 1;
+        let powers = (
+            self.flow.towing_power_scaled(&self.nx),
+            self.nx.jet_power_scaled(),
+        );
+        self.work.advance(sigma, powers);
+        std::mem::swap(&mut self.prev, &mut self.p);
+        std::mem::swap(&mut self.p, &mut self.nx);
+        self.sigma_prev = sigma;
+    }
+
+    /// The monitors and the record at the accepted point p.
+    fn observe(&mut self) {
+        let model = self.sys.model;
+        let g = self.sys.groups;
+        self.monitors.observe(&self.p, &g, model, &mut self.flow);
+        self.record_p();
+    }
+
+    /// Records the point p (with `Record::Full`).
+    fn record_p(&mut self) {
+        if self.history.is_none() {
+            return;
+        }
+        let e_p = self.sys.plate_energy(&self.p.y.a, &self.p.y.a_dot);
+        let e = self.energies(e_p);
+        let force = self.p.force(&self.sys.groups);
+        let cells = self.flow.wake().len();
+        if let Some(h) = self.history.as_mut() {
+            h.push(&self.p, force, e, cells);
+        }
+    }
+
+    fn energies(&self, plate: f64) -> Energies {
+        Energies {
+            plate,
+            towing: self.work.towing,
+            jet: self.work.jet,
+        }
+    }
+
+    /// The scaled towing and jet powers at p.
+    fn powers_at_p(&mut self) -> (f64, f64) {
+        (
+            self.flow.towing_power_scaled(&self.p),
+            self.p.jet_power_scaled(),
+        )
+    }
+
+    fn event_values(&self, q: &Point, evaluated: bool) -> [f64; 6] {
+        events::functions(q, evaluated, self.numerics.t_max, self.control.c_max)
+    }
+
+    fn event_values_nx(&self) -> [f64; 6] {
+        self.event_values(&self.nx, self.nx_ok)
+    }
+
+    /// The solution: the energy budget at the end point, the monitors' values.
     fn finish(mut self, ending: Ending) -> Solution {
-        let plate_final = self.sys.plate_energy(&self.y.a, &self.y.a_dot);
-        let fluid = self.bulk_fluid_energy(ending.class);
-        let energy = EnergyBudget::new(self.y.t, self.plate_initial, self.work, fluid, plate_final);
+        // A wetting jump's loads are singular; a failed run's are no answer at all.
+        let jump = matches!(ending.class, Termination::WettingJump | Termination::Failed);
+        let p = &self.p.y;
+        let plate_final = self.sys.plate_energy(&p.a, &p.a_dot);
+        let wanted = self.record != Record::Regime && ending.class != Termination::Failed;
+        let fluid = if wanted && p.c > 0.0 {
+            self.flow.bulk_energy(p)
+        } else {
+            f64::NAN
+        };
+        let energy = EnergyBudget::new(p.t, self.plate_initial, &self.work, fluid, plate_final);
+        let g = self.sys.groups;
+        let impulse = g.mu * (p.a_dot[0] - self.y0.a_dot[0]) + g.mu * g.kappa * p.t;
         Solution {
             termination: ending.class,
             failure: ending.failure,
             t_end: ending.t_end,
-            dt: self.dt,
+            dt: self.numerics.dt,
             steps: self.steps,
+            rejected: self.rejected,
+            evaluations: self.evaluations,
             c_dot_initial: self.lambda,
-            peak: self.monitors.peak.peak(),
+            peak: self.monitors.peak(jump),
             min_pressure: self.monitors.min_pressure(),
-            max_curvature: self.monitors.max_curvature,
+            min_pressure_converged: !jump,
+            max_curvature: self.monitors.max_curvature(),
+            impulse,
             energy,
             wagner_residual_max: self.monitors.wagner_residual_max,
             history: self.history,
-            wake: (self.record == Record::Full).then_some(self.wake),
+            wake: (self.record == Record::Full).then(|| self.flow.into_wake()),
         }
-    }
-
-    /// E_f at the last accepted state (model.md 2.11), unless only the regime is wanted or
-    /// there is no flow to measure (NaN then).
-    fn bulk_fluid_energy(&mut self, class: Termination) -> f64 {
-        let y = &self.y;
-        let wanted = self.record != Record::Regime && class != Termination::Failed;
-        if !(wanted && y.c > 0.0) {
-            return f64::NAN;
-        }
-        let model = self.sys.model;
-        model
-            .table
-            .eval_into(y.c, Part::Spectral, &mut self.ws.vals);
-        bulk_energy(
-            &self.ws.vals,
-            &self.wake,
-            y.t,
-            y.a.as_slice(),
-            y.a_dot.as_slice(),
-            EnergyResolution::default(),
-        )
     }
 }

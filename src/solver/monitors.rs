@@ -1,12 +1,12 @@
-//! What a run watches at every accepted step: the peak force (refined by a parabola), the
-//! lowest pressure on the wetted part (model.md 2.7), the largest bending curvature |zeta_ss|,
-//! the residual of [P] eq. (11) (a drift monitor), and the energy budget of model.md 2.11 with
-//! the towing work and the jet energy integrated by the trapezoidal rule.
+//! What a run watches at every accepted point: the peak force, the lowest pressure on the wetted
+//! part (model.md 2.7), the largest bending curvature |zeta_ss|, each refined by a parabola in
+//! space and in time; the residual of [P] eq. (11) (a drift monitor); and the work integrals of
+//! the energy budget (model.md 2.11) by the parabola through the last three points.
 
-use super::step::State;
-use crate::dynamics::{Rates, Workspace};
-use crate::fluid::modal::Part;
+use super::flow::Flow;
+use super::point::Point;
 use crate::model::Model;
+use crate::params::Groups;
 use serde::Serialize;
 
 /// The largest force and when it happened (force in units alpha rho U^2 L).
@@ -15,6 +15,9 @@ pub struct Peak {
     pub force: f64,
     pub t: f64,
     pub c: f64,
+    /// False when the peak is the rising end of a wetting jump, whose force is singular
+    /// (model.md 2.6): its value depends on how close the last step came to the jump.
+    pub converged: bool,
 }
 
 /// An extremum over the run: value, time and plate coordinate s.
@@ -29,7 +32,7 @@ pub struct Extremum {
 /// |(plate_initial + towing) - (jet + fluid + plate_final)| / (plate_initial + towing).
 #[derive(Debug, Clone, Copy, Default, Serialize, schemars::JsonSchema)]
 pub struct EnergyBudget {
-    /// Time at which the budget is evaluated (the last step within the regime).
+    /// Time at which the budget is evaluated (the end of the run).
     pub t: f64,
     pub plate_initial: f64,
     pub towing: f64,
@@ -41,7 +44,7 @@ pub struct EnergyBudget {
 
 impl EnergyBudget {
     /// The budget from its terms; the residual follows.
-    pub fn new(t: f64, plate_initial: f64, work: Work, fluid: f64, plate_final: f64) -> Self {
+    pub fn new(t: f64, plate_initial: f64, work: &Work, fluid: f64, plate_final: f64) -> Self {
         let input = plate_initial + work.towing;
         Self {
             t,
@@ -55,183 +58,215 @@ impl EnergyBudget {
     }
 }
 
-/// Tracks the discrete force maximum and refines it with a parabola through its neighbours.
+/// Vertex of the parabola through three points (x1 the middle and largest); the middle point
+/// if the parabola is not concave.
+pub fn parabola_vertex(x0: f64, f0: f64, x1: f64, f1: f64, x2: f64, f2: f64) -> (f64, f64) {
+    let d = (x0 - x1) * (x0 - x2) * (x1 - x2);
+    let a = (x2 * (f1 - f0) + x1 * (f0 - f2) + x0 * (f2 - f1)) / d;
+    let b = (x2 * x2 * (f0 - f1) + x1 * x1 * (f2 - f0) + x0 * x0 * (f1 - f2)) / d;
+    if !(a < 0.0 && a.is_finite() && b.is_finite()) {
+        return (x1, f1);
+    }
+    let xv = (-b / (2.0 * a)).clamp(x0.min(x2), x0.max(x2));
+    let l0 = (xv - x1) * (xv - x2) / ((x0 - x1) * (x0 - x2));
+    let l1 = (xv - x0) * (xv - x2) / ((x1 - x0) * (x1 - x2));
+    let l2 = (xv - x0) * (xv - x1) / ((x2 - x0) * (x2 - x1));
+    (xv, f0 * l0 + f1 * l1 + f2 * l2)
+}
+
+/// The largest of samples y_j at x_j, refined by the parabola through it and its neighbours.
+pub fn refine_max(x: &[f64], y: &[f64]) -> (f64, f64) {
+    let (mut j, mut best) = (0, f64::NEG_INFINITY);
+    for (i, v) in y.iter().enumerate() {
+        if *v > best {
+            best = *v;
+            j = i;
+        }
+    }
+    if j == 0 || j + 1 >= y.len() {
+        return (x[j], y[j]);
+    }
+    parabola_vertex(x[j - 1], y[j - 1], x[j], y[j], x[j + 1], y[j + 1])
+}
+
+/// A maximum over the accepted points, refined by the parabola in t through the largest sample
+/// and its neighbours; the third component (c at the force peak, s at a pressure or stress
+/// extremum) is interpolated linearly to the refined time.
 #[derive(Debug, Clone, Copy, Default)]
-pub struct PeakTracker {
-    best: (f64, f64, f64, f64), // t, F, c, c_dot
-    before: Option<(f64, f64)>,
-    after: Option<(f64, f64)>,
-    last: (f64, f64),
+pub struct Track {
+    best: Option<(f64, f64, f64)>,
+    before: Option<(f64, f64, f64)>,
+    after: Option<(f64, f64, f64)>,
+    last: Option<(f64, f64, f64)>,
     best_is_last: bool,
 }
 
-impl PeakTracker {
-    /// Takes the force f at time t (with c and c_dot there).
-    pub fn sample(&mut self, t: f64, f: f64, c: f64, c_dot: f64) {
-        if f > self.best.1 {
-            self.before = Some(self.last);
+impl Track {
+    /// Takes the value v at time t (with its third component s); non-finite values are skipped.
+    pub fn sample(&mut self, t: f64, v: f64, s: f64) {
+        if !v.is_finite() {
+            return;
+        }
+        if self.best.is_none_or(|b| v > b.1) {
+            self.before = self.last;
             self.after = None;
-            self.best = (t, f, c, c_dot);
+            self.best = Some((t, v, s));
             self.best_is_last = true;
         } else if self.best_is_last {
-            self.after = Some((t, f));
+            self.after = Some((t, v, s));
             self.best_is_last = false;
         }
-        self.last = (t, f);
+        self.last = Some((t, v, s));
     }
 
-    /// The largest sample, or the vertex of the parabola through it and its two neighbours
-    /// when both exist (c moved to the vertex with the sample's c_dot).
-    pub fn peak(&self) -> Peak {
-        let (t1, f1, c1, cd1) = self.best;
-        let mut p = Peak {
-            force: f1,
-            t: t1,
-            c: c1,
+    /// Whether the largest sample is the last one (still rising at the end).
+    pub fn at_end(&self) -> bool {
+        self.best_is_last
+    }
+
+    /// (t, value, s) of the maximum; NaN if nothing was sampled.
+    pub fn value(&self) -> (f64, f64, f64) {
+        let Some((t1, f1, s1)) = self.best else {
+            return (f64::NAN, f64::NAN, f64::NAN);
         };
-        if let (Some((t0, f0)), Some((t2, f2))) = (self.before, self.after) {
-            // Vertex of the parabola through the three points.
-            let d = (t0 - t1) * (t0 - t2) * (t1 - t2);
-            let a = (t2 * (f1 - f0) + t1 * (f0 - f2) + t0 * (f2 - f1)) / d;
-            let b = (t2 * t2 * (f0 - f1) + t1 * t1 * (f2 - f0) + t0 * t0 * (f1 - f2)) / d;
-            if a < 0.0 && d != 0.0 {
-                let tv = (-b / (2.0 * a)).clamp(t0, t2);
-                let l0 = (tv - t1) * (tv - t2) / ((t0 - t1) * (t0 - t2));
-                let l1 = (tv - t0) * (tv - t2) / ((t1 - t0) * (t1 - t2));
-                let l2 = (tv - t0) * (tv - t1) / ((t2 - t0) * (t2 - t1));
-                p.force = f0 * l0 + f1 * l1 + f2 * l2;
-                p.t = tv;
-                p.c = c1 + cd1 * (tv - t1);
-            }
-        }
-        p
+        let (Some((t0, f0, s0)), Some((t2, f2, s2))) = (self.before, self.after) else {
+            return (t1, f1, s1);
+        };
+        let (tv, fv) = parabola_vertex(t0, f0, t1, f1, t2, f2);
+        let sv = if tv < t1 {
+            s1 + (s0 - s1) * (tv - t1) / (t0 - t1)
+        } else if tv > t1 {
+            s1 + (s2 - s1) * (tv - t1) / (t2 - t1)
+        } else {
+            s1
+        };
+        (tv, fv, sv)
     }
 }
 
-/// The per-step monitors of accepted states, with their preallocated scratch.
+/// The monitors of the accepted points, with their preallocated scratch.
 #[derive(Debug, Clone)]
 pub struct Monitors {
-    pressure: Vec<f64>,
-    sine_coefficients: Vec<f64>,
-    pub min_pressure: Extremum,
-    pub max_curvature: Extremum,
-    pub peak: PeakTracker,
+    force: Track,
+    /// -p (a maximum of -p is the pressure minimum).
+    suction: Track,
+    curvature: Track,
     pub wagner_residual_max: f64,
+    pressure: Vec<f64>,
+    kappa: Vec<f64>,
 }
 
 impl Monitors {
-    /// Empty monitors; the peak tracker starts from F = 0 at t = 0 (c = 0, c_dot = lambda).
-    pub fn new(model: &Model, lambda: f64) -> Self {
-        let mut peak = PeakTracker::default();
-        peak.sample(0.0, 0.0, 0.0, lambda);
+    /// Empty monitors; the force starts from F = 0 at t = 0.
+    pub fn new(model: &Model) -> Self {
+        let mut force = Track::default();
+        force.sample(0.0, 0.0, 0.0);
         Self {
-            pressure: vec![0.0; model.pressure_grid.len()],
-            sine_coefficients: vec![0.0; model.sine_terms],
-            min_pressure: Extremum {
-                value: f64::INFINITY,
-                ..Default::default()
-            },
-            max_curvature: Extremum::default(),
-            peak,
+            force,
+            suction: Track::default(),
+            curvature: Track::default(),
             wagner_residual_max: 0.0,
+            pressure: vec![0.0; model.pressure_grid.len()],
+            kappa: vec![0.0; model.stress_s.len()],
         }
     }
 
-    /// Observes an accepted state y with its rates f. Overwrites the spectral part of
-    /// `ws.vals` (the core part, which the towing power needs, is left as `evaluate` set it).
-    pub fn observe(&mut self, model: &Model, y: &State, f: &Rates, ws: &mut Workspace) {
-        self.observe_pressure(model, y, f, ws);
-        self.observe_curvature(model, y);
-        self.peak.sample(y.t, f.force, y.c, f.c_dot);
-        self.wagner_residual_max = self.wagner_residual_max.max(f.wagner_residual.abs());
-    }
-
-    /// The pressure along the wetted part on the model's grid (model.md 2.7).
-    fn observe_pressure(&mut self, model: &Model, y: &State, f: &Rates, ws: &mut Workspace) {
-        let pg = &model.pressure_grid;
-        model.table.eval_into(y.c, Part::Spectral, &mut ws.vals);
-        pg.profile(
-            &ws.vals,
-            y.a.as_slice(),
-            y.a_dot.as_slice(),
-            f.a_ddot.as_slice(),
-            f.beta * f.h,
-            &mut self.sine_coefficients,
-            &mut self.pressure,
-        );
-        for (j, p) in self.pressure.iter().enumerate() {
-            if *p < self.min_pressure.value {
-                self.min_pressure = Extremum {
-                    value: *p,
-                    t: y.t,
-                    s: pg.s_over_c[j] * y.c,
-                };
+    /// Observes the accepted point p.
+    pub fn observe<F: Flow>(&mut self, p: &Point, groups: &Groups, model: &Model, flow: &mut F) {
+        let t = p.y.t;
+        self.force.sample(t, p.force(groups), p.y.c);
+        self.wagner_residual_max = self.wagner_residual_max.max(p.sp.wagner_residual.abs());
+        if model.n_modes() > 2 {
+            model.curvature_into(p.y.a.as_slice(), &mut self.kappa);
+            for k in self.kappa.iter_mut() {
+                *k = k.abs();
             }
+            let (s, v) = refine_max(&model.stress_s, &self.kappa);
+            self.curvature.sample(t, v, s);
         }
-    }
-
-    /// |zeta_ss| = |sum a_k psi_k''| along the whole plate (elastic modes only).
-    fn observe_curvature(&mut self, model: &Model, y: &State) {
-        let n = model.n_modes();
-        if n <= 2 {
-            return;
-        }
-        for (j, s) in model.stress_s.iter().enumerate() {
-            let row = &model.stress_psi2[j * n..(j + 1) * n];
-            let k: f64 = row.iter().zip(y.a.iter()).map(|(p, a)| p * a).sum();
-            if k.abs() > self.max_curvature.value {
-                self.max_curvature = Extremum {
-                    value: k.abs(),
-                    t: y.t,
-                    s: *s,
-                };
+        if p.tau > 0.0 {
+            flow.pressure_profile(p, &mut self.pressure);
+            for x in self.pressure.iter_mut() {
+                *x = -*x;
             }
+            let grid = &model.pressure_grid;
+            let (th, v) = refine_max(&grid.theta, &self.pressure);
+            self.suction.sample(t, v, 0.5 * (1.0 - th.cos()) * p.y.c);
         }
     }
 
-    /// The lowest pressure seen (NaN if no state was observed).
+    /// The peak force; not converged in a run that ends in a wetting jump (`jump`): the force
+    /// is singular at the jump (model.md 2.6), so the largest force over the run grows without
+    /// bound as the last step nears the jump, whether or not the largest sample is the last
+    /// (alpha 2 deg, V 8.7 m/s: 30 725 kN/m at tolerance 2e-6, 2.6e6 at 2e-7).
+    pub fn peak(&self, jump: bool) -> Peak {
+        let (t, force, c) = self.force.value();
+        Peak {
+            force,
+            t,
+            c,
+            converged: !jump,
+        }
+    }
+
+    /// The lowest pressure (NaN if no point was observed).
     pub fn min_pressure(&self) -> Extremum {
-        let mut m = self.min_pressure;
-        if m.value.is_infinite() && m.value > 0.0 {
-            m.value = f64::NAN;
+        let (t, v, s) = self.suction.value();
+        Extremum { value: -v, t, s }
+    }
+
+    /// The largest curvature |zeta_ss| (0 for a rigid plate).
+    pub fn max_curvature(&self) -> Extremum {
+        match self.curvature.value() {
+            (t, v, s) if v.is_finite() => Extremum { value: v, t, s },
+            _ => Extremum::default(),
         }
-        m
     }
 }
 
-/// The work integrals of model.md 2.11 by the trapezoidal rule over the steps: towing work
-/// int P_tow dt and jet energy int P_jet dt, P_jet = beta H^2 / 2 = (1 + c_dot) H^2 / (2 pi c).
+/// Integral over the last interval (length h1) of the parabola through three points spaced
+/// h0, h1 with values f0, f1, f2: the trapezoid minus a h1^3 / 6 (third order).
+pub fn quad3(h0: f64, h1: f64, f0: f64, f1: f64, f2: f64) -> f64 {
+    let trap = 0.5 * h1 * (f1 + f2);
+    if h0.is_nan() || h0 <= 0.0 {
+        return trap;
+    }
+    let a = (f0 - f1 + h0 * (f2 - f1) / h1) / (h0 * (h0 + h1));
+    trap - a * h1 * h1 * h1 / 6.0
+}
+
+/// The work integrals of model.md 2.11 in s: towing work int tau P_tow ds and jet energy
+/// int tau P_jet ds, by [`quad3`] over the accepted points.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Work {
-    /// Powers at the last accepted state.
-    p_tow: f64,
-    p_jet: f64,
+    /// Scaled powers at the previous and the last accepted point, and the step between them.
+    prev: (f64, f64),
+    last: (f64, f64),
+    h_prev: f64,
     pub towing: f64,
     pub jet: f64,
 }
 
 impl Work {
-    /// Jet power (1 + c_dot) H^2 / (2 pi c) of rates f.
-    pub fn jet_power(f: &Rates) -> f64 {
-        0.5 * f.beta * f.h * f.h
-    }
-
-    /// The work from t = 0 (both powers vanish there) to the first state at t1.
-    pub fn start(t1: f64, p_tow: f64, p_jet: f64) -> Self {
+    /// The work from t = 0 (both powers vanish there) to the first point at t1 with its scaled
+    /// powers, dt/ds = tau there; the start segment is h0 long in s.
+    pub fn start(t1: f64, tau: f64, powers: (f64, f64), h0: f64) -> Self {
         Self {
-            p_tow,
-            p_jet,
-            towing: 0.5 * t1 * p_tow,
-            jet: 0.5 * t1 * p_jet,
+            prev: (0.0, 0.0),
+            last: powers,
+            h_prev: h0,
+            towing: 0.5 * t1 * powers.0 / tau,
+            jet: 0.5 * t1 * powers.1 / tau,
         }
     }
 
-    /// Adds a step of size h ending with powers (p_tow, p_jet).
-    pub fn advance(&mut self, h: f64, p_tow: f64, p_jet: f64) {
-        self.towing += 0.5 * h * (self.p_tow + p_tow);
-        self.jet += 0.5 * h * (self.p_jet + p_jet);
-        self.p_tow = p_tow;
-        self.p_jet = p_jet;
+    /// Adds a step of length h in s ending with the scaled powers `powers`.
+    pub fn advance(&mut self, h: f64, powers: (f64, f64)) {
+        self.towing += quad3(self.h_prev, h, self.prev.0, self.last.0, powers.0);
+        self.jet += quad3(self.h_prev, h, self.prev.1, self.last.1, powers.1);
+        self.prev = self.last;
+        self.last = powers;
+        self.h_prev = h;
     }
 }
 
@@ -240,43 +275,47 @@ mod tests {
     use super::*;
 
     #[test]
-    fn peak_of_sampled_parabola_is_its_vertex() {
-        // F = 2 - (t - 0.43)^2 / 0.01 sampled every 0.02: the vertex lies between samples.
-        let mut p = PeakTracker::default();
+    fn peak_of_a_sampled_parabola_is_its_vertex() {
+        // F = 2 - (t - 0.43)^2 / 0.01 sampled every 0.02: the vertex lies between samples, and a
+        // parabola through three samples of a parabola is exact (to round-off).
+        let mut p = Track::default();
         let f = |t: f64| 2.0 - (t - 0.43) * (t - 0.43) / 0.01;
         for i in 0..40 {
             let t = 0.02 * i as f64;
-            p.sample(t, f(t), t, 1.0);
+            p.sample(t, f(t), t);
         }
-        let pk = p.peak();
-        // A parabola through three samples of a parabola is exact (to round-off).
-        assert!((pk.t - 0.43).abs() < 1e-12, "{pk:?}");
-        assert!((pk.force - 2.0).abs() < 1e-12, "{pk:?}");
-        // c moves to the vertex with the best sample's c_dot (= 1 here, c = t).
-        assert!((pk.c - 0.43).abs() < 1e-12, "{pk:?}");
+        let (t, v, s) = p.value();
+        assert!((t - 0.43).abs() < 1e-12 && (v - 2.0).abs() < 1e-12 && (s - 0.43).abs() < 1e-12);
+        assert!(!p.at_end());
     }
 
     #[test]
-    fn a_peak_at_the_last_sample_is_not_extrapolated() {
-        // Still rising at the end (a zero-angle end spike): the last sample is the peak.
-        let mut p = PeakTracker::default();
+    fn a_maximum_at_the_last_sample_is_not_extrapolated() {
+        // Still rising at the end (a wetting-jump spike): the last sample is the maximum.
+        let mut p = Track::default();
         for i in 0..10 {
             let t = 0.1 * i as f64;
-            p.sample(t, t * t, 0.5, 0.0);
+            p.sample(t, t * t, 0.5);
         }
-        let pk = p.peak();
-        assert!((pk.t - 0.9).abs() < 1e-15 && (pk.force - 0.81).abs() < 1e-15);
+        let (t, v, _) = p.value();
+        assert!((t - 0.9).abs() < 1e-15 && (v - 0.81).abs() < 1e-15 && p.at_end());
     }
 
     #[test]
-    fn trapezoid_integrates_linear_power_exactly() {
-        // P(t) = 3 t: int_0^T = 1.5 T^2 from a start at t1 and uneven steps.
-        let mut w = Work::start(0.1, 0.3, 0.0);
-        let mut t: f64 = 0.1;
+    fn quad3_integrates_parabolas_exactly_on_uneven_steps() {
+        // P(s) = 1 + 2 s - 3 s^2 from s = 0.1 over steps 0.05, 0.2, 0.01, 0.14.
+        let pw = |s: f64| 1.0 + 2.0 * s - 3.0 * s * s;
+        let prim = |s: f64| s + s * s - s * s * s;
+        let (s0, h0) = (0.1, 0.1);
+        let mut w = Work::start(s0, 1.0, (pw(s0), 0.0), h0);
+        w.prev = (pw(s0 - h0), 0.0);
+        let mut s = s0;
+        let mut exact = 0.5 * s0 * pw(s0);
         for h in [0.05, 0.2, 0.01, 0.14] {
-            t += h;
-            w.advance(h, 3.0 * t, 0.0);
+            exact += prim(s + h) - prim(s);
+            s += h;
+            w.advance(h, (pw(s), 0.0));
         }
-        assert!((w.towing - 1.5 * t * t).abs() < 1e-14);
+        assert!((w.towing - exact).abs() < 1e-14, "{} vs {exact}", w.towing);
     }
 }

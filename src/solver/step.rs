@@ -1,10 +1,21 @@
-//! One modified-Euler (Heun) step on a [`State`], [P] section 3; model.md 3.2: the step size,
-//! the predictor y* = y_n + h f_n and the corrector y_{n+1} = y_n + h (f_n + f*) / 2, with
-//! y = (c, a, a_dot) and f = (c_dot, a_dot, a_ddot) from [`System::evaluate`].
+//! One attempted step of the exponential predictor-corrector (docs/numerics.md, "Exponential
+//! integrator"): the structural oscillator M a'' + K a is propagated exactly for a mass matrix
+//! frozen over the step, everything else (hydrodynamics, gravity, the rest of M(c)) enters as a
+//! forcing linear in s.
+//!
+//! From point n (previous point n-1, step ratio r = sigma / sigma_prev):
+//! - operator: M_bar and tau_bar extrapolated to the step's midpoint from n-1 and n;
+//! - predictor: the forcing extrapolated linearly (AB2), y* = E(sigma) y_n + ...;
+//! - corrector: the forcing linear between n and * (ETD2, the exponential trapezoid);
+//! - t and c by the same pair (AB2, trapezoid);
+//! - the difference corrector - predictor times r / (3 (1 + r)) estimates the corrector's local
+//!   error (Milne's device for the AB2/trapezoid pair with variable steps).
 
-use crate::dynamics::{EvalError, Rates, System, Workspace};
-use crate::fluid::wake::Wake;
-use crate::numerics::Numerics;
+#![allow(clippy::needless_range_loop)] // modal vectors indexed in lockstep
+
+use super::oscillator::{phi_functions, Modal, Oscillator};
+use super::point::Point;
+use crate::params::MODES_MAX;
 use nalgebra::DVector;
 
 /// The state y = (c, a, a_dot) at time t: wetted length, modal amplitudes and velocities.
@@ -16,103 +27,238 @@ pub struct State {
     pub a_dot: DVector<f64>,
 }
 
-/// The step from y with rates f: the nominal `dt`, cut to end at t_max, shortened so that c
-/// moves by at most `max_dc` (the contact point's rapid advance near the end), and so that c
-/// cannot more than halve on the way out of the water.
-pub fn step_size(numerics: &Numerics, dt: f64, y: &State, f: &Rates) -> f64 {
-    let mut h = dt.min(numerics.t_max - y.t);
-    let rate = f.c_dot.abs();
-    if rate * h > numerics.max_dc {
-        h = numerics.max_dc / rate;
+/// Why an attempt could not be made.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AttemptError {
+    /// The extrapolated mass matrix is not positive definite.
+    Operator,
+    /// The predicted wetted length is not positive.
+    Length,
+}
+
+/// The integrator between steps: the oscillators of the last accepted step and of the
+/// current attempt, and the predictor's modal quantities that the corrector reuses.
+#[derive(Debug, Clone)]
+pub struct Integrator {
+    n: usize,
+    /// gamma lambda_k^4.
+    stiffness: Vec<f64>,
+    rigid: bool,
+    osc_prev: Oscillator,
+    osc: Oscillator,
+    /// The operator's tau_bar and the phi-functions of each mode for the attempt.
+    tau_bar: f64,
+    fns: [[f64; 4]; MODES_MAX],
+    /// Modal a, a_dot and forcing at point n, in the attempt's basis.
+    q0: Modal,
+    v0: Modal,
+    gp0: Modal,
+    /// Milne factor r / (3 (1 + r)) of the attempt.
+    pub milne: f64,
+    /// Corrector minus predictor of a and a_dot (not yet times `milne`).
+    pub ea: DVector<f64>,
+    pub ev: DVector<f64>,
+}
+
+impl Integrator {
+    pub fn new(stiffness: &[f64]) -> Self {
+        let n = stiffness.len();
+        Self {
+            n,
+            stiffness: stiffness.to_vec(),
+            rigid: stiffness.iter().all(|k| k.abs() <= 0.0),
+            osc_prev: Oscillator::identity(n),
+            osc: Oscillator::identity(n),
+            tau_bar: 0.0,
+            fns: [[0.0; 4]; MODES_MAX],
+            q0: [0.0; MODES_MAX],
+            v0: [0.0; MODES_MAX],
+            gp0: [0.0; MODES_MAX],
+            milne: 1.0,
+            ea: DVector::zeros(n),
+            ev: DVector::zeros(n),
+        }
     }
-    if f.c_dot < 0.0 {
-        h = h.min(0.5 * y.c / rate);
+
+    /// Decomposes the first point's mass matrix (cold), the warm start of the first step.
+    pub fn start(&mut self, p: &Point) -> bool {
+        self.rigid
+            || self
+                .osc_prev
+                .build(p.sp.mass.as_slice(), &self.stiffness, None)
     }
-    h
-}
 
-/// Predictor: `out` = y + h f (explicit Euler).
-pub fn predict(y: &State, f: &Rates, h: f64, out: &mut State) {
-    out.t = y.t + h;
-    out.c = y.c + h * f.c_dot;
-    out.a.copy_from(&y.a);
-    out.a.axpy(h, &y.a_dot, 1.0);
-    out.a_dot.copy_from(&y.a_dot);
-    out.a_dot.axpy(h, &f.a_ddot, 1.0);
-}
+    /// The attempt's decomposition becomes the next warm start (the step was accepted).
+    pub fn accept(&mut self) {
+        std::mem::swap(&mut self.osc_prev, &mut self.osc);
+    }
 
-/// Corrector: `out` = y + h (f(y) + f(y*)) / 2 (the trapezoidal average of the slopes).
-pub fn correct(y: &State, f: &Rates, y_star: &State, f_star: &Rates, h: f64, out: &mut State) {
-    out.t = y_star.t;
-    out.c = y.c + 0.5 * h * (f.c_dot + f_star.c_dot);
-    out.a.copy_from(&y.a);
-    out.a.axpy(0.5 * h, &y.a_dot, 1.0);
-    out.a.axpy(0.5 * h, &y_star.a_dot, 1.0);
-    out.a_dot.copy_from(&y.a_dot);
-    out.a_dot.axpy(0.5 * h, &f.a_ddot, 1.0);
-    out.a_dot.axpy(0.5 * h, &f_star.a_ddot, 1.0);
-}
+    /// The predictor of a step of length sigma from p0 (previous point pm, previous step
+    /// sigma_prev): writes t, c, a, a_dot of `st` (not evaluated).
+    pub fn predict(
+        &mut self,
+        p0: &Point,
+        pm: &Point,
+        sigma: f64,
+        sigma_prev: f64,
+        st: &mut Point,
+    ) -> Result<(), AttemptError> {
+        let n = self.n;
+        let r = sigma / sigma_prev;
+        self.milne = r / (3.0 * (1.0 + r));
+        let hr = 0.5 * r;
+        let taup = p0.tau + hr * (p0.tau - pm.tau);
+        self.tau_bar = taup;
+        self.build_operator(p0, pm, hr)?;
+        st.y.t = p0.y.t + sigma * taup;
+        st.y.c = p0.y.c + sigma * (p0.dc + hr * (p0.dc - pm.dc));
+        let o = &self.osc;
+        let k = &self.stiffness;
+        let (mut vm, mut gpm) = ([0.0; MODES_MAX], [0.0; MODES_MAX]);
+        o.to_modal(p0.y.a.as_slice(), &mut self.q0);
+        o.to_modal(p0.y.a_dot.as_slice(), &mut self.v0);
+        o.to_modal(pm.y.a_dot.as_slice(), &mut vm);
+        o.forcing(p0.dv.as_slice(), p0.y.a.as_slice(), k, taup, &mut self.gp0);
+        o.forcing(pm.dv.as_slice(), pm.y.a.as_slice(), k, taup, &mut gpm);
+        let (mut q1, mut p1) = ([0.0; MODES_MAX], [0.0; MODES_MAX]);
+        for j in 0..n {
+            let w = o.omega[j];
+            self.fns[j] = phi_functions(taup * w * sigma);
+            let gq0 = (p0.tau - taup) * self.v0[j];
+            let gqm = (pm.tau - taup) * vm[j];
+            let dgq = r * (gq0 - gqm);
+            let dgp = r * (self.gp0[j] - gpm[j]);
+            (q1[j], p1[j]) = self.propagate(j, sigma, gq0, dgq, dgp);
+        }
+        o.to_physical(&q1, st.y.a.as_mut_slice());
+        o.to_physical(&p1, st.y.a_dot.as_mut_slice());
+        if st.y.c > 0.0 {
+            Ok(())
+        } else {
+            Err(AttemptError::Length)
+        }
+    }
 
-/// The rates at y with the frozen `wake`; the open cell [wake end, y.t] is solved into
-/// `out.g1_open`, `out.g2_open`.
-pub fn evaluate_at(
-    sys: &System,
-    y: &State,
-    wake: &Wake,
-    ws: &mut Workspace,
-    out: &mut Rates,
-) -> Result<(), EvalError> {
-    sys.evaluate(y.t, y.c, &y.a, &y.a_dot, wake, ws, out)
+    /// M_bar = M_n + (r/2)(M_n - M_{n-1}) decomposed, warm from the last step; if the
+    /// extrapolation is not positive definite, M_n itself, cold.
+    fn build_operator(&mut self, p0: &Point, pm: &Point, hr: f64) -> Result<(), AttemptError> {
+        if self.rigid {
+            return Ok(());
+        }
+        let n = self.n;
+        let mut mbar = [0.0; MODES_MAX * MODES_MAX];
+        let (m0, m1) = (p0.sp.mass.as_slice(), pm.sp.mass.as_slice());
+        for i in 0..n * n {
+            mbar[i] = m0[i] + hr * (m0[i] - m1[i]);
+        }
+        let k = &self.stiffness;
+        if self.osc.build(&mbar[..n * n], k, Some(&self.osc_prev)) || self.osc.build(m0, k, None) {
+            Ok(())
+        } else {
+            Err(AttemptError::Operator)
+        }
+    }
+
+    /// The exact solution over sigma of q' = tau_bar p + Gq, p' = -tau_bar omega^2 q + Gp for
+    /// mode j, with G linear in s from (Gq0, Gp0) by (dGq, dGp), from (q0, v0).
+    fn propagate(&self, j: usize, sigma: f64, gq0: f64, dgq: f64, dgp: f64) -> (f64, f64) {
+        let [cth, f1, f2, f3] = self.fns[j];
+        let tb = self.tau_bar;
+        let w = self.osc.omega[j];
+        let w2 = tb * w * w;
+        let (q0, v0, gp0) = (self.q0[j], self.v0[j], self.gp0[j]);
+        let s2 = sigma * sigma;
+        let q1 = cth * q0
+            + tb * sigma * f1 * v0
+            + sigma * f1 * gq0
+            + tb * s2 * f2 * gp0
+            + sigma * f2 * dgq
+            + tb * s2 * f3 * dgp;
+        let p1 = -w2 * sigma * f1 * q0 + cth * v0 - w2 * s2 * f2 * gq0 + sigma * f1 * gp0
+            - w2 * s2 * f3 * dgq
+            + sigma * f2 * dgp;
+        (q1, p1)
+    }
+
+    /// The corrector from p0 with the evaluated predictor st: writes t, c, a, a_dot of `out`
+    /// (not evaluated) and the differences `ea`, `ev` to the predictor.
+    pub fn correct(&mut self, p0: &Point, st: &Point, sigma: f64, out: &mut Point) {
+        let n = self.n;
+        let tb = self.tau_bar;
+        out.y.t = p0.y.t + 0.5 * sigma * (p0.tau + st.tau);
+        out.y.c = p0.y.c + 0.5 * sigma * (p0.dc + st.dc);
+        let o = &self.osc;
+        let (mut vs, mut gps) = ([0.0; MODES_MAX], [0.0; MODES_MAX]);
+        o.to_modal(st.y.a_dot.as_slice(), &mut vs);
+        o.forcing(
+            st.dv.as_slice(),
+            st.y.a.as_slice(),
+            &self.stiffness,
+            tb,
+            &mut gps,
+        );
+        let (mut q1, mut p1) = ([0.0; MODES_MAX], [0.0; MODES_MAX]);
+        for j in 0..n {
+            let gq0 = (p0.tau - tb) * self.v0[j];
+            let dgq = (st.tau - tb) * vs[j] - gq0;
+            let dgp = gps[j] - self.gp0[j];
+            (q1[j], p1[j]) = self.propagate(j, sigma, gq0, dgq, dgp);
+        }
+        o.to_physical(&q1, out.y.a.as_mut_slice());
+        o.to_physical(&p1, out.y.a_dot.as_mut_slice());
+        for i in 0..n {
+            self.ea[i] = out.y.a[i] - st.y.a[i];
+            self.ev[i] = out.y.a_dot[i] - st.y.a_dot[i];
+        }
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    fn state(t: f64, c: f64) -> State {
-        State {
-            t,
-            c,
-            a: DVector::from_vec(vec![0.5, 0.25]),
-            a_dot: DVector::from_vec(vec![-1.0, 0.0]),
+    /// A point of the free oscillator mu a'' + k a = 0 (one elastic mode beside two rigid
+    /// ones), tau = 1, with its exact derivatives.
+    fn point(t: f64, k: &[f64], mu: f64, w: f64) -> Point {
+        let mut p = Point::new(3);
+        p.y.t = t;
+        p.y.c = 0.5;
+        p.tau = 1.0;
+        p.y.a[2] = (w * t).cos();
+        p.y.a_dot[2] = -w * (w * t).sin();
+        // Rigid modes in free flight under a constant acceleration -1.
+        p.y.a[0] = 1.0 - 0.5 * t * t;
+        p.y.a_dot[0] = -t;
+        p.dv[0] = -1.0;
+        p.dv[2] = -k[2] / mu * p.y.a[2];
+        p.sp.mass.fill_diagonal(mu);
+        p
+    }
+
+    #[test]
+    fn free_oscillation_is_propagated_exactly_at_any_omega_h() {
+        // omega sigma = 40: far beyond any explicit method's stability, the phase is exact.
+        let mu = 0.2;
+        let w = 400.0;
+        let k = [0.0, 0.0, mu * w * w];
+        let mut int = Integrator::new(&k);
+        let (pm, p0) = (point(0.0, &k, mu, w), point(0.1, &k, mu, w));
+        assert!(int.start(&p0));
+        let sigma = 0.1;
+        let mut st = Point::new(3);
+        int.predict(&p0, &pm, sigma, 0.1, &mut st).expect("attempt");
+        let exact = point(0.2, &k, mu, w);
+        assert!((st.y.t - 0.2).abs() < 1e-15);
+        for (x, e) in [(st.y.a[2], exact.y.a[2]), (st.y.a[0], exact.y.a[0])] {
+            assert!((x - e).abs() < 1e-12, "predictor {x} vs {e}");
         }
-    }
-
-    fn rates(c_dot: f64) -> Rates {
-        let mut f = Rates::zeros(2);
-        f.c_dot = c_dot;
-        f.a_ddot[0] = 2.0;
-        f
-    }
-
-    #[test]
-    fn step_is_cut_by_max_dc_and_on_the_way_out() {
-        let num = Numerics::default();
-        let y = state(0.1, 0.2);
-        // c_dot = 1: nominal step (1e-3 * 1 < max_dc = 0.01).
-        assert!((step_size(&num, 1e-3, &y, &rates(1.0)) - 1e-3).abs() < 1e-18);
-        // c_dot = 100: c may move by max_dc only.
-        assert!((step_size(&num, 1e-3, &y, &rates(100.0)) - 1e-4).abs() < 1e-18);
-        // Leaving the water: c may at most halve, h <= c / (2 |c_dot|).
-        let y = state(0.1, 1e-3);
-        assert!((step_size(&num, 1e-3, &y, &rates(-5.0)) - 1e-4).abs() < 1e-18);
-        // The last step ends on t_max.
-        let y = state(num.t_max - 2e-4, 0.5);
-        assert!((step_size(&num, 1e-3, &y, &rates(0.0)) - 2e-4).abs() < 1e-12);
-    }
-
-    #[test]
-    fn heun_is_exact_for_constant_acceleration() {
-        // a_ddot constant: Euler's a_dot is exact; the corrector's a is the exact parabola.
-        let (y, f) = (state(0.0, 0.1), rates(1.0));
-        let h = 0.01;
-        let mut y_star = y.clone();
-        predict(&y, &f, h, &mut y_star);
-        let mut y_new = y.clone();
-        correct(&y, &f, &y_star, &f, h, &mut y_new);
-        let exact_a0 = 0.5 - h + 0.5 * 2.0 * h * h;
-        assert!((y_new.a[0] - exact_a0).abs() < 1e-15);
-        assert!((y_new.a_dot[0] - (-1.0 + 2.0 * h)).abs() < 1e-15);
-        assert!((y_new.c - 0.11).abs() < 1e-15);
+        // The corrector with the exact forcing at the predicted point: exact too, and the
+        // error estimate vanishes.
+        let st = exact.clone();
+        let mut out = Point::new(3);
+        int.correct(&p0, &st, sigma, &mut out);
+        assert!((out.y.a[2] - exact.y.a[2]).abs() < 1e-12);
+        assert!((out.y.a_dot[2] - exact.y.a_dot[2]).abs() < 1e-9 * w);
+        assert!(int.ea.amax() < 1e-12 && (int.milne - 1.0 / 6.0).abs() < 1e-15);
     }
 }

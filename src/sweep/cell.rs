@@ -22,9 +22,13 @@ pub struct Cell {
     #[serde(with = "nan_as_null")]
     #[schemars(with = "Option<f64>")]
     pub peak_force_kn_per_m: f64,
+    /// False when the peak is the singular end spike of a wetting jump (model.md 2.6).
+    pub peak_force_converged: bool,
     #[serde(with = "nan_as_null")]
     #[schemars(with = "Option<f64>")]
     pub min_pressure_kpa: f64,
+    /// False when the lowest pressure is the singular end of a wetting jump.
+    pub min_pressure_converged: bool,
 }
 
 impl Cell {
@@ -38,7 +42,9 @@ impl Cell {
             failure: s.failure.map(|f| f.to_string()),
             t_end: s.t_end,
             peak_force_kn_per_m: s.peak.force * sc.force_n_per_m / 1e3,
+            peak_force_converged: s.peak.converged,
             min_pressure_kpa: s.min_pressure.value * sc.pressure_pa / 1e3,
+            min_pressure_converged: s.min_pressure_converged,
         }
     }
 
@@ -51,7 +57,9 @@ impl Cell {
             failure: Some(why),
             t_end: f64::NAN,
             peak_force_kn_per_m: f64::NAN,
+            peak_force_converged: false,
             min_pressure_kpa: f64::NAN,
+            min_pressure_converged: false,
         }
     }
 }

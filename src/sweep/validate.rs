@@ -21,15 +21,12 @@ pub(super) fn validate(raw: SweepFile, file: &str) -> Result<SweepPlan, SpecErro
     check_axis("v_m_s", &raw.v_m_s, V_MAX_M_S).map_err(fe)?;
     check_size(&raw).map_err(fe)?;
     let template = template(&raw, plate).map_err(fe)?;
-    raw.numerics
-        .validate()
-        .and_then(|_| raw.numerics.check_stability(template.omega_max()))
-        .map_err(|e| {
-            fe(InputError {
-                field: format!("numerics.{}", e.field),
-                ..e
-            })
-        })?;
+    raw.numerics.validate().map_err(|e| {
+        fe(InputError {
+            field: format!("numerics.{}", e.field),
+            ..e
+        })
+    })?;
     if let Some(r) = &raw.refine {
         check_open_closed("refine.tolerance_m_s", r.tolerance_m_s, 0.0, 10.0).map_err(fe)?;
     }

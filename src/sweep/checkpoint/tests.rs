@@ -28,7 +28,9 @@ fn cell(i: usize) -> Cell {
         failure: None,
         t_end: 0.25,
         peak_force_kn_per_m: 1.5,
+        peak_force_converged: true,
         min_pressure_kpa: -3.0,
+        min_pressure_converged: true,
     }
 }
 

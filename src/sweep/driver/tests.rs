@@ -79,7 +79,9 @@ fn resume_solves_only_the_cells_the_checkpoint_lacks() {
         failure: None,
         t_end: 123.0,
         peak_force_kn_per_m: 0.0,
+        peak_force_converged: true,
         min_pressure_kpa: 0.0,
+        min_pressure_converged: true,
     };
     let ckpt = checkpoint_path(dir.path(), "d");
     let mut w = CheckpointWriter::open(&ckpt, "d", &plan.file, None).unwrap();

@@ -1,0 +1,205 @@
+//! Error control (docs/numerics.md, "Error control"): the weighted norm of the corrector's
+//! local error estimate, the errors of the derived quantities after the end-point evaluation,
+//! the wake-resolution indicator, and the next step length. Every scale is relative to the
+//! state or to the run itself (its largest force, curvature and c so far), never an absolute
+//! constant that a small step could cross.
+
+use super::point::Point;
+use super::step::Integrator;
+use crate::fluid::wake::Wake;
+use crate::params::Groups;
+
+/// Tolerance factor of the elastic (curvature-energy) group: the bending stress is reported
+/// to 0.5 %, and 30 tol keeps it within 0.1 % in the convergence study.
+const ELASTIC_FACTOR: f64 = 30.0;
+/// Tolerance factor of the force, relative to the run's force scale.
+const FORCE_FACTOR: f64 = 3.0;
+/// Tolerance factor of the wake-resolution indicator.
+const WAKE_FACTOR: f64 = 5.0;
+/// The spray-root speed 1 + c_dot above which a fixed step is held in the spray-root position
+/// instead of in t (the paper's runs stay below 9 until the last 1 % of c).
+pub const FIXED_SPEED: f64 = 10.0;
+/// Largest growth of the step from one step to the next.
+pub const GROWTH: f64 = 4.0;
+/// Safety factor of the step-size rule.
+const SAFETY: f64 = 0.9;
+/// Smallest factor of a rejection.
+const SHRINK_MIN: f64 = 0.2;
+
+/// The scales and weights of the error norm, updated at every accepted point.
+#[derive(Debug, Clone)]
+pub struct Control {
+    tol: f64,
+    /// Whether the step is fixed (no error control).
+    pub fixed: bool,
+    /// Curvature weights max(1, lambda_k^2) and velocity weights sqrt(mu / gamma) (the same
+    /// energy) of the elastic modes.
+    wa: Vec<f64>,
+    wv: Vec<f64>,
+    /// The run's curvature scale: the largest sqrt(sum lambda^4 a^2) so far, at least the
+    /// quasi-static curvature of a unit load on the first elastic mode.
+    kappa_ref: f64,
+    /// Largest |dv_0/ds| so far (the force scale).
+    force_ref: f64,
+    /// Largest c so far.
+    pub c_max: f64,
+    /// phi~ at the end of the frozen wake, and max(1, |phi~|) there.
+    phi_end: f64,
+    phi_ref: f64,
+    /// The floor of the rigid velocities' scale: max(1, v0), the initial descent speed (the
+    /// velocities of a run are of its order; 1 alone would be an absolute threshold where
+    /// v0 >> 1).
+    v_ref: f64,
+}
+
+impl Control {
+    pub fn new(tol: f64, fixed: bool, lambda: &[f64], groups: &Groups) -> Self {
+        let n = lambda.len();
+        let wv = (0..n)
+            .map(|k| {
+                if k < 2 || groups.gamma <= 0.0 {
+                    1.0
+                } else {
+                    (groups.mu / groups.gamma).sqrt()
+                }
+            })
+            .collect();
+        Self {
+            tol,
+            fixed,
+            wa: lambda.iter().map(|l| (l * l).max(1.0)).collect(),
+            wv,
+            kappa_ref: if n > 2 {
+                1.0 / (groups.gamma * lambda[2] * lambda[2])
+            } else {
+                1.0
+            },
+            force_ref: 0.0,
+            c_max: 0.0,
+            phi_end: 0.0,
+            phi_ref: 1.0,
+            v_ref: groups.v0.max(1.0),
+        }
+    }
+
+    /// The weight of an error in the velocity a_dot_k (at a_dot_k = v) as the error norm
+    /// counts it: 1 / max(1, v0, |v|) for the rigid modes, the curvature-energy weight over the
+    /// run's curvature scale for the elastic ones (the start's acceleration test).
+    pub fn velocity_weight(&self, k: usize, v: f64) -> f64 {
+        if k < 2 {
+            1.0 / v.abs().max(self.v_ref)
+        } else {
+            self.wv[k] / (ELASTIC_FACTOR * self.kappa_ref)
+        }
+    }
+
+    /// The tolerance.
+    pub fn tolerance(&self) -> f64 {
+        self.tol
+    }
+
+    /// The norm of the corrector's error estimate (Milne-scaled) of an attempt from the
+    /// predictor st to the corrector out: t, c and the rigid modes mixed absolute/relative;
+    /// the elastic modes as one curvature-energy norm relative to the run's curvature scale.
+    pub fn state_error(&self, int: &Integrator, st: &Point, out: &Point) -> f64 {
+        let m = int.milne;
+        let tol = self.tol;
+        let sc = |x: f64, y: f64| tol * x.abs().max(y.abs()).max(1.0);
+        let (a, b) = (&out.y, &st.y);
+        let mut err = (m * (a.t - b.t) / sc(a.t, b.t))
+            .abs()
+            .max((m * (a.c - b.c) / sc(a.c, b.c)).abs());
+        let n = a.a.len();
+        for i in 0..n.min(2) {
+            err = err.max((m * int.ea[i] / sc(a.a[i], b.a[i])).abs());
+            let v = a.a_dot[i].abs().max(b.a_dot[i].abs()).max(self.v_ref);
+            err = err.max((m * int.ev[i] / (tol * v)).abs());
+        }
+        if n > 2 {
+            let e2: f64 = (2..n)
+                .map(|i| (self.wa[i] * int.ea[i]).powi(2) + (self.wv[i] * int.ev[i]).powi(2))
+                .sum();
+            err = err.max(m * e2.sqrt() / (tol * ELASTIC_FACTOR * self.kappa_ref));
+        }
+        err
+    }
+
+    /// After the end-point evaluation: the errors of the force (dv_0/ds) and of dc/ds,
+    /// corrector minus predictor, Milne-scaled; and the wake-resolution indicator.
+    pub fn end_error(&self, milne: f64, st: &Point, out: &Point, wake: &Wake, t0: f64) -> f64 {
+        let tol = self.tol;
+        let f_ref = out.dv[0]
+            .abs()
+            .max(st.dv[0].abs())
+            .max(0.1 * self.force_ref)
+            .max(1e-300);
+        let ef = (milne * (out.dv[0] - st.dv[0]) / (tol * FORCE_FACTOR * f_ref)).abs();
+        let ec = (milne * (out.dc - st.dc) / (tol * out.dc.abs().max(1.0))).abs();
+        ef.max(ec).max(self.wake_error(out, wake, t0))
+    }
+
+    /// The wake cells are the steps: the jump of g1, g2 from the last frozen cell times the
+    /// new cell's length (~ g' dt^2, the piecewise-constant error of phi~ on the cell),
+    /// relative to max(1, |phi~|); second order in the step, raised to 3/2 so that one
+    /// controller exponent serves.
+    fn wake_error(&self, out: &Point, wake: &Wake, t0: f64) -> f64 {
+        let (Some(g1), Some(g2)) = (wake.g1.last(), wake.g2.last()) else {
+            return 0.0;
+        };
+        let jump = (out.sp.g1_open - g1).abs().max((out.sp.g2_open - g2).abs());
+        let e = jump * (out.y.t - t0) / (self.tol * WAKE_FACTOR * self.phi_ref);
+        e.powf(1.5)
+    }
+
+    /// The step after an accepted one of length sigma with error `err`, ending at the point
+    /// p. With a fixed step `dt`: a step of dt in t, dt / tau in s, while the spray root moves
+    /// slower than `FIXED_SPEED`; a step of `FIXED_SPEED` dt in the spray-root position where it
+    /// runs faster (the approach to a wetting jump, where dt/ds -> 0); reached from the start's
+    /// t_1 by growth of at most 4 per step (the AB2 extrapolation needs bounded step ratios).
+    pub fn grown(&self, sigma: f64, err: f64, dt: Option<f64>, p: &Point) -> f64 {
+        match dt {
+            Some(dt) => {
+                let tau_min = 1.0 / (1.0 + FIXED_SPEED * FIXED_SPEED).sqrt();
+                (dt / p.tau.max(tau_min)).min(GROWTH * sigma)
+            }
+            None => sigma * (SAFETY * err.max(1e-10).powf(-1.0 / 3.0)).min(GROWTH),
+        }
+    }
+
+    /// The step from the accepted point p, at most `sigma`: while c decreases it may at most
+    /// halve in a step (the approach to c = 0 is singular, and a fixed step must not jump
+    /// across it).
+    pub fn limited(&self, sigma: f64, p: &Point) -> f64 {
+        if p.dc < 0.0 {
+            sigma.min(0.5 * p.y.c / -p.dc)
+        } else {
+            sigma
+        }
+    }
+
+    /// The step after a rejected one with error `err` > 1.
+    pub fn shrunk(&self, sigma: f64, err: f64) -> f64 {
+        sigma * (SAFETY * err.powf(-1.0 / 3.0)).max(SHRINK_MIN)
+    }
+
+    /// The scales at the first point p (its wake cell [0, t_1] frozen).
+    pub fn begin(&mut self, p: &Point) {
+        self.c_max = p.y.c;
+        self.phi_end = p.sp.g1_open * p.y.t;
+        self.phi_ref = self.phi_end.abs().max(1.0);
+    }
+
+    /// Updates the run's scales with the accepted point p (its wake cell frozen, of length
+    /// `cell`).
+    pub fn observe(&mut self, p: &Point, wake: &Wake, cell: f64) {
+        self.force_ref = self.force_ref.max(p.dv[0].abs());
+        self.c_max = self.c_max.max(p.y.c);
+        self.phi_end += wake.g1.last().copied().unwrap_or(0.0) * cell;
+        self.phi_ref = self.phi_end.abs().max(1.0);
+        let a = &p.y.a;
+        if a.len() > 2 {
+            let k2: f64 = (2..a.len()).map(|i| (self.wa[i] * a[i]).powi(2)).sum();
+            self.kappa_ref = self.kappa_ref.max(k2.sqrt());
+        }
+    }
+}

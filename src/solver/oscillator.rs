@@ -1,0 +1,360 @@
+//! The structural oscillator of the modal equations (model.md 2.8) for a mass matrix frozen over
+//! a step: M a'' + K a = f with M = M_bar = L L^T and K = gamma diag(lambda_k^4). In the
+//! coordinates q = U^T L^T a, with S = L^-1 K L^-T = U diag(omega^2) U^T, the free motion is n
+//! uncoupled oscillators q_j'' + omega_j^2 q_j = 0, which the stepper propagates exactly
+//! (docs/numerics.md, "Exponential integrator"). The eigenvectors come from cyclic Jacobi
+//! started from the last step's, so that one or two sweeps suffice.
+//!
+//! A rigid plate (K = 0) needs none of this: every basis is modal, L = U = 1, omega = 0.
+
+#![allow(clippy::needless_range_loop)] // small dense kernels indexed in lockstep
+
+use crate::dynamics::cholesky_in_place;
+use crate::params::MODES_MAX;
+
+/// Off-diagonal mass of S left by Jacobi, relative to its diagonal: 1e-12 (squared below), far
+/// under the step's own error; the remainder is part of the forcing anyway.
+const JACOBI_OFF: f64 = 1e-24;
+/// Sweeps allowed (a cold start of a 12 x 12 takes ~8).
+const JACOBI_SWEEPS: usize = 50;
+
+/// Fixed-size scratch for one modal vector.
+pub type Modal = [f64; MODES_MAX];
+
+/// The decomposition for one frozen mass matrix.
+#[derive(Debug, Clone)]
+pub struct Oscillator {
+    n: usize,
+    /// Cholesky factor L of M_bar (lower triangle, column-major, upper triangle zero).
+    l: Vec<f64>,
+    /// Eigenvectors U of S in columns.
+    u: Vec<f64>,
+    /// omega_j.
+    pub omega: Modal,
+    /// Scratch: S, then its eigenvalues on the diagonal; a product; the Jacobi rotations.
+    s: Vec<f64>,
+    tmp: Vec<f64>,
+    v: Vec<f64>,
+}
+
+impl Oscillator {
+    /// The identity decomposition (L = U = 1, omega = 0).
+    pub fn identity(n: usize) -> Self {
+        let mut o = Self {
+            n,
+            l: vec![0.0; n * n],
+            u: vec![0.0; n * n],
+            omega: [0.0; MODES_MAX],
+            s: vec![0.0; n * n],
+            tmp: vec![0.0; n * n],
+            v: vec![0.0; n * n],
+        };
+        for i in 0..n {
+            o.l[i + n * i] = 1.0;
+            o.u[i + n * i] = 1.0;
+        }
+        o
+    }
+
+    /// Decomposes for the mass matrix `m` (column-major, symmetric positive definite) and the
+    /// diagonal stiffness `k`, with Jacobi started from the eigenvectors `warm` (the last
+    /// step's; `None`: from the identity). False if `m` is not positive definite.
+    pub fn build(&mut self, m: &[f64], k: &[f64], warm: Option<&Oscillator>) -> bool {
+        if !self.build_s(m, k) {
+            return false;
+        }
+        let n = self.n;
+        match warm {
+            Some(w) => {
+                // S' = W^T S W, nearly diagonal; then U = W V.
+                let w = &w.u;
+                mat_mul(n, &self.s, w, &mut self.tmp);
+                mat_t_mul(n, w, &self.tmp, &mut self.s);
+                jacobi_eigen(n, &mut self.s, &mut self.v);
+                mat_mul(n, w, &self.v, &mut self.u);
+            }
+            None => jacobi_eigen(n, &mut self.s, &mut self.u),
+        }
+        for i in 0..n {
+            self.omega[i] = self.s[i + n * i].max(0.0).sqrt();
+        }
+        true
+    }
+
+    /// L from M and S = L^-1 K L^-T (symmetrised).
+    fn build_s(&mut self, m: &[f64], k: &[f64]) -> bool {
+        let n = self.n;
+        self.l.copy_from_slice(&m[..n * n]);
+        if !cholesky_in_place(n, &mut self.l) {
+            return false;
+        }
+        for j in 0..n {
+            for i in 0..j {
+                self.l[i + n * j] = 0.0;
+            }
+        }
+        // Column j of S: L^-1 K L^-T e_j.
+        let mut col = [0.0; MODES_MAX];
+        for j in 0..n {
+            col[..n].fill(0.0);
+            col[j] = 1.0;
+            self.lt_solve(&mut col[..n]);
+            for i in 0..n {
+                col[i] *= k[i];
+            }
+            self.l_solve(&mut col[..n]);
+            self.s[n * j..n * j + n].copy_from_slice(&col[..n]);
+        }
+        for j in 0..n {
+            for i in 0..j {
+                let x = 0.5 * (self.s[i + n * j] + self.s[j + n * i]);
+                self.s[i + n * j] = x;
+                self.s[j + n * i] = x;
+            }
+        }
+        true
+    }
+
+    fn l_solve(&self, x: &mut [f64]) {
+        let n = self.n;
+        for i in 0..n {
+            let mut s = x[i];
+            for k in 0..i {
+                s -= self.l[i + n * k] * x[k];
+            }
+            x[i] = s / self.l[i + n * i];
+        }
+    }
+
+    fn lt_solve(&self, x: &mut [f64]) {
+        let n = self.n;
+        for i in (0..n).rev() {
+            let mut s = x[i];
+            for k in i + 1..n {
+                s -= self.l[k + n * i] * x[k];
+            }
+            x[i] = s / self.l[i + n * i];
+        }
+    }
+
+    /// q = U^T L^T x.
+    pub fn to_modal(&self, x: &[f64], q: &mut Modal) {
+        let n = self.n;
+        let mut y = [0.0; MODES_MAX];
+        for i in 0..n {
+            y[i] = (i..n).map(|k| self.l[k + n * i] * x[k]).sum();
+        }
+        self.ut_mul(&y, q);
+    }
+
+    /// x = L^-T U q.
+    pub fn to_physical(&self, q: &Modal, x: &mut [f64]) {
+        let n = self.n;
+        for i in 0..n {
+            x[i] = (0..n).map(|j| self.u[i + n * j] * q[j]).sum();
+        }
+        self.lt_solve(&mut x[..n]);
+    }
+
+    /// The forcing of the modal velocity equation: U^T (L^T dv + tau L^-1 K a).
+    pub fn forcing(&self, dv: &[f64], a: &[f64], k: &[f64], tau: f64, out: &mut Modal) {
+        let n = self.n;
+        let mut z = [0.0; MODES_MAX];
+        for i in 0..n {
+            z[i] = k[i] * a[i];
+        }
+        self.l_solve(&mut z[..n]);
+        let mut y = [0.0; MODES_MAX];
+        for i in 0..n {
+            let s: f64 = (i..n).map(|kk| self.l[kk + n * i] * dv[kk]).sum();
+            y[i] = s + tau * z[i];
+        }
+        self.ut_mul(&y, out);
+    }
+
+    fn ut_mul(&self, y: &Modal, out: &mut Modal) {
+        let n = self.n;
+        for j in 0..n {
+            out[j] = (0..n).map(|i| self.u[i + n * j] * y[i]).sum();
+        }
+    }
+}
+
+/// c = a b for n x n column-major matrices.
+fn mat_mul(n: usize, a: &[f64], b: &[f64], c: &mut [f64]) {
+    for j in 0..n {
+        let cj = &mut c[n * j..n * j + n];
+        cj.fill(0.0);
+        for l in 0..n {
+            let blj = b[l + n * j];
+            for (ci, ai) in cj.iter_mut().zip(&a[n * l..n * l + n]) {
+                *ci += ai * blj;
+            }
+        }
+    }
+}
+
+/// c = a^T b for n x n column-major matrices.
+fn mat_t_mul(n: usize, a: &[f64], b: &[f64], c: &mut [f64]) {
+    for j in 0..n {
+        for i in 0..n {
+            c[i + n * j] = a[n * i..n * i + n]
+                .iter()
+                .zip(&b[n * j..n * j + n])
+                .map(|(x, y)| x * y)
+                .sum();
+        }
+    }
+}
+
+/// Eigen-decomposition of the symmetric n x n matrix `a` (column-major) by cyclic Jacobi:
+/// eigenvalues left on the diagonal of `a`, eigenvectors in the columns of `v`.
+fn jacobi_eigen(n: usize, a: &mut [f64], v: &mut [f64]) {
+    v.fill(0.0);
+    for i in 0..n {
+        v[i + n * i] = 1.0;
+    }
+    for _ in 0..JACOBI_SWEEPS {
+        let (mut off, mut diag) = (0.0, 0.0);
+        for j in 0..n {
+            diag += a[j + n * j] * a[j + n * j];
+            for i in 0..j {
+                off += a[i + n * j] * a[i + n * j];
+            }
+        }
+        if off <= JACOBI_OFF * diag {
+            break;
+        }
+        for p in 0..n {
+            for q in p + 1..n {
+                rotate(n, a, v, p, q);
+            }
+        }
+    }
+}
+
+/// One Jacobi rotation annihilating a[p, q].
+fn rotate(n: usize, a: &mut [f64], v: &mut [f64], p: usize, q: usize) {
+    let apq = a[p + n * q];
+    if apq.abs() <= 1e-300 {
+        return;
+    }
+    let (app, aqq) = (a[p + n * p], a[q + n * q]);
+    let theta = (aqq - app) / (2.0 * apq);
+    let t = if theta.abs() > 0.0 {
+        theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt())
+    } else {
+        1.0
+    };
+    let c = 1.0 / (t * t + 1.0).sqrt();
+    let s = t * c;
+    for k in 0..n {
+        let (akp, akq) = (a[k + n * p], a[k + n * q]);
+        a[k + n * p] = c * akp - s * akq;
+        a[k + n * q] = s * akp + c * akq;
+    }
+    for k in 0..n {
+        let (apk, aqk) = (a[p + n * k], a[q + n * k]);
+        a[p + n * k] = c * apk - s * aqk;
+        a[q + n * k] = s * apk + c * aqk;
+    }
+    for k in 0..n {
+        let (vkp, vkq) = (v[k + n * p], v[k + n * q]);
+        v[k + n * p] = c * vkp - s * vkq;
+        v[k + n * q] = s * vkp + c * vkq;
+    }
+}
+
+/// The phi-functions of the oscillator over one step at theta = tau omega sigma: (cos theta,
+/// sin theta / theta, (1 - cos theta) / theta^2, (theta - sin theta) / theta^3), by their
+/// series below theta = 1e-2 (truncation < 1e-17 there).
+pub fn phi_functions(theta: f64) -> [f64; 4] {
+    if theta.abs() < 1e-2 {
+        let t2 = theta * theta;
+        [
+            1.0 - t2 / 2.0 + t2 * t2 / 24.0,
+            1.0 - t2 / 6.0 + t2 * t2 / 120.0,
+            0.5 - t2 / 24.0 + t2 * t2 / 720.0,
+            1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0,
+        ]
+    } else {
+        let (s, c) = theta.sin_cos();
+        [
+            c,
+            s / theta,
+            (1.0 - c) / (theta * theta),
+            (theta - s) / (theta * theta * theta),
+        ]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pencil(n: usize) -> (Vec<f64>, Vec<f64>) {
+        // A symmetric positive definite mass with coupling, and a spread of stiffnesses.
+        let mut m = vec![0.0; n * n];
+        for j in 0..n {
+            for i in 0..n {
+                m[i + n * j] = 0.1 / (1.0 + (i as f64 - j as f64).abs());
+            }
+            m[j + n * j] += 0.2 + 0.01 * j as f64;
+        }
+        let k = (0..n).map(|i| (i * i * i) as f64 * 10.0).collect();
+        (m, k)
+    }
+
+    #[test]
+    fn modes_diagonalise_the_pencil() {
+        // K phi = omega^2 M phi for phi = L^-T u_j: checked to round-off (1e-10 relative to the
+        // largest stiffness), cold and warm started.
+        let n = 7;
+        let (m, k) = pencil(n);
+        let mut o = Oscillator::identity(n);
+        assert!(o.build(&m, &k, None));
+        let cold = o.clone();
+        assert!(o.build(&m, &k, Some(&cold)));
+        for osc in [&cold, &o] {
+            for j in 0..n {
+                let mut q = [0.0; MODES_MAX];
+                q[j] = 1.0;
+                let mut phi = vec![0.0; n];
+                osc.to_physical(&q, &mut phi);
+                let w2 = osc.omega[j] * osc.omega[j];
+                for i in 0..n {
+                    let mphi: f64 = (0..n).map(|l| m[i + n * l] * phi[l]).sum();
+                    let r = k[i] * phi[i] - w2 * mphi;
+                    assert!(r.abs() < 1e-10 * 3430.0, "mode {j} row {i}: {r}");
+                }
+            }
+        }
+        // to_modal inverts to_physical.
+        let x: Vec<f64> = (0..n).map(|i| (i as f64).sin() + 0.3).collect();
+        let mut q = [0.0; MODES_MAX];
+        o.to_modal(&x, &mut q);
+        let mut back = vec![0.0; n];
+        o.to_physical(&q, &mut back);
+        for i in 0..n {
+            assert!((back[i] - x[i]).abs() < 1e-13, "{i}");
+        }
+    }
+
+    #[test]
+    fn phi_functions_are_continuous_at_the_series_switch() {
+        for th in [0.0099999, 0.0100001] {
+            let a = phi_functions(th);
+            let (s, c) = th.sin_cos();
+            let exact = [c, s / th, (1.0 - c) / (th * th), (th - s) / (th * th * th)];
+            for i in 0..4 {
+                // The direct forms lose ~1e-12 to cancellation at theta = 1e-2.
+                assert!(
+                    (a[i] - exact[i]).abs() < 1e-9,
+                    "{i}: {} vs {}",
+                    a[i],
+                    exact[i]
+                );
+            }
+        }
+    }
+}

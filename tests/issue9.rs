@@ -1,0 +1,189 @@
+//! Issue 9 regressions through the binary: no class depends on the step (point 1 of the
+//! issue: each of these ended `exit` after one step, or a failed run reported t_end = t_max),
+//! and the convergence flags of the run JSON.
+
+mod common;
+
+use common::{bin, run_ok, stderr};
+use serde_json::Value;
+
+/// `run ARGS --json` -> the run JSON (exit 0 or 1).
+fn run_json(args: &[&str]) -> Value {
+    let dir = tempfile::tempdir().unwrap();
+    let json = dir.path().join("r.json");
+    let out = bin()
+        .arg("run")
+        .args(args)
+        .arg("--json")
+        .arg(&json)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.code().is_some_and(|c| c <= 1),
+        "{args:?}: {}",
+        stderr(&out)
+    );
+    serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap()
+}
+
+fn class_and_end(v: &Value) -> (String, f64) {
+    (
+        v["termination"].as_str().unwrap().to_string(),
+        v["t_end"].as_f64().unwrap(),
+    )
+}
+
+#[test]
+fn small_steps_stiff_light_and_many_mode_plates_keep_their_class() {
+    // (flags, class, t_end): t_end from the convergence study (tolerance 2e-8), within 1e-4.
+    // Before issue 9 every one ended `exit` after one or a few steps.
+    let cases: &[(&[&str], &str, f64)] = &[
+        (&["--rigidity-n-m", "1e10"], "fully_wetted", 0.486861),
+        (&["--density-kg-m3", "1"], "exit", 0.008980),
+        (
+            &["--modes", "12", "--alpha-deg", "16", "--v-m-s", "0.5"],
+            "exit",
+            0.541954,
+        ),
+        (
+            &["--alpha-deg", "8.6", "--v-m-s", "4", "--modes", "2"],
+            "zero_angle",
+            0.605376,
+        ),
+    ];
+    for (args, class, t_end) in cases {
+        let v = run_json(args);
+        let (c, t) = class_and_end(&v);
+        assert_eq!(&c, class, "{args:?}");
+        assert!((t - t_end).abs() < 1e-4, "{args:?}: t_end {t} vs {t_end}");
+    }
+}
+
+#[test]
+fn a_fixed_small_step_does_not_end_the_run() {
+    // `run --dt 1e-5` ended `exit` after one step at t = 2e-5: the self-similar start put
+    // c(dt) below the absolute exit threshold. Up to t = 0.05 (5000 steps) the run is now the
+    // error-controlled one: no event, c within 1e-6 of it (second order at dt = 1e-5).
+    let fixed = run_json(&["--dt", "1e-5", "--t-max", "0.05"]);
+    let controlled = run_json(&["--t-max", "0.05"]);
+    assert_eq!(class_and_end(&fixed).0, "time_limit");
+    assert_eq!(class_and_end(&controlled).0, "time_limit");
+    let c_end = |v: &Value| {
+        v["series"]["c"]
+            .as_array()
+            .unwrap()
+            .last()
+            .unwrap()
+            .as_f64()
+    };
+    let (a, b) = (c_end(&fixed).unwrap(), c_end(&controlled).unwrap());
+    assert!((a - b).abs() < 1e-6, "c(0.05): {a} vs {b}");
+    assert_eq!(fixed["dt"].as_f64(), Some(1e-5));
+    assert!(controlled["dt"].is_null());
+}
+
+#[test]
+fn a_failed_run_ends_at_the_time_it_failed() {
+    // A plate of almost no mass fails at the start (the mass matrix is singular at small c):
+    // exit 1, t_end the failure's time, far from t_max = 3.
+    let dir = tempfile::tempdir().unwrap();
+    let json = dir.path().join("f.json");
+    let out = bin()
+        .args(["run", "--thickness-m", "1e-300", "--json"])
+        .arg(&json)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    let v: Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    assert_eq!(v["termination"], "failed");
+    let t_end = v["t_end"].as_f64().unwrap();
+    let why = v["failure"].as_str().unwrap();
+    assert!(t_end < 1e-3, "t_end {t_end}");
+    assert!(why.contains(&format!("at t = {t_end:.6}")), "{why}");
+}
+
+#[test]
+fn a_stiff_plate_sweep_is_the_rigid_map() {
+    // A sweep with "rigidity_n_m": 1e12 came out all `exit`. Seven modes of a plate that stiff
+    // are the rigid plate: the same classes as the 2-mode map on a 3 x 3 grid away from the
+    // boundaries.
+    let dir = tempfile::tempdir().unwrap();
+    let sweep = |name: &str, plate: &str, modes: usize| {
+        let text = format!(
+            r#"{{"name": "{name}", "plate": {plate}, "u_m_s": 24.0, "modes": {modes},
+            "alpha_deg": {{"from": 4.0, "to": 12.0, "count": 3}},
+            "v_m_s": {{"from": 1.0, "to": 9.0, "count": 3}}}}"#
+        );
+        let file = dir.path().join(format!("{name}.json"));
+        std::fs::write(&file, text).unwrap();
+        let out = dir.path().join("out");
+        run_ok(&["sweep", &file.display().to_string(), "--quiet"], &out);
+        let v: Value =
+            serde_json::from_slice(&std::fs::read(out.join(format!("{name}.json"))).unwrap())
+                .unwrap();
+        v["cells"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c["termination"].as_str().unwrap().to_string())
+            .collect::<Vec<_>>()
+    };
+    let stiff = sweep(
+        "stiff",
+        r#"{"length_m": 2.4, "thickness_m": 0.054, "density_kg_m3": 7850, "rigidity_n_m": 1e12}"#,
+        7,
+    );
+    let rigid = sweep("rigid", r#""paper-steel""#, 2);
+    assert_eq!(stiff, rigid);
+    assert!(stiff.iter().any(|c| c == "fully_wetted"), "{stiff:?}");
+}
+
+#[test]
+fn the_run_json_says_which_loads_are_converged() {
+    // A wetting jump (alpha 2 deg, V 8.7 m/s): the peak force and the lowest pressure are the
+    // singular spike at the jump (model.md 2.6), flagged false (at the default tolerance the
+    // lowest pressure sample even comes before the jump; 10x tighter it is the spike); the
+    // impulse is finite and converged: within 0.5 % of the run 10x tighter. The paper's case
+    // is converged throughout.
+    let jump = run_json(&["--alpha-deg", "2", "--v-m-s", "8.7"]);
+    assert_eq!(jump["termination"], "wetting_jump");
+    assert_eq!(jump["peak_force_converged"], false);
+    assert_eq!(jump["min_pressure_converged"], false);
+    let tight = run_json(&["--alpha-deg", "2", "--v-m-s", "8.7", "--tolerance", "2e-7"]);
+    assert_eq!(tight["min_pressure_converged"], false);
+    let (i, i_tight) = (
+        jump["impulse_kn_s_per_m"].as_f64().unwrap(),
+        tight["impulse_kn_s_per_m"].as_f64().unwrap(),
+    );
+    assert!(
+        i > 0.0 && ((i - i_tight) / i_tight).abs() < 5e-3,
+        "{i} vs {i_tight}"
+    );
+    let paper = run_json(&[]);
+    assert_eq!(paper["peak_force_converged"], true);
+    assert_eq!(paper["min_pressure_converged"], true);
+}
+
+#[test]
+fn tolerance_and_dt_out_of_range_exit_2_naming_the_flag_and_range() {
+    for (args, text) in [
+        (
+            ["--tolerance", "0"],
+            "--tolerance = 0: must be in [1e-9, 0.001]",
+        ),
+        (
+            ["--tolerance", "0.01"],
+            "--tolerance = 0.01: must be in [1e-9, 0.001]",
+        ),
+        (
+            ["--tolerance", "NaN"],
+            "--tolerance = NaN: must be in [1e-9, 0.001]",
+        ),
+        (["--dt", "1e-8"], "--dt = 1e-8: must be in [1e-7, 0.01]"),
+        (["--dt", "0.1"], "--dt = 0.1: must be in [1e-7, 0.01]"),
+    ] {
+        let out = bin().arg("run").args(args).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(stderr(&out).contains(text), "{args:?}: {}", stderr(&out));
+    }
+}
