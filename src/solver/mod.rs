@@ -27,20 +27,20 @@ mod locate;
 pub mod monitors;
 pub mod oscillator;
 pub mod point;
+pub mod solution;
 pub mod start;
 pub mod step;
 
 pub use events::{Ending, Failure, FailureKind, Stage};
 pub use history::{History, Record};
 pub use monitors::{EnergyBudget, Extremum, Peak};
+pub use solution::Solution;
 
 use crate::dynamics::System;
 use crate::error::InputError;
-use crate::fluid::wake::Wake;
 use crate::model::Model;
 use crate::numerics::Numerics;
 use crate::params::{Case, Groups};
-use crate::termination::Termination;
 use control::Control;
 use flow::{Flow, TrailingEdge};
 use history::Energies;
@@ -55,43 +55,6 @@ const RESERVE_MAX: usize = 1 << 20;
 /// step that error control cannot make: the state is noise at this tolerance; CVODE stops at
 /// 7 error-test failures of one step, this allows shrinking by 4^20 from a fixed step).
 const REJECTIONS: usize = 20;
-
-/// The result of one run, nondimensional (see [`crate::params::Scales`]).
-#[derive(Debug, Clone)]
-pub struct Solution {
-    pub termination: Termination,
-    /// For `failed`: what failed and when (t_end is that time).
-    pub failure: Option<Failure>,
-    pub t_end: f64,
-    /// The fixed time step, or `None` under error control.
-    pub dt: Option<f64>,
-    /// Accepted steps, rejected attempts and evaluations of the system.
-    pub steps: usize,
-    pub rejected: usize,
-    pub evaluations: usize,
-    /// c_dot at t = 0, the self-similar lambda.
-    pub c_dot_initial: f64,
-    pub peak: Peak,
-    /// Lowest pressure on the wetted part over the run.
-    pub min_pressure: Extremum,
-    /// False in a run that ends in a wetting jump: the pressure is singular there (model.md
-    /// 2.6), and at the default tolerance the lowest sample may even come before the jump
-    /// (alpha 2 deg, V 8.7 m/s: -362 kPa at t = 0.0723 at 2e-6, -28 801 kPa at the jump at
-    /// 2e-7).
-    pub min_pressure_converged: bool,
-    /// Largest |zeta_ss| along the plate over the run (bending).
-    pub max_curvature: Extremum,
-    /// The impulse of the hydrodynamic force over the run, int F dt = mu (a_dot_0(t_end) -
-    /// a_dot_0(0)) + mu kappa t_end (units alpha rho U L^2): finite and converged also where
-    /// the force ends in the singular spike of a wetting jump.
-    pub impulse: f64,
-    pub energy: EnergyBudget,
-    /// Largest |residual of (11)| over the run.
-    pub wagner_residual_max: f64,
-    pub history: Option<History>,
-    /// The frozen wake up to the end (Record::Full).
-    pub wake: Option<Wake>,
-}
 
 /// Validates the case and the numerics, builds the model and integrates one impact: the
 /// one-call entry point of the library.
@@ -429,41 +392,5 @@ impl<'m, F: Flow> Run<'m, F> {
 
     fn event_values_nx(&self) -> [f64; 6] {
         self.event_values(&self.nx, self.nx_ok)
-    }
-
-    /// The solution: the energy budget at the end point, the monitors' values.
-    fn finish(mut self, ending: Ending) -> Solution {
-        // A wetting jump's loads are singular; a failed run's are no answer at all.
-        let jump = matches!(ending.class, Termination::WettingJump | Termination::Failed);
-        let p = &self.p.y;
-        let plate_final = self.sys.plate_energy(&p.a, &p.a_dot);
-        let wanted = self.record != Record::Regime && ending.class != Termination::Failed;
-        let fluid = if wanted && p.c > 0.0 {
-            self.flow.bulk_energy(p)
-        } else {
-            f64::NAN
-        };
-        let energy = EnergyBudget::new(p.t, self.plate_initial, &self.work, fluid, plate_final);
-        let g = self.sys.groups;
-        let impulse = g.mu * (p.a_dot[0] - self.y0.a_dot[0]) + g.mu * g.kappa * p.t;
-        Solution {
-            termination: ending.class,
-            failure: ending.failure,
-            t_end: ending.t_end,
-            dt: self.numerics.dt,
-            steps: self.steps,
-            rejected: self.rejected,
-            evaluations: self.evaluations,
-            c_dot_initial: self.lambda,
-            peak: self.monitors.peak(jump),
-            min_pressure: self.monitors.min_pressure(),
-            min_pressure_converged: !jump,
-            max_curvature: self.monitors.max_curvature(),
-            impulse,
-            energy,
-            wagner_residual_max: self.monitors.wagner_residual_max,
-            history: self.history,
-            wake: (self.record == Record::Full).then(|| self.flow.into_wake()),
-        }
     }
 }

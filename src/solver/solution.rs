@@ -1,0 +1,83 @@
+//! The result of one run ([`Solution`]) and the run's finish: the energy budget at the end
+//! point, the impulse and the monitors' values.
+
+use super::flow::Flow;
+use super::monitors::{EnergyBudget, Extremum, Peak};
+use super::{Ending, Failure, History, Record, Run};
+use crate::fluid::wake::Wake;
+use crate::termination::Termination;
+
+/// The result of one run, nondimensional (see [`crate::params::Scales`]).
+#[derive(Debug, Clone)]
+pub struct Solution {
+    pub termination: Termination,
+    /// For `failed`: what failed and when (t_end is that time).
+    pub failure: Option<Failure>,
+    pub t_end: f64,
+    /// The fixed time step, or `None` under error control.
+    pub dt: Option<f64>,
+    /// Accepted steps, rejected attempts and evaluations of the system.
+    pub steps: usize,
+    pub rejected: usize,
+    pub evaluations: usize,
+    /// c_dot at t = 0, the self-similar lambda.
+    pub c_dot_initial: f64,
+    pub peak: Peak,
+    /// Lowest pressure on the wetted part over the run.
+    pub min_pressure: Extremum,
+    /// False in a run that ends in a wetting jump: the pressure is singular there (model.md
+    /// 2.6), and at the default tolerance the lowest sample may even come before the jump
+    /// (alpha 2 deg, V 8.7 m/s: -362 kPa at t = 0.0723 at 2e-6, -28 801 kPa at the jump at
+    /// 2e-7).
+    pub min_pressure_converged: bool,
+    /// Largest |zeta_ss| along the plate over the run (bending).
+    pub max_curvature: Extremum,
+    /// The impulse of the hydrodynamic force over the run, int F dt = mu (a_dot_0(t_end) -
+    /// a_dot_0(0)) + mu kappa t_end (units alpha rho U L^2): finite and converged also where
+    /// the force ends in the singular spike of a wetting jump.
+    pub impulse: f64,
+    pub energy: EnergyBudget,
+    /// Largest |residual of (11)| over the run.
+    pub wagner_residual_max: f64,
+    pub history: Option<History>,
+    /// The frozen wake up to the end (Record::Full).
+    pub wake: Option<Wake>,
+}
+
+impl<F: Flow> Run<'_, F> {
+    /// The solution: the energy budget at the end point, the monitors' values.
+    pub(super) fn finish(mut self, ending: Ending) -> Solution {
+        // A wetting jump's loads are singular; a failed run's are no answer at all.
+        let singular = matches!(ending.class, Termination::WettingJump | Termination::Failed);
+        let p = &self.p.y;
+        let plate_final = self.sys.plate_energy(&p.a, &p.a_dot);
+        let wanted = self.record != Record::Regime && ending.class != Termination::Failed;
+        let fluid = if wanted && p.c > 0.0 {
+            self.flow.bulk_energy(p)
+        } else {
+            f64::NAN
+        };
+        let energy = EnergyBudget::new(p.t, self.plate_initial, &self.work, fluid, plate_final);
+        let g = self.sys.groups;
+        let impulse = g.mu * (p.a_dot[0] - self.y0.a_dot[0]) + g.mu * g.kappa * p.t;
+        Solution {
+            termination: ending.class,
+            failure: ending.failure,
+            t_end: ending.t_end,
+            dt: self.numerics.dt,
+            steps: self.steps,
+            rejected: self.rejected,
+            evaluations: self.evaluations,
+            c_dot_initial: self.lambda,
+            peak: self.monitors.peak(singular),
+            min_pressure: self.monitors.min_pressure(),
+            min_pressure_converged: !singular,
+            max_curvature: self.monitors.max_curvature(),
+            impulse,
+            energy,
+            wagner_residual_max: self.monitors.wagner_residual_max,
+            history: self.history,
+            wake: (self.record == Record::Full).then(|| self.flow.into_wake()),
+        }
+    }
+}
