@@ -30,8 +30,12 @@ class Run:
     t_peak: float
     min_pressure_kpa: float
     max_bending_stress_mpa: float
+    peak_force_converged: bool
+    min_pressure_converged: bool
+    impulse_kn_s_per_m: float
     steps: int
-    dt: float
+    rejected_steps: int
+    dt: Optional[float]
     case: Dict[str, Any]
     numerics: Dict[str, Any]
     @property
@@ -59,6 +63,7 @@ def run(
     rigidity_n_m: Optional[float] = None,
     water_density_kg_m3: float = 1000.0,
     gravity_m_s2: float = 9.81,
+    tolerance: float = 2e-06,
     dt: Optional[float] = None,
     t_max: float = 3.0,
     quadrature: int = 128,

@@ -1,7 +1,6 @@
 //! The inputs of one impact from Python keyword arguments: the names, units and defaults of the
 //! CLI's `run` flags (`CaseArgs`, `NumericsArgs` in the main crate's `cli`), validated by the
-//! library's own `Case::validate`, `Numerics::validate` and `Numerics::check_stability`, once,
-//! before anything is solved.
+//! library's own `Case::validate` and `Numerics::validate`, once, before anything is solved.
 
 use crate::errors::{bad, input_error};
 use plate_impact::params::{Environment, MODES_MAX};
@@ -30,6 +29,7 @@ pub struct CaseKw<'py> {
 
 /// The numerical keyword arguments (units L/U for times).
 pub struct NumericsKw {
+    pub tolerance: f64,
     pub dt: Option<f64>,
     pub t_max: f64,
     pub quadrature: i64,
@@ -142,9 +142,10 @@ impl CaseKw<'_> {
 }
 
 impl NumericsKw {
-    /// The numerics, validated, and the time step checked against the plate's stiffest mode.
-    pub fn to_numerics(&self, py: Python<'_>, case: &Case) -> PyResult<Numerics> {
+    /// The numerics, validated.
+    pub fn to_numerics(&self, py: Python<'_>) -> PyResult<Numerics> {
         let n = Numerics {
+            tolerance: self.tolerance,
             dt: self.dt,
             t_max: self.t_max,
             quadrature: count(self.quadrature),
@@ -156,8 +157,6 @@ impl NumericsKw {
             ("sine_terms", self.sine_terms.unwrap_or(0)),
         ];
         n.validate().map_err(|e| with_given(py, e, &given))?;
-        n.check_stability(case.omega_max())
-            .map_err(|e| input_error(py, &e))?;
         Ok(n)
     }
 }

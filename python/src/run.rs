@@ -18,8 +18,10 @@ use pyo3::types::{PyDict, PyList, PyTuple};
 ///
 /// Every field of the run JSON (`run --json`) except the time series is an attribute under its
 /// JSON name: `termination` (str), `failure` (str or None), `t_end`, `t_end_s`,
-/// `peak_force_kn_per_m`, `t_peak`, `min_pressure_kpa`, `max_bending_stress_mpa`,
-/// `wagner_residual_max`, `steps`, `dt`, and the dicts `nondimensional`, `scales`, `energy`,
+/// `peak_force_kn_per_m`, `peak_force_converged` (False at a wetting jump, whose force spike is
+/// singular), `t_peak`, `min_pressure_kpa`, `min_pressure_converged`, `impulse_kn_s_per_m`,
+/// `max_bending_stress_mpa`, `wagner_residual_max`, `steps`, `rejected_steps`, `dt` (None under
+/// error control), and the dicts `nondimensional`, `scales`, `energy`,
 /// `case`, `numerics`; `summary` holds them all in one dict. A value the JSON writes as null
 /// (a non-finite number) is None.
 ///
@@ -71,7 +73,8 @@ impl Run {
         })
     }
 
-    /// The last recorded time (the end of an exit is interpolated and has no recorded state).
+    /// The last recorded time (the event's point; at a wetting jump, whose pressure is singular
+    /// there, the last point before it).
     fn t_last(&self) -> f64 {
         self.solution
             .history
@@ -257,8 +260,10 @@ impl Run {
 /// - `length_m`, `thickness_m`, `density_kg_m3`, `rigidity_n_m`: override the plate's values
 ///   (m, m, kg/m3, N m).
 /// - `water_density_kg_m3`: rho_F, kg/m3. `gravity_m_s2`: g, m/s2 (acts on the plate only).
-/// - `dt`: time step, units L/U (None: min(1e-3, 0.25/omega_max)). `t_max`: largest time,
-///   units L/U. `quadrature`: Gauss-Legendre points. `sine_terms`: sine terms (None:
+/// - `tolerance`: local error tolerance of the error-controlled time stepping, in [1e-9, 1e-3]
+///   (every reported number is converged at the default 2e-6). `dt`: a fixed time step, units
+///   L/U, in [1e-7, 0.01], for convergence studies (None: error control). `t_max`: largest
+///   time, units L/U. `quadrature`: Gauss-Legendre points. `sine_terms`: sine terms (None:
 ///   ceil(lambda_max) + 16).
 /// - `snapshots`: times (units L/U) of the pressure snapshots of the JSON (None: the time of
 ///   peak force and the end); a time after the end, or t = 0, is dropped with a warning.
@@ -280,6 +285,7 @@ impl Run {
     rigidity_n_m = None,
     water_density_kg_m3 = 1000.0,
     gravity_m_s2 = 9.81,
+    tolerance = plate_impact::Numerics::TOLERANCE,
     dt = None,
     t_max = 3.0,
     quadrature = 128,
@@ -288,7 +294,8 @@ impl Run {
 ),
 text_signature = "(*, alpha_deg=8.6, v_m_s=6.0, plate='paper-steel', modes=7, u_m_s=24.0, \
     length_m=None, thickness_m=None, density_kg_m3=None, rigidity_n_m=None, \
-    water_density_kg_m3=1000.0, gravity_m_s2=9.81, dt=None, t_max=3.0, quadrature=128, \
+    water_density_kg_m3=1000.0, gravity_m_s2=9.81, tolerance=2e-06, \
+    dt=None, t_max=3.0, quadrature=128, \
     sine_terms=None, snapshots=None)")]
 #[allow(clippy::too_many_arguments)]
 pub fn run<'py>(
@@ -304,6 +311,7 @@ pub fn run<'py>(
     rigidity_n_m: Option<f64>,
     water_density_kg_m3: f64,
     gravity_m_s2: f64,
+    tolerance: f64,
     dt: Option<f64>,
     t_max: f64,
     quadrature: i64,
@@ -329,12 +337,13 @@ pub fn run<'py>(
     }
     .to_case(py)?;
     let numerics = NumericsKw {
+        tolerance,
         dt,
         t_max,
         quadrature,
         sine_terms,
     }
-    .to_numerics(py, &case)?;
+    .to_numerics(py)?;
     let times = snapshots.map(|t| snapshot_times(py, t)).transpose()?;
     // The CLI's path (analysis::analyse): the same validation, solve, report and snapshots.
     let solved = py

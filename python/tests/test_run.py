@@ -73,7 +73,7 @@ CASES = [
     dict(plate={"length_m": 1.5, "thickness_m": 0.02, "density_kg_m3": 2700.0,
                 "rigidity_n_m": 7.5e4},
          modes=4, u_m_s=20.0, alpha_deg=6.0, v_m_s=2.5, water_density_kg_m3=1025.0,
-         gravity_m_s2=0.0, t_max=1.0, quadrature=96, sine_terms=40),
+         gravity_m_s2=0.0, t_max=1.0, quadrature=96, sine_terms=40, tolerance=1e-5),
     # Preset with one plate value overridden, as --preset with --thickness-m.
     dict(plate="paper-steel", thickness_m=0.03, alpha_deg=4.0, v_m_s=4.0, modes=3),
 ]
