@@ -192,6 +192,16 @@ impl RunReport {
         out
     }
 
+    /// What the summary says after a load that is not converged (`peak_force_converged`,
+    /// `min_pressure_converged`), and why.
+    fn unconverged_note(&self, converged: bool) -> &'static str {
+        match (converged, self.termination) {
+            (true, _) => "",
+            (false, Termination::WettingJump) => " (not converged: wetting-jump spike)",
+            (false, _) => " (not converged: the run failed)",
+        }
+    }
+
     /// A human summary for the terminal.
     pub fn summary(&self) -> String {
         let c = &self.case;
@@ -230,21 +240,13 @@ impl RunReport {
                 None => format!("tolerance {:.1e}", self.numerics.tolerance),
             },
             self.peak_force_kn_per_m,
-            if self.peak_force_converged {
-                ""
-            } else {
-                " (not converged: wetting-jump spike)"
-            },
+            self.unconverged_note(self.peak_force_converged),
             self.t_peak,
             self.c_at_peak,
             self.impulse_kn_s_per_m,
             self.c_dot_initial,
             self.min_pressure_kpa,
-            if self.min_pressure_converged {
-                ""
-            } else {
-                " (not converged: wetting-jump spike)"
-            },
+            self.unconverged_note(self.min_pressure_converged),
             self.min_pressure_t,
             self.min_pressure_s,
             self.max_bending_stress_mpa,

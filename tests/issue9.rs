@@ -60,6 +60,69 @@ fn small_steps_stiff_light_and_many_mode_plates_keep_their_class() {
 }
 
 #[test]
+fn a_fixed_step_keeps_the_zero_angle_class_and_lands_on_the_event() {
+    // `run --alpha-deg 8.6 --v-m-s 4 --modes 2 --dt 2.5e-5` ended `exit` after one step, while
+    // dt = 3e-5 gave zero_angle at t = 0.605. Now both end zero_angle at the error-controlled
+    // run's t_end (within 1e-4, the criterion), and the last step lands on a_1 = 0, so
+    // the end-spike peak is the converged one: the 208.8 kN/m at dt = 2.5e-5 (the
+    // error-controlled default within 0.5 %).
+    let args = ["--alpha-deg", "8.6", "--v-m-s", "4", "--modes", "2"];
+    let controlled = run_json(&args);
+    let (class, t_end) = class_and_end(&controlled);
+    assert_eq!(class, "zero_angle");
+    let peak = controlled["peak_force_kn_per_m"].as_f64().unwrap();
+    assert!((peak - 208.8).abs() < 0.005 * 208.8, "peak {peak}");
+    for dt in ["2.5e-5", "3e-5", "1e-3"] {
+        let v = run_json(&[&args[..], &["--dt", dt]].concat());
+        let (c, t) = class_and_end(&v);
+        assert_eq!(c, "zero_angle", "dt {dt}");
+        assert!((t - t_end).abs() < 1e-4, "dt {dt}: t_end {t} vs {t_end}");
+    }
+}
+
+#[test]
+fn a_stiff_thick_plate_of_twelve_modes_is_the_rigid_plate() {
+    // Steel, h = 0.2 m, L = 1 m (D = E h^3 / 12 (1 - nu^2) = 1.54e8 N m), 12 modes: its top
+    // mode is ~1e4 times the paper's, the stiffness the old explicit step could not take.
+    // The plate barely bends, so it is the rigid plate: the same class and t_end (within
+    // 1e-4), the peak within 0.5 % (the elastic correction, 0.2 %, is inside it).
+    let plate = [
+        "--thickness-m",
+        "0.2",
+        "--length-m",
+        "1.0",
+        "--rigidity-n-m",
+        "1.54e8",
+    ];
+    let stiff = run_json(&[&plate[..], &["--modes", "12"]].concat());
+    let rigid = run_json(&[&plate[..], &["--modes", "2"]].concat());
+    let ((c1, t1), (c2, t2)) = (class_and_end(&stiff), class_and_end(&rigid));
+    assert_eq!((c1.as_str(), c2.as_str()), ("fully_wetted", "fully_wetted"));
+    assert!((t1 - t2).abs() < 1e-4, "t_end {t1} vs {t2}");
+    let f = |v: &Value| v["peak_force_kn_per_m"].as_f64().unwrap();
+    assert!(
+        (f(&stiff) / f(&rigid) - 1.0).abs() < 5e-3,
+        "{} vs {}",
+        f(&stiff),
+        f(&rigid)
+    );
+    assert_eq!(stiff["peak_force_converged"], true);
+}
+
+#[test]
+#[ignore = "slow: 48 700 fixed steps with the O(n) wake sum, about a minute"]
+fn the_paper_run_at_a_fixed_step_of_1e_5_is_the_converged_one() {
+    // The whole of `run --dt 1e-5` (rigid): the class and the numbers of the error-controlled
+    // run (model.md 4.2: 217.7 kN/m, fully wetted at 0.4869).
+    let v = run_json(&["--dt", "1e-5", "--modes", "2"]);
+    let (c, t) = class_and_end(&v);
+    assert_eq!(c, "fully_wetted");
+    assert!((t - 0.48686).abs() < 1e-4, "t_end {t}");
+    let peak = v["peak_force_kn_per_m"].as_f64().unwrap();
+    assert!((peak - 217.7).abs() < 0.1, "peak {peak}");
+}
+
+#[test]
 fn a_fixed_small_step_does_not_end_the_run() {
     // `run --dt 1e-5` ended `exit` after one step at t = 2e-5: the self-similar start put
     // c(dt) below the absolute exit threshold. Up to t = 0.05 (5000 steps) the run is now the
@@ -83,6 +146,26 @@ fn a_fixed_small_step_does_not_end_the_run() {
 }
 
 #[test]
+fn a_run_that_fails_near_the_start_says_so_at_that_time() {
+    // `run --u-m-s 1e-6 --modes 2` reported t_end = t_max = 3. Now it fails where it fails
+    // (v0 = V / (alpha U) ~ 4e7: the step bound at t ~ 4e-12), exit 1, and its loads are
+    // flagged as no answer.
+    let dir = tempfile::tempdir().unwrap();
+    let json = dir.path().join("u.json");
+    let out = bin()
+        .args(["run", "--u-m-s", "1e-6", "--modes", "2", "--json"])
+        .arg(&json)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    let v: Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    assert_eq!(v["termination"], "failed");
+    assert!(v["t_end"].as_f64().unwrap() < 1e-6, "{}", v["t_end"]);
+    assert_eq!(v["peak_force_converged"], false);
+    assert_eq!(v["min_pressure_converged"], false);
+}
+
+#[test]
 fn a_failed_run_ends_at_the_time_it_failed() {
     // A plate of almost no mass fails at the start (the mass matrix is singular at small c):
     // exit 1, t_end the failure's time, far from t_max = 3.
@@ -99,7 +182,7 @@ fn a_failed_run_ends_at_the_time_it_failed() {
     let t_end = v["t_end"].as_f64().unwrap();
     let why = v["failure"].as_str().unwrap();
     assert!(t_end < 1e-3, "t_end {t_end}");
-    assert!(why.contains(&format!("at t = {t_end:.6}")), "{why}");
+    assert!(why.contains(&format!("at t = {t_end:.5e}")), "{why}");
 }
 
 #[test]

@@ -73,7 +73,12 @@ pub struct Failure {
 
 impl std::fmt::Display for Failure {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{} at t = {:.6}", self.kind, self.t)
+        // Six decimals, or six digits where t is below 1e-3 (a failure at the start).
+        if self.t.abs() >= 1e-3 || self.t.abs() <= 0.0 {
+            write!(f, "{} at t = {:.6}", self.kind, self.t)
+        } else {
+            write!(f, "{} at t = {:.5e}", self.kind, self.t)
+        }
     }
 }
 
