@@ -1,0 +1,122 @@
+//! Compares two regime maps of the same grid (sweep result JSON files) cell by cell: the share
+//! of cells of the same class, and each differing cell with both classes and whether it touches
+//! a boundary (one of its eight neighbours has another class, in the old map or in the new).
+//!
+//! `cargo run --release --example compare_maps -- OLD.json NEW.json [MIN_AGREEMENT]`
+//!
+//! Exit status 1 if the agreement is below MIN_AGREEMENT (default 0.995, issue 9's acceptance)
+//! or a differing cell is away from every boundary; 2 for unreadable or mismatched files.
+
+use serde_json::Value;
+use std::process::ExitCode;
+
+/// One map: its axes and the class of each cell, alpha-major as the sweep writes them.
+struct Map {
+    alpha: Vec<f64>,
+    v: Vec<f64>,
+    class: Vec<String>,
+}
+
+impl Map {
+    fn read(path: &str) -> Result<Self, String> {
+        let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
+        let doc: Value = serde_json::from_str(&text).map_err(|e| format!("{path}: {e}"))?;
+        let axis = |k: &str| -> Result<Vec<f64>, String> {
+            doc[k]
+                .as_array()
+                .ok_or_else(|| format!("{path}: no axis `{k}`"))?
+                .iter()
+                .map(|x| x.as_f64().ok_or_else(|| format!("{path}: `{k}` not numbers")))
+                .collect()
+        };
+        let (alpha, v) = (axis("alpha_deg")?, axis("v_m_s")?);
+        let cells = doc["cells"]
+            .as_array()
+            .ok_or_else(|| format!("{path}: no `cells`"))?;
+        let mut class = vec![String::new(); alpha.len() * v.len()];
+        for c in cells {
+            let (a, w) = (c["alpha_deg"].as_f64(), c["v_m_s"].as_f64());
+            let (Some(a), Some(w)) = (a, w) else {
+                return Err(format!("{path}: a cell without alpha_deg, v_m_s"));
+            };
+            let i = nearest(&alpha, a).ok_or_else(|| format!("{path}: alpha {a} off the grid"))?;
+            let j = nearest(&v, w).ok_or_else(|| format!("{path}: V {w} off the grid"))?;
+            class[i * v.len() + j] = c["termination"].as_str().unwrap_or("?").to_string();
+        }
+        Ok(Self { alpha, v, class })
+    }
+
+    fn at(&self, i: usize, j: usize) -> &str {
+        &self.class[i * self.v.len() + j]
+    }
+
+    /// Whether a neighbour of cell (i, j) (eight-connected) has another class.
+    fn touches_boundary(&self, i: usize, j: usize) -> bool {
+        let (na, nv) = (self.alpha.len() as isize, self.v.len() as isize);
+        let here = self.at(i, j);
+        (-1isize..=1).any(|di| {
+            (-1isize..=1).any(|dj| {
+                let (a, b) = (i as isize + di, j as isize + dj);
+                (0..na).contains(&a)
+                    && (0..nv).contains(&b)
+                    && self.at(a as usize, b as usize) != here
+            })
+        })
+    }
+}
+
+/// The index of the axis value within 1e-9 of x.
+fn nearest(axis: &[f64], x: f64) -> Option<usize> {
+    axis.iter().position(|a| (a - x).abs() <= 1e-9 * a.abs().max(1.0))
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.len() < 2 {
+        eprintln!("usage: compare_maps OLD.json NEW.json [MIN_AGREEMENT]");
+        return ExitCode::from(2);
+    }
+    let min: f64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(0.995);
+    let (old, new) = match (Map::read(&args[0]), Map::read(&args[1])) {
+        (Ok(o), Ok(n)) => (o, n),
+        (Err(e), _) | (_, Err(e)) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    if old.alpha.len() != new.alpha.len() || old.v.len() != new.v.len() {
+        eprintln!("error: the grids differ");
+        return ExitCode::from(2);
+    }
+    let (mut differ, mut inland) = (0usize, 0usize);
+    println!("alpha_deg  v_m_s  old -> new  (at a boundary?)");
+    for i in 0..old.alpha.len() {
+        for j in 0..old.v.len() {
+            if old.at(i, j) == new.at(i, j) {
+                continue;
+            }
+            differ += 1;
+            let edge = old.touches_boundary(i, j) || new.touches_boundary(i, j);
+            inland += usize::from(!edge);
+            println!(
+                "{:6.2} {:6.2}  {} -> {}  ({})",
+                old.alpha[i],
+                old.v[j],
+                old.at(i, j),
+                new.at(i, j),
+                if edge { "boundary" } else { "AWAY FROM A BOUNDARY" }
+            );
+        }
+    }
+    let total = old.class.len();
+    let agree = 1.0 - differ as f64 / total as f64;
+    println!(
+        "{} of {total} cells agree ({:.3} %); {differ} differ, {inland} away from a boundary",
+        total - differ,
+        100.0 * agree
+    );
+    if agree < min || inland > 0 {
+        return ExitCode::from(1);
+    }
+    ExitCode::SUCCESS
+}
