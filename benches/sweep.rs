@@ -30,9 +30,7 @@ fn throughput(c: &mut Criterion) {
     for modes in [2usize, 7] {
         let p = plan(modes);
         let model = p.model();
-        group.throughput(Throughput::Elements(
-            (p.alpha_deg.len() * p.v_m_s.len()) as u64,
-        ));
+        group.throughput(Throughput::Elements(p.grid.len() as u64));
         for threads in [1usize, 2] {
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(threads)

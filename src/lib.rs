@@ -36,11 +36,14 @@
 pub mod analysis;
 #[cfg(feature = "cli")]
 pub mod cli;
+pub mod criteria;
 pub mod dynamics;
 pub mod error;
 pub mod fluid;
 pub mod io;
+pub mod material;
 pub mod model;
+pub mod nan_serde;
 pub mod numerics;
 pub mod params;
 pub mod plate;

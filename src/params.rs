@@ -50,6 +50,11 @@ impl Plate {
     }
 
     pub const PRESETS: &'static [&'static str] = &["paper-steel"];
+
+    /// Mass per unit area rho_S h, kg/m^2.
+    pub fn mass_kg_m2(&self) -> f64 {
+        self.density_kg_m3 * self.thickness_m
+    }
 }
 
 /// Water and gravity; the defaults are the paper's presumed values (model.md 1.3).
@@ -192,6 +197,31 @@ pub struct Scales {
     pub energy_j_per_m: f64,
     /// Bending stress per unit |zeta_ss|: 6 D alpha / (h^2 L) (plate, plane strain).
     pub stress_pa: f64,
+}
+
+impl Scales {
+    // The one place each SI value of a run's extremes is computed, so that a map cell and the
+    // run JSON of the same case carry the same bits.
+
+    /// Seconds of a nondimensional time.
+    pub fn seconds(&self, t: f64) -> f64 {
+        t * self.time_s
+    }
+
+    /// kN per metre span of a nondimensional force.
+    pub fn force_kn_per_m(&self, f: f64) -> f64 {
+        f * self.force_n_per_m / 1e3
+    }
+
+    /// kPa of a nondimensional pressure.
+    pub fn pressure_kpa(&self, p: f64) -> f64 {
+        p * self.pressure_pa / 1e3
+    }
+
+    /// MPa of the bending stress at curvature |zeta_ss| = k.
+    pub fn stress_mpa(&self, k: f64) -> f64 {
+        k * self.stress_pa / 1e6
+    }
 }
 
 #[cfg(test)]

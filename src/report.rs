@@ -3,6 +3,8 @@
 
 #![deny(clippy::float_cmp)]
 
+use crate::criteria::Criteria;
+use crate::material::Material;
 use crate::numerics::Numerics;
 use crate::params::{Case, Groups, Scales};
 use crate::snapshots::PressureSnapshot;
@@ -87,6 +89,20 @@ pub struct RunReport {
     pub max_bending_stress_mpa: f64,
     pub max_bending_stress_t: f64,
     pub max_bending_stress_s: f64,
+    /// max_bending_stress over the yield stress, when one is known.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stress_to_yield: Option<f64>,
+    /// Whether ambient + min_pressure falls below the vapour pressure (`criteria`): there the
+    /// model's suction is not physical.
+    pub cavitation: Option<bool>,
+    /// The limits `stress_to_yield` and `cavitation` are judged against.
+    pub criteria: Criteria,
+    /// The plate's material, when D follows from E, nu and h.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub material: Option<Material>,
+    /// The same case with 2 modes (`run --compare-rigid`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rigid_comparison: Option<RigidComparison>,
     /// Largest |residual of [P] eq. (11)| over the run: a drift monitor.
     pub wagner_residual_max: f64,
     pub steps: usize,
@@ -101,7 +117,46 @@ pub struct RunReport {
     pub snapshots: Option<Vec<PressureSnapshot>>,
 }
 
+/// The rigid plate's run beside an elastic one: its class, peak and lowest pressure.
+#[derive(Debug, Clone, Serialize)]
+pub struct RigidComparison {
+    pub termination: Termination,
+    pub t_end: f64,
+    pub peak_force_kn_per_m: f64,
+    pub t_peak: f64,
+    pub min_pressure_kpa: f64,
+    pub min_pressure_t: f64,
+    pub min_pressure_s: f64,
+    pub cavitation: Option<bool>,
+}
+
+impl RigidComparison {
+    pub fn of(r: &RunReport) -> Self {
+        Self {
+            termination: r.termination,
+            t_end: r.t_end,
+            peak_force_kn_per_m: r.peak_force_kn_per_m,
+            t_peak: r.t_peak,
+            min_pressure_kpa: r.min_pressure_kpa,
+            min_pressure_t: r.min_pressure_t,
+            min_pressure_s: r.min_pressure_s,
+            cavitation: r.cavitation,
+        }
+    }
+}
+
 impl RunReport {
+    /// Judges the run against `criteria` (yield stress, ambient and vapour pressure) and
+    /// records the plate's material.
+    pub fn assess(&mut self, criteria: &Criteria, material: Option<Material>) {
+        self.criteria = *criteria;
+        self.material = material;
+        self.stress_to_yield = criteria.stress_to_yield(self.max_bending_stress_mpa);
+        self.cavitation = criteria.cavitation(self.min_pressure_kpa, self.termination);
+    }
+
+    /// The report of a solved run, judged against the default criteria (no yield stress,
+    /// standard atmosphere, water at 20 C); see [`RunReport::assess`].
     pub fn new(case: &Case, numerics: &Numerics, s: &Solution) -> Self {
         let sc = case.scales();
         let kn = sc.force_n_per_m / 1e3;
@@ -118,8 +173,8 @@ impl RunReport {
             termination: s.termination,
             failure: s.failure.as_ref().map(ToString::to_string),
             t_end: s.t_end,
-            t_end_s: s.t_end * sc.time_s,
-            peak_force_kn_per_m: s.peak.force * kn,
+            t_end_s: sc.seconds(s.t_end),
+            peak_force_kn_per_m: sc.force_kn_per_m(s.peak.force),
             t_peak: s.peak.t,
             t_peak_s: s.peak.t * sc.time_s,
             c_at_peak: s.peak.c,
@@ -130,12 +185,18 @@ impl RunReport {
                 unit_kj_per_m: sc.energy_j_per_m / 1e3,
                 budget: s.energy,
             },
-            min_pressure_kpa: s.min_pressure.value * sc.pressure_pa / 1e3,
+            min_pressure_kpa: sc.pressure_kpa(s.min_pressure.value),
             min_pressure_t: s.min_pressure.t,
             min_pressure_s: s.min_pressure.s,
-            max_bending_stress_mpa: s.max_curvature.value * sc.stress_pa / 1e6,
+            max_bending_stress_mpa: sc.stress_mpa(s.max_curvature.value),
             max_bending_stress_t: s.max_curvature.t,
             max_bending_stress_s: s.max_curvature.s,
+            stress_to_yield: None,
+            cavitation: Criteria::default()
+                .cavitation(sc.pressure_kpa(s.min_pressure.value), s.termination),
+            criteria: Criteria::default(),
+            material: None,
+            rigid_comparison: None,
             wagner_residual_max: s.wagner_residual_max,
             steps: s.steps,
             dt: s.dt,
@@ -223,10 +284,39 @@ impl RunReport {
             e.plate_final,
             e.residual_rel
         );
+        s.push_str(&self.design_summary());
         s.push_str(&format!(
             "Wagner (11) residual max {:.1e}\n",
             self.wagner_residual_max
         ));
+        s
+    }
+
+    /// The design criteria in words: cavitation, and the stress against yield when known.
+    fn design_summary(&self) -> String {
+        let c = &self.criteria;
+        let absolute = c.ambient_pressure_kpa + self.min_pressure_kpa;
+        let mut s = match self.cavitation {
+            Some(cav) => format!(
+                "cavitation: {} (ambient {} kPa + min {:.1} kPa = {:.1} kPa absolute, vapour {} kPa)\n",
+                if cav { "yes, the suction is not physical" } else { "no" },
+                c.ambient_pressure_kpa,
+                self.min_pressure_kpa,
+                absolute,
+                c.vapour_pressure_kpa
+            ),
+            None => format!(
+                "cavitation: unknown (min {:.1} kPa of a run ending {}: not a converged minimum)\n",
+                self.min_pressure_kpa,
+                self.termination.words()
+            ),
+        };
+        if let (Some(r), Some(y)) = (self.stress_to_yield, c.yield_stress_pa) {
+            s.push_str(&format!(
+                "bending stress / yield stress: {r:.3} (yield {:.0} MPa)\n",
+                y / 1e6
+            ));
+        }
         s
     }
 }

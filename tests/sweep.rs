@@ -105,9 +105,9 @@ fn axes_are_inclusive_and_single_points_allowed() {
         "x",
     )
     .unwrap();
-    assert_eq!(p.v_m_s, vec![3.0]);
+    assert_eq!(p.grid.y.values, vec![3.0]);
     let p = spec::parse(GOOD, "x").unwrap();
-    assert_eq!(p.alpha_deg, vec![6.0, 8.0, 10.0]);
+    assert_eq!(p.grid.x.values, vec![6.0, 8.0, 10.0]);
 }
 
 #[test]

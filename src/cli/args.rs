@@ -3,6 +3,8 @@
 //! here ([`flag_error`]).
 
 use super::error::{flag_error, CliError};
+use crate::criteria::Criteria;
+use crate::material::Material;
 use crate::numerics::Numerics;
 use crate::params::{Case, Environment, Plate};
 use crate::snapshots::PAPER_MOTION_TIMES;
@@ -64,8 +66,19 @@ pub struct CheckArgs {
 
 #[derive(Debug, Clone, Args)]
 pub struct PlotArgs {
-    /// A sweep result, DIR/<name>.json; the SVG is written beside it as DIR/<name>.svg.
+    /// A sweep result, DIR/<name>.json; the maps are written beside it: DIR/<name>.svg (classes)
+    /// and DIR/<name>.<field>.svg for each field map the sweep lists.
     pub file: PathBuf,
+    /// Redraw only the map of this field (`termination` for the classes), with --log and
+    /// --contour instead of the sweep file's settings.
+    #[arg(long)]
+    pub field: Option<String>,
+    /// Colour the field on a log scale (with --field).
+    #[arg(long)]
+    pub log: bool,
+    /// Contour lines at these values of the field, comma-separated (with --field).
+    #[arg(long, value_name = "V1,V2,...", allow_hyphen_values = true)]
+    pub contour: Option<String>,
 }
 
 /// Inputs of one impact, in SI; the defaults are the paper's case.
@@ -87,6 +100,25 @@ pub struct CaseArgs {
     /// Flexural rigidity D = E h^3 / (12 (1 - nu^2)), N m.
     #[arg(long, allow_hyphen_values = true)]
     pub rigidity_n_m: Option<f64>,
+    /// Plate material, giving D from E, nu and h, the density and the yield stress (steel:
+    /// 210 GPa, 0.3, 7850 kg/m3, 355 MPa; aluminium: 70 GPa, 0.33, 2700 kg/m3, 215 MPa).
+    #[arg(long)]
+    pub material: Option<String>,
+    /// Young's modulus E, Pa (D from E, nu and h; with --poisson-ratio, or over --material's).
+    #[arg(long, allow_hyphen_values = true)]
+    pub youngs_modulus_pa: Option<f64>,
+    /// Poisson's ratio nu (D from E, nu and h).
+    #[arg(long, allow_hyphen_values = true)]
+    pub poisson_ratio: Option<f64>,
+    /// Yield stress, Pa: the JSON then reports stress_to_yield.
+    #[arg(long, allow_hyphen_values = true)]
+    pub yield_stress_pa: Option<f64>,
+    /// Ambient pressure at the surface, kPa (cavitation: ambient + min pressure < vapour).
+    #[arg(long, default_value_t = crate::criteria::AMBIENT_PRESSURE_KPA, allow_hyphen_values = true)]
+    pub ambient_pressure_kpa: f64,
+    /// Vapour pressure of the water, kPa (2.34: water at 20 C).
+    #[arg(long, default_value_t = crate::criteria::VAPOUR_PRESSURE_KPA, allow_hyphen_values = true)]
+    pub vapour_pressure_kpa: f64,
     /// Horizontal speed U, m/s.
     #[arg(long, default_value_t = 24.0, allow_hyphen_values = true)]
     pub u_m_s: f64,
@@ -234,6 +266,9 @@ pub fn parse_times(text: &str, flag: &str) -> Result<Vec<f64>, CliError> {
 #[derive(Debug, Clone)]
 pub struct RunRequest {
     pub case: Case,
+    /// The plate's material, when D follows from E, nu and h.
+    pub material: Option<Material>,
+    pub criteria: Criteria,
     pub numerics: Numerics,
     /// `--snapshots`, if given.
     pub snapshot_times: Option<Vec<f64>>,
@@ -245,7 +280,8 @@ pub struct RunRequest {
 
 impl RunArgs {
     pub fn request(&self) -> Result<RunRequest, CliError> {
-        let case = self.case.to_case()?;
+        let (case, material) = self.case.to_case_and_material()?;
+        let criteria = self.case.to_criteria(material.as_ref())?;
         let numerics = self.numerics.to_numerics()?;
         numerics
             .check_stability(case.omega_max())
@@ -265,6 +301,8 @@ impl RunArgs {
         };
         Ok(RunRequest {
             case,
+            material,
+            criteria,
             numerics,
             snapshot_times,
             motion_times,

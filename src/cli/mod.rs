@@ -17,6 +17,7 @@ macro_rules! say {
 
 pub mod args;
 mod check;
+mod design;
 pub mod error;
 mod run;
 mod sweep;

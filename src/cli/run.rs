@@ -5,12 +5,10 @@ use super::args::{RunArgs, RunRequest};
 use super::error::{flag_error, output_error, CliError};
 use crate::analysis;
 use crate::io::{ensure_writable_dir, ensure_writable_file, parent_dir, write_atomic};
-use crate::numerics::Numerics;
 use crate::params::Case;
 use crate::plot::{self, RunPanel, FIGURE_FILES};
-use crate::report::RunReport;
+use crate::report::{RigidComparison, RunReport};
 use crate::snapshots::{self, FigureData};
-use crate::solver::Record;
 use crate::termination::Termination;
 use std::path::Path;
 
@@ -34,13 +32,14 @@ impl Solved {
 /// Solves `case` (inputs validated by the caller) and post-processes it: the report with its
 /// pressure snapshots (with a full record) and the figure data (when plotting).
 fn solve_case(
+    req: &RunRequest,
     case: &Case,
-    numerics: &Numerics,
-    record: Record,
     snapshot_times: Option<&[f64]>,
     motion_times: Option<&[f64]>,
 ) -> Result<Solved, CliError> {
-    let a = analysis::analyse(case, numerics, record, snapshot_times).map_err(flag_error)?;
+    let mut a =
+        analysis::analyse(case, &req.numerics, req.record, snapshot_times).map_err(flag_error)?;
+    a.report.assess(&req.criteria, req.material);
     let notes = a.notes();
     let scales = case.scales();
     let figures = motion_times.map(|m| snapshots::figure_data(&a.model, &a.solution, &scales, m));
@@ -93,13 +92,7 @@ pub fn run(args: &RunArgs) -> Result<i32, CliError> {
     let req = args.request()?;
     check_run_outputs(args)?;
     let plot_times = args.plot.as_ref().map(|_| req.motion_times.as_slice());
-    let main = solve_case(
-        &req.case,
-        &req.numerics,
-        req.record,
-        req.snapshot_times.as_deref(),
-        plot_times,
-    )?;
+    let mut main = solve_case(&req, &req.case, req.snapshot_times.as_deref(), plot_times)?;
     {
         use std::io::Write as _;
         let _ = write!(std::io::stdout(), "{}", main.report.summary());
@@ -111,6 +104,7 @@ pub fn run(args: &RunArgs) -> Result<i32, CliError> {
         true => Some(compare_rigid(&req, &main.report, plot_times)?),
         false => None,
     };
+    main.report.rigid_comparison = rigid.as_ref().map(|r| RigidComparison::of(&r.report));
     write_outputs(args, &main, rigid.as_ref())?;
     Ok(if main.report.termination == Termination::Failed {
         1
@@ -133,19 +127,20 @@ fn compare_rigid(
         .snapshots
         .as_ref()
         .map(|v| v.iter().map(|s| s.t).collect());
-    let r = solve_case(
-        &rigid_case,
-        &req.numerics,
-        req.record,
-        req.snapshot_times.as_deref().or(main_times.as_deref()),
-        plot_times,
-    )?;
+    let times = req.snapshot_times.as_deref().or(main_times.as_deref());
+    let r = solve_case(req, &rigid_case, times, plot_times)?;
+    let cav = match r.report.cavitation {
+        Some(true) => "cavitation",
+        Some(false) => "no cavitation",
+        None => "cavitation unknown",
+    };
     say!(
-        "rigid comparison (2 modes): peak force {:.1} kN/m at t = {:.4}; {} at t = {:.4}",
+        "rigid comparison (2 modes): peak force {:.1} kN/m at t = {:.4}; {} at t = {:.4}; min pressure {:.1} kPa ({cav})",
         r.report.peak_force_kn_per_m,
         r.report.t_peak,
         r.report.termination.words(),
-        r.report.t_end
+        r.report.t_end,
+        r.report.min_pressure_kpa
     );
     for n in &r.notes {
         say!("{n}");

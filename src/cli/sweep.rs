@@ -5,8 +5,9 @@ use super::args::{parse_shard, thread_pool, MergeArgs, SweepArgs};
 use super::error::CliError;
 use crate::io::ensure_writable_dir;
 use crate::sweep::driver::{self, Finished, MapWritten, Observer, Options};
+use crate::sweep::plan::Refine;
 use crate::sweep::shard::{self, ShardFile};
-use crate::sweep::spec::{self, Refine};
+use crate::sweep::spec;
 use crate::termination::Termination;
 use std::path::Path;
 use std::time::Instant;
@@ -59,13 +60,16 @@ impl Observer for Progress {
 /// `plate-impact sweep`.
 pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
     let plan = spec::load(&args.file)?;
+    for n in &plan.notes {
+        say!("note: {n}");
+    }
     let shard = parse_shard(args.shard.as_deref())?;
     let pool = thread_pool(args.threads)?;
     let options = Options {
         out_dir: args.out_dir.clone(),
         shard,
         resume: args.resume,
-        refine: Refine::resolve(plan.refine, args.refine),
+        refine: Refine::resolve(plan.refine, args.refine, plan.default_refine()),
         input: Some(args.file.clone()),
     };
     let started = Instant::now();
@@ -126,7 +130,8 @@ fn map_summary(map: &MapWritten, started: Instant, threads: usize) {
     if let Some(n) = result.counts.get(&Termination::Failed) {
         say!("numerical failures: {n} cells (black on the map; reasons in the JSON's `failure`)");
     }
-    say!("wrote {} and {}", map.json.display(), map.svg.display());
+    let files: Vec<String> = map.files.iter().map(|p| p.display().to_string()).collect();
+    say!("wrote {}", files.join(", "));
 }
 
 /// `plate-impact merge`.
@@ -138,7 +143,7 @@ pub fn merge(args: &MergeArgs) -> Result<i32, CliError> {
     let merged = shard::merge(&shards)?;
     let pool = thread_pool(args.threads)?;
     ensure_writable_dir(&args.out_dir)?;
-    let refine = Refine::resolve(merged.refine, args.refine);
+    let refine = Refine::resolve(merged.refine, args.refine, merged.plan.default_refine());
     let started = Instant::now();
     let model = merged.plan.model();
     let map = pool.install(|| {

@@ -9,10 +9,15 @@
 
 #![deny(clippy::float_cmp)]
 
+pub mod contour;
+pub mod cvd;
 pub mod energy;
+pub mod field_map;
 pub mod force;
+mod frame;
 pub mod map;
 pub mod motion;
+pub mod palette;
 pub mod pressure;
 mod style;
 

@@ -1,100 +1,121 @@
-//! One grid point of a map: the case at (alpha, V) solved once, reduced to its class and a few
-//! numbers ([`Cell`]); the grid in order.
+//! One grid point of a map: the case at (x, y) solved once, reduced to its class, a few numbers
+//! and the design criteria ([`Cell`]).
 
-use super::spec::SweepPlan;
+use super::grid::At;
+use super::plan::SweepPlan;
+use crate::criteria::Criteria;
 use crate::model::Model;
+use crate::nan_serde::{nan_as_null, opt_nan_as_null};
 use crate::params::Case;
 use crate::solver::{solve, Record, Solution};
 use crate::termination::Termination;
 use serde::{Deserialize, Serialize};
 
-/// One grid point's result.
+/// One grid point's result. Its coordinates come first, under the axes' names
+/// (`"alpha_deg": 8.6, "v_m_s": 6.0`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Cell {
-    pub alpha_deg: f64,
-    pub v_m_s: f64,
+    #[serde(flatten)]
+    pub at: At,
     pub termination: Termination,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub failure: Option<String>,
+    /// End time, units L/U, and in seconds.
     #[serde(with = "nan_as_null")]
     pub t_end: f64,
     #[serde(with = "nan_as_null")]
+    pub t_end_s: f64,
+    #[serde(with = "nan_as_null")]
     pub peak_force_kn_per_m: f64,
+    /// Lowest gauge pressure on the wetted part over the run.
     #[serde(with = "nan_as_null")]
     pub min_pressure_kpa: f64,
+    /// Largest bending stress 6 D |zeta_ss| alpha / (h^2 L) over the run (0 for a rigid plate).
+    #[serde(with = "nan_as_null")]
+    pub max_bending_stress_mpa: f64,
+    /// max_bending_stress over the yield stress, when one is known.
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        with = "opt_nan_as_null"
+    )]
+    pub stress_to_yield: Option<f64>,
+    /// Ambient + lowest gauge pressure below the vapour pressure (null: not known, for a
+    /// failed cell or a wetting jump; see [`Criteria::cavitation`]).
+    pub cavitation: Option<bool>,
+    /// The plate's D and mass per area rho_S h, when a plate input is on an axis.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub plate_rigidity_n_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub plate_mass_kg_m2: Option<f64>,
 }
 
 impl Cell {
     /// The cell of a solved run: the one place a [`Solution`] becomes a map cell.
-    pub fn from_solution(case: &Case, s: Solution) -> Self {
+    pub fn from_solution(
+        at: At,
+        case: &Case,
+        s: &Solution,
+        criteria: &Criteria,
+        plate_varies: bool,
+    ) -> Self {
         let sc = case.scales();
+        let stress = sc.stress_mpa(s.max_curvature.value);
+        let min_pressure = sc.pressure_kpa(s.min_pressure.value);
         Cell {
-            alpha_deg: case.alpha_deg,
-            v_m_s: case.v_m_s,
+            at,
             termination: s.termination,
-            failure: s.failure.map(|f| f.to_string()),
+            failure: s.failure.as_ref().map(|f| f.to_string()),
             t_end: s.t_end,
-            peak_force_kn_per_m: s.peak.force * sc.force_n_per_m / 1e3,
-            min_pressure_kpa: s.min_pressure.value * sc.pressure_pa / 1e3,
+            t_end_s: sc.seconds(s.t_end),
+            peak_force_kn_per_m: sc.force_kn_per_m(s.peak.force),
+            min_pressure_kpa: min_pressure,
+            max_bending_stress_mpa: stress,
+            stress_to_yield: criteria.stress_to_yield(stress),
+            cavitation: criteria.cavitation(min_pressure, s.termination),
+            plate_rigidity_n_m: plate_varies.then_some(case.plate.rigidity_n_m),
+            plate_mass_kg_m2: plate_varies.then(|| case.plate.mass_kg_m2()),
         }
     }
 
     /// A failed cell with no numbers (the solver panicked).
-    fn failed(alpha_deg: f64, v_m_s: f64, why: String) -> Self {
+    fn failed(at: At, case: &Case, why: String, criteria: &Criteria, plate_varies: bool) -> Self {
         Cell {
-            alpha_deg,
-            v_m_s,
+            at,
             termination: Termination::Failed,
             failure: Some(why),
             t_end: f64::NAN,
+            t_end_s: f64::NAN,
             peak_force_kn_per_m: f64::NAN,
             min_pressure_kpa: f64::NAN,
+            max_bending_stress_mpa: f64::NAN,
+            stress_to_yield: criteria.stress_to_yield(f64::NAN),
+            cavitation: None,
+            plate_rigidity_n_m: plate_varies.then_some(case.plate.rigidity_n_m),
+            plate_mass_kg_m2: plate_varies.then(|| case.plate.mass_kg_m2()),
         }
     }
 }
 
-/// Solves one case. A panic inside the solver becomes a `failed` cell, so one bad cell never
-/// stops a sweep.
-pub fn solve_cell(plan: &SweepPlan, model: &Model, alpha_deg: f64, v_m_s: f64) -> Cell {
-    let case = plan.case_at(alpha_deg, v_m_s);
+/// Solves the case at (x, y). A panic inside the solver becomes a `failed` cell, so one bad
+/// cell never stops a sweep.
+pub fn solve_cell(plan: &SweepPlan, model: &Model, x: f64, y: f64) -> Cell {
+    let case = plan.case_at(x, y);
+    let at = At::new(plan.axes(), x, y);
+    let varies = plan.plate_varies();
     let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
         solve(case.groups(), model, &plan.numerics, Record::Regime)
     }));
     match result {
-        Ok(s) => Cell::from_solution(&case, s),
+        Ok(s) => Cell::from_solution(at, &case, &s, &plan.criteria, varies),
         Err(p) => {
             let why = p
                 .downcast_ref::<&str>()
                 .map(|s| s.to_string())
                 .or_else(|| p.downcast_ref::<String>().cloned())
                 .unwrap_or_else(|| "unknown".into());
-            Cell::failed(alpha_deg, v_m_s, format!("solver panicked: {why}"))
+            let why = format!("solver panicked: {why}");
+            Cell::failed(at, &case, why, &plan.criteria, varies)
         }
-    }
-}
-
-/// The grid points in order: alpha outer, V inner.
-pub fn grid_points(plan: &SweepPlan) -> Vec<(f64, f64)> {
-    plan.alpha_deg
-        .iter()
-        .flat_map(|a| plan.v_m_s.iter().map(move |v| (*a, *v)))
-        .collect()
-}
-
-/// Serde for f64 fields that may be NaN (a failed cell has no end time or peak): written as
-/// JSON `null`, read back as NaN, so that results round-trip byte for byte.
-pub mod nan_as_null {
-    use serde::{Deserialize, Deserializer, Serializer};
-
-    pub fn serialize<S: Serializer>(x: &f64, s: S) -> Result<S::Ok, S::Error> {
-        if x.is_finite() {
-            s.serialize_f64(*x)
-        } else {
-            s.serialize_none()
-        }
-    }
-
-    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
-        Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
     }
 }

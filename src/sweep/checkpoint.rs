@@ -68,11 +68,12 @@ pub fn checkpoint_path(dir: &Path, stem: &str) -> PathBuf {
     dir.join(format!("{stem}.partial.jsonl"))
 }
 
-/// Whether two specs define the same cells: everything but `refine` and `expect`, which act
+/// Whether two specs define the same cells: everything but `refine`, `maps` and `expect`, which act
 /// after the grid, so editing them does not invalidate finished cells.
 fn same_cells(a: &SweepFile, b: &SweepFile) -> bool {
     let strip = |s: &SweepFile| SweepFile {
         refine: None,
+        maps: None,
         expect: Vec::new(),
         ..s.clone()
     };
@@ -220,6 +221,7 @@ impl CheckpointWriter {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::sweep::input::Input;
     use crate::termination::Termination;
 
     fn spec(modes: usize) -> SweepFile {
@@ -233,13 +235,18 @@ mod tests {
 
     fn cell(v: f64) -> Cell {
         Cell {
-            alpha_deg: 6.0,
-            v_m_s: v,
+            at: crate::sweep::grid::At::new([Input::AlphaDeg, Input::VMS], 6.0, v),
             termination: Termination::Exit,
             failure: None,
             t_end: 0.25,
+            t_end_s: 0.025,
             peak_force_kn_per_m: 1.5,
             min_pressure_kpa: -3.0,
+            max_bending_stress_mpa: 0.0,
+            stress_to_yield: None,
+            cavitation: Some(false),
+            plate_rigidity_n_m: None,
+            plate_mass_kg_m2: None,
         }
     }
 

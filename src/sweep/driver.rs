@@ -1,19 +1,21 @@
 //! The sweep driver: plan -> this shard's cells -> the ones a checkpoint does not hold yet ->
 //! a pure parallel map of solves (each finished cell appended to the checkpoint by a writer
 //! thread; no I/O inside the map) -> cells in grid order -> refinement -> the map document, its
-//! JSON and SVG written as a pair, or a shard file. The checkpoint is removed once the result is
+//! JSON, SVGs and CSV written together, or a shard file. The checkpoint is removed once the result is
 //! in place.
 //!
 //! Runs on the current rayon pool (`pool.install(|| execute(..))` to choose the threads) and
 //! reports progress through an [`Observer`]; it prints nothing.
 
-use super::cell::{grid_points, solve_cell, Cell};
+use super::cell::{solve_cell, Cell};
 use super::checkpoint::{checkpoint_path, read_checkpoint, Checkpoint, CheckpointError};
 use super::checkpoint::{CheckpointWriter, Indexed};
+use super::fields::map_files;
+use super::plan::{Refine, SweepPlan};
 use super::refine::refine;
 use super::result::SweepResult;
 use super::shard::{Shard, ShardFile};
-use super::spec::{Refine, SweepPlan};
+use super::table;
 use crate::io::{self, IoError, LockFile};
 use crate::model::Model;
 use crate::plot::PlotError;
@@ -75,7 +77,8 @@ pub enum SweepError {
     Plot(#[from] PlotError),
 }
 
-/// A finished sweep: the map written as `<name>.json` and `<name>.svg`, or a shard file.
+/// A finished sweep: the map written as `<name>.json`, `<name>.svg`, ..., or a shard file.
+#[allow(clippy::large_enum_variant)] // returned once per sweep
 #[derive(Debug)]
 pub enum Finished {
     Map(MapWritten),
@@ -86,12 +89,13 @@ pub enum Finished {
     },
 }
 
-/// A map document and the two files it was written to.
+/// A map document and its files: JSON, class map, field maps and CSV (`files`, in order).
 #[derive(Debug)]
 pub struct MapWritten {
     pub result: SweepResult,
     pub json: PathBuf,
     pub svg: PathBuf,
+    pub files: Vec<PathBuf>,
 }
 
 /// Runs a sweep to its end: see the module documentation.
@@ -103,9 +107,9 @@ pub fn execute(
 ) -> Result<Finished, SweepError> {
     let name = &plan.file.name;
     let stem = options.shard.map_or(name.clone(), |s| s.stem(name));
-    let targets = prepare_outputs(options, name, &stem)?;
+    let targets = prepare_outputs(options, plan, &stem)?;
     let _lock = lock(&options.out_dir, &stem)?;
-    let points = grid_points(plan);
+    let points: Vec<(f64, f64)> = plan.grid.points().iter().map(|p| (p.x.1, p.y.1)).collect();
     let mine = owned(&points, options.shard);
     let ckpt = checkpoint_path(&options.out_dir, &stem);
     let prior = if options.resume && ckpt.exists() {
@@ -161,15 +165,19 @@ pub fn execute(
 /// Checks before any work that the outputs can be written: the directory (created if need
 /// be), no directory in the way of a result file, and no result over the input file. Returns
 /// the result files.
-fn prepare_outputs(options: &Options, name: &str, stem: &str) -> Result<Vec<PathBuf>, IoError> {
+fn prepare_outputs(
+    options: &Options,
+    plan: &SweepPlan,
+    stem: &str,
+) -> Result<Vec<PathBuf>, IoError> {
     let dir = &options.out_dir;
     io::ensure_writable_dir(dir)?;
     let targets: Vec<PathBuf> = match options.shard {
         Some(_) => vec![dir.join(format!("{stem}.json"))],
-        None => vec![
-            dir.join(format!("{name}.json")),
-            dir.join(format!("{name}.svg")),
-        ],
+        None => map_files(&plan.file.name, &plan.maps)
+            .iter()
+            .map(|f| dir.join(f))
+            .collect(),
     };
     if let Some(t) = targets.iter().find(|t| t.is_dir()) {
         return Err(IoError::IsDir { path: t.clone() });
@@ -194,7 +202,7 @@ fn lock(dir: &Path, stem: &str) -> Result<LockFile, SweepError> {
     })
 }
 
-/// The grid points (index, alpha, V) that `shard` computes; all of them without a shard.
+/// The grid points (index, x, y) that `shard` computes; all of them without a shard.
 fn owned(points: &[(f64, f64)], shard: Option<Shard>) -> Vec<(usize, f64, f64)> {
     points
         .iter()
@@ -212,7 +220,7 @@ fn missing(mine: &[(usize, f64, f64)], have: &BTreeMap<usize, Cell>) -> Vec<(usi
         .collect()
 }
 
-/// Solves the grid points `todo` (index, alpha, V) in parallel, appending each finished cell to
+/// Solves the grid points `todo` (index, x, y) in parallel, appending each finished cell to
 /// the checkpoint from a writer thread (the parallel map itself does no I/O). If the checkpoint
 /// cannot be written (a full disk), the remaining cells are skipped and the error is returned
 /// at once rather than after hours of unrecorded work.
@@ -254,7 +262,7 @@ fn solve_with_checkpoint(
     Ok(done.into_iter().flatten().collect())
 }
 
-/// Refines (if asked), assembles and writes `<name>.json` and `<name>.svg` into `out_dir`
+/// Refines (if asked), assembles and writes the map's files (see [`map_files`]) into `out_dir`
 /// together. Used by [`execute`] and by a merge of shards.
 pub fn complete_map(
     plan: &SweepPlan,
@@ -263,20 +271,26 @@ pub fn complete_map(
     refinement: Option<Refine>,
     out_dir: &Path,
 ) -> Result<MapWritten, SweepError> {
-    let refined = refinement.map(|r| refine(plan, model, &cells, r.tolerance_m_s));
+    let refined = refinement.map(|r| refine(plan, model, &cells, r.tolerance));
     let result = SweepResult::assemble(plan, cells, refined);
-    let json = serde_json::to_string_pretty(&result).expect("result serialises");
-    let svg = crate::plot::map::regime_map_svg(&result)?;
-    let jp = out_dir.join(format!("{}.json", result.name));
-    let sp = out_dir.join(format!("{}.svg", result.name));
-    io::write_all_atomic(&[
-        (jp.as_path(), json.as_bytes()),
-        (sp.as_path(), svg.as_bytes()),
-    ])?;
+    let mut texts = vec![serde_json::to_string_pretty(&result).expect("result serialises")];
+    texts.extend(crate::plot::map::all_maps(&result)?);
+    texts.push(table::csv(&result));
+    let paths: Vec<PathBuf> = map_files(&result.name, &result.maps)
+        .iter()
+        .map(|f| out_dir.join(f))
+        .collect();
+    let pairs: Vec<(&Path, &[u8])> = paths
+        .iter()
+        .zip(&texts)
+        .map(|(p, t)| (p.as_path(), t.as_bytes()))
+        .collect();
+    io::write_all_atomic(&pairs)?;
     Ok(MapWritten {
         result,
-        json: jp,
-        svg: sp,
+        json: paths[0].clone(),
+        svg: paths[1].clone(),
+        files: paths,
     })
 }
 
@@ -358,15 +372,9 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let plan = plan();
         // A checkpoint holding cell 1 with values no solve gives.
-        let mark = Cell {
-            alpha_deg: 6.0,
-            v_m_s: 6.0,
-            termination: Termination::TimeLimit,
-            failure: None,
-            t_end: 123.0,
-            peak_force_kn_per_m: 0.0,
-            min_pressure_kpa: 0.0,
-        };
+        let mut mark = solve_cell(&plan, &plan.model(), 6.0, 6.0);
+        mark.termination = Termination::TimeLimit;
+        mark.t_end = 123.0;
         let ckpt = checkpoint_path(dir.path(), "d");
         let mut w = CheckpointWriter::open(&ckpt, "d", &plan.file, None).unwrap();
         w.append(1, &mark).unwrap();

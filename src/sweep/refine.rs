@@ -1,28 +1,38 @@
-//! Boundary refinement: every change of class between neighbouring grid points along V is
-//! bisected down to the tolerance, in parallel over the changes.
+//! Boundary refinement: every change of class between neighbouring grid points along the
+//! second axis is bisected down to the tolerance, in parallel over the changes.
 
 use super::cell::{solve_cell, Cell};
+use super::grid::At;
+use super::plan::SweepPlan;
 use super::result::{Boundary, Refined};
-use super::spec::SweepPlan;
 use crate::model::Model;
 use crate::termination::Termination;
 use rayon::prelude::*;
 
-/// Bisects the change of class between (v_lo, lower) and (v_hi, upper) at alpha down to a
-/// bracket of width `tol`. Returns the boundary and the number of solves. If a third class
-/// appears inside, the bisection follows the first change above v_lo.
+/// Most bisection steps of one boundary: 64 halvings take any bracket of f64 values below its
+/// resolution (52 bits), so the bound only stops a bisection that the tolerance would not.
+pub const MAX_BISECTIONS: usize = 64;
+
+/// Bisects, at x, the change of class between (y_lo, lower) and (y_hi, upper) along the
+/// second axis down to a bracket of width `tol`, or until the midpoint is no longer strictly
+/// inside the bracket (float resolution), or [`MAX_BISECTIONS`] steps. Returns the boundary
+/// and the number of solves. If a third class appears inside, the bisection follows the first
+/// change above y_lo.
 pub fn bisect(
     plan: &SweepPlan,
     model: &Model,
-    alpha_deg: f64,
+    x: f64,
     (mut lo, lower): (f64, Termination),
     (mut hi, mut upper): (f64, Termination),
     tol: f64,
 ) -> (Boundary, usize) {
     let mut solves = 0;
-    while hi - lo > tol {
+    while hi - lo > tol && solves < MAX_BISECTIONS {
         let mid = 0.5 * (lo + hi);
-        let c = solve_cell(plan, model, alpha_deg, mid).termination;
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        let c = solve_cell(plan, model, x, mid).termination;
         solves += 1;
         if c == lower {
             lo = mid;
@@ -33,8 +43,7 @@ pub fn bisect(
     }
     (
         Boundary {
-            alpha_deg,
-            v_m_s: 0.5 * (lo + hi),
+            at: At::new(plan.axes(), x, 0.5 * (lo + hi)),
             lower,
             upper,
             bracket: [lo, hi],
@@ -43,37 +52,37 @@ pub fn bisect(
     )
 }
 
-/// A change of class along V at one alpha: (alpha, (V, class) below, (V, class) above).
+/// A change of class along the second axis at one x: (x, (y, class) below, (y, class) above).
 type Bracket = (f64, (f64, Termination), (f64, Termination));
 
-/// The changes of class between neighbouring cells along V, alpha outer, V inner. A failed
-/// cell is no region: there is no boundary to refine next to it.
+/// The changes of class between neighbouring cells along y, x outer, y inner. A failed cell is
+/// no region: there is no boundary to refine next to it.
 fn brackets(plan: &SweepPlan, cells: &[Cell]) -> Vec<Bracket> {
-    let nv = plan.v_m_s.len();
+    let g = &plan.grid;
     let mut out = Vec::new();
-    for (i, a) in plan.alpha_deg.iter().enumerate() {
-        for j in 0..nv.saturating_sub(1) {
-            let (c0, c1) = (&cells[i * nv + j], &cells[i * nv + j + 1]);
+    for (i, x) in g.x.values.iter().enumerate() {
+        for j in 0..g.y.len().saturating_sub(1) {
+            let (c0, c1) = (&cells[g.index(i, j)], &cells[g.index(i, j + 1)]);
             let failed =
                 c0.termination == Termination::Failed || c1.termination == Termination::Failed;
             if c0.termination != c1.termination && !failed {
-                out.push((*a, (c0.v_m_s, c0.termination), (c1.v_m_s, c1.termination)));
+                out.push((*x, (c0.at.y.1, c0.termination), (c1.at.y.1, c1.termination)));
             }
         }
     }
     out
 }
 
-/// Refines every change of class between neighbouring grid points along V, in parallel over
-/// the changes (on the current rayon pool). The boundaries come alpha outer, V inner.
+/// Refines every change of class between neighbouring grid points along y, in parallel over
+/// the changes (on the current rayon pool). The boundaries come x outer, y inner.
 pub fn refine(plan: &SweepPlan, model: &Model, cells: &[Cell], tol: f64) -> Refined {
     let found: Vec<(Boundary, usize)> = brackets(plan, cells)
         .par_iter()
-        .map(|(a, lo, hi)| bisect(plan, model, *a, *lo, *hi, tol))
+        .map(|(x, lo, hi)| bisect(plan, model, *x, *lo, *hi, tol))
         .collect();
     Refined {
         solves: found.iter().map(|(_, n)| n).sum(),
         boundaries: found.into_iter().map(|(b, _)| b).collect(),
-        tolerance_m_s: tol,
+        tolerance: tol,
     }
 }

@@ -1,27 +1,35 @@
 //! The map document written to `DIR/<name>.json`: the spec, the axes, the cells in grid order,
-//! the refined boundaries and the counts per class. The SVG is drawn from it alone.
+//! the refined boundaries, the counts per class, and what the maps need (the resolved plate or
+//! material, the design criteria, the maps listed). The SVGs and the CSV are drawn from it
+//! alone.
 
 use super::cell::Cell;
-use super::spec::{SweepFile, SweepPlan};
+use super::fields::MapSpec;
+use super::grid::{At, Grid};
+use super::input::Input;
+use super::plan::SweepPlan;
+use super::spec::SweepFile;
+use crate::criteria::Criteria;
+use crate::material::Material;
 use crate::params::Plate;
 use crate::report::ModelLabel;
 use crate::termination::Termination;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
-/// A refined boundary: at alpha, going up in V, `lower` changes to `upper` inside `bracket`.
+/// A refined boundary: at x, going up along the second axis, `lower` changes to `upper` inside
+/// `bracket`; its coordinates (x and the bracket's midpoint) under the axes' names.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Boundary {
-    pub alpha_deg: f64,
-    /// Midpoint of the final bracket.
-    pub v_m_s: f64,
+    #[serde(flatten)]
+    pub at: At,
     pub lower: Termination,
     pub upper: Termination,
     pub bracket: [f64; 2],
 }
 
 /// How many solves the map took, and how many a uniform grid as fine as the refinement
-/// tolerance would have taken.
+/// tolerance would have taken (saturating at the largest integer).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Solves {
     pub grid: usize,
@@ -30,36 +38,65 @@ pub struct Solves {
     pub dense_equivalent: Option<usize>,
 }
 
-/// The document written to `DIR/<name>.json`: spec, axes, cells in order (alpha outer, V inner).
+/// The document written to `DIR/<name>.json`. Fields are written in this order; a sweep of
+/// today's form writes `plate`, `u_m_s` and the axes `alpha_deg` and `v_m_s` where it always
+/// did.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SweepResult {
     pub name: String,
     pub spec: SweepFile,
     pub plate_name: String,
-    pub plate: Plate,
-    pub u_m_s: f64,
+    /// The plate, when no plate input is on an axis (else each cell has its D and mass).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub plate: Option<Plate>,
+    /// U, when not on an axis.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub u_m_s: Option<f64>,
     pub modes: usize,
-    pub alpha_deg: Vec<f64>,
-    pub v_m_s: Vec<f64>,
+    /// The axes' values under their names.
+    #[serde(flatten)]
+    pub grid: Grid,
     pub cells: Vec<Cell>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub boundaries: Option<Vec<Boundary>>,
     pub solves: Solves,
     /// Number of cells in each class.
     pub counts: BTreeMap<Termination, usize>,
+    /// The axes' names, first x, second y.
+    pub axes: [Input; 2],
+    /// The inputs that are numbers, under their names: alpha_deg, v_m_s or v0, u_m_s, and the
+    /// plate's when the plate varies (its length, thickness, density, E or D off the axes).
+    pub fixed: BTreeMap<String, f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub material: Option<Material>,
+    pub criteria: Criteria,
+    /// The field maps drawn besides the class map.
+    pub maps: Vec<MapSpec>,
 }
 
-/// The refinement part of a map: the boundaries found, the solves they took and the tolerance.
+/// The refinement part of a map: the boundaries found, the solves they took and the tolerance
+/// (in the unit of the second axis).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Refined {
     pub boundaries: Vec<Boundary>,
     pub solves: usize,
-    pub tolerance_m_s: f64,
+    pub tolerance: f64,
+}
+
+/// Grid points per x of a uniform grid of spacing `tol` over `span`: saturating, never
+/// wrapping (a tiny tolerance once printed "needs 0").
+pub fn dense_per_x(span: f64, tol: f64) -> usize {
+    let n = (span / tol).ceil();
+    if n.is_finite() && n < 1e18 {
+        (n as usize).saturating_add(1)
+    } else {
+        usize::MAX
+    }
 }
 
 impl SweepResult {
-    pub fn cell(&self, i_alpha: usize, j_v: usize) -> &Cell {
-        &self.cells[i_alpha * self.v_m_s.len() + j_v]
+    pub fn cell(&self, i: usize, j: usize) -> &Cell {
+        &self.cells[self.grid.index(i, j)]
     }
 
     /// "rigid" or "elastic, N modes".
@@ -75,25 +112,53 @@ impl SweepResult {
         }
         let (boundaries, refine_solves, dense) = match refined {
             Some(r) => {
-                let span = plan.file.v_m_s.to - plan.file.v_m_s.from;
-                let per_alpha = (span / r.tolerance_m_s).ceil() as usize + 1;
+                let y = &plan.grid.y.values;
+                let per_x = dense_per_x(y[y.len() - 1] - y[0], r.tolerance);
                 (
                     Some(r.boundaries),
                     r.solves,
-                    Some(per_alpha * plan.alpha_deg.len()),
+                    Some(per_x.saturating_mul(plan.grid.x.len())),
                 )
             }
             None => (None, 0, None),
         };
+        let axes = plan.axes();
+        let t = &plan.template;
+        let mut fixed = BTreeMap::new();
+        let scalars = [(Input::AlphaDeg, t.alpha_deg), (Input::UMS, t.u_m_s)];
+        for (i, v) in scalars.into_iter().filter(|(i, _)| !axes.contains(i)) {
+            fixed.insert(i.name().to_string(), v);
+        }
+        match plan.v0 {
+            Some(v0) => fixed.insert(Input::V0.name().to_string(), v0),
+            None if !axes.contains(&Input::VMS) && !axes.contains(&Input::V0) => {
+                fixed.insert(Input::VMS.name().to_string(), t.v_m_s)
+            }
+            None => None,
+        };
+        if plan.plate_varies() {
+            let p = &t.plate;
+            let mut plate = vec![
+                (Input::LengthM, p.length_m),
+                (Input::ThicknessM, p.thickness_m),
+                (Input::DensityKgM3, p.density_kg_m3),
+            ];
+            match &plan.material {
+                Some(m) => plate.push((Input::YoungsModulusPa, m.youngs_modulus_pa)),
+                None => plate.push((Input::RigidityNM, p.rigidity_n_m)),
+            }
+            for (i, v) in plate.into_iter().filter(|(i, _)| !axes.contains(i)) {
+                fixed.insert(i.name().to_string(), v);
+            }
+        }
         SweepResult {
             name: plan.file.name.clone(),
             spec: plan.file.clone(),
             plate_name: plan.plate_name.clone(),
-            plate: plan.template.plate,
-            u_m_s: plan.template.u_m_s,
-            modes: plan.template.modes,
-            alpha_deg: plan.alpha_deg.clone(),
-            v_m_s: plan.v_m_s.clone(),
+            plate: (!plan.plate_varies()).then_some(t.plate),
+            u_m_s: (!axes.contains(&Input::UMS)).then_some(t.u_m_s),
+            modes: t.modes,
+            grid: plan.grid.clone(),
             solves: Solves {
                 grid: cells.len(),
                 refine: refine_solves,
@@ -102,6 +167,43 @@ impl SweepResult {
             cells,
             boundaries,
             counts,
+            axes,
+            fixed,
+            material: plan.material,
+            criteria: plan.criteria,
+            maps: plan.maps.clone(),
+        }
+    }
+
+    /// Whether the document is whole: one cell per grid point, at that point, in order.
+    pub fn consistent(&self) -> Result<(), String> {
+        if self.grid.axes() != self.axes {
+            return Err(format!(
+                "field `axes`: {:?} but the grid is over {:?}",
+                self.axes,
+                self.grid.axes()
+            ));
+        }
+        if self.cells.len() != self.grid.len() || self.cells.is_empty() {
+            return Err(format!(
+                "field `cells`: {} cells for a {} x {} grid",
+                self.cells.len(),
+                self.grid.x.len(),
+                self.grid.y.len()
+            ));
+        }
+        let points = self.grid.points();
+        match points
+            .iter()
+            .zip(&self.cells)
+            .position(|(p, c)| !c.at.is(p.axes(), p.x.1, p.y.1))
+        {
+            Some(i) => Err(format!(
+                "field `cells[{i}]`: at {} where the grid has {}",
+                self.cells[i].at.describe(),
+                points[i].describe()
+            )),
+            None => Ok(()),
         }
     }
 }

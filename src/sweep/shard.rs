@@ -1,10 +1,11 @@
 //! Distributed sweeps: shard K of N computes the cells with index i, i % N == K - 1, of the grid
-//! in order (alpha outer, V inner) into `DIR/<name>.shard-K-of-N.json`; merging checks that the
+//! in order (x outer, y inner) into `DIR/<name>.shard-K-of-N.json`; merging checks that the
 //! shards come from one spec and cover its grid exactly once.
 
-use super::cell::{grid_points, Cell};
+use super::cell::Cell;
 use super::checkpoint::Indexed;
-use super::spec::{self, Refine, SpecError, SweepFile, SweepPlan};
+use super::plan::{Refine, SweepPlan};
+use super::spec::{self, SpecError, SweepFile};
 use crate::error::InputError;
 use crate::io::IoError;
 use serde::{Deserialize, Serialize};
@@ -130,12 +131,12 @@ pub enum MergeError {
         cells: usize,
         points: usize,
     },
-    #[error("{name}: cell {i} is at (alpha, V) = ({}, {}) but the spec's grid point is ({}, {})", at.0, at.1, point.0, point.1)]
+    #[error("{name}: cell {i} is at {at} but the spec's grid point is {point}")]
     GridPoint {
         name: String,
         i: usize,
-        at: (f64, f64),
-        point: (f64, f64),
+        at: String,
+        point: String,
     },
     /// The shards were run with different refinement settings.
     #[error("{name}: its refinement setting differs from {first}'s")]
@@ -191,7 +192,7 @@ pub fn merge(shards: &[(String, ShardFile)]) -> Result<Merged, MergeError> {
 
 /// The cells must be the spec's grid, point for point.
 fn check_grid(plan: &SweepPlan, cells: &[Cell], name: &str) -> Result<(), MergeError> {
-    let points = grid_points(plan);
+    let points = plan.grid.points();
     if points.len() != cells.len() {
         return Err(MergeError::GridSize {
             name: name.into(),
@@ -201,17 +202,16 @@ fn check_grid(plan: &SweepPlan, cells: &[Cell], name: &str) -> Result<(), MergeE
     }
     // Identity, not closeness: a shard's cells are the spec's grid values serialised and read
     // back, which round-trips every bit (serde_json's float_roundtrip).
-    let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
     match points
         .iter()
         .zip(cells)
-        .position(|((a, v), c)| !same(*a, c.alpha_deg) || !same(*v, c.v_m_s))
+        .position(|(p, c)| !c.at.is(p.axes(), p.x.1, p.y.1))
     {
         Some(i) => Err(MergeError::GridPoint {
             name: name.into(),
             i,
-            at: (cells[i].alpha_deg, cells[i].v_m_s),
-            point: points[i],
+            at: cells[i].at.describe(),
+            point: points[i].describe(),
         }),
         None => Ok(()),
     }

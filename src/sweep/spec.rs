@@ -1,14 +1,21 @@
-//! The sweep file: JSON parsed with serde (unknown fields rejected) and validated once into a
-//! [`SweepPlan`] (`validate.rs`), with errors naming the file, the field, the value and
-//! the allowed range.
+//! The sweep file as written: JSON parsed with serde (unknown fields rejected) and validated
+//! once into a [`SweepPlan`](super::plan::SweepPlan) (`validate.rs`), with errors naming the
+//! file, the field, the value and the allowed range.
+//!
+//! Two forms: today's (`alpha_deg` and `v_m_s` as axis objects at the top level), and any two
+//! inputs as `"axes": [{"name", "from", "to", "count"}, ...]` (first x, second y) with every
+//! input not on an axis a number at the top level or in `plate`.
 
+pub use super::grid::{Axis, AxisEntry};
+use super::input::Input;
+pub use super::plan::{Expect, Refine, SweepPlan};
 use crate::error::InputError;
 use crate::io::IoError;
-use crate::model::Model;
 use crate::numerics::Numerics;
-use crate::params::{Case, Environment, Plate};
-use crate::termination::Termination;
-use serde::{Deserialize, Serialize};
+use crate::params::Environment;
+use serde::de::{MapAccess, Visitor};
+use serde::{Deserialize, Deserializer, Serialize};
+use std::collections::BTreeMap;
 use std::path::Path;
 use thiserror::Error;
 
@@ -16,128 +23,247 @@ use thiserror::Error;
 /// result document grows past 200 MB).
 pub const MAX_CELLS: usize = 1_000_000;
 
-/// An evenly spaced axis: `count` points from `from` to `to` inclusive.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Axis {
-    pub from: f64,
-    pub to: f64,
-    pub count: usize,
+/// A top-level input: a number, or (today's form, `alpha_deg` and `v_m_s` only) an axis.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum ValueOrAxis {
+    Value(f64),
+    Axis(Axis),
 }
 
-impl Axis {
-    pub fn values(&self) -> Vec<f64> {
-        if self.count == 1 {
-            return vec![self.from];
-        }
-        let h = (self.to - self.from) / (self.count - 1) as f64;
-        (0..self.count)
-            .map(|i| {
-                if i + 1 == self.count {
-                    self.to
-                } else {
-                    self.from + i as f64 * h
-                }
-            })
-            .collect()
-    }
-}
-
-/// Boundary refinement settings.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct Refine {
-    /// Bisection stops when the bracket in V is at most this wide, m/s.
-    pub tolerance_m_s: f64,
-}
-
-impl Default for Refine {
-    fn default() -> Self {
-        Self {
-            tolerance_m_s: 0.005,
-        }
-    }
-}
-
-impl Refine {
-    /// The refinement a run does: the one `asked` for (by the sweep file, or recorded in the
-    /// shards), or, when `forced` (the command line asks for it), that one's tolerance or the
-    /// default.
-    pub fn resolve(asked: Option<Refine>, forced: bool) -> Option<Refine> {
-        if forced {
-            Some(asked.unwrap_or_default())
-        } else {
-            asked
-        }
-    }
-}
-
-/// The `plate` of a sweep file: a preset's name or the four numbers. Deserialised by hand so
-/// that the object form keeps serde's checks (unknown, missing or duplicate fields, with their
-/// path) instead of an untagged enum's "did not match any variant".
+/// The `plate` of a sweep file: a preset's name, or an object (`PlateObject`). Deserialised by
+/// hand so that the object keeps serde's checks (unknown, missing or duplicate fields, with
+/// their path) instead of an untagged enum's "did not match any variant".
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(untagged)]
 pub enum PlateSpec {
     Preset(String),
-    Custom(Plate),
+    Object(PlateObject),
 }
 
-impl<'de> Deserialize<'de> for PlateSpec {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+/// A plate given by its numbers: {length_m, thickness_m, density_kg_m3, rigidity_n_m}, or a
+/// material {youngs_modulus_pa, poisson_ratio, density_kg_m3} with its size, or a preset with
+/// its size ({"preset": "steel", "length_m", "thickness_m"}); `yield_stress_pa` with any.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlateObject {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub preset: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub length_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub thickness_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub density_kg_m3: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rigidity_n_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub youngs_modulus_pa: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub poisson_ratio: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub yield_stress_pa: Option<f64>,
+}
+
+/// A map to draw: a field's name, or {"field", "log", "contours"}.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum MapEntry {
+    Name(String),
+    Object(MapObject),
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MapObject {
+    pub field: String,
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub log: bool,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub contours: Vec<f64>,
+}
+
+macro_rules! string_or_object {
+    ($ty:ident, $str:ident, $obj:ident, $inner:ty, $expecting:expr) => {
+        impl<'de> Deserialize<'de> for $ty {
+            fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+                struct V;
+                impl<'de> Visitor<'de> for V {
+                    type Value = $ty;
+                    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                        f.write_str($expecting)
+                    }
+                    fn visit_str<E: serde::de::Error>(self, s: &str) -> Result<$ty, E> {
+                        Ok($ty::$str(s.to_owned()))
+                    }
+                    fn visit_map<A: MapAccess<'de>>(self, m: A) -> Result<$ty, A::Error> {
+                        <$inner>::deserialize(serde::de::value::MapAccessDeserializer::new(m))
+                            .map($ty::$obj)
+                    }
+                }
+                d.deserialize_any(V)
+            }
+        }
+    };
+}
+
+string_or_object!(
+    PlateSpec,
+    Preset,
+    Object,
+    PlateObject,
+    "a preset name or an object {length_m, thickness_m, density_kg_m3, rigidity_n_m} (or a material: youngs_modulus_pa, poisson_ratio)"
+);
+string_or_object!(
+    MapEntry,
+    Name,
+    Object,
+    MapObject,
+    "a field name or an object {field, log, contours}"
+);
+
+impl<'de> Deserialize<'de> for ValueOrAxis {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         struct V;
-        impl<'de> serde::de::Visitor<'de> for V {
-            type Value = PlateSpec;
+        impl<'de> Visitor<'de> for V {
+            type Value = ValueOrAxis;
             fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-                f.write_str(
-                    "a preset name or an object {length_m, thickness_m, density_kg_m3, rigidity_n_m}",
-                )
+                f.write_str("a number or an axis {from, to, count}")
             }
-            fn visit_str<E: serde::de::Error>(self, s: &str) -> Result<PlateSpec, E> {
-                Ok(PlateSpec::Preset(s.to_owned()))
+            fn visit_f64<E: serde::de::Error>(self, x: f64) -> Result<ValueOrAxis, E> {
+                Ok(ValueOrAxis::Value(x))
             }
-            fn visit_map<A: serde::de::MapAccess<'de>>(self, m: A) -> Result<PlateSpec, A::Error> {
-                Plate::deserialize(serde::de::value::MapAccessDeserializer::new(m))
-                    .map(PlateSpec::Custom)
+            fn visit_u64<E: serde::de::Error>(self, x: u64) -> Result<ValueOrAxis, E> {
+                Ok(ValueOrAxis::Value(x as f64))
+            }
+            fn visit_i64<E: serde::de::Error>(self, x: i64) -> Result<ValueOrAxis, E> {
+                Ok(ValueOrAxis::Value(x as f64))
+            }
+            fn visit_map<A: MapAccess<'de>>(self, m: A) -> Result<ValueOrAxis, A::Error> {
+                Axis::deserialize(serde::de::value::MapAccessDeserializer::new(m))
+                    .map(ValueOrAxis::Axis)
             }
         }
         d.deserialize_any(V)
     }
 }
 
-/// One `expect` entry as written.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// One `expect` entry as written: a point {x, y, termination} or a boundary
+/// {x, boundary: [lower, upper], <y>_within: [low, high]}, with x and y under the axes' names.
+/// The fields are listed in the order they are written.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ExpectEntry {
-    pub alpha_deg: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub alpha_deg: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub v_m_s: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub u_m_s: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub length_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub thickness_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub density_kg_m3: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rigidity_n_m: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub youngs_modulus_pa: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub v0: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub termination: Option<String>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub boundary: Option<[String; 2]>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub alpha_deg_within: Option<[f64; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub v_m_s_within: Option<[f64; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub u_m_s_within: Option<[f64; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub length_m_within: Option<[f64; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub thickness_m_within: Option<[f64; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub density_kg_m3_within: Option<[f64; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rigidity_n_m_within: Option<[f64; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub youngs_modulus_pa_within: Option<[f64; 2]>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub v0_within: Option<[f64; 2]>,
 }
 
-/// The sweep file as written.
+impl ExpectEntry {
+    /// The coordinate given for `input`.
+    pub fn value(&self, input: Input) -> Option<f64> {
+        match input {
+            Input::AlphaDeg => self.alpha_deg,
+            Input::VMS => self.v_m_s,
+            Input::UMS => self.u_m_s,
+            Input::LengthM => self.length_m,
+            Input::ThicknessM => self.thickness_m,
+            Input::DensityKgM3 => self.density_kg_m3,
+            Input::RigidityNM => self.rigidity_n_m,
+            Input::YoungsModulusPa => self.youngs_modulus_pa,
+            Input::V0 => self.v0,
+        }
+    }
+
+    /// The bracket `<input>_within` given for `input`.
+    pub fn within(&self, input: Input) -> Option<[f64; 2]> {
+        match input {
+            Input::AlphaDeg => self.alpha_deg_within,
+            Input::VMS => self.v_m_s_within,
+            Input::UMS => self.u_m_s_within,
+            Input::LengthM => self.length_m_within,
+            Input::ThicknessM => self.thickness_m_within,
+            Input::DensityKgM3 => self.density_kg_m3_within,
+            Input::RigidityNM => self.rigidity_n_m_within,
+            Input::YoungsModulusPa => self.youngs_modulus_pa_within,
+            Input::V0 => self.v0_within,
+        }
+    }
+}
+
+/// The sweep file as written. Fields are serialised in this order, and the optional ones only
+/// when given, so that a file of today's form is written back as it always was.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SweepFile {
     pub name: String,
-    /// A preset name ("paper-steel") or {length_m, thickness_m, density_kg_m3, rigidity_n_m}.
+    /// A preset name ("paper-steel") or an object (see [`PlateObject`]).
     pub plate: PlateSpec,
-    pub u_m_s: f64,
+    /// The two axes, first x, second y.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub axes: Option<Vec<AxisEntry>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub u_m_s: Option<f64>,
     pub modes: usize,
-    pub alpha_deg: Axis,
-    pub v_m_s: Axis,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub alpha_deg: Option<ValueOrAxis>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub v_m_s: Option<ValueOrAxis>,
+    /// V / (alpha U), instead of v_m_s.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub v0: Option<f64>,
     #[serde(default = "default_rho")]
     pub water_density_kg_m3: f64,
     #[serde(default = "default_g")]
     pub gravity_m_s2: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ambient_pressure_kpa: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub vapour_pressure_kpa: Option<f64>,
     #[serde(default)]
     pub numerics: Numerics,
+    /// `{"tolerance_<unit of the second axis>": value}`, or `{}` for the default.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub refine: Option<Refine>,
+    pub refine: Option<BTreeMap<String, f64>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub maps: Option<Vec<MapEntry>>,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub expect: Vec<ExpectEntry>,
 }
@@ -147,55 +273,6 @@ fn default_rho() -> f64 {
 }
 fn default_g() -> f64 {
     Environment::default().gravity_m_s2
-}
-
-/// A validated expectation.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Expect {
-    /// The run at (alpha, V) ends in this class.
-    Point {
-        alpha_deg: f64,
-        v_m_s: f64,
-        termination: Termination,
-    },
-    /// At alpha, going up in V, the class changes from `lower` to `upper` inside the bracket
-    /// and nowhere else in it.
-    Boundary {
-        alpha_deg: f64,
-        lower: Termination,
-        upper: Termination,
-        within: [f64; 2],
-    },
-}
-
-/// A validated sweep: the template case, the axes, the numerics and the optional parts.
-#[derive(Debug, Clone)]
-pub struct SweepPlan {
-    pub file: SweepFile,
-    /// The case at (alpha, V) = the first grid point; `case_at` sets the two.
-    pub template: Case,
-    /// The plate's name: the preset, or "custom".
-    pub plate_name: String,
-    pub alpha_deg: Vec<f64>,
-    pub v_m_s: Vec<f64>,
-    pub numerics: Numerics,
-    pub refine: Option<Refine>,
-    pub expect: Vec<Expect>,
-}
-
-impl SweepPlan {
-    pub fn case_at(&self, alpha_deg: f64, v_m_s: f64) -> Case {
-        let mut c = self.template;
-        c.alpha_deg = alpha_deg;
-        c.v_m_s = v_m_s;
-        c
-    }
-
-    /// The model every cell of the plan shares: built once per sweep (the plan's mode count and
-    /// numerics were validated with it).
-    pub fn model(&self) -> Model {
-        Model::new(self.template.modes, &self.numerics).expect("a validated plan builds its model")
-    }
 }
 
 /// A sweep file that cannot be read, or is not a valid sweep.
@@ -231,8 +308,16 @@ pub fn load(path: &Path) -> Result<SweepPlan, SpecError> {
     parse(&text, &path.display().to_string())
 }
 
-/// Parses and validates the text of a sweep file named `file` (for messages).
+/// The byte-order mark some editors put at the start of a UTF-8 file.
+const BOM: char = '\u{feff}';
+
+/// Parses and validates the text of a sweep file named `file` (for messages). A UTF-8
+/// byte-order mark at the start is skipped, and the plan's notes say so.
 pub fn parse(text: &str, file: &str) -> Result<SweepPlan, SpecError> {
+    let (text, bom) = match text.strip_prefix(BOM) {
+        Some(rest) => (rest, true),
+        None => (text, false),
+    };
     let de = &mut serde_json::Deserializer::from_str(text);
     let raw: SweepFile = serde_path_to_error::deserialize(&mut *de)
         .map_err(|e| SpecError::invalid(file, serde_message(e)))?;
@@ -242,7 +327,13 @@ pub fn parse(text: &str, file: &str) -> Result<SweepPlan, SpecError> {
             format!("malformed JSON: trailing characters after the sweep: {e}"),
         )
     })?;
-    super::validate::validate(raw, file)
+    let mut plan = super::validate::validate(raw, file)?;
+    if bom {
+        plan.notes.push(format!(
+            "{file}: skipped the UTF-8 byte-order mark (U+FEFF) at its start"
+        ));
+    }
+    Ok(plan)
 }
 
 /// A serde error in words: malformed JSON, not a sweep at all, or a bad field (with its path).

@@ -1,0 +1,222 @@
+//! What acts after the grid, validated against the plan: the refinement tolerance (named by the
+//! second axis' unit and bounded by its resolution), the maps to draw, and the expectations.
+
+use super::RESOLUTION;
+use crate::error::{check_open_closed, InputError};
+use crate::sweep::fields::{Field, MapSpec, CLASS_MAP};
+use crate::sweep::grid::At;
+use crate::sweep::input::{Input, Unit};
+use crate::sweep::plan::{Expect, Refine, SweepPlan};
+use crate::sweep::spec::{ExpectEntry, MapEntry};
+use crate::termination::Termination;
+
+/// `refine`: `{}` (the default) or `{"tolerance_<unit of the second axis>": value}`, the value
+/// in [1e-9 of the axis' largest |value|, that value].
+pub(super) fn refine(plan: &SweepPlan) -> Result<Option<Refine>, InputError> {
+    let Some(spec) = &plan.file.refine else {
+        return Ok(None);
+    };
+    let y = &plan.grid.y;
+    let unit = y.input.unit();
+    let key = unit.tolerance_key();
+    let mut entries = spec.iter();
+    let Some((k, v)) = entries.next() else {
+        return Ok(Some(plan.default_refine()));
+    };
+    if let Some((k2, _)) = entries.next() {
+        return Err(InputError::new(
+            format!("refine.{k2}"),
+            "a second tolerance",
+            format!("refine takes one tolerance, refine.{key}"),
+        ));
+    }
+    if Unit::from_tolerance_key(k) != Some(unit) {
+        return Err(InputError::new(
+            format!("refine.{k}"),
+            v,
+            format!(
+                "the refined (second) axis is {} ({}): name the tolerance refine.{key}",
+                y.input,
+                match unit.text() {
+                    "" => "a pure number",
+                    t => t,
+                }
+            ),
+        ));
+    }
+    let top = y.values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let least = RESOLUTION * top;
+    if !(v.is_finite() && *v >= least && *v <= top) {
+        return Err(InputError::new(
+            format!("refine.{k}"),
+            v,
+            format!("must be in [{least:e}, {top}] {} (from {RESOLUTION:e} of the axis' largest value, the resolution bisection can reach, to that value)", unit.text()),
+        ));
+    }
+    Ok(Some(Refine {
+        unit,
+        tolerance: *v,
+    }))
+}
+
+/// `maps`: the class map (`termination`, always drawn) and field maps, each once; a log scale
+/// only for a field that cannot be negative; `stress_to_yield` only with a yield stress and
+/// the plate's D and mass only when a plate input is on an axis.
+pub(super) fn maps(plan: &SweepPlan) -> Result<Vec<MapSpec>, InputError> {
+    let mut out: Vec<MapSpec> = Vec::new();
+    let mut seen: Vec<String> = Vec::new();
+    for (i, e) in plan.file.maps.iter().flatten().enumerate() {
+        let at = format!("maps[{i}]");
+        let (name, log, contours) = match e {
+            MapEntry::Name(n) => (n.clone(), false, Vec::new()),
+            MapEntry::Object(o) => (o.field.clone(), o.log, o.contours.clone()),
+        };
+        if seen.contains(&name) {
+            return Err(InputError::new(at, format!("{name:?}"), "is listed twice"));
+        }
+        seen.push(name.clone());
+        if name == CLASS_MAP {
+            if log || !contours.is_empty() {
+                return Err(InputError::new(
+                    at,
+                    format!("{name:?}"),
+                    "the class map takes no log scale or contours",
+                ));
+            }
+            continue;
+        }
+        let field = Field::from_name(&name).ok_or_else(|| {
+            InputError::new(
+                &at,
+                format!("{name:?}"),
+                format!("must be one of {}", Field::map_names()),
+            )
+        })?;
+        let unavailable = match field {
+            Field::StressToYield if plan.criteria.yield_stress_pa.is_none() => {
+                Some("needs a yield stress: plate.yield_stress_pa, or a material preset")
+            }
+            Field::PlateRigidityNM | Field::PlateMassKgM2 if !plan.plate_varies() => {
+                Some("is drawn only when a plate input is on an axis")
+            }
+            Field::MinPressureKpa if log => {
+                Some("takes no log scale (gauge pressures are negative)")
+            }
+            _ => None,
+        };
+        if let Some(why) = unavailable {
+            return Err(InputError::new(at, format!("{name:?}"), why));
+        }
+        if let Some(c) = contours
+            .iter()
+            .find(|c| !c.is_finite() || (log && **c <= 0.0))
+        {
+            return Err(InputError::new(
+                format!("{at}.contours"),
+                c,
+                "must be finite (and > 0 on a log scale)",
+            ));
+        }
+        out.push(MapSpec {
+            field,
+            log,
+            contours,
+        });
+    }
+    Ok(out)
+}
+
+/// A class named in `expect[i].key`: a regime (never `failed`).
+fn class(i: usize, key: &str, s: &str) -> Result<Termination, InputError> {
+    let t = Termination::from_name(s);
+    match t {
+        Some(Termination::Failed) => Err(InputError::new(
+            format!("expect[{i}].{key}"),
+            format!("{s:?}"),
+            "a numerical failure is never a regime to expect",
+        )),
+        Some(t) => Ok(t),
+        None => Err(InputError::new(
+            format!("expect[{i}].{key}"),
+            format!("{s:?}"),
+            format!(
+                "must be one of {}",
+                Termination::ALL
+                    .iter()
+                    .filter(|t| **t != Termination::Failed)
+                    .map(|t| t.name())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        )),
+    }
+}
+
+pub(super) fn expectations(plan: &SweepPlan) -> Result<Vec<Expect>, InputError> {
+    plan.file
+        .expect
+        .iter()
+        .enumerate()
+        .map(|(i, e)| expectation(plan, i, e))
+        .collect()
+}
+
+/// `expect[i]`: a point {x, y, termination} or a boundary {x, boundary, <y>_within}, x and y
+/// under the names of the plan's axes.
+fn expectation(plan: &SweepPlan, i: usize, e: &ExpectEntry) -> Result<Expect, InputError> {
+    let [xi, yi] = plan.axes();
+    let at = |key: &str| format!("expect[{i}].{key}");
+    for input in Input::ALL {
+        let not_axis = input != xi && input != yi;
+        if let Some(v) = e.value(input).filter(|_| not_axis) {
+            return Err(InputError::new(
+                at(input.name()),
+                v,
+                format!("is not an axis of this sweep (axes: {xi}, {yi})"),
+            ));
+        }
+        if let Some([a, b]) = e.within(input).filter(|_| input != yi) {
+            return Err(InputError::new(
+                at(&format!("{}_within", input.name())),
+                format!("[{a}, {b}]"),
+                format!("a boundary is bracketed along the second axis: {yi}_within"),
+            ));
+        }
+    }
+    let in_range = |input: Input, key: String, v: f64| {
+        let (lo, hi) = input.range();
+        check_open_closed(&key, v, lo, hi)
+    };
+    let x = e.value(xi).ok_or_else(|| {
+        InputError::new(
+            at(xi.name()),
+            "missing",
+            format!("an expectation holds at a value of the first axis, {xi}"),
+        )
+    })?;
+    in_range(xi, at(xi.name()), x)?;
+    let within_key = format!("{yi}_within");
+    match (e.value(yi), &e.termination, &e.boundary, e.within(yi)) {
+        (Some(y), Some(t), None, None) => {
+            in_range(yi, at(yi.name()), y)?;
+            Ok(Expect::Point { at: At::new([xi, yi], x, y), termination: class(i, "termination", t)? })
+        }
+        (None, None, Some([lo, hi]), Some([a, b])) => {
+            in_range(yi, at(&format!("{within_key}[0]")), a)?;
+            in_range(yi, at(&format!("{within_key}[1]")), b)?;
+            if a >= b {
+                return Err(InputError::new(at(&within_key), format!("[{a}, {b}]"), "must be an increasing pair [low, high]"));
+            }
+            let (lower, upper) = (class(i, "boundary[0]", lo)?, class(i, "boundary[1]", hi)?);
+            if lower == upper {
+                return Err(InputError::new(at("boundary"), format!("[{lo:?}, {hi:?}]"), "must name two different classes"));
+            }
+            Ok(Expect::Boundary { x: (xi, x), lower, upper, within: [a, b] })
+        }
+        _ => Err(InputError::new(
+            format!("expect[{i}]"),
+            serde_json::to_string(e).unwrap_or_default(),
+            format!("must be {{{xi}, {yi}, termination}} or {{{xi}, boundary: [lower, upper], {within_key}: [low, high]}}"),
+        )),
+    }
+}
