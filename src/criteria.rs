@@ -60,10 +60,13 @@ impl Criteria {
     }
 
     /// Largest bending stress over the yield stress; `None` when the yield stress is unknown,
-    /// NaN when the stress is (a failed run).
-    pub fn stress_to_yield(&self, max_bending_stress_mpa: f64) -> Option<f64> {
-        self.yield_stress_pa
-            .map(|y| max_bending_stress_mpa * 1e6 / y)
+    /// NaN when the stress is: a failed run, or a rigid plate (`elastic` false), which does
+    /// not bend in the model, so that its zero stress is no verdict on the real plate.
+    pub fn stress_to_yield(&self, max_bending_stress_mpa: f64, elastic: bool) -> Option<f64> {
+        self.yield_stress_pa.map(|y| match elastic {
+            true => max_bending_stress_mpa * 1e6 / y,
+            false => f64::NAN,
+        })
     }
 
     /// Whether the lowest absolute pressure, ambient + gauge minimum, falls below the vapour
@@ -102,13 +105,15 @@ mod tests {
     #[test]
     fn stress_to_yield_needs_a_yield_stress() {
         let c = Criteria::default();
-        assert_eq!(c.stress_to_yield(160.0), None);
+        assert_eq!(c.stress_to_yield(160.0, true), None);
         let c = Criteria {
             yield_stress_pa: Some(320e6),
             ..c
         };
-        assert!((c.stress_to_yield(160.0).unwrap() - 0.5).abs() < 1e-15);
-        assert!(c.stress_to_yield(f64::NAN).unwrap().is_nan());
+        assert!((c.stress_to_yield(160.0, true).unwrap() - 0.5).abs() < 1e-15);
+        assert!(c.stress_to_yield(f64::NAN, true).unwrap().is_nan());
+        // A rigid plate's zero stress is no verdict.
+        assert!(c.stress_to_yield(0.0, false).unwrap().is_nan());
     }
 
     #[test]

@@ -25,6 +25,16 @@ impl InputError {
     }
 }
 
+/// A value as written in a message: every digit, in powers of ten when it is very small or very
+/// large (1e-300, not three hundred zeros).
+pub fn number(x: f64) -> String {
+    if x != 0.0 && x.is_finite() && !(1e-4..1e15).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        x.to_string()
+    }
+}
+
 /// Checks lo < x <= hi (open below) for a finite x.
 pub fn check_open_closed(field: &str, x: f64, lo: f64, hi: f64) -> Result<(), InputError> {
     if x.is_finite() && x > lo && x <= hi {
@@ -32,7 +42,7 @@ pub fn check_open_closed(field: &str, x: f64, lo: f64, hi: f64) -> Result<(), In
     } else {
         Err(InputError::new(
             field,
-            x,
+            number(x),
             format!("must be in ({lo}, {hi}]"),
         ))
     }
@@ -45,7 +55,7 @@ pub fn check_closed(field: &str, x: f64, lo: f64, hi: f64) -> Result<(), InputEr
     } else {
         Err(InputError::new(
             field,
-            x,
+            number(x),
             format!("must be in [{lo}, {hi}]"),
         ))
     }

@@ -151,7 +151,8 @@ impl RunReport {
     pub fn assess(&mut self, criteria: &Criteria, material: Option<Material>) {
         self.criteria = *criteria;
         self.material = material;
-        self.stress_to_yield = criteria.stress_to_yield(self.max_bending_stress_mpa);
+        self.stress_to_yield =
+            criteria.stress_to_yield(self.max_bending_stress_mpa, self.case.modes > 2);
         self.cavitation = criteria.cavitation(self.min_pressure_kpa, self.termination);
     }
 
@@ -311,11 +312,15 @@ impl RunReport {
                 self.termination.words()
             ),
         };
-        if let (Some(r), Some(y)) = (self.stress_to_yield, c.yield_stress_pa) {
-            s.push_str(&format!(
+        match (self.stress_to_yield, c.yield_stress_pa) {
+            (Some(r), Some(y)) if r.is_finite() => s.push_str(&format!(
                 "bending stress / yield stress: {r:.3} (yield {:.0} MPa)\n",
                 y / 1e6
-            ));
+            )),
+            (Some(_), Some(_)) if self.case.modes == 2 => {
+                s.push_str("bending stress / yield stress: none (a rigid plate does not bend)\n")
+            }
+            _ => {}
         }
         s
     }

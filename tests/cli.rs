@@ -24,6 +24,28 @@ fn bad_input_exits_2_naming_the_flag() {
         (&["--dt", "0"], "--dt"),
         (&["--preset", "balsa"], "--preset"),
         (&["--u-m-s", "fast"], "--u-m-s"),
+        // Plates from a material and the design criteria (issue 10).
+        (&["--material", "balsa"], "--material"),
+        (&["--youngs-modulus-pa", "2e11"], "--poisson-ratio"),
+        (
+            &["--material", "steel", "--poisson-ratio", "0.6"],
+            "--poisson-ratio",
+        ),
+        (
+            &["--material", "steel", "--youngs-modulus-pa", "0"],
+            "--youngs-modulus-pa",
+        ),
+        (
+            &["--material", "steel", "--rigidity-n-m", "1e6"],
+            "--rigidity-n-m",
+        ),
+        (
+            &["--material", "aluminium", "--thickness-m", "0.6"],
+            "--thickness-m",
+        ),
+        (&["--yield-stress-pa", "0"], "--yield-stress-pa"),
+        (&["--vapour-pressure-kpa", "500"], "--vapour-pressure-kpa"),
+        (&["--ambient-pressure-kpa", "NaN"], "--ambient-pressure-kpa"),
     ];
     let dir = tempfile::tempdir().unwrap();
     for (args, flag) in cases {
@@ -79,6 +101,9 @@ fn run_writes_json_with_the_documented_fields() {
     ] {
         assert!(v[k].is_number(), "{k}");
     }
+    // The rigid paper case does not cavitate (min -68 kPa gauge); no yield stress, no ratio.
+    assert_eq!(v["cavitation"], false);
+    assert!(v.get("stress_to_yield").is_none() && v.get("material").is_none());
     for k in ["mu", "gamma", "kappa", "v0"] {
         assert!(v["nondimensional"][k].is_number(), "{k}");
     }
@@ -104,4 +129,51 @@ fn run_writes_json_with_the_documented_fields() {
     let text = std::fs::read_to_string(&csv).unwrap();
     assert!(text.starts_with("t,t_s,c,c_dot,force_kn_per_m,a0,a1\n"));
     assert_eq!(text.lines().count(), n + 1);
+}
+
+#[test]
+fn a_material_plate_gives_d_from_e_nu_and_h_and_a_stress_ratio() {
+    // Aluminium, L = 1.2 m, h = 12 mm: D = 70e9 0.012^3 / (12 (1 - 0.33^2)) = 11311.86 N m,
+    // rho_S = 2700 kg/m3, yield 215 MPa.
+    let dir = tempfile::tempdir().unwrap();
+    let json = dir.path().join("a.json");
+    let out = bin()
+        .args([
+            "run",
+            "--material",
+            "aluminium",
+            "--length-m",
+            "1.2",
+            "--thickness-m",
+            "0.012",
+        ])
+        .args(["--modes", "4", "--json"])
+        .arg(&json)
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    let d = v["case"]["plate"]["rigidity_n_m"].as_f64().unwrap();
+    let want = 70e9 * 0.012f64.powi(3) / (12.0 * (1.0 - 0.33 * 0.33));
+    assert!((d / want - 1.0).abs() < 1e-14, "{d}");
+    assert_eq!(v["case"]["plate"]["density_kg_m3"], 2700.0);
+    assert_eq!(v["material"]["yield_stress_pa"], 215e6);
+    let ratio = v["stress_to_yield"].as_f64().unwrap();
+    let stress = v["max_bending_stress_mpa"].as_f64().unwrap();
+    assert!(stress > 0.0 && (ratio - stress / 215.0).abs() < 1e-12);
+    // A rigid plate does not bend: no ratio (null), whatever the yield stress.
+    let out = bin()
+        .args(["run", "--material", "aluminium", "--modes", "2", "--json"])
+        .arg(&json)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    assert!(v["stress_to_yield"].is_null());
+    assert!(String::from_utf8_lossy(&out.stdout).contains("a rigid plate does not bend"));
 }

@@ -66,16 +66,10 @@ fn asked_map(args: &PlotArgs, r: &SweepResult) -> Result<Option<MapSpec>, CliErr
             Field::map_names()
         ))
     })?;
-    if r.cells.iter().all(|c| field.of(c).is_nan()) {
-        return Err(CliError::Input(format!(
-            "--field = {name}: this sweep's cells have no value of it (stress_to_yield needs a yield stress; plate_* a plate input on an axis)"
-        )));
-    }
-    if args.log && field.signed() {
-        return Err(CliError::Input(format!(
-            "--log: {name} is negative (gauge pressure); no log scale"
-        )));
-    }
+    let has_yield = r.criteria.yield_stress_pa.is_some();
+    field
+        .unavailable(has_yield, r.plate.is_none(), r.modes, args.log)
+        .map_err(|why| CliError::Input(format!("--field = {name}: {why}")))?;
     if let Some(c) = contours.iter().find(|c| args.log && **c <= 0.0) {
         return Err(CliError::Input(format!(
             "--contour = {c}: must be > 0 on a log scale"

@@ -107,6 +107,30 @@ impl Field {
             && matches!(self, Field::PeakForceKnPerM | Field::MinPressureKpa))
     }
 
+    /// Why a map of this field cannot be drawn for a sweep with or without a yield stress,
+    /// with or without a plate input on an axis, of `modes` modes, on a log scale or not.
+    pub fn unavailable(
+        self,
+        has_yield: bool,
+        plate_varies: bool,
+        modes: usize,
+        log: bool,
+    ) -> Result<(), &'static str> {
+        match self {
+            Field::StressToYield if !has_yield => {
+                Err("needs a yield stress: plate.yield_stress_pa, or a material preset")
+            }
+            Field::StressToYield | Field::MaxBendingStressMpa if modes == 2 => {
+                Err("is not computed for a rigid plate (modes 2), which does not bend")
+            }
+            Field::PlateRigidityNM | Field::PlateMassKgM2 if !plate_varies => {
+                Err("is drawn only when a plate input is on an axis")
+            }
+            f if log && f.signed() => Err("takes no log scale (gauge pressures are negative)"),
+            _ => Ok(()),
+        }
+    }
+
     /// Whether the field can be negative (no log scale then).
     pub fn signed(self) -> bool {
         matches!(self, Field::MinPressureKpa)

@@ -170,3 +170,30 @@ impl SweepPlan {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_refinement_is_written_under_its_unit_s_key() {
+        let r = Refine {
+            unit: Unit::MetrePerSecond,
+            tolerance: 0.005,
+        };
+        let text = serde_json::to_string(&r).unwrap();
+        assert_eq!(text, r#"{"tolerance_m_s":0.005}"#);
+        assert_eq!(serde_json::from_str::<Refine>(&text).unwrap(), r);
+        for bad in [
+            r#"{}"#,
+            r#"{"tolerance_x": 1}"#,
+            r#"{"tolerance": 1, "tolerance_m": 1}"#,
+        ] {
+            assert!(serde_json::from_str::<Refine>(bad).is_err(), "{bad}");
+        }
+        // The command line's default when the file names none, per second axis.
+        let d = Refine::resolve(None, true, r).unwrap();
+        assert_eq!(d, r);
+        assert_eq!(Refine::resolve(None, false, r), None);
+    }
+}

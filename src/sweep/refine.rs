@@ -86,3 +86,39 @@ pub fn refine(plan: &SweepPlan, model: &Model, cells: &[Cell], tol: f64) -> Refi
         tolerance: tol,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sweep::result::dense_per_x;
+
+    #[test]
+    fn a_bisection_ends_at_the_float_resolution_whatever_the_tolerance() {
+        // A tolerance of 0 (which validation refuses) once bisected for ever: the midpoint of
+        // two neighbouring floats is one of them. Now the bracket stops at their spacing.
+        let plan = crate::sweep::spec::parse(
+            r#"{"name": "b", "plate": "paper-steel", "u_m_s": 24.0, "modes": 2,
+            "alpha_deg": {"from": 10.0, "to": 10.0, "count": 1},
+            "v_m_s": {"from": 4.9, "to": 5.7, "count": 2}}"#,
+            "b.json",
+        )
+        .unwrap();
+        let model = plan.model();
+        let lo = (4.9, Termination::ZeroAngle);
+        let hi = (5.7, Termination::FullyWetted);
+        let (b, solves) = bisect(&plan, &model, 10.0, lo, hi, 0.0);
+        assert!(solves <= MAX_BISECTIONS, "{solves}");
+        let [a, z] = b.bracket;
+        // Two neighbouring f64 near 5.3 are 8.9e-16 apart.
+        assert!(z - a <= 2.0 * f64::EPSILON * z, "[{a}, {z}]");
+        assert_eq!((b.lower, b.upper), (lo.1, hi.1));
+    }
+
+    #[test]
+    fn the_dense_equivalent_saturates_instead_of_wrapping() {
+        // A tolerance of 1e-300 once printed "a dense grid ... needs 0" (usize overflow).
+        assert_eq!(dense_per_x(9.5, 1e-300), usize::MAX);
+        assert_eq!(dense_per_x(9.5, 0.005), 1901);
+        assert_eq!(dense_per_x(9.5, 0.0), usize::MAX);
+    }
+}

@@ -105,9 +105,10 @@ pub(super) fn check_axis(a: &Named) -> Result<(), InputError> {
             format!("{p}.to"),
             ax.to,
             format!(
-                "must exceed {p}.from = {} by at least (count - 1) x {least:e} ({RESOLUTION:e} of \
-                 the larger end): closer grid points are not distinct inputs",
-                ax.from
+                "must exceed {p}.from = {} by at least (count - 1) x {RESOLUTION:e} x {}, \
+                 {RESOLUTION:e} of the larger end: closer grid points are not distinct inputs",
+                ax.from,
+                ax.to.abs().max(ax.from.abs())
             ),
         ));
     }

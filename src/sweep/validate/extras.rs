@@ -2,7 +2,7 @@
 //! second axis' unit and bounded by its resolution), the maps to draw, and the expectations.
 
 use super::RESOLUTION;
-use crate::error::{check_open_closed, InputError};
+use crate::error::{check_open_closed, number, InputError};
 use crate::sweep::fields::{Field, MapSpec, CLASS_MAP};
 use crate::sweep::grid::At;
 use crate::sweep::input::{Input, Unit};
@@ -49,8 +49,8 @@ pub(super) fn refine(plan: &SweepPlan) -> Result<Option<Refine>, InputError> {
     if !(v.is_finite() && *v >= least && *v <= top) {
         return Err(InputError::new(
             format!("refine.{k}"),
-            v,
-            format!("must be in [{least:e}, {top}] {} (from {RESOLUTION:e} of the axis' largest value, the resolution bisection can reach, to that value)", unit.text()),
+            number(*v),
+            format!("must be in [{RESOLUTION:e} x {top}, {top}] {} (from {RESOLUTION:e} of the axis' largest value, the resolution bisection can reach, to that value)", unit.text()),
         ));
     }
     Ok(Some(Refine {
@@ -92,18 +92,10 @@ pub(super) fn maps(plan: &SweepPlan) -> Result<Vec<MapSpec>, InputError> {
                 format!("must be one of {}", Field::map_names()),
             )
         })?;
-        let unavailable = match field {
-            Field::StressToYield if plan.criteria.yield_stress_pa.is_none() => {
-                Some("needs a yield stress: plate.yield_stress_pa, or a material preset")
-            }
-            Field::PlateRigidityNM | Field::PlateMassKgM2 if !plan.plate_varies() => {
-                Some("is drawn only when a plate input is on an axis")
-            }
-            Field::MinPressureKpa if log => {
-                Some("takes no log scale (gauge pressures are negative)")
-            }
-            _ => None,
-        };
+        let has_yield = plan.criteria.yield_stress_pa.is_some();
+        let unavailable = field
+            .unavailable(has_yield, plan.plate_varies(), plan.template.modes, log)
+            .err();
         if let Some(why) = unavailable {
             return Err(InputError::new(at, format!("{name:?}"), why));
         }
