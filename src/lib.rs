@@ -21,8 +21,10 @@
 //! | modified Euler: start, step, events, monitors, history | section 3; 2.10, 3.2 | [`solver`], [`termination`] |
 //! | pressure snapshots, shapes, energy in time | 2.7, 2.11; Fig. 2(b)-(d) | [`snapshots`] |
 //! | one run to its report (validate, solve, snapshots) | | [`analysis`] |
-//! | SVG figures of one run; the regime map | Fig. 2(a)-(d) | [`plot`] |
-//! | sweeps: spec, driver, checkpoint, shards | Fig. 2(a) | [`sweep`] |
+//! | plate from a material, D = E h^3 / (12 (1 - nu^2)) | 1.3 | [`material`] |
+//! | stress against yield; cavitation (ambient + p_min < vapour) | section 4; 2.7 | [`criteria`] |
+//! | SVG figures of one run; class and field maps | Fig. 2(a)-(d) | [`plot`] |
+//! | sweeps over any two inputs: spec, driver, checkpoint, shards, CSV | Fig. 2(a) | [`sweep`] |
 //!
 //! All quantities inside are nondimensional: lengths in L, time in L/U, pressure in
 //! alpha rho U^2, force per span in alpha rho U^2 L, energy per span in rho alpha^2 U^2 L^2.

@@ -19,12 +19,14 @@ const OFF_SCALE: RGBColor = RGBColor(247, 247, 247);
 const UNCONVERGED: RGBColor = RGBColor(150, 150, 150);
 const BAR: (f64, f64) = (22.0, 300.0);
 
-/// The colour scale of a map: the range of its values, linear or log.
+/// The colour scale of a map: the range of its values, linear or log; values below a `floor`
+/// take the colour of the floor.
 #[derive(Debug, Clone, Copy)]
 struct Scale {
     lo: f64,
     hi: f64,
     log: bool,
+    floor: Option<f64>,
 }
 
 impl Scale {
@@ -50,7 +52,25 @@ impl Scale {
                 )
             };
         }
-        Self { lo, hi, log }
+        Self {
+            lo,
+            hi,
+            log,
+            floor: None,
+        }
+    }
+
+    /// The scale stopped at `floor` from below, when values fall under it.
+    fn floored(self, floor: f64) -> Self {
+        if self.lo < floor && floor < self.hi {
+            Self {
+                lo: floor,
+                floor: Some(floor),
+                ..self
+            }
+        } else {
+            self
+        }
     }
 
     /// Position of v on the scale, 0 at lo and 1 at hi (None: not drawable on it).
@@ -100,7 +120,13 @@ impl Scale {
 pub fn field_map_svg(r: &SweepResult, spec: &MapSpec) -> Result<String, PlotError> {
     let field = spec.field;
     let values: Vec<f64> = r.cells.iter().map(|c| value(field, c)).collect();
-    let scale = Scale::of(&values, spec.log);
+    let mut scale = Scale::of(&values, spec.log);
+    if field == Field::MinPressureKpa {
+        // Below the vapour pressure the model's suction is not physical (cavitation): the
+        // colours stop there, so that the unphysical extremes do not flatten the rest.
+        let c = &r.criteria;
+        scale = scale.floored(c.vapour_pressure_kpa - c.ambient_pressure_kpa);
+    }
     let log = if spec.log { " (log scale)" } else { "" };
     let title = format!(
         "{}{log} over {} and {}",
@@ -227,6 +253,16 @@ fn colour_bar(f: &Frame, scale: &Scale, words: &str) -> String {
         let _ = writeln!(out, "<rect x=\"{x:.1}\" y=\"{y:.2}\" width=\"{w}\" height=\"{:.2}\" fill=\"{}\" shape-rendering=\"crispEdges\"/>", h / strips as f64 + 0.3, hex(viridis(t)));
     }
     let _ = writeln!(out, "<rect x=\"{x:.1}\" y=\"{top:.1}\" width=\"{w}\" height=\"{h}\" fill=\"none\" stroke=\"#000000\" stroke-width=\"0.8\"/>");
+    if let Some(f) = scale.floor {
+        let label = format!("<= {}: cavitation", frame::sig(f, 5));
+        let _ = writeln!(
+            out,
+            "<text x=\"{:.1}\" y=\"{:.1}\" font-family=\"sans-serif\" font-size=\"12\">{}</text>",
+            x,
+            top + h + 16.0,
+            esc(&label)
+        );
+    }
     let ticks = scale.ticks();
     let step = if ticks.len() > 1 {
         ticks[1] - ticks[0]
@@ -251,7 +287,7 @@ fn colour_bar(f: &Frame, scale: &Scale, words: &str) -> String {
 /// contours.
 fn legend(r: &SweepResult, f: &Frame, spec: &MapSpec, values: &[f64]) -> String {
     let x = f.right() + 40.0;
-    let mut y = f.top() + 24.0 + BAR.1 + 24.0;
+    let mut y = f.top() + 24.0 + BAR.1 + 34.0;
     let mut out = String::from("<g id=\"legend\">\n");
     let mut row = |swatch: &str, words: String| {
         out.push_str(&legend_row(x, y, swatch, &words));
