@@ -196,8 +196,8 @@ fn every_map_svg_parses_with_one_title_per_cell_and_a_colour_bar() {
     // Hover text names the inputs, the class and the values.
     assert!(before[0].contains("<title>h = 0.01 m, V = 1 m/s\n"));
     assert!(
-        before[2].contains("stress_to_yield = 1"),
-        "the contour is labelled"
+        before[2].contains("contour at 1<"),
+        "the contour is in the legend"
     );
     // `plot` redraws every map from the JSON alone, byte for byte.
     for n in std::iter::once("m.svg".to_string()).chain(fields.map(|f| format!("m.{f}.svg"))) {

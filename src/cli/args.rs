@@ -24,10 +24,11 @@ pub struct SweepArgs {
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
-    /// Output directory for <name>.json and <name>.svg.
+    /// Output directory for <name>.json, <name>.svg, <name>.<field>.svg and <name>.csv.
     #[arg(long, default_value = "output")]
     pub out_dir: PathBuf,
-    /// Refine every boundary along V by bisection (tolerance from the file, default 0.005 m/s).
+    /// Refine every boundary along the second axis by bisection (tolerance from the file;
+    /// default 0.005 m/s along V, a twentieth of the grid spacing along another axis).
     #[arg(long)]
     pub refine: bool,
     /// Continue an interrupted sweep from DIR/<name>.partial.jsonl, solving only missing cells.

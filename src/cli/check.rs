@@ -86,7 +86,11 @@ fn asked_map(args: &PlotArgs, r: &SweepResult) -> Result<Option<MapSpec>, CliErr
 pub fn plot(args: &PlotArgs) -> Result<i32, CliError> {
     let text = read_text(&args.file)?;
     let result: SweepResult = serde_json::from_str(&text).map_err(|e| {
-        CliError::Input(format!("{}: not a sweep result: {e}", args.file.display()))
+        let hint = match e.to_string().contains("missing field") {
+            true => " (a result of an earlier version lacks the fields of the design maps: run its sweep again)",
+            false => "",
+        };
+        CliError::Input(format!("{}: not a sweep result: {e}{hint}", args.file.display()))
     })?;
     result
         .consistent()

@@ -42,11 +42,12 @@ pub struct Cli {
 pub enum Command {
     /// Integrate one impact from first touch to termination.
     Run(Box<RunArgs>),
-    /// Map the termination class over a grid of (alpha, V) from a sweep file, in parallel.
+    /// Map the termination class and design fields over a grid of two inputs from a sweep
+    /// file, in parallel.
     Sweep(SweepArgs),
     /// Evaluate a sweep file's `expect` list: exit 0 if all hold, 1 if any fails.
     Check(CheckArgs),
-    /// Redraw a regime map's SVG from its JSON, without solving.
+    /// Redraw a map's SVGs from its JSON, without solving.
     Plot(PlotArgs),
     /// Combine the shard files of one sweep into the map a single run writes.
     Merge(MergeArgs),

@@ -342,7 +342,7 @@ fn legend(r: &SweepResult, f: &Frame, spec: &MapSpec, values: &[f64]) -> String 
     for c in &spec.contours {
         row(
             "<path d=\"M0 8H22\" stroke=\"#000000\" stroke-width=\"2\" stroke-dasharray=\"7,4\"/>",
-            format!("contour {} = {c}", spec.field.name()),
+            format!("contour at {c}"),
         );
     }
     out.push_str("</g>\n");

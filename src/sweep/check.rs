@@ -63,7 +63,10 @@ fn boundary(
     tol: f64,
 ) -> CheckLine {
     let yi = plan.grid.y.input;
-    let unit = yi.unit().text();
+    let unit = match yi.unit().text() {
+        "" => String::new(),
+        u => format!(" {u}"),
+    };
     let ys: Vec<f64> = (0..BRACKET_SAMPLES)
         .map(|i| a + (b - a) * i as f64 / (BRACKET_SAMPLES - 1) as f64)
         .collect();
@@ -72,7 +75,7 @@ fn boundary(
         .map(|y| solve_cell(plan, model, x, *y).termination)
         .collect();
     let head = format!(
-        "{}: expected {lower} -> {upper} within {} in [{a}, {b}] {unit}",
+        "{}: expected {lower} -> {upper} within {} in [{a}, {b}]{unit}",
         xi.describe(x),
         yi.symbol(),
     );
@@ -95,7 +98,7 @@ fn boundary(
     CheckLine {
         ok,
         text: format!(
-            "{} {head}; found {} -> {} at {} = {:.4} {unit} (bracket [{:.4}, {:.4}])",
+            "{} {head}; found {} -> {} at {} = {:.4}{unit} (bracket [{:.4}, {:.4}])",
             mark(ok),
             bd.lower,
             bd.upper,
