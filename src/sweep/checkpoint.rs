@@ -1,12 +1,13 @@
 //! The checkpoint of a running sweep, `DIR/<stem>.partial.jsonl`: a header line naming the sweep,
 //! its spec and the build that wrote it, then one `{"i": index, ...cell}` line per finished
 //! cell, appended and flushed as cells complete. A torn last line (a kill mid-write) is ignored
-//! on resume; every other line must be the cell of the grid point it claims (its alpha and V
-//! bit for bit), and a cell that is not `failed` must have all its numbers.
+//! on resume; every other line must be the cell of the grid point it claims (its coordinates
+//! under the axes' names, bit for bit), and a cell that is not `failed` must have all its
+//! numbers.
 
 use super::cell::Cell;
+use super::grid::At;
 use super::spec::SweepFile;
-use crate::error::show;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::io::Write;
@@ -61,13 +62,13 @@ pub enum CheckpointError {
         ours: String,
     },
     /// A line whose cell is not at the grid point its index names (an edited or foreign line).
-    #[error("{}: line {line}: cell {index} is at (alpha, V) = ({}, {}) but that grid point is ({}, {})", path.display(), show(at.0), show(at.1), show(point.0), show(point.1))]
+    #[error("{}: line {line}: cell {index} is at {at} but that grid point is {point}", path.display())]
     GridPoint {
         path: PathBuf,
         line: usize,
         index: usize,
-        at: (f64, f64),
-        point: (f64, f64),
+        at: String,
+        point: String,
     },
     /// A cell that is not `failed` but lacks a number (null in the file).
     #[error("{}: line {line}: cell {index} ends `{termination}` but has null values", path.display())]
@@ -98,11 +99,12 @@ pub fn checkpoint_path(dir: &Path, stem: &str) -> PathBuf {
     dir.join(format!("{stem}.partial.jsonl"))
 }
 
-/// Whether two specs define the same cells: everything but `refine` and `expect`, which act
-/// after the grid, so editing them does not invalidate finished cells.
+/// Whether two specs define the same cells: everything but `refine`, `maps` and `expect`, which
+/// act after the grid, so editing them does not invalidate finished cells.
 fn same_cells(a: &SweepFile, b: &SweepFile) -> bool {
     let strip = |s: &SweepFile| SweepFile {
         refine: None,
+        maps: None,
         expect: Vec::new(),
         ..s.clone()
     };
@@ -116,22 +118,27 @@ pub fn saved_cells(path: &Path) -> usize {
         .unwrap_or(0)
 }
 
-/// Whether a cell read back is whole: a cell that is not `failed` has all its numbers.
+/// Whether a cell read back is whole: a cell that is not `failed` has all its numbers (the ones
+/// every run has; `stress_to_yield` is null for a rigid plate, `cavitation` for a wetting
+/// jump), and the plate's D and mass, where given, are numbers.
 pub fn is_whole(c: &Cell) -> bool {
-    c.termination == crate::termination::Termination::Failed
-        || [c.t_end, c.peak_force_kn_per_m, c.min_pressure_kpa]
+    let plate = [c.plate_rigidity_n_m, c.plate_mass_kg_m2];
+    plate.iter().flatten().all(|x| x.is_finite())
+        && (c.termination == crate::termination::Termination::Failed
+            || [
+                c.t_end,
+                c.t_end_s,
+                c.peak_force_kn_per_m,
+                c.min_pressure_kpa,
+                c.max_bending_stress_mpa,
+            ]
             .iter()
-            .all(|x| x.is_finite())
+            .all(|x| x.is_finite()))
 }
 
 /// Checks a cell read from line `line` against the grid point `points[i]` it claims.
-fn check_cell(
-    path: &Path,
-    line: usize,
-    c: &Indexed,
-    points: &[(f64, f64)],
-) -> Result<(), CheckpointError> {
-    let Some(&point) = points.get(c.i) else {
+fn check_cell(path: &Path, line: usize, c: &Indexed, points: &[At]) -> Result<(), CheckpointError> {
+    let Some(point) = points.get(c.i) else {
         return Err(CheckpointError::OutsideGrid {
             path: path.into(),
             line,
@@ -140,15 +147,14 @@ fn check_cell(
         });
     };
     // Identity, not closeness: the grid values are serialised and read back, which round-trips
-    // every bit (serde_json's float_roundtrip).
-    let at = (c.cell.alpha_deg, c.cell.v_m_s);
-    if at.0.to_bits() != point.0.to_bits() || at.1.to_bits() != point.1.to_bits() {
+    // every bit (serde_json's float_roundtrip); the axes' names must be the grid's too.
+    if !c.cell.at.is(point.axes(), point.x.1, point.y.1) {
         return Err(CheckpointError::GridPoint {
             path: path.into(),
             line,
             index: c.i,
-            at,
-            point,
+            at: c.cell.at.describe(),
+            point: point.describe(),
         });
     }
     if !is_whole(&c.cell) {
@@ -178,7 +184,7 @@ pub struct Checkpoint {
 pub fn read_checkpoint(
     path: &Path,
     spec: &SweepFile,
-    points: &[(f64, f64)],
+    points: &[At],
 ) -> Result<Checkpoint, CheckpointError> {
     let bytes = std::fs::read(path).map_err(|source| CheckpointError::Read {
         path: path.into(),
@@ -198,7 +204,7 @@ pub fn read_checkpoint(
             return Err(CheckpointError::OtherGenerator {
                 path: path.into(),
                 found: format!("{} (format_version {})", h.generator, h.format_version),
-                ours,
+                ours: crate::provenance::layout(),
             })
         }
         Ok(h) if same_cells(&h.spec, spec) => {}

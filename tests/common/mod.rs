@@ -47,7 +47,9 @@ fn schema_file_for(v: &serde_json::Value) -> Option<&'static str> {
 /// file and the first violations); returns the schema's file name.
 pub fn validate_output(path: &Path) -> Option<&'static str> {
     let text = std::fs::read_to_string(path).unwrap();
-    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    // A file this program did not write (a sweep file beside its outputs, perhaps with a
+    // byte-order mark) need not be plain JSON; every output is.
+    let v: serde_json::Value = serde_json::from_str(&text).ok()?;
     let file = schema_file_for(&v)?;
     let schema_path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("docs/schema")

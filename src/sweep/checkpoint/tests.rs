@@ -2,6 +2,7 @@
 //! are not the cell of their grid point.
 
 use super::*;
+use crate::sweep::input::Input;
 use crate::termination::Termination;
 
 fn spec(modes: usize) -> SweepFile {
@@ -14,7 +15,17 @@ fn spec(modes: usize) -> SweepFile {
 }
 
 /// The grid of `spec`: alpha outer, V inner.
-const POINTS: [(f64, f64); 4] = [(6.0, 2.0), (6.0, 6.0), (10.0, 2.0), (10.0, 6.0)];
+const GRID: [(f64, f64); 4] = [(6.0, 2.0), (6.0, 6.0), (10.0, 2.0), (10.0, 6.0)];
+
+/// Grid point `i` of `spec` under its axes' names.
+fn at(i: usize) -> At {
+    At::new([Input::AlphaDeg, Input::VMS], GRID[i].0, GRID[i].1)
+}
+
+/// The grid points of `spec`, as the driver passes them.
+fn points() -> Vec<At> {
+    (0..GRID.len()).map(at).collect()
+}
 
 /// Last lines torn without a newline, and with one (killed between write and flush).
 const TORN: [&str; 2] = [r#"{"i": 1, "alpha_de"#, "{\"i\": 1, \"alpha_de\n"];
@@ -22,13 +33,18 @@ const TORN: [&str; 2] = [r#"{"i": 1, "alpha_de"#, "{\"i\": 1, \"alpha_de\n"];
 /// A made-up cell at grid point `i`.
 fn cell(i: usize) -> Cell {
     Cell {
-        alpha_deg: POINTS[i].0,
-        v_m_s: POINTS[i].1,
+        at: at(i),
         termination: Termination::Exit,
         failure: None,
         t_end: 0.25,
+        t_end_s: 0.025,
         peak_force_kn_per_m: 1.5,
         min_pressure_kpa: -3.0,
+        max_bending_stress_mpa: 0.0,
+        stress_to_yield: None,
+        cavitation: Some(false),
+        plate_rigidity_n_m: None,
+        plate_mass_kg_m2: None,
     }
 }
 
@@ -55,7 +71,7 @@ fn line(i: usize, c: &Cell) -> String {
 fn cells_round_trip_and_a_torn_last_line_is_dropped() {
     let (_d, p) = written("");
     let full = std::fs::metadata(&p).unwrap().len();
-    let c = read_checkpoint(&p, &spec(2), &POINTS).unwrap();
+    let c = read_checkpoint(&p, &spec(2), &points()).unwrap();
     assert_eq!(c.cells.keys().copied().collect::<Vec<_>>(), vec![0, 2]);
     assert_eq!(c.cells[&2], cell(2));
     assert_eq!(c.valid_len, Some(full));
@@ -63,7 +79,7 @@ fn cells_round_trip_and_a_torn_last_line_is_dropped() {
     // Torn without a newline, and torn with one (killed between write and flush).
     for tail in TORN {
         let (_d, p) = written(tail);
-        let c = read_checkpoint(&p, &spec(2), &POINTS).unwrap();
+        let c = read_checkpoint(&p, &spec(2), &points()).unwrap();
         assert_eq!(c.cells.len(), 2, "{tail:?}");
         assert_eq!(c.valid_len, Some(full), "{tail:?}");
     }
@@ -74,24 +90,25 @@ fn a_torn_header_starts_afresh() {
     let dir = tempfile::tempdir().unwrap();
     let p = checkpoint_path(dir.path(), "t");
     std::fs::write(&p, "{\"checkpoint_of\": \"t\", \"sp\n").unwrap();
-    let c = read_checkpoint(&p, &spec(2), &POINTS).unwrap();
+    let c = read_checkpoint(&p, &spec(2), &points()).unwrap();
     assert!(c.cells.is_empty() && c.valid_len.is_none());
 }
 
 #[test]
 fn a_checkpoint_of_another_spec_or_build_is_refused() {
     let (_d, p) = written("");
-    let e = read_checkpoint(&p, &spec(7), &POINTS).unwrap_err();
+    let e = read_checkpoint(&p, &spec(7), &points()).unwrap_err();
     assert!(matches!(e, CheckpointError::ForeignSpec { .. }), "{e}");
-    // `refine` and `expect` do not change the cells: still the same sweep.
+    // `refine`, `maps` and `expect` do not change the cells: still the same sweep.
     let mut s = spec(2);
     s.refine = Some(Default::default());
-    assert!(read_checkpoint(&p, &s, &POINTS).is_ok());
+    s.maps = Some(vec![crate::sweep::spec::MapEntry::Name("t_end".into())]);
+    assert!(read_checkpoint(&p, &s, &points()).is_ok());
     // Another version of the program may solve the cells differently.
     let text = std::fs::read_to_string(&p).unwrap();
     let ours = crate::provenance::generator();
     std::fs::write(&p, text.replace(&ours, "plate-impact 0.0.1")).unwrap();
-    let e = read_checkpoint(&p, &spec(2), &POINTS).unwrap_err();
+    let e = read_checkpoint(&p, &spec(2), &points()).unwrap_err();
     assert!(matches!(e, CheckpointError::OtherGenerator { .. }), "{e}");
     assert!(e.to_string().contains("plate-impact 0.0.1"), "{e}");
 }
@@ -99,14 +116,14 @@ fn a_checkpoint_of_another_spec_or_build_is_refused() {
 #[test]
 fn a_bad_line_in_the_middle_is_an_error() {
     let (_d, p) = written("not json\n{\"i\": 3}\n");
-    let e = read_checkpoint(&p, &spec(2), &POINTS).unwrap_err();
+    let e = read_checkpoint(&p, &spec(2), &points()).unwrap_err();
     assert!(matches!(e, CheckpointError::BadLine { line: 4, .. }), "{e}");
 }
 
 #[test]
 fn an_index_outside_the_grid_is_an_error() {
     let (_d, p) = written("");
-    let e = read_checkpoint(&p, &spec(2), &POINTS[..2]).unwrap_err();
+    let e = read_checkpoint(&p, &spec(2), &points()[..2]).unwrap_err();
     assert!(
         matches!(
             e,
@@ -126,24 +143,38 @@ fn a_line_that_is_not_the_cell_of_its_grid_point_is_refused() {
     // issue 11: an edited cell (alpha = 99), a cell of another grid point, a cell with null
     // numbers that is not `failed`: once accepted into the result and its boundaries.
     let edited = Cell {
-        alpha_deg: 99.0,
+        at: At::new([Input::AlphaDeg, Input::VMS], 99.0, 6.0),
+        ..cell(1)
+    };
+    // The same values under other axes' names (issue 10: any two inputs as axes).
+    let renamed = Cell {
+        at: At::new([Input::ThicknessM, Input::VMS], 6.0, 6.0),
         ..cell(1)
     };
     let nulls = Cell {
         t_end: f64::NAN,
         ..cell(1)
     };
+    let no_seconds = Cell {
+        t_end_s: f64::NAN,
+        ..cell(1)
+    };
     for (tail, want) in [
-        (line(1, &edited), "cell 1 is at (alpha, V) = (99, 6)"),
+        (line(1, &edited), "cell 1 is at alpha = 99 deg, V = 6 m/s"),
         (
             line(1, &cell(3)),
-            "cell 1 is at (alpha, V) = (10, 6) but that grid point is (6, 6)",
+            "cell 1 is at alpha = 10 deg, V = 6 m/s but that grid point is alpha = 6 deg, V = 6 m/s",
+        ),
+        (
+            line(1, &renamed),
+            "cell 1 is at h = 6 m, V = 6 m/s but that grid point is alpha = 6 deg",
         ),
         (line(1, &nulls), "cell 1 ends `exit` but has null values"),
+        (line(1, &no_seconds), "cell 1 ends `exit` but has null values"),
     ] {
         // Followed by a good line, so that it is not the (possibly torn) last one.
         let (_d, p) = written(&format!("{tail}{}", line(3, &cell(3))));
-        let e = read_checkpoint(&p, &spec(2), &POINTS).unwrap_err();
+        let e = read_checkpoint(&p, &spec(2), &points()).unwrap_err();
         assert!(e.to_string().contains(want), "{e}");
     }
     // A failed cell has no numbers, and that is whole.
@@ -154,7 +185,10 @@ fn a_line_that_is_not_the_cell_of_its_grid_point_is_refused() {
     };
     let (_d, p) = written(&line(1, &failed));
     assert_eq!(
-        read_checkpoint(&p, &spec(2), &POINTS).unwrap().cells.len(),
+        read_checkpoint(&p, &spec(2), &points())
+            .unwrap()
+            .cells
+            .len(),
         3
     );
 }

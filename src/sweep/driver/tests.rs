@@ -1,5 +1,7 @@
 //! Unit tests of the driver: shards, resume, refusal of a checkpoint, cancellation.
 use super::*;
+use crate::sweep::grid::At;
+use crate::sweep::input::Input;
 use crate::termination::Termination;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -42,7 +44,8 @@ impl Observer for Count {
 
 #[test]
 fn the_shards_partition_the_grid() {
-    let points: Vec<(f64, f64)> = (0..11).map(|i| (i as f64, 0.0)).collect();
+    let axes = [Input::ThicknessM, Input::VMS];
+    let points: Vec<At> = (0..11).map(|i| At::new(axes, i as f64, 0.0)).collect();
     for n in 1..5 {
         let mut seen: Vec<usize> = (1..=n)
             .flat_map(|k| owned(&points, Some(Shard { k, n })))
@@ -72,15 +75,9 @@ fn resume_solves_only_the_cells_the_checkpoint_lacks() {
     let dir = tempfile::tempdir().unwrap();
     let plan = plan();
     // A checkpoint holding cell 1 with values no solve gives.
-    let mark = Cell {
-        alpha_deg: 6.0,
-        v_m_s: 6.0,
-        termination: Termination::TimeLimit,
-        failure: None,
-        t_end: 123.0,
-        peak_force_kn_per_m: 0.0,
-        min_pressure_kpa: 0.0,
-    };
+    let mut mark = solve_cell_at(&plan, 1);
+    mark.termination = Termination::TimeLimit;
+    mark.t_end = 123.0;
     let ckpt = checkpoint_path(dir.path(), "d");
     let mut w = CheckpointWriter::open(&ckpt, "d", &plan.file, None).unwrap();
     w.append(1, &mark).unwrap();
@@ -141,8 +138,8 @@ fn an_existing_checkpoint_is_refused_without_resume_or_fresh() {
 }
 
 fn solve_cell_at(plan: &SweepPlan, i: usize) -> Cell {
-    let (a, v) = grid_points(plan)[i];
-    super::super::cell::solve_cell(plan, &plan.model(), a, v)
+    let p = plan.grid.points()[i];
+    super::super::cell::solve_cell(plan, &plan.model(), p.x.1, p.y.1)
 }
 
 #[test]
@@ -266,4 +263,55 @@ fn a_name_too_long_for_the_file_system_fails_before_solving() {
         "{e}"
     );
     assert_eq!(count.solving.load(Ordering::Relaxed), 0, "solved first");
+}
+
+#[test]
+fn a_map_s_files_are_written_all_or_none() {
+    // issue 10 with issue 11: JSON, class map, field maps and CSV are one set. A field map's
+    // path taken by a directory is refused before solving; one that becomes a directory while
+    // the sweep runs makes the write fail with no file of the set left, and no temporary file.
+    let dir = tempfile::tempdir().unwrap();
+    let mut plan = plan();
+    plan.maps = vec![crate::sweep::fields::MapSpec {
+        field: crate::sweep::fields::Field::PeakForceKnPerM,
+        log: false,
+        contours: Vec::new(),
+    }];
+    let blocked = dir.path().join("d.peak_force_kn_per_m.svg");
+    std::fs::create_dir(&blocked).unwrap();
+    let count = Count::default();
+    let e = execute(&plan, &plan.model(), &options(dir.path()), &count).unwrap_err();
+    assert!(matches!(e, SweepError::Io(IoError::IsDir { .. })), "{e}");
+    assert_eq!(count.solving.load(Ordering::Relaxed), 0, "solved first");
+    std::fs::remove_dir(&blocked).unwrap();
+    let block = After(|| {
+        let _ = std::fs::create_dir(&blocked);
+    });
+    let e = execute(&plan, &plan.model(), &options(dir.path()), &block).unwrap_err();
+    assert!(matches!(e, SweepError::Io(_)), "{e}");
+    let left: Vec<String> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n != "d.peak_force_kn_per_m.svg" && n != "d.partial.jsonl")
+        .collect();
+    assert!(left.is_empty(), "left behind: {left:?}");
+    // The checkpoint keeps the cells: a resume writes the whole set once the path is free.
+    std::fs::remove_dir(&blocked).unwrap();
+    let opts = Options {
+        resume: true,
+        ..options(dir.path())
+    };
+    let Finished::Map(map) = execute(&plan, &plan.model(), &opts, &Quiet).unwrap() else {
+        panic!("not a map")
+    };
+    let names: Vec<String> = map
+        .files
+        .iter()
+        .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(
+        names,
+        ["d.json", "d.svg", "d.peak_force_kn_per_m.svg", "d.csv"]
+    );
+    assert!(map.files.iter().all(|p| p.is_file()));
 }
