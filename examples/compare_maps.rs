@@ -26,7 +26,10 @@ impl Map {
                 .as_array()
                 .ok_or_else(|| format!("{path}: no axis `{k}`"))?
                 .iter()
-                .map(|x| x.as_f64().ok_or_else(|| format!("{path}: `{k}` not numbers")))
+                .map(|x| {
+                    x.as_f64()
+                        .ok_or_else(|| format!("{path}: `{k}` not numbers"))
+                })
                 .collect()
         };
         let (alpha, v) = (axis("alpha_deg")?, axis("v_m_s")?);
@@ -67,7 +70,8 @@ impl Map {
 
 /// The index of the axis value within 1e-9 of x.
 fn nearest(axis: &[f64], x: f64) -> Option<usize> {
-    axis.iter().position(|a| (a - x).abs() <= 1e-9 * a.abs().max(1.0))
+    axis.iter()
+        .position(|a| (a - x).abs() <= 1e-9 * a.abs().max(1.0))
 }
 
 fn main() -> ExitCode {
@@ -104,7 +108,11 @@ fn main() -> ExitCode {
                 old.v[j],
                 old.at(i, j),
                 new.at(i, j),
-                if edge { "boundary" } else { "AWAY FROM A BOUNDARY" }
+                if edge {
+                    "boundary"
+                } else {
+                    "AWAY FROM A BOUNDARY"
+                }
             );
         }
     }

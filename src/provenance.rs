@@ -4,9 +4,39 @@
 //! the JSON Schemas in `docs/schema/` ([`crate::schema`]).
 
 /// The layout of the JSON documents; raised whenever a field changes meaning or disappears.
+/// 2 (issue 10): a map's axes may be any two inputs, its cells carry their coordinates under
+/// the axes' names and the design fields, `plate` and `u_m_s` are absent when an axis sets
+/// them.
+/// Also 2 (issue 9, no release between): `dt` is null under error control, the numerics'
+/// `max_dc`, `c_exit`, `jump_speed` are gone for `tolerance`, and runs and cells say whether
+/// their loads are converged (`peak_force_converged`, `min_pressure_converged`).
 pub const FORMAT_VERSION: u32 = 2;
 
 /// "plate-impact X.Y.Z", the version of this build.
 pub fn generator() -> String {
     format!("plate-impact {}", env!("CARGO_PKG_VERSION"))
+}
+
+/// "plate-impact X.Y.Z (format_version N)" of this build, for messages about documents of
+/// another.
+pub fn layout() -> String {
+    format!("{} (format_version {FORMAT_VERSION})", generator())
+}
+
+/// "plate-impact X.Y.Z (format_version N)" of a document of another layout than this build's,
+/// read as plain JSON before its fields are (they may not be this layout's); `None` for a
+/// document of this layout. A document without `format_version` predates it (1 was the first).
+pub fn other_layout(v: &serde_json::Value) -> Option<String> {
+    let version = v.get("format_version").and_then(|f| f.as_u64());
+    if version == Some(u64::from(FORMAT_VERSION)) {
+        return None;
+    }
+    let generator = v
+        .get("generator")
+        .and_then(|g| g.as_str())
+        .unwrap_or("an earlier version of plate-impact");
+    Some(match version {
+        Some(n) => format!("{generator} (format_version {n})"),
+        None => format!("{generator} (no format_version)"),
+    })
 }

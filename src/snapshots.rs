@@ -3,8 +3,8 @@
 //!
 //! Everything here runs after the solve, from the [`History`] and the frozen [`Wake`]; nothing is
 //! evaluated inside the time loop. A state between two recorded steps is interpolated linearly
-//! in time (c, a, a_dot, a_ddot, beta H and the force); the steps are at most dt = 5e-4 apart and
-//! move c by at most `Numerics::max_dc`, so the interpolation error is second order in the step.
+//! in time (c, a, a_dot, a_ddot, beta H and the force); the steps are error-controlled
+//! (`Numerics::tolerance`), so the interpolation error is second order in the step.
 //!
 //! Units: s and x in L, t in L/U, zeta in alpha L (deflection y' = alpha L zeta), pressure in kPa,
 //! energies in kJ per metre span, stresses in MPa (via [`Scales`]).

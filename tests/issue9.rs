@@ -82,17 +82,18 @@ fn a_fixed_step_keeps_the_zero_angle_class_and_lands_on_the_event() {
 
 #[test]
 fn a_stiff_thick_plate_of_twelve_modes_is_the_rigid_plate() {
-    // Steel, h = 0.2 m, L = 1 m (D = E h^3 / 12 (1 - nu^2) = 1.54e8 N m), 12 modes: its top
-    // mode is ~1e4 times the paper's, the stiffness the old explicit step could not take.
-    // The plate barely bends, so it is the rigid plate: the same class and t_end (within
-    // 1e-4), the peak within 0.5 % (the elastic correction, 0.2 %, is inside it).
+    // `--material steel --thickness-m 0.2 --length-m 1.0` (D = E h^3 / 12 (1 - nu^2) = 1.54e8
+    // N m), 12 modes: its top mode is ~1e4 times the paper's, a stiffness the old explicit
+    // step could not take. The plate barely bends, so it is the rigid plate: the same class
+    // and t_end (within 1e-4), the peak within 0.5 % (the elastic correction, 0.2 %, is inside
+    // it).
     let plate = [
+        "--material",
+        "steel",
         "--thickness-m",
         "0.2",
         "--length-m",
         "1.0",
-        "--rigidity-n-m",
-        "1.54e8",
     ];
     let stiff = run_json(&[&plate[..], &["--modes", "12"]].concat());
     let rigid = run_json(&[&plate[..], &["--modes", "2"]].concat());
@@ -107,6 +108,19 @@ fn a_stiff_thick_plate_of_twelve_modes_is_the_rigid_plate() {
         f(&rigid)
     );
     assert_eq!(stiff["peak_force_converged"], true);
+}
+
+#[test]
+fn the_default_tolerance_is_the_librarys() {
+    // The flag's default is written as text ("2e-6", not clap's "0.000002"): the same number
+    // as Numerics::TOLERANCE, in --help and in the run JSON.
+    let help = String::from_utf8(bin().args(["run", "--help"]).output().unwrap().stdout).unwrap();
+    assert!(help.contains("[default: 2e-6]"), "{help}");
+    let v = run_json(&["--modes", "2", "--t-max", "0.01"]);
+    assert_eq!(
+        v["numerics"]["tolerance"].as_f64(),
+        Some(plate_impact::Numerics::TOLERANCE)
+    );
 }
 
 #[test]

@@ -326,7 +326,7 @@ fn edited_checkpoints_and_shard_headers_are_refused_with_exit_2() {
     c1["alpha_deg"] = 99.0.into();
     let mut c1n = v["cells"][1].clone();
     c1n["t_end"] = serde_json::Value::Null;
-    for (cell, needle) in [(c1, "(alpha, V) = (99, "), (c1n, "has null values")] {
+    for (cell, needle) in [(c1, "is at alpha = 99 deg"), (c1n, "has null values")] {
         std::fs::write(&ckpt, header_and_cells(&cell.to_string())).unwrap();
         let r = bin()
             .arg("sweep")

@@ -1,13 +1,16 @@
 //! `plate-impact check` (a sweep file's expectations, exit 1 if any fails) and
-//! `plate-impact plot` (a map's SVG redrawn from its JSON, once the JSON is found consistent).
+//! `plate-impact plot` (a map's SVGs redrawn from its JSON, once the JSON is found consistent).
 
 use super::args::{thread_pool, CheckArgs, PlotArgs};
+use super::design::parse_values;
 use super::error::CliError;
 use super::progress::Progress;
 use super::sweep::load_sweep;
-use crate::io::{check_not_input, read_regular_file, write_atomic};
+use crate::io::{check_not_input, read_regular_file, write_all_atomic};
 use crate::sweep::check::{self as ck, CheckLine};
+use crate::sweep::fields::{Field, MapSpec, CLASS_MAP};
 use crate::sweep::result::SweepResult;
+use std::path::{Path, PathBuf};
 
 /// `plate-impact check`.
 pub fn check(args: &CheckArgs) -> Result<i32, CliError> {
@@ -20,7 +23,7 @@ pub fn check(args: &CheckArgs) -> Result<i32, CliError> {
     }
     let pool = thread_pool(args.threads)?;
     let model = plan.model();
-    let tol = plan.refine.unwrap_or_default().tolerance_m_s;
+    let tol = plan.refine.unwrap_or(plan.default_refine()).tolerance;
     let progress = Progress::new(&plan.file.name, args.quiet);
     progress.start("check", "expectations", plan.expect.len());
     let lines: Vec<CheckLine> = pool.install(|| {
@@ -47,18 +50,100 @@ pub fn check(args: &CheckArgs) -> Result<i32, CliError> {
     Ok(if failed > 0 { 1 } else { 0 })
 }
 
-/// `plate-impact plot`: refuses a file that is not a regular file (a FIFO would hang), a result
-/// that contradicts itself, and an SVG path that is the input itself (`plot r.svg`).
-pub fn plot(args: &PlotArgs) -> Result<i32, CliError> {
-    let out = args.file.with_extension("svg");
-    check_not_input(&args.file, &[out.as_path()])?;
-    let text = read_regular_file(&args.file)?;
-    let name = args.file.display().to_string();
-    let result: SweepResult = serde_json::from_str(&text)
-        .map_err(|e| CliError::Input(format!("{name}: not a sweep result: {e}")))?;
+/// The map `--field` asks for, with `--log` and `--contour`: `None` for the class map.
+fn asked_map(args: &PlotArgs, r: &SweepResult) -> Result<Option<MapSpec>, CliError> {
+    let name = args.field.as_deref().unwrap_or(CLASS_MAP);
+    let contours = match &args.contour {
+        Some(text) => parse_values(text, "--contour")?,
+        None => Vec::new(),
+    };
+    if name == CLASS_MAP {
+        if args.log || !contours.is_empty() {
+            return Err(CliError::Input(
+                "--log and --contour: the class map (--field termination, the default) takes neither".into(),
+            ));
+        }
+        return Ok(None);
+    }
+    let field = Field::from_name(name).ok_or_else(|| {
+        CliError::Input(format!(
+            "--field = {name}: must be one of {}",
+            Field::map_names()
+        ))
+    })?;
+    let has_yield = r.criteria.yield_stress_pa.is_some();
+    field
+        .unavailable(has_yield, r.plate.is_none(), r.modes, args.log)
+        .map_err(|why| CliError::Input(format!("--field = {name}: {why}")))?;
+    if let Some(c) = contours.iter().find(|c| args.log && **c <= 0.0) {
+        return Err(CliError::Input(format!(
+            "--contour = {c}: must be > 0 on a log scale"
+        )));
+    }
+    Ok(Some(MapSpec {
+        field,
+        log: args.log,
+        contours,
+    }))
+}
+
+/// Reads the sweep result at `path`: a regular file (a FIFO would hang), a map document of
+/// this build's layout (an earlier one is named by its `format_version` before its fields are
+/// read), and the map its own spec defines ([`crate::sweep::verify`]).
+fn read_result(path: &Path) -> Result<SweepResult, CliError> {
+    let text = read_regular_file(path)?;
+    let name = path.display().to_string();
+    let not_result =
+        |e: serde_json::Error| CliError::Input(format!("{name}: not a sweep result: {e}"));
+    let value: serde_json::Value = serde_json::from_str(&text).map_err(not_result)?;
+    if let Some(found) = crate::provenance::other_layout(&value) {
+        return Err(CliError::Input(format!(
+            "{name}: field `format_version`: written by {found}; this build reads format_version {} (run its sweep again to redraw it)",
+            crate::provenance::FORMAT_VERSION
+        )));
+    }
+    let result: SweepResult = serde_json::from_str(&text).map_err(not_result)?;
     crate::sweep::verify::verify(&result, &name)?;
-    let svg = crate::plot::map::regime_map_svg(&result)?;
-    write_atomic(&out, svg.as_bytes())?;
-    say!("wrote {}", out.display());
+    Ok(result)
+}
+
+/// `plate-impact plot`: every map of the result, or the one `--field` names, written
+/// all-or-none beside it. Refuses a file that is not a regular file, a result that contradicts
+/// itself, and an SVG path that is the input itself (`plot r.svg`).
+pub fn plot(args: &PlotArgs) -> Result<i32, CliError> {
+    let result = read_result(&args.file)?;
+    let stem = args.file.with_extension("");
+    let beside = |m: Option<&MapSpec>| -> PathBuf {
+        match m {
+            None => args.file.with_extension("svg"),
+            Some(m) => PathBuf::from(format!("{}.{}.svg", stem.display(), m.field.name())),
+        }
+    };
+    let explicit = args.field.is_some() || args.log || args.contour.is_some();
+    let asked = match explicit {
+        true => vec![asked_map(args, &result)?],
+        false => std::iter::once(None)
+            .chain(result.maps.iter().cloned().map(Some))
+            .collect(),
+    };
+    let paths: Vec<PathBuf> = asked.iter().map(|m| beside(m.as_ref())).collect();
+    let refs: Vec<&Path> = paths.iter().map(|p| p.as_path()).collect();
+    check_not_input(&args.file, &refs)?;
+    let svgs = match explicit {
+        true => vec![match &asked[0] {
+            None => crate::plot::map::regime_map_svg(&result)?,
+            Some(m) => crate::plot::field_map::field_map_svg(&result, m)?,
+        }],
+        false => crate::plot::map::all_maps(&result)?,
+    };
+    let pairs: Vec<(&Path, &[u8])> = refs
+        .iter()
+        .zip(&svgs)
+        .map(|(p, s)| (*p, s.as_bytes()))
+        .collect();
+    write_all_atomic(&pairs)?;
+    for p in &paths {
+        say!("wrote {}", p.display());
+    }
     Ok(0)
 }

@@ -12,11 +12,13 @@ pub fn sweeps() -> Result<i32, CliError> {
     say!("shipped sweeps (run one with `plate-impact sweep NAME`; a file of that name wins):");
     for s in shipped::SHIPPED {
         let plan = spec::parse(s.text, s.name)?;
+        let g = &plan.grid;
         say!(
-            "  {:<14} {:>3} x {:<3} {:<16} {}",
+            "  {:<16} {:>3} x {:<3} {:<24} {:<16} {}",
             s.name,
-            plan.alpha_deg.len(),
-            plan.v_m_s.len(),
+            g.x.len(),
+            g.y.len(),
+            format!("{} x {}", g.x.input, g.y.input),
             crate::report::ModelLabel(plan.template.modes).short(),
             s.about
         );

@@ -8,31 +8,36 @@ use super::progress::Progress;
 use super::shard::parse_shard;
 use super::signals::Signals;
 use crate::sweep::driver::{self, Finished, MapWritten, Options, SweepError};
+use crate::sweep::plan::{Refine, SweepPlan};
 use crate::sweep::shard::{self, ShardFile};
 use crate::sweep::shipped;
-use crate::sweep::spec::{self, Refine, SweepPlan};
+use crate::sweep::spec;
 use crate::termination::Termination;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// The sweep `arg` names: the file at that path if there is one, else the shipped sweep of that
 /// name. Returns the plan and the file no output may overwrite (for a shipped sweep, its source
-/// `sweeps/<name>.json`, in case this is the source tree).
+/// `sweeps/<name>.json`, in case this is the source tree). What validation passed over (a
+/// byte-order mark) is said on stdout.
 pub fn load_sweep(arg: &Path) -> Result<(SweepPlan, Option<PathBuf>), CliError> {
-    if std::fs::symlink_metadata(arg).is_ok() {
-        return Ok((spec::load(arg)?, Some(arg.to_path_buf())));
+    let (plan, input) = if std::fs::symlink_metadata(arg).is_ok() {
+        (spec::load(arg)?, arg.to_path_buf())
+    } else {
+        let name = arg.to_string_lossy();
+        let Some(s) = shipped::find(&name) else {
+            return Err(CliError::Input(format!(
+                "{name}: no such file, and no shipped sweep of that name (`plate-impact sweeps` lists: {})",
+                shipped::SHIPPED.map(|s| s.name).join(", ")
+            )));
+        };
+        let plan = spec::parse(s.text, &format!("{} (shipped)", s.name))?;
+        (plan, PathBuf::from(s.source))
+    };
+    for n in &plan.notes {
+        say!("note: {n}");
     }
-    let name = arg.to_string_lossy();
-    match shipped::find(&name) {
-        Some(s) => {
-            let plan = spec::parse(s.text, &format!("{} (shipped)", s.name))?;
-            Ok((plan, Some(PathBuf::from(s.source))))
-        }
-        None => Err(CliError::Input(format!(
-            "{name}: no such file, and no shipped sweep of that name (`plate-impact sweeps` lists: {})",
-            shipped::SHIPPED.map(|s| s.name).join(", ")
-        ))),
-    }
+    Ok((plan, Some(input)))
 }
 
 /// What the command line says when the driver was stopped or refused a checkpoint; `None` for
@@ -70,7 +75,7 @@ pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
         shard,
         resume: args.resume,
         fresh: args.fresh,
-        refine: Refine::resolve(plan.refine, args.refine),
+        refine: Refine::resolve(plan.refine, args.refine, plan.default_refine()),
         input,
         cancel: signals.cancel.clone(),
     };
@@ -141,7 +146,8 @@ fn map_summary(map: &MapWritten, started: Instant, threads: usize) {
     if let Some(n) = result.counts.get(&Termination::Failed) {
         say!("numerical failures: {n} cells (black on the map; reasons in the JSON's `failure`)");
     }
-    say!("wrote {} and {}", map.json.display(), map.svg.display());
+    let files: Vec<String> = map.files.iter().map(|p| p.display().to_string()).collect();
+    say!("wrote {}", files.join(", "));
 }
 
 /// `plate-impact merge`.
@@ -153,7 +159,7 @@ pub fn merge(args: &MergeArgs) -> Result<i32, CliError> {
     let merged = shard::merge(&shards)?;
     let pool = thread_pool(args.threads)?;
     let signals = Signals::install()?;
-    let refine = Refine::resolve(merged.refine, args.refine);
+    let refine = Refine::resolve(merged.refine, args.refine, merged.plan.default_refine());
     let started = Instant::now();
     let model = merged.plan.model();
     let progress = Progress::new(&merged.plan.file.name, args.quiet);

@@ -1,11 +1,12 @@
 //! Distributed sweeps: shard K of N computes the cells with index i, i % N == K - 1, of the grid
-//! in order (alpha outer, V inner) into `DIR/<name>.shard-K-of-N.json`; merging checks that the
+//! in order (x outer, y inner) into `DIR/<name>.shard-K-of-N.json`; merging checks that the
 //! shards come from one spec and cover its grid exactly once.
 
-use super::cell::{grid_points, Cell};
+use super::cell::Cell;
 use super::checkpoint::Indexed;
-use super::spec::{self, Refine, SpecError, SweepFile, SweepPlan};
-use crate::error::{show, InputError};
+use super::plan::{Refine, SweepPlan};
+use super::spec::{self, SpecError, SweepFile};
+use crate::error::InputError;
 use crate::io::IoError;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -160,12 +161,12 @@ pub enum MergeError {
         cells: usize,
         points: usize,
     },
-    #[error("{name}: cell {i} is at (alpha, V) = ({}, {}) but the spec's grid point is ({}, {})", show(at.0), show(at.1), show(point.0), show(point.1))]
+    #[error("{name}: cell {i} is at {at} but the spec's grid point is {point}")]
     GridPoint {
         name: String,
         i: usize,
-        at: (f64, f64),
-        point: (f64, f64),
+        at: String,
+        point: String,
     },
     /// The shards were run with different refinement settings.
     #[error("{name}: its refinement setting differs from {first}'s")]
@@ -197,7 +198,8 @@ pub enum MergeError {
     },
 }
 
-/// Reads a shard file; a whole sweep result given by mistake is named as such.
+/// Reads a shard file; a whole sweep result given by mistake is named as such, and a shard of
+/// another layout (`format_version`) as that, before its cells are read.
 pub fn read(path: &Path) -> Result<ShardFile, MergeError> {
     let text = crate::io::read_regular_file(path)?;
     serde_json::from_str(&text).map_err(|source| {
@@ -205,6 +207,11 @@ pub fn read(path: &Path) -> Result<ShardFile, MergeError> {
             Ok(v) if v.get("cells").is_some() && v.get("shard").is_none() => {
                 MergeError::WholeResult { path: path.into() }
             }
+            Ok(v) if crate::provenance::other_layout(&v).is_some() => MergeError::OtherGenerator {
+                name: path.display().to_string(),
+                found: crate::provenance::other_layout(&v).unwrap_or_default(),
+                ours: crate::provenance::layout(),
+            },
             _ => MergeError::NotShard {
                 path: path.into(),
                 source,
@@ -231,7 +238,7 @@ pub fn merge(shards: &[(String, ShardFile)]) -> Result<Merged, MergeError> {
     let (first, file) = &shards[0];
     let text = serde_json::to_string(&file.spec).expect("spec serialises");
     let plan = spec::parse(&text, first)?;
-    let points = grid_points(&plan).len();
+    let points = plan.grid.len();
     if file.total != points {
         return Err(MergeError::Total {
             name: first.clone(),
@@ -257,7 +264,7 @@ pub fn merge(shards: &[(String, ShardFile)]) -> Result<Merged, MergeError> {
 
 /// The cells must be the spec's grid, point for point.
 fn check_grid(plan: &SweepPlan, cells: &[Cell], name: &str) -> Result<(), MergeError> {
-    let points = grid_points(plan);
+    let points = plan.grid.points();
     if points.len() != cells.len() {
         return Err(MergeError::GridSize {
             name: name.into(),
@@ -267,17 +274,16 @@ fn check_grid(plan: &SweepPlan, cells: &[Cell], name: &str) -> Result<(), MergeE
     }
     // Identity, not closeness: a shard's cells are the spec's grid values serialised and read
     // back, which round-trips every bit (serde_json's float_roundtrip).
-    let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
     match points
         .iter()
         .zip(cells)
-        .position(|((a, v), c)| !same(*a, c.alpha_deg) || !same(*v, c.v_m_s))
+        .position(|(p, c)| !c.at.is(p.axes(), p.x.1, p.y.1))
     {
         Some(i) => Err(MergeError::GridPoint {
             name: name.into(),
             i,
-            at: (cells[i].alpha_deg, cells[i].v_m_s),
-            point: points[i],
+            at: cells[i].at.describe(),
+            point: points[i].describe(),
         }),
         None => Ok(()),
     }
@@ -294,7 +300,7 @@ fn check_shards(shards: &[(String, ShardFile)]) -> Result<(), MergeError> {
             return Err(MergeError::OtherGenerator {
                 name: name.clone(),
                 found: format!("{} (format_version {})", s.generator, s.format_version),
-                ours,
+                ours: crate::provenance::layout(),
             });
         }
         if s.name != s.spec.name {

@@ -18,7 +18,7 @@ pub struct Shipped {
 pub const DEFAULT: &str = "fig2a-rigid";
 
 /// Every shipped sweep; `tests/install.rs` checks that this is every file in `sweeps/`.
-pub const SHIPPED: [Shipped; 3] = [
+pub const SHIPPED: [Shipped; 5] = [
     Shipped {
         name: "fig2a-rigid",
         source: "sweeps/fig2a-rigid.json",
@@ -36,6 +36,18 @@ pub const SHIPPED: [Shipped; 3] = [
         source: "sweeps/ci-small.json",
         text: include_str!("../../sweeps/ci-small.json"),
         about: "a small rigid map with refinement and boundary checks, for CI",
+    },
+    Shipped {
+        name: "thickness-steel",
+        source: "sweeps/thickness-steel.json",
+        text: include_str!("../../sweeps/thickness-steel.json"),
+        about: "design map: steel float bottom, thickness x V, stress to yield, peak force",
+    },
+    Shipped {
+        name: "aluminium-panel",
+        source: "sweeps/aluminium-panel.json",
+        text: include_str!("../../sweeps/aluminium-panel.json"),
+        about: "design map: 1.2 m x 12 mm aluminium panel, alpha x V, yield and cavitation",
     },
 ];
 
