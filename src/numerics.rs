@@ -15,10 +15,12 @@ pub struct Numerics {
     /// 2e-6 puts every reported number of the convergence study within 0.5 % (t_end within
     /// 1e-4) of the run at 2e-8; the error falls like tolerance^(2/3).
     pub tolerance: f64,
-    /// Fixed time step in units of L/U, for convergence studies: the same integrator without
-    /// error control, at steps of dt in t (`None`, the default: error control at `tolerance`).
-    /// The stiff structural part is integrated exactly, so any dt is stable; dt only sets the
-    /// accuracy (the error falls like dt^2).
+    /// Fixed time step in units of L/U, for convergence studies: the same integrator at steps
+    /// of dt in t (`None`, the default: error control at `tolerance`). The stiff structural
+    /// part is integrated exactly, so any dt is stable; dt sets the accuracy (the error falls
+    /// like dt^2). A step is shortened only where its local error estimate exceeds 1e-3, the
+    /// loosest tolerance (`solver::control::FIXED_GUARD`), where dt does not resolve the run at
+    /// all, so that no class depends on dt.
     pub dt: Option<f64>,
     /// Largest time simulated, L/U; a run with no event by then ends `time_limit`.
     pub t_max: f64,

@@ -81,6 +81,19 @@ fn a_fixed_step_keeps_the_zero_angle_class_and_lands_on_the_event() {
 }
 
 #[test]
+fn a_fixed_step_longer_than_the_whole_run_keeps_the_class() {
+    // The light plate (rho_S = 1 kg/m3) lives 0.009 L/U: at dt = 1e-3 (nine steps) it came out
+    // `wetting_jump` at 0.0031, at 7e-4 `contact_reversal`. The fixed step is now shortened
+    // where its error exceeds the loosest tolerance (1e-3): exit at the converged t_end.
+    for dt in ["1e-3", "7e-4", "1e-4"] {
+        let v = run_json(&["--density-kg-m3", "1", "--dt", dt]);
+        let (c, t) = class_and_end(&v);
+        assert_eq!(c, "exit", "dt {dt}");
+        assert!((t - 0.008980).abs() < 1e-4, "dt {dt}: t_end {t}");
+    }
+}
+
+#[test]
 fn a_stiff_thick_plate_of_twelve_modes_is_the_rigid_plate() {
     // `--material steel --thickness-m 0.2 --length-m 1.0` (D = E h^3 / 12 (1 - nu^2) = 1.54e8
     // N m), 12 modes: its top mode is ~1e4 times the paper's, a stiffness the old explicit

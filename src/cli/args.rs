@@ -192,9 +192,10 @@ pub struct NumericsArgs {
     // would print as 0.000002.
     #[arg(long, default_value = "2e-6", allow_hyphen_values = true)]
     pub tolerance: f64,
-    /// Fixed time step, units L/U, in [1e-7, 0.01]: the same integrator without error control,
-    /// for convergence studies in dt (any dt is stable; the error falls like dt^2). Without it
-    /// the step is chosen by --tolerance.
+    /// Fixed time step, units L/U, in [1e-7, 0.01], for convergence studies in dt: the same
+    /// integrator at steps of dt (any dt is stable; the error falls like dt^2), shortened only
+    /// where the local error exceeds 1e-3 (dt does not resolve the run). Without it the step
+    /// is chosen by --tolerance.
     #[arg(long, allow_hyphen_values = true)]
     pub dt: Option<f64>,
     /// Largest time, units L/U.

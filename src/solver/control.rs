@@ -19,6 +19,11 @@ const WAKE_FACTOR: f64 = 5.0;
 /// The spray-root speed 1 + c_dot above which a fixed step is held in the spray-root position
 /// instead of in t (the paper's runs stay below 9 until the last 1 % of c).
 pub const FIXED_SPEED: f64 = 10.0;
+/// The tolerance a fixed step is held to: the loosest one accepted (`Numerics::TOLERANCE_RANGE`).
+/// A step of dt is shortened only where its local error estimate exceeds this, i.e. where dt
+/// does not resolve the run at all (a plate of rho_S = 1 kg/m3 lives 0.009 L/U: at dt = 1e-3,
+/// nine steps, it came out `wetting_jump` instead of `exit`); everywhere else the steps are dt.
+pub const FIXED_GUARD: f64 = 1e-3;
 /// Largest growth of the step from one step to the next.
 pub const GROWTH: f64 = 4.0;
 /// Safety factor of the step-size rule.
@@ -98,6 +103,16 @@ impl Control {
         self.tol
     }
 
+    /// An error norm (relative to the tolerance) as the step rule counts it: itself under error
+    /// control; relative to [`FIXED_GUARD`] with a fixed step.
+    pub fn guarded(&self, err: f64) -> f64 {
+        if self.fixed {
+            err * self.tol / FIXED_GUARD
+        } else {
+            err
+        }
+    }
+
     /// The norm of the corrector's error estimate (Milne-scaled) of an attempt from the
     /// predictor st to the corrector out: t, c and the rigid modes mixed absolute/relative;
     /// the elastic modes as one curvature-energy norm relative to the run's curvature scale.
@@ -155,12 +170,14 @@ impl Control {
     /// p. With a fixed step `dt`: a step of dt in t, dt / tau in s, while the spray root moves
     /// slower than `FIXED_SPEED`; a step of `FIXED_SPEED` dt in the spray-root position where it
     /// runs faster (the approach to a wetting jump, where dt/ds -> 0); reached from the start's
-    /// t_1 by growth of at most 4 per step (the AB2 extrapolation needs bounded step ratios).
+    /// t_1 by growth of at most 4 per step (the AB2 extrapolation needs bounded step ratios);
+    /// shorter only where the error against [`FIXED_GUARD`] asks for it.
     pub fn grown(&self, sigma: f64, err: f64, dt: Option<f64>, p: &Point) -> f64 {
         match dt {
             Some(dt) => {
                 let tau_min = 1.0 / (1.0 + FIXED_SPEED * FIXED_SPEED).sqrt();
-                (dt / p.tau.max(tau_min)).min(GROWTH * sigma)
+                let guard = sigma * (SAFETY * err.max(1e-10).powf(-1.0 / 3.0));
+                (dt / p.tau.max(tau_min)).min(GROWTH * sigma).min(guard)
             }
             None => sigma * (SAFETY * err.max(1e-10).powf(-1.0 / 3.0)).min(GROWTH),
         }

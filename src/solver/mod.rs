@@ -243,8 +243,9 @@ impl<'m, F: Flow> Run<'m, F> {
         self.accept(sigma, next)
     }
 
-    /// The attempt from p: predictor, its evaluation, corrector; the error norm (0 with a
-    /// fixed step). `Err` if the attempt could not be made or the predictor not evaluated.
+    /// The attempt from p: predictor, its evaluation, corrector; the error norm (with a fixed
+    /// step, against the guard tolerance [`control::FIXED_GUARD`]). `Err` if the attempt could
+    /// not be made or the predictor not evaluated.
     fn attempt(&mut self, sigma: f64) -> Result<f64, ()> {
         self.nx_ok = false;
         let (p, prev) = (&self.p, &self.prev);
@@ -257,25 +258,22 @@ impl<'m, F: Flow> Run<'m, F> {
             .evaluate(&mut self.flow, k, self.var)
             .map_err(|_| ())?;
         self.int.correct(&self.p, &self.st, sigma, &mut self.nx);
-        Ok(if self.control.fixed {
-            0.0
-        } else {
-            self.control.state_error(&self.int, &self.st, &self.nx)
-        })
+        let err = self.control.state_error(&self.int, &self.st, &self.nx);
+        Ok(self.control.guarded(err))
     }
 
-    /// Evaluates the attempt's end point; with error control, `err` raised by the errors of
-    /// the force, of dc/ds and of the wake's resolution.
+    /// Evaluates the attempt's end point; `err` raised by the errors of the force, of dc/ds
+    /// and of the wake's resolution (with a fixed step, against the guard tolerance).
     fn end_point(&mut self, err: f64) -> f64 {
         self.evaluate_nx();
-        if !self.nx_ok || self.control.fixed {
+        if !self.nx_ok {
             return err;
         }
         let wake = self.flow.wake();
         let e = self
             .control
             .end_error(self.int.milne, &self.st, &self.nx, wake, self.p.y.t);
-        err.max(e)
+        err.max(self.control.guarded(e))
     }
 
     /// Evaluates the attempt's end point nx.
