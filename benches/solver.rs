@@ -1,6 +1,7 @@
-//! Speed of one impact: the paper's converged elastic case (peak within 0.5 % of 432.7 kN/m,
-//! asserted before timing) and the rigid case. The issue's target: 10x faster than a vectorised
-//! NumPy implementation of the same scheme at dt = 4e-4 (~1.2 s here), i.e. under ~100 ms.
+//! Speed of one impact at the default tolerance: the paper's elastic case (peak within 0.1 % of
+//! the converged 432.7 kN/m, asserted before timing) and the rigid case (217.7 kN/m). Issue 9's
+//! targets, one thread: <= 3 ms elastic, <= 1 ms rigid (README "Speed" has the figures and
+//! docs/numerics.md "Cost" where the time goes).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use plate_impact::{solve, Case, Model, Numerics, Record};
@@ -15,10 +16,9 @@ fn paper(c: &mut Criterion) {
         case.modes = modes;
         let model = Model::new(modes, &num).expect("valid model");
         let s = solve(case.groups(), &model, &num, Record::Summary);
-        if modes == 7 {
-            let peak = s.peak.force * case.scales().force_n_per_m / 1e3;
-            assert!((peak / 432.7 - 1.0).abs() < 5e-3, "not converged: {peak}");
-        }
+        let peak = s.peak.force * case.scales().force_n_per_m / 1e3;
+        let want = if modes == 7 { 432.7 } else { 217.7 };
+        assert!((peak / want - 1.0).abs() < 1e-3, "not converged: {peak}");
         let label = if modes == 2 { "rigid" } else { "elastic" };
         group.bench_function(format!("{label}_solve_prebuilt_model"), |b| {
             b.iter(|| solve(black_box(case.groups()), &model, &num, Record::Summary))

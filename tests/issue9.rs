@@ -9,6 +9,11 @@ use serde_json::Value;
 
 /// `run ARGS --json` -> the run JSON (exit 0 or 1).
 fn run_json(args: &[&str]) -> Value {
+    run_json_status(args).1
+}
+
+/// `run ARGS --json` -> the exit status and the run JSON.
+fn run_json_status(args: &[&str]) -> (Option<i32>, Value) {
     let dir = tempfile::tempdir().unwrap();
     let json = dir.path().join("r.json");
     let out = bin()
@@ -23,7 +28,8 @@ fn run_json(args: &[&str]) -> Value {
         "{args:?}: {}",
         stderr(&out)
     );
-    serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap()
+    let v = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    (out.status.code(), v)
 }
 
 fn class_and_end(v: &Value) -> (String, f64) {
@@ -177,15 +183,8 @@ fn a_run_that_fails_near_the_start_says_so_at_that_time() {
     // `run --u-m-s 1e-6 --modes 2` reported t_end = t_max = 3. Now it fails where it fails
     // (v0 = V / (alpha U) ~ 4e7: the step bound at t ~ 4e-12), exit 1, and its loads are
     // flagged as no answer.
-    let dir = tempfile::tempdir().unwrap();
-    let json = dir.path().join("u.json");
-    let out = bin()
-        .args(["run", "--u-m-s", "1e-6", "--modes", "2", "--json"])
-        .arg(&json)
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
-    let v: Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    let (status, v) = run_json_status(&["--u-m-s", "1e-6", "--modes", "2"]);
+    assert_eq!(status, Some(1));
     assert_eq!(v["termination"], "failed");
     assert!(v["t_end"].as_f64().unwrap() < 1e-6, "{}", v["t_end"]);
     assert_eq!(v["peak_force_converged"], false);
@@ -196,15 +195,8 @@ fn a_run_that_fails_near_the_start_says_so_at_that_time() {
 fn a_failed_run_ends_at_the_time_it_failed() {
     // A plate of almost no mass fails at the start (the mass matrix is singular at small c):
     // exit 1, t_end the failure's time, far from t_max = 3.
-    let dir = tempfile::tempdir().unwrap();
-    let json = dir.path().join("f.json");
-    let out = bin()
-        .args(["run", "--thickness-m", "1e-300", "--json"])
-        .arg(&json)
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
-    let v: Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    let (status, v) = run_json_status(&["--thickness-m", "1e-300"]);
+    assert_eq!(status, Some(1));
     assert_eq!(v["termination"], "failed");
     let t_end = v["t_end"].as_f64().unwrap();
     let why = v["failure"].as_str().unwrap();
