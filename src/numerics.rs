@@ -37,8 +37,9 @@ pub struct Numerics {
     /// Points along the plate where the bending stress maximum is sought each step.
     pub stress_points: usize,
     /// Largest number of steps of an error-controlled run before it is declared `failed` (a
-    /// guard against a runaway step-size reduction; the paper's case takes about 300 at the
-    /// default tolerance and 4000 at 1e-9). A fixed-step run may take 1.25 t_max / dt + 1000.
+    /// guard against a runaway step-size reduction, counting rejected attempts; the paper's
+    /// case takes 662 at the default tolerance, about 5 700 at 2e-8). A fixed-step run may take
+    /// 1.25 t_max / dt + 1000.
     pub max_steps: usize,
 }
 
