@@ -112,8 +112,8 @@ impl Modes {
 }
 
 /// Largest dry natural frequency sqrt(gamma/mu) lambda_max^2 of the first `n` modes
-/// (nondimensional, units U/L; 0 for the rigid plate, n = 2): it sets the stability limit of the
-/// explicit time step.
+/// (nondimensional, units U/L; 0 for the rigid plate, n = 2): the stiffness the exponential
+/// integrator takes exactly (it set the stability limit of the explicit step before issue 9).
 pub fn max_dry_frequency(n: usize, mu: f64, gamma: f64) -> f64 {
     if n < 3 {
         return 0.0;
