@@ -19,7 +19,7 @@ use super::cell::Cell;
 use super::checkpoint::{self, checkpoint_path, read_checkpoint, Checkpoint, CheckpointError};
 use super::checkpoint::{CheckpointWriter, Indexed};
 use super::fields::map_files;
-use super::parallel::{missing, owned, solve_grid};
+use super::parallel::{missing, owned, solve_grid, solve_points};
 use super::plan::{Refine, SweepPlan};
 use super::refine::refine_observed;
 use super::result::SweepResult;
@@ -302,17 +302,7 @@ pub fn complete_map(
     out_dir: &Path,
     ctx: &Context,
 ) -> Result<MapWritten, SweepError> {
-    let refined = match refinement {
-        Some(r) => Some(
-            refine_observed(plan, model, &cells, r.tolerance, ctx.observer, ctx.cancel)
-                .ok_or(SweepError::Cancelled)?,
-        ),
-        None => None,
-    };
-    if ctx.cancel.is_cancelled() {
-        return Err(SweepError::Cancelled);
-    }
-    let result = SweepResult::assemble(plan, cells, refined);
+    let result = assemble(plan, model, cells, refinement, (ctx.cancel, ctx.observer))?;
     let mut texts = vec![serde_json::to_string_pretty(&result).expect("result serialises")];
     texts.extend(crate::plot::map::all_maps(&result)?);
     texts.push(table::csv(&result));
@@ -331,6 +321,51 @@ pub fn complete_map(
         svg: paths[1].clone(),
         files: paths,
     })
+}
+
+/// The map document of the cells in grid order: refined (if asked) and assembled. Cancelled
+/// during the refinement: [`SweepError::Cancelled`].
+fn assemble(
+    plan: &SweepPlan,
+    model: &Model,
+    cells: Vec<Cell>,
+    refinement: Option<Refine>,
+    (cancel, observer): (&Cancel, &dyn Observer),
+) -> Result<SweepResult, SweepError> {
+    let refined = match refinement {
+        Some(r) => Some(
+            refine_observed(plan, model, &cells, r.tolerance, observer, cancel)
+                .ok_or(SweepError::Cancelled)?,
+        ),
+        None => None,
+    };
+    if cancel.is_cancelled() {
+        return Err(SweepError::Cancelled);
+    }
+    Ok(SweepResult::assemble(plan, cells, refined))
+}
+
+/// A whole sweep in memory, for callers that want the map document and no files (the Python
+/// package): the parallel map of [`execute`] over every grid point, without checkpoint or lock,
+/// then the same refinement and assembly, so `serde_json::to_string_pretty` of the result is
+/// the JSON `execute` writes. Cancelled: [`SweepError::Cancelled`], the cells solved dropped.
+pub fn compute(
+    plan: &SweepPlan,
+    model: &Model,
+    refinement: Option<Refine>,
+    cancel: &Cancel,
+    observer: &dyn Observer,
+) -> Result<SweepResult, SweepError> {
+    let todo = owned(&plan.grid.points(), None);
+    observer.solving(todo.len());
+    let stop = || cancel.is_cancelled();
+    let cells = solve_points(plan, model, &todo, &stop, &|_, _| {}, observer);
+    observer.grid_done();
+    if cancel.is_cancelled() {
+        return Err(SweepError::Cancelled);
+    }
+    let cells = cells.into_iter().map(|(_, c)| c).collect();
+    assemble(plan, model, cells, refinement, (cancel, observer))
 }
 
 /// Writes the map of merged shards into `out_dir` as a single sweep would, holding

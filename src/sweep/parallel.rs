@@ -69,20 +69,41 @@ pub(super) fn solve_grid(
         Ok(writer.finish()?)
     });
     observer.solving(todo.len());
+    let stop = || broken.load(Ordering::Relaxed) || cancel.is_cancelled();
+    let sink = |i: usize, c: &Cell| {
+        let _ = tx.send((i, c.clone()));
+    };
+    let done = solve_points(plan, model, todo, &stop, &sink, observer);
+    drop(tx);
+    appender
+        .join()
+        .map_err(|_| super::checkpoint::CheckpointError::WriterPanicked)??;
+    Ok(done)
+}
+
+/// The parallel map itself, shared by the checkpointed sweep ([`solve_grid`]) and the sweep in
+/// memory ([`super::driver::compute`]): solves the points of `todo` (index, x, y), hands each
+/// finished cell to `sink`, and skips the remaining points once `stop` says so. The cells come
+/// back in the order of `todo`, whatever the thread count.
+pub(super) fn solve_points(
+    plan: &SweepPlan,
+    model: &Model,
+    todo: &[(usize, f64, f64)],
+    stop: &(dyn Fn() -> bool + Sync),
+    sink: &(dyn Fn(usize, &Cell) + Sync),
+    observer: &dyn Observer,
+) -> Vec<(usize, Cell)> {
     let done: Vec<Option<(usize, Cell)>> = todo
         .par_iter()
-        .map_with(tx, |tx, (i, x, y)| {
-            if broken.load(Ordering::Relaxed) || cancel.is_cancelled() {
+        .map(|(i, x, y)| {
+            if stop() {
                 return None;
             }
             let c = solve_cell(plan, model, *x, *y);
-            let _ = tx.send((*i, c.clone()));
+            sink(*i, &c);
             observer.solved();
             Some((*i, c))
         })
         .collect();
-    appender
-        .join()
-        .map_err(|_| super::checkpoint::CheckpointError::WriterPanicked)??;
-    Ok(done.into_iter().flatten().collect())
+    done.into_iter().flatten().collect()
 }

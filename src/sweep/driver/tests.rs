@@ -315,3 +315,35 @@ fn a_map_s_files_are_written_all_or_none() {
     );
     assert!(map.files.iter().all(|p| p.is_file()));
 }
+
+#[test]
+fn a_sweep_in_memory_is_the_document_execute_writes() {
+    // `compute` (the Python package's path) and `execute` (the CLI's) share the map, the
+    // refinement and the assembly: the same JSON bytes, with and without refinement.
+    let plan = plan();
+    let model = plan.model();
+    let refine = Some(plan.default_refine());
+    for refinement in [None, refine] {
+        let dir = tempfile::tempdir().unwrap();
+        let opts = Options {
+            refine: refinement,
+            ..options(dir.path())
+        };
+        let Finished::Map(written) = execute(&plan, &model, &opts, &Quiet).unwrap() else {
+            panic!("a map")
+        };
+        let count = Count::default();
+        let memory = compute(&plan, &model, refinement, &Cancel::new(), &count).unwrap();
+        let json = serde_json::to_string_pretty(&memory).unwrap();
+        assert_eq!(json, std::fs::read_to_string(&written.json).unwrap());
+        assert_eq!(count.solving.load(Ordering::Relaxed), 4);
+        assert_eq!(count.solved.load(Ordering::Relaxed), 4);
+    }
+    // Cancelled before it starts: no cell solved, no document.
+    let cancel = Cancel::new();
+    cancel.cancel();
+    let count = Count::default();
+    let r = compute(&plan, &model, None, &cancel, &count);
+    assert!(matches!(r, Err(SweepError::Cancelled)), "{r:?}");
+    assert_eq!(count.solved.load(Ordering::Relaxed), 0);
+}
