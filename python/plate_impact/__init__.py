@@ -10,10 +10,34 @@ NumPy arrays out::
     r.t, r.force_kn_per_m, r.a                # time series (a: steps x modes)
     s, p_kpa = r.pressure(0.3)                # pressure along the wetted part at t = 0.3 L/U
 
-Bad input raises :class:`InputError` (a ``ValueError``) naming the field, the value and the
-allowed range.
+    m = plate_impact.sweep("ci-small", refine=True)   # a regime map (dict, file or shipped name)
+    m.counts, m.boundaries, m.to_pandas()     # cells per class, refined boundaries, a DataFrame
+    plate_impact.plot_map(m)                  # the class map with matplotlib
+
+Bad input raises :class:`InputError` or :class:`SpecError` (both ``ValueError``) naming the
+field, the value and the allowed range.
 """
 
-from ._core import PRESETS, TERMINATIONS, InputError, Run, __version__, run
+from ._core import (
+    CLASS_COLOURS,
+    FIELDS,
+    PRESETS,
+    TERMINATIONS,
+    InputError,
+    Run,
+    SpecError,
+    Sweep,
+    SweepError,
+    __version__,
+    merge,
+    run,
+    sweep,
+    sweep_shard,
+)
+from ._plot import plot_map
 
-__all__ = ["run", "Run", "InputError", "PRESETS", "TERMINATIONS", "__version__"]
+__all__ = [
+    "run", "Run", "sweep", "Sweep", "sweep_shard", "merge", "plot_map",
+    "InputError", "SpecError", "SweepError",
+    "PRESETS", "TERMINATIONS", "CLASS_COLOURS", "FIELDS", "__version__",
+]

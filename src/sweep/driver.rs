@@ -323,9 +323,10 @@ pub fn complete_map(
     })
 }
 
-/// The map document of the cells in grid order: refined (if asked) and assembled. Cancelled
+/// The map document of the cells in grid order: refined (if asked) and assembled, as
+/// [`complete_map`] and [`compute`] (and the Python package's merge in memory) do. Cancelled
 /// during the refinement: [`SweepError::Cancelled`].
-fn assemble(
+pub fn assemble(
     plan: &SweepPlan,
     model: &Model,
     cells: Vec<Cell>,

@@ -1,0 +1,255 @@
+//! `plate_impact.Sweep`: the map document of a sweep (`SweepResult`, what the CLI writes to
+//! `DIR/<name>.json`), its cells as dicts, a field as a 2-D NumPy array, the same JSON and CSV
+//! as the CLI, and a pandas DataFrame when pandas is installed.
+
+use crate::arrays::{array1, array2, Access};
+use crate::convert::{to_py, Json};
+use crate::errors::bad;
+use plate_impact::sweep::fields::Field;
+use plate_impact::sweep::result::SweepResult;
+use plate_impact::sweep::table;
+use pyo3::exceptions::{PyAttributeError, PyImportError};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use std::collections::BTreeSet;
+use std::path::PathBuf;
+
+/// The result of a sweep (`plate_impact.sweep`, `plate_impact.merge`): a regime map over two
+/// inputs, first x, second y, cells in grid order (x outer, y inner).
+///
+/// - `cells`: one dict per grid point with the JSON's field names (the two coordinates under
+///   the axes' names, `termination`, `failure`, `t_end`, `peak_force_kn_per_m`, ...);
+/// - `boundaries` (None without refinement), `counts` (cells per class), `axes` (the two
+///   inputs' names), `x` and `y` (their values, NumPy arrays), `shape` = (len(x), len(y));
+/// - `field(name)`: a field as an array of that shape; `classes`: the class names, nested;
+/// - `to_json()` / `to_csv()`: exactly the CLI's `DIR/<name>.json` and `.csv`;
+///   `to_pandas()`: the cells as a DataFrame (needs pandas);
+/// - every other field of the JSON as an attribute (`name`, `spec`, `plate`, `modes`,
+///   `solves`, `fixed`, `criteria`, ...); `files`: the files written (with `out_dir`).
+#[pyclass(module = "plate_impact", frozen)]
+pub struct Sweep {
+    result: SweepResult,
+    /// The JSON's fields but `cells` and `boundaries`, in the JSON's order.
+    summary: Vec<(String, Json)>,
+    files: Vec<PathBuf>,
+}
+
+impl Sweep {
+    pub fn new(mut result: SweepResult, files: Vec<PathBuf>) -> Self {
+        // The summary without the cells: not a copy of a million of them.
+        let cells = std::mem::take(&mut result.cells);
+        let summary = Json::of(&result)
+            .into_fields()
+            .into_iter()
+            .filter(|(k, _)| k != "cells" && k != "boundaries")
+            .collect();
+        result.cells = cells;
+        Self {
+            result,
+            summary,
+            files,
+        }
+    }
+
+    fn shape(&self) -> (usize, usize) {
+        (self.result.grid.x.len(), self.result.grid.y.len())
+    }
+}
+
+/// The cells' keys in the JSON's order, each once (a failed cell has `failure`, others not).
+fn columns(cells: &[Json]) -> Vec<String> {
+    let mut cols: Vec<String> = Vec::new();
+    let mut seen = BTreeSet::new();
+    for c in cells {
+        let Json::Object(fields) = c else { continue };
+        let keys: Vec<&str> = fields.iter().map(|(k, _)| k.as_str()).collect();
+        if !seen.insert(keys.join("\u{0}")) {
+            continue;
+        }
+        let mut at = 0;
+        for k in keys {
+            match cols.iter().position(|c| c == k) {
+                Some(p) => at = p + 1,
+                None => {
+                    cols.insert(at, k.to_string());
+                    at += 1;
+                }
+            }
+        }
+    }
+    cols
+}
+
+#[pymethods]
+impl Sweep {
+    /// One dict per grid point, in grid order (x outer, y inner), as in the JSON's `cells`.
+    #[getter]
+    fn cells<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        to_py(py, &Json::of(&self.result.cells))
+    }
+
+    /// The refined boundaries (a list of dicts: the two coordinates, `lower`, `upper`,
+    /// `bracket`), or None for a sweep without refinement.
+    #[getter]
+    fn boundaries<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        to_py(py, &Json::of(&self.result.boundaries))
+    }
+
+    /// Number of cells per class (classes with none are absent), as in the JSON.
+    #[getter]
+    fn counts<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        to_py(py, &Json::of(&self.result.counts))
+    }
+
+    /// The values of the first axis (x), a NumPy array.
+    #[getter]
+    fn x<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        array1(py, &self.result.grid.x.values, Access::Writable)
+    }
+
+    /// The values of the second axis (y), a NumPy array.
+    #[getter]
+    fn y<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        array1(py, &self.result.grid.y.values, Access::Writable)
+    }
+
+    /// (len(x), len(y)).
+    #[getter(shape)]
+    fn grid_shape(&self) -> (usize, usize) {
+        self.shape()
+    }
+
+    /// The axes' titles as the CLI's maps write them ("initial angle of attack α (deg)", ...).
+    #[getter]
+    fn axis_titles(&self) -> Vec<&'static str> {
+        self.result.axes.iter().map(|a| a.title()).collect()
+    }
+
+    /// The class name of every cell, a list (over x) of lists (over y).
+    #[getter]
+    fn classes(&self) -> Vec<Vec<&'static str>> {
+        let (nx, ny) = self.shape();
+        (0..nx)
+            .map(|i| {
+                (0..ny)
+                    .map(|j| self.result.cell(i, j).termination.name())
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// The files written (JSON, SVGs, CSV) when the sweep was given `out_dir`; else empty.
+    #[getter]
+    fn files(&self) -> Vec<PathBuf> {
+        self.files.clone()
+    }
+
+    /// A continuous field of the cells (a name of `plate_impact.FIELDS`: `t_end`,
+    /// `peak_force_kn_per_m`, ...) as a float array of shape (len(x), len(y)); NaN where a cell
+    /// has no value (a failed cell). With `converged_only`, NaN also where the value is not
+    /// converged (the force and pressure of a wetting jump), as the CLI's field maps grey them.
+    #[pyo3(signature = (name, converged_only = false))]
+    fn field<'py>(
+        &self,
+        py: Python<'py>,
+        name: &str,
+        converged_only: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let Some(f) = Field::from_name(name) else {
+            let names: Vec<&str> = Field::ALL.iter().map(|f| f.name()).collect();
+            return Err(bad(
+                py,
+                "field",
+                name,
+                format!("must be one of {}", names.join(", ")),
+            ));
+        };
+        let values: Vec<f64> = self
+            .result
+            .cells
+            .iter()
+            .map(|c| {
+                if converged_only && !f.converged(c.termination) {
+                    f64::NAN
+                } else {
+                    f.of(c)
+                }
+            })
+            .collect();
+        let (nx, ny) = self.shape();
+        array2(py, &values, nx, ny, Access::Writable)
+    }
+
+    /// The map document exactly as `plate-impact sweep` writes it to `DIR/<name>.json`.
+    fn to_json(&self) -> String {
+        serde_json::to_string_pretty(&self.result).expect("result serialises")
+    }
+
+    /// The flat table exactly as `plate-impact sweep` writes it to `DIR/<name>.csv`.
+    fn to_csv(&self) -> String {
+        table::csv(&self.result)
+    }
+
+    /// The cells as a pandas DataFrame, one row per cell, the JSON's field names as columns
+    /// (a JSON null is None, NaN in a float column). Needs pandas (not a dependency).
+    fn to_pandas<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let pandas = py.import("pandas").map_err(|e| {
+            PyImportError::new_err(format!(
+                "Sweep.to_pandas() needs pandas, which cannot be imported ({e}): \
+                 `pip install pandas`; without it the cells are in Sweep.cells"
+            ))
+        })?;
+        let Json::Array(cells) = Json::of(&self.result.cells) else {
+            unreachable!("cells serialise as an array")
+        };
+        let cols = columns(&cells);
+        let rows = cells
+            .iter()
+            .map(|c| to_py(py, c))
+            .collect::<PyResult<Vec<_>>>()?;
+        let kw = PyDict::new(py);
+        kw.set_item("columns", PyList::new(py, cols)?)?;
+        pandas
+            .getattr("DataFrame")?
+            .call((PyList::new(py, rows)?,), Some(&kw))
+    }
+
+    fn __len__(&self) -> usize {
+        self.result.cells.len()
+    }
+
+    fn __repr__(&self) -> String {
+        let r = &self.result;
+        let (nx, ny) = self.shape();
+        let counts: Vec<String> = r.counts.iter().map(|(t, n)| format!("{t} {n}")).collect();
+        format!(
+            "<plate_impact.Sweep {} ({}): {} x {} over {} x {}: {}>",
+            r.name,
+            r.kind(),
+            nx,
+            ny,
+            r.axes[0].name(),
+            r.axes[1].name(),
+            counts.join(", ")
+        )
+    }
+
+    /// The JSON's other fields as attributes (looked up only when no method has the name).
+    fn __getattr__<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyAny>> {
+        match self.summary.iter().find(|(k, _)| k == name) {
+            Some((_, v)) => to_py(py, v),
+            None => Err(PyAttributeError::new_err(format!(
+                "'plate_impact.Sweep' object has no attribute '{name}'"
+            ))),
+        }
+    }
+
+    /// The methods and the JSON fields (for tab completion).
+    fn __dir__<'py>(slf: &Bound<'py, Self>) -> PyResult<Vec<String>> {
+        let mut names: Vec<String> = slf.get_type().dir()?.extract()?;
+        names.extend(slf.get().summary.iter().map(|(k, _)| k.clone()));
+        names.sort();
+        names.dedup();
+        Ok(names)
+    }
+}
