@@ -54,8 +54,7 @@ def plot_map(sweep, field=None, ax=None):
         title = f"{sweep.name}: classes"
     else:
         values = np.ma.masked_invalid(sweep.field(field, converged_only=True))
-        cmap = plt.get_cmap("viridis").copy()
-        cmap.set_bad("#bbbbbb")
+        cmap = plt.get_cmap("viridis").with_extremes(bad="#bbbbbb")
         mesh = ax.pcolormesh(xe, ye, values.T, cmap=cmap)
         ax.figure.colorbar(mesh, ax=ax, label=FIELDS[field])
         title = f"{sweep.name}: {FIELDS[field]}"

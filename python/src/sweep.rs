@@ -35,9 +35,10 @@ fn sweep_error(e: SweepError) -> PyErr {
         SweepError::CheckpointExists { .. } => PySweepError::new_err(format!(
             "{e}: pass resume=True to finish it or fresh=True to start over"
         )),
-        SweepError::Interrupted { .. } | SweepError::Cancelled => {
-            PyKeyboardInterrupt::new_err(e.to_string())
+        SweepError::Interrupted { .. } => {
+            PyKeyboardInterrupt::new_err(format!("{e}; sweep again with resume=True"))
         }
+        SweepError::Cancelled => PyKeyboardInterrupt::new_err(e.to_string()),
         e => PySweepError::new_err(e.to_string()),
     }
 }

@@ -47,6 +47,22 @@ class Cli:
         assert p.returncode == 0, p.stderr
         return j.read_text(), c.read_text()
 
+    def sweep(self, spec, *flags):
+        """The directory `sweep SPEC FLAGS --out-dir D --quiet` wrote into (a fresh one)."""
+        self.n += 1
+        out = self.tmp / f"sweep{self.n}"
+        p = subprocess.run([self.exe, "sweep", str(spec), *flags, "--out-dir", str(out), "--quiet"],
+                           capture_output=True, text=True)
+        assert p.returncode == 0, p.stderr
+        return out
+
+    def sweep_error(self, spec):
+        """The message of `sweep` of a bad spec, which must exit 2."""
+        p = subprocess.run([self.exe, "sweep", str(spec), "--out-dir", str(self.tmp / "bad")],
+                           capture_output=True, text=True)
+        assert p.returncode == 2, (p.returncode, p.stdout, p.stderr)
+        return p.stderr.strip()
+
     def error(self, *flags):
         """The message of `run` with bad flags, which must exit 2: "error: --flag = v: ..."."""
         p = subprocess.run([self.exe, "run", *flags], capture_output=True, text=True)
