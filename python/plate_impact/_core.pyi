@@ -1,4 +1,6 @@
 # Type stubs of the Rust extension (python/src/*.rs); the docstrings are in the extension.
+import os
+from pathlib import Path
 from typing import Any, Dict, List, Literal, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
@@ -7,11 +9,78 @@ import numpy.typing as npt
 __version__: str
 PRESETS: List[str]
 TERMINATIONS: List[str]
+CLASS_COLOURS: Dict[str, str]
+FIELDS: Dict[str, str]
 
 class InputError(ValueError):
     field: str
     value: str
     allowed: str
+
+class SpecError(ValueError):
+    file: str
+    message: str
+
+class SweepError(RuntimeError): ...
+
+class Sweep:
+    @property
+    def cells(self) -> List[Dict[str, Any]]: ...
+    @property
+    def boundaries(self) -> Optional[List[Dict[str, Any]]]: ...
+    @property
+    def counts(self) -> Dict[str, int]: ...
+    @property
+    def x(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def y(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def shape(self) -> Tuple[int, int]: ...
+    @property
+    def axis_titles(self) -> List[str]: ...
+    @property
+    def classes(self) -> List[List[str]]: ...
+    @property
+    def files(self) -> List[Path]: ...
+    axes: List[str]
+    name: str
+    spec: Dict[str, Any]
+    modes: int
+    solves: Dict[str, int]
+    def field(self, name: str, converged_only: bool = False) -> npt.NDArray[np.float64]: ...
+    def to_json(self) -> str: ...
+    def to_csv(self) -> str: ...
+    def to_pandas(self) -> Any: ...
+    def __len__(self) -> int: ...
+    def __getattr__(self, name: str) -> Any: ...
+
+SpecLike = Union[Mapping[str, Any], str, "os.PathLike[str]"]
+
+def sweep(
+    spec: SpecLike,
+    *,
+    threads: Optional[int] = None,
+    refine: bool = False,
+    out_dir: Union[str, "os.PathLike[str]", None] = None,
+    resume: bool = False,
+    fresh: bool = False,
+) -> Sweep: ...
+def sweep_shard(
+    spec: SpecLike,
+    shard: str,
+    out_dir: Union[str, "os.PathLike[str]"],
+    *,
+    threads: Optional[int] = None,
+    resume: bool = False,
+    fresh: bool = False,
+) -> Path: ...
+def merge(
+    shards: Sequence[Union[str, "os.PathLike[str]"]],
+    *,
+    out_dir: Union[str, "os.PathLike[str]", None] = None,
+    refine: bool = False,
+    threads: Optional[int] = None,
+) -> Sweep: ...
 
 class Run:
     # The JSON's series (read-only, one entry per recorded step).
