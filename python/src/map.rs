@@ -7,7 +7,9 @@ use crate::convert::{to_py, Json};
 use crate::errors::bad;
 use plate_impact::sweep::fields::Field;
 use plate_impact::sweep::result::SweepResult;
+use plate_impact::sweep::spec::SpecError;
 use plate_impact::sweep::table;
+use plate_impact::sweep::verify::verify;
 use pyo3::exceptions::{PyAttributeError, PyImportError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -178,6 +180,32 @@ impl Sweep {
             .collect();
         let (nx, ny) = self.shape();
         array2(py, &values, nx, ny, Access::Writable)
+    }
+
+    /// A map document read back: the text of a `DIR/<name>.json` the CLI (or `to_json`) wrote,
+    /// checked as `plate-impact plot` checks it (the map its own spec defines). Raises
+    /// `plate_impact.SpecError` for a document that is not one.
+    #[staticmethod]
+    #[pyo3(signature = (text, file = "<text>"))]
+    fn from_json(py: Python<'_>, text: &str, file: &str) -> PyResult<Sweep> {
+        let result: SweepResult = serde_json::from_str(text).map_err(|e| {
+            crate::errors::spec_error(
+                py,
+                &SpecError::Invalid {
+                    file: file.to_string(),
+                    message: format!("not a sweep result: {e}"),
+                },
+            )
+        })?;
+        verify(&result, file).map_err(|e| crate::errors::spec_error(py, &e))?;
+        Ok(Sweep::new(result, Vec::new()))
+    }
+
+    /// Pickling (multiprocessing, Dask): the JSON, read back by `from_json`; exact, as the JSON
+    /// holds every float to the last digit.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        let from_json = slf.get_type().getattr("from_json")?;
+        Ok((from_json, (slf.get().to_json(),)))
     }
 
     /// The map document exactly as `plate-impact sweep` writes it to `DIR/<name>.json`.

@@ -8,7 +8,8 @@ use plate_impact::sweep::plan::SweepPlan;
 use plate_impact::sweep::{shipped, spec};
 use pyo3::exceptions::{PyFileNotFoundError, PyTypeError, PyUserWarning};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyString};
+use pyo3::types::{PyBool, PyDict, PyFloat, PyList, PyString, PyTuple};
+use serde_json::Value;
 use std::path::PathBuf;
 
 /// What the messages call a spec given as a dict.
@@ -19,10 +20,7 @@ pub const DICT_NAME: &str = "sweep spec (dict)";
 /// mark) is a UserWarning.
 pub fn load(py: Python<'_>, spec: &Bound<'_, PyAny>) -> PyResult<(SweepPlan, Option<PathBuf>)> {
     let (plan, input) = if spec.cast::<PyDict>().is_ok() {
-        let text: String = py
-            .import("json")?
-            .call_method1("dumps", (spec,))?
-            .extract()?;
+        let text = to_json(py, spec, "")?.to_string();
         let plan = spec::parse(&text, DICT_NAME).map_err(|e| spec_error(py, &e))?;
         (plan, None)
     } else if spec.cast::<PyString>().is_ok() || spec.hasattr("__fspath__")? {
@@ -61,4 +59,76 @@ fn path_or_shipped(py: Python<'_>, path: PathBuf) -> PyResult<(SweepPlan, Option
     let plan =
         spec::parse(s.text, &format!("{} (shipped)", s.name)).map_err(|e| spec_error(py, &e))?;
     Ok((plan, Some(PathBuf::from(s.source))))
+}
+
+/// A spec dict as JSON, checked on the way: keys are str; values dicts, lists or tuples, str,
+/// bool, None, ints and finite floats (NumPy scalars too). What JSON cannot hold is an error
+/// naming its place (`field `u_m_s` = nan: ...`), where a file would have failed to parse.
+fn to_json(py: Python<'_>, v: &Bound<'_, PyAny>, at: &str) -> PyResult<Value> {
+    let place = |k: &str| {
+        if at.is_empty() {
+            k.to_string()
+        } else {
+            format!("{at}.{k}")
+        }
+    };
+    if let Ok(d) = v.cast::<PyDict>() {
+        let mut m = serde_json::Map::new();
+        for (k, x) in d.iter() {
+            let Ok(k) = k.extract::<String>() else {
+                return Err(PyTypeError::new_err(format!(
+                    "spec: a key of `{}` is {}, not a str",
+                    if at.is_empty() { "." } else { at },
+                    k.repr()?
+                )));
+            };
+            let value = to_json(py, &x, &place(&k))?;
+            m.insert(k, value);
+        }
+        return Ok(Value::Object(m));
+    }
+    if v.cast::<PyList>().is_ok() || v.cast::<PyTuple>().is_ok() {
+        let items = v
+            .try_iter()?
+            .enumerate()
+            .map(|(i, x)| to_json(py, &x?, &place(&i.to_string())))
+            .collect::<PyResult<Vec<_>>>()?;
+        return Ok(Value::Array(items));
+    }
+    if v.is_none() {
+        return Ok(Value::Null);
+    }
+    if let Ok(b) = v.cast::<PyBool>() {
+        return Ok(Value::Bool(b.is_true()));
+    }
+    if let Ok(s) = v.cast::<PyString>() {
+        return Ok(Value::String(s.extract()?));
+    }
+    if v.cast::<PyFloat>().is_err() {
+        if let Ok(i) = v.extract::<i64>() {
+            return Ok(Value::from(i));
+        }
+        if let Ok(u) = v.extract::<u64>() {
+            return Ok(Value::from(u));
+        }
+    }
+    let Ok(x) = v.extract::<f64>() else {
+        return Err(PyTypeError::new_err(format!(
+            "spec: field `{at}` = {}: a {} is not a JSON value (numbers, str, bool, None, \
+             lists and dicts are)",
+            v.repr()?,
+            v.get_type().name()?
+        )));
+    };
+    serde_json::Number::from_f64(x)
+        .map(Value::Number)
+        .ok_or_else(|| {
+            spec_error(
+                py,
+                &spec::SpecError::Invalid {
+                    file: DICT_NAME.to_string(),
+                    message: format!("field `{at}` = {x}: must be a finite number"),
+                },
+            )
+        })
 }

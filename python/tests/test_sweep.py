@@ -217,3 +217,35 @@ def test_plot_map_draws_the_classes_and_a_field(ci_small):
     plt.close(fig)
     with pytest.raises(ValueError, match="field = 'nope'"):
         plate_impact.plot_map(ci_small, field="nope")
+
+
+def test_a_dict_takes_numpy_scalars_and_tuples_and_names_what_json_cannot_hold():
+    np = pytest.importorskip("numpy")
+    spec = {**SMALL, "u_m_s": np.float64(24.0),
+            "alpha_deg": {"from": 6.0, "to": 10.0, "count": np.int64(3)}}
+    assert plate_impact.sweep(spec).to_json() == plate_impact.sweep(SMALL).to_json()
+    with pytest.raises(plate_impact.SpecError, match=r"field `u_m_s` = NaN: must be a finite number"):
+        plate_impact.sweep({**SMALL, "u_m_s": float("nan")})
+    with pytest.raises(plate_impact.SpecError, match=r"field `v_m_s.to` = inf: must be a finite"):
+        plate_impact.sweep({**SMALL, "v_m_s": {"from": 2.0, "to": float("inf"), "count": 4}})
+    with pytest.raises(TypeError, match=r"field `plate` = \{1\}: a set is not a JSON value"):
+        plate_impact.sweep({**SMALL, "plate": {1}})
+    with pytest.raises(TypeError, match="a key of `alpha_deg` is 1, not a str"):
+        plate_impact.sweep({**SMALL, "alpha_deg": {1: 2}})
+
+
+def test_a_sweep_pickles_and_reads_back_the_cli_s_json(cli, tmp_path):
+    import pickle
+
+    m = plate_impact.sweep(SMALL, refine=True)
+    back = pickle.loads(pickle.dumps(m))
+    assert back.to_json() == m.to_json() and back.cells == m.cells
+    out = cli.sweep(write(tmp_path, SMALL))
+    text = (out / "small.json").read_text()
+    assert plate_impact.Sweep.from_json(text).to_json() == text
+    doc = json.loads(text)
+    doc["modes"] = 7                                       # not the map its spec defines
+    with pytest.raises(plate_impact.SpecError, match="edited.json: .*modes"):
+        plate_impact.Sweep.from_json(json.dumps(doc), "edited.json")
+    with pytest.raises(plate_impact.SpecError, match="not a sweep result"):
+        plate_impact.Sweep.from_json("{}")
