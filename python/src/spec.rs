@@ -21,7 +21,7 @@ pub const DICT_NAME: &str = "sweep spec (dict)";
 pub fn load(py: Python<'_>, spec: &Bound<'_, PyAny>) -> PyResult<(SweepPlan, Option<PathBuf>)> {
     let (plan, input) = if spec.cast::<PyDict>().is_ok() {
         let text = to_json(py, spec, "")?.to_string();
-        let plan = spec::parse(&text, DICT_NAME).map_err(|e| spec_error(py, &e))?;
+        let plan = spec::parse(&text, DICT_NAME).map_err(|e| spec_error(py, &unplaced(e)))?;
         (plan, None)
     } else if spec.cast::<PyString>().is_ok() || spec.hasattr("__fspath__")? {
         let path: PathBuf = spec.extract()?;
@@ -41,6 +41,24 @@ pub fn load(py: Python<'_>, spec: &Bound<'_, PyAny>) -> PyResult<(SweepPlan, Opt
         )?;
     }
     Ok((plan, input))
+}
+
+/// A dict's error without serde's " at line 1 column N": a place in a text the caller never
+/// saw (the field's path says where).
+fn unplaced(e: spec::SpecError) -> spec::SpecError {
+    let spec::SpecError::Invalid { file, mut message } = e else {
+        return e;
+    };
+    if let Some(i) = message.rfind(" at line ") {
+        let tail = &message[i + " at line ".len()..];
+        let placed = tail
+            .split_once(" column ")
+            .is_some_and(|(l, c)| l.parse::<u64>().is_ok() && c.parse::<u64>().is_ok());
+        if placed {
+            message.truncate(i);
+        }
+    }
+    spec::SpecError::Invalid { file, message }
 }
 
 /// The file at `path` if there is one, else the shipped sweep of that name.

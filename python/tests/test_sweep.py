@@ -119,7 +119,9 @@ def test_a_bad_spec_raises_the_cli_s_message(cli, tmp_path, change, words):
     with pytest.raises(plate_impact.SpecError) as f:
         plate_impact.sweep(path)
     assert cli.sweep_error(path) == f"error: {f.value}"
-    assert str(f.value) == f"{path}: {e.value.message}"
+    # The same words; a dict's message has no "at line 1 column N" of a text nobody wrote.
+    assert str(f.value).startswith(f"{path}: {e.value.message}")
+    assert " at line " not in str(e.value)
 
 
 def test_bad_arguments_name_themselves(tmp_path):
