@@ -251,3 +251,31 @@ def test_a_sweep_pickles_and_reads_back_the_cli_s_json(cli, tmp_path):
         plate_impact.Sweep.from_json(json.dumps(doc), "edited.json")
     with pytest.raises(plate_impact.SpecError, match="not a sweep result"):
         plate_impact.Sweep.from_json("{}")
+
+
+def test_the_gil_is_released_while_a_sweep_runs():
+    import threading
+    import time
+
+    # 100 rigid cells (~0.5 s on two cores): the main thread must run meanwhile.
+    spec = {**SMALL, "alpha_deg": {"from": 2.0, "to": 12.0, "count": 10},
+            "v_m_s": {"from": 1.0, "to": 9.0, "count": 10}}
+    span = {}
+
+    def work():
+        span["start"] = time.monotonic()
+        span["sweep"] = plate_impact.sweep(spec, threads=1)
+        span["end"] = time.monotonic()
+
+    t = threading.Thread(target=work)
+    ticks = []
+    t.start()
+    while t.is_alive():
+        ticks.append(time.monotonic())
+        time.sleep(0.005)
+    t.join()
+    assert len(span["sweep"]) == 100
+    inside = [x for x in ticks if span["start"] + 0.05 < x < span["end"] - 0.05]
+    # Held, the GIL would stop this loop for the whole sweep: no tick inside it. Released, the
+    # loop ticks every 5 ms; a tenth of that rate allows for a loaded machine.
+    assert len(inside) >= 0.1 * (span["end"] - span["start"] - 0.1) / 0.005, (len(inside), span)
