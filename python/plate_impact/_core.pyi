@@ -48,6 +48,8 @@ class Sweep:
     modes: int
     solves: Dict[str, int]
     def field(self, name: str, converged_only: bool = False) -> npt.NDArray[np.float64]: ...
+    @staticmethod
+    def from_json(text: str, file: str = "<text>") -> "Sweep": ...
     def to_json(self) -> str: ...
     def to_csv(self) -> str: ...
     def to_pandas(self) -> Any: ...
@@ -58,9 +60,9 @@ SpecLike = Union[Mapping[str, Any], str, "os.PathLike[str]"]
 
 def sweep(
     spec: SpecLike,
-    *,
     threads: Optional[int] = None,
     refine: bool = False,
+    *,
     out_dir: Union[str, "os.PathLike[str]", None] = None,
     resume: bool = False,
     fresh: bool = False,

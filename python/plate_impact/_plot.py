@@ -16,18 +16,19 @@ def _edges(v):
     return np.concatenate([[2 * v[0] - mid[0]], mid, [2 * v[-1] - mid[-1]]])
 
 
-def plot_map(sweep, field=None, ax=None):
+def plot_map(sweep, field=None, ax=None, log=False):
     """Draws `sweep` (a `plate_impact.Sweep`) on `ax` (None: a new figure) and returns the Axes.
 
     Without `field`: the class of each cell in the CLI's class colours, with a legend of the
     classes present. With `field` (a name of `plate_impact.FIELDS`, e.g. "peak_force_kn_per_m"):
-    that field as a heatmap (viridis) with a colour bar; cells without a converged value (a
-    failed cell, the force of a wetting jump) are left grey, as on the CLI's field maps. The
-    refined boundaries (`sweep.boundaries`) are drawn as white-edged points. Needs matplotlib.
+    that field as a heatmap (viridis) with a colour bar; cells without a result (a failed cell,
+    the force of a wetting jump) are left grey, as on the CLI's field maps. The
+    refined boundaries (`sweep.boundaries`) are drawn as white-edged points. `log`: the field's
+    colour scale in powers of ten (values <= 0 left grey). Needs matplotlib.
     """
     try:
         import matplotlib.pyplot as plt
-        from matplotlib.colors import ListedColormap
+        from matplotlib.colors import ListedColormap, LogNorm
         from matplotlib.patches import Patch
     except ImportError as e:
         raise ImportError(
@@ -54,8 +55,10 @@ def plot_map(sweep, field=None, ax=None):
         title = f"{sweep.name}: classes"
     else:
         values = np.ma.masked_invalid(sweep.field(field, converged_only=True))
+        if log:
+            values = np.ma.masked_less_equal(values, 0.0)
         cmap = plt.get_cmap("viridis").with_extremes(bad="#bbbbbb")
-        mesh = ax.pcolormesh(xe, ye, values.T, cmap=cmap)
+        mesh = ax.pcolormesh(xe, ye, values.T, cmap=cmap, norm=LogNorm() if log else None)
         ax.figure.colorbar(mesh, ax=ax, label=FIELDS[field])
         title = f"{sweep.name}: {FIELDS[field]}"
     if sweep.boundaries:

@@ -10,6 +10,7 @@ use plate_impact::sweep::result::SweepResult;
 use plate_impact::sweep::spec::SpecError;
 use plate_impact::sweep::table;
 use plate_impact::sweep::verify::verify;
+use plate_impact::Termination;
 use pyo3::exceptions::{PyAttributeError, PyImportError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -147,9 +148,10 @@ impl Sweep {
     }
 
     /// A continuous field of the cells (a name of `plate_impact.FIELDS`: `t_end`,
-    /// `peak_force_kn_per_m`, ...) as a float array of shape (len(x), len(y)); NaN where a cell
-    /// has no value (a failed cell). With `converged_only`, NaN also where the value is not
-    /// converged (the force and pressure of a wetting jump), as the CLI's field maps grey them.
+    /// `peak_force_kn_per_m`, ...) as a float array of shape (len(x), len(y)), the JSON's
+    /// values (NaN for a null; a failed cell holds the values at its failure). With
+    /// `converged_only`, NaN where the value is no result: a failed cell, and the force and
+    /// pressure of a wetting jump (not converged), the cells the CLI's field maps grey out.
     #[pyo3(signature = (name, converged_only = false))]
     fn field<'py>(
         &self,
@@ -171,7 +173,8 @@ impl Sweep {
             .cells
             .iter()
             .map(|c| {
-                if converged_only && !f.converged(c.termination) {
+                let no_result = c.termination == Termination::Failed || !f.converged(c.termination);
+                if converged_only && no_result {
                     f64::NAN
                 } else {
                     f.of(c)

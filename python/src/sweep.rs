@@ -107,7 +107,7 @@ fn options(
 /// with `out_dir` the finished cells stay in its checkpoint for `resume=True`. The GIL is
 /// released while solving.
 #[pyfunction]
-#[pyo3(signature = (spec, *, threads = None, refine = false, out_dir = None, resume = false, fresh = false))]
+#[pyo3(signature = (spec, threads = None, refine = false, *, out_dir = None, resume = false, fresh = false))]
 pub fn sweep(
     py: Python<'_>,
     spec: &Bound<'_, PyAny>,

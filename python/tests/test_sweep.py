@@ -279,3 +279,25 @@ def test_the_gil_is_released_while_a_sweep_runs():
     # Held, the GIL would stop this loop for the whole sweep: no tick inside it. Released, the
     # loop ticks every 5 ms; a tenth of that rate allows for a loaded machine.
     assert len(inside) >= 0.1 * (span["end"] - span["start"] - 0.1) / 0.005, (len(inside), span)
+
+
+def test_plot_map_shows_failed_cells_black_and_a_log_field():
+    mpl = pytest.importorskip("matplotlib")
+    mpl.use("Agg")
+    import matplotlib.colors as mc
+    import matplotlib.pyplot as plt
+
+    m = plate_impact.sweep({**SMALL, "numerics": {"max_steps": 500}})   # some cells fail
+    ax = plate_impact.plot_map(m)
+    mesh = ax.collections[0]
+    drawn = [mc.to_hex(c) for c in mesh.to_rgba(mesh.get_array()).reshape(-1, 4)]
+    assert plate_impact.CLASS_COLOURS["failed"] == "#000000"
+    assert drawn.count("#000000") == m.counts["failed"]
+    plt.close(ax.figure)
+    ax = plate_impact.plot_map(m, field="t_end", log=True)
+    assert isinstance(ax.collections[0].norm, mc.LogNorm)
+    # Failed cells have no value: masked (grey), as on the CLI's field maps.
+    masked = ax.collections[0].get_array().mask.T
+    failed = [[c == "failed" for c in row] for row in m.classes]
+    assert masked.tolist() == failed
+    plt.close(ax.figure)
