@@ -1,7 +1,7 @@
 """Ctrl-C stops a long sweep: KeyboardInterrupt within a moment, nothing half-written.
 
-Each test runs a sweep of 1600 elastic cells (minutes on two cores) in a child Python, sends it
-SIGINT a second after it starts, and times its exit.
+Each test runs a sweep in a child Python (1600 elastic cells, minutes on two cores; or 900
+rigid ones, 4-5 s), sends it SIGINT a second after it starts, and times its exit.
 """
 
 import json
@@ -12,7 +12,12 @@ import time
 
 import pytest
 
-CHILD = r"""
+# 900 rigid cells: 4-5 s on two threads, so a resume after a second's work has most to do.
+RIGID = {"name": "big", "plate": "paper-steel", "u_m_s": 24.0, "modes": 2,
+         "alpha_deg": {"from": 0.5, "to": 20.0, "count": 30},
+         "v_m_s": {"from": 0.5, "to": 10.0, "count": 30}}
+
+CHILD = f"RIGID = {RIGID!r}\n" + r"""
 import signal, sys, time
 import plate_impact
 # A child started from a non-interactive shell may inherit SIGINT ignored; a notebook's kernel
@@ -21,6 +26,8 @@ signal.signal(signal.SIGINT, signal.default_int_handler)
 spec = {"name": "big", "plate": "paper-steel", "u_m_s": 24.0, "modes": 7,
         "alpha_deg": {"from": 4.0, "to": 12.0, "count": 40},
         "v_m_s": {"from": 1.0, "to": 9.0, "count": 40}}
+if sys.argv[2] == "rigid":
+    spec = RIGID
 out = sys.argv[1] or None
 print("started", flush=True)
 try:
@@ -37,8 +44,8 @@ print("finished", flush=True)
 EXIT_WITHIN_S = 10.0
 
 
-def interrupt(out):
-    p = subprocess.Popen([sys.executable, "-c", CHILD, str(out or "")],
+def interrupt(out, kind="elastic"):
+    p = subprocess.Popen([sys.executable, "-c", CHILD, str(out or ""), kind],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     assert p.stdout.readline() == "started\n"
     time.sleep(1.0)
@@ -73,3 +80,15 @@ def test_ctrl_c_keeps_the_finished_cells_in_the_checkpoint(tmp_path):
     assert 1 < len(records) < 1601
     saved = int(said.split("interrupted: ")[1].split(" of ")[0])
     assert len(records) == saved + 1                      # a header line, then one per cell
+
+
+def test_a_sweep_interrupted_and_resumed_is_the_sweep_never_interrupted(tmp_path):
+    import plate_impact
+
+    out = tmp_path / "out"
+    said = interrupt(out, "rigid")
+    saved = int(said.split("interrupted: ")[1].split(" of ")[0])
+    assert 0 < saved < 900, said
+    resumed = plate_impact.sweep(RIGID, threads=2, out_dir=out, resume=True)
+    assert resumed.to_json() == plate_impact.sweep(RIGID, threads=2).to_json()
+    assert sorted(p.name for p in out.iterdir()) == ["big.csv", "big.json", "big.svg"]
