@@ -48,6 +48,7 @@ pub mod plot;
 pub mod provenance;
 pub mod report;
 pub mod schema;
+pub mod separation;
 pub mod snapshots;
 pub mod solver;
 pub mod sweep;
