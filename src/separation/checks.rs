@@ -45,7 +45,10 @@ impl Synthetic {
     /// w = sqrt(a - xi) on panels graded towards the near-singularity at w ~ sqrt(x - a).
     fn potential(&self, modes: &Modes, x: f64, t: f64) -> f64 {
         let tau = t - self.t0;
-        let (a, b) = (t + Self::taylor(&self.d, tau), t + Self::taylor(&self.c, tau));
+        let (a, b) = (
+            t + Self::taylor(&self.d, tau),
+            t + Self::taylor(&self.c, tau),
+        );
         let l = b - a;
         let amp: Vec<(f64, f64)> = self
             .a
@@ -121,7 +124,10 @@ impl Synthetic {
         let (v, amp) = self.patch(modes, nc);
         let l = v.width();
         let (h, res9) = self.strengths(&v, &amp);
-        let (c_b, c_a) = (-(1.0 + self.c[1]) * h / (PI * l), -(1.0 + self.d[1]) * res9 / (PI * l));
+        let (c_b, c_a) = (
+            -(1.0 + self.c[1]) * h / (PI * l),
+            -(1.0 + self.d[1]) * res9 / (PI * l),
+        );
         let mut an = vec![0.0; nc];
         sine_coefficients(&v, &amp[0], &amp[1], &amp[2], &mut an);
         let sn: Vec<f64> = (1..=nc).map(|m| (m as f64 * theta).sin()).collect();
@@ -151,15 +157,20 @@ impl Synthetic {
 
 /// BV12 item 3: the pressure of BV5 against the brute-force -phi_t of the potential with a
 /// moving rear point, for 1 + d_dot = 1.7 and 0.3 with (9') holding at t0, and 1 + d_dot = -0.5
-/// with (9') violated (the C_a term). The difference step 5e-4 leaves a truncation
-/// dt^4 phi^(5)/30 below 1e-7 at the points used (sigma >= 0.04 from either end); the
-/// quadratures are converged to ~1e-13.
+/// with (9') violated (the C_a term). The fourth-order differences with steps 5e-4 and 2.5e-4
+/// differ from the formula by 4.5e-7 and 2.8e-8 at worst (near the spray root), falling like
+/// dt^4; their Richardson combination agrees to ~1e-10 (model-bv.md BV5 reports 2e-5 for its
+/// prototype). The quadratures are converged to ~1e-13.
 #[test]
 fn pressure_with_a_moving_rear_point_matches_brute_force() {
     let modes = Modes::new(3);
     let base = Synthetic {
         t0: 0.3,
-        a: [[0.2, -0.8, 1.1, 0.5], [0.15, -0.35, 0.6, -0.4], [0.004, 0.03, -0.9, 2.0]],
+        a: [
+            [0.2, -0.8, 1.1, 0.5],
+            [0.15, -0.35, 0.6, -0.4],
+            [0.004, 0.03, -0.9, 2.0],
+        ],
         c: [0.7, 1.4, 0.8],
         d: [0.2, 0.7, -0.5],
         kappa: 0.0,
@@ -174,9 +185,12 @@ fn pressure_with_a_moving_rear_point_matches_brute_force() {
         let (d, c) = (s.d[0], s.c[0]);
         for theta in [0.6, 1.0, 1.5, 2.0, 2.5] {
             let x = s.t0 + d + 0.5 * (c - d) * (1.0 - f64::cos(theta));
-            let (p, pb) = (s.formula(&modes, theta), s.brute(&modes, x, 5e-4));
+            // Richardson on the fourth-order differences with steps 5e-4 and 2.5e-4.
+            let (b1, b2) = (s.brute(&modes, x, 5e-4), s.brute(&modes, x, 2.5e-4));
+            let (p, pb) = (s.formula(&modes, theta), (16.0 * b2 - b1) / 15.0);
             worst = worst.max((p - pb).abs());
-            assert!((p - pb).abs() < 1e-6 * p.abs().max(1.0), "1+d_dot={one_plus_d_dot} theta={theta}: {p} vs {pb}");
+            let what = format!("1+d_dot={one_plus_d_dot} theta={theta}: {p} vs {pb}");
+            assert!((p - pb).abs() < 1e-8 * p.abs().max(1.0), "{what}");
         }
     }
     eprintln!("pressure vs brute force: worst difference {worst:.1e}");
@@ -216,7 +230,10 @@ fn t_d_vanishes_when_10_and_11_hold() {
     ];
     let t_d = 0.5 * s.s0 + a[0] * v.di_dd()[0] + a[1] * v.di_dd()[1];
     let scale = (0.5 * s.s0).abs() + (a[0] * v.di_dd()[0]).abs() + (a[1] * v.di_dd()[1]).abs();
-    assert!(t_d.abs() < 1e-13 * scale, "T_d = {t_d} against terms of {scale}");
+    assert!(
+        t_d.abs() < 1e-13 * scale,
+        "T_d = {t_d} against terms of {scale}"
+    );
 }
 
 /// T_d is the d-derivative of (11') at fixed t, c and frozen wake (the kernel's dependence on
@@ -238,7 +255,10 @@ fn t_d_is_the_rear_derivative_of_11() {
     let s = wake.sums(t, t + d, c - d);
     let t_d = 0.5 * s.s0 + a.iter().zip(v.di_dd()).map(|(a, i)| a * i).sum::<f64>();
     let fd = (f(d + h) - f(d - h)) / (2.0 * h);
-    assert!((fd - t_d).abs() < 1e-8 * t_d.abs().max(1.0), "{fd} vs {t_d}");
+    assert!(
+        (fd - t_d).abs() < 1e-8 * t_d.abs().max(1.0),
+        "{fd} vs {t_d}"
+    );
 }
 
 /// BV12 item 1 at one stage: with d = 0 the variant's evaluation is the base model's
@@ -256,7 +276,10 @@ fn attached_stage_is_the_base_evaluation() {
         let deg = 30 + (1.05 * model.modes.lambda(n - 1)).ceil() as usize;
         let table = PatchTable::build(&model.modes, &model.rule, model.sine_terms, C_HI, deg);
         let groups = crate::Case::paper().groups();
-        let (sys, bv) = (System::new(&model, groups), BvSystem::new(&table, &model.modes, groups));
+        let (sys, bv) = (
+            System::new(&model, groups),
+            BvSystem::new(&table, &model.modes, groups),
+        );
         let (mut w, mut pw) = (Wake::default(), PanelWake::default());
         for j in 1..=50 {
             let x = 0.005 * j as f64;
@@ -273,7 +296,8 @@ fn attached_stage_is_the_base_evaluation() {
         let (mut ws, mut r) = (Workspace::new(&model), Rates::zeros(n));
         sys.evaluate(t, c, &a, &ad, &w, &mut ws, &mut r).unwrap();
         let (mut bws, mut br) = (bv.workspace(), BvRates::zeros(n));
-        bv.evaluate(t, c, 0.0, &a, &ad, &pw, &mut bws, &mut br).unwrap();
+        bv.evaluate(t, c, 0.0, &a, &ad, &pw, &mut bws, &mut br)
+            .unwrap();
         let pairs = [
             (br.c_dot, r.c_dot),
             (br.h, r.h),
@@ -283,10 +307,16 @@ fn attached_stage_is_the_base_evaluation() {
             (br.wagner_residual, r.wagner_residual),
         ];
         for (i, (x, y)) in pairs.iter().enumerate() {
-            assert!((x - y).abs() < 1e-11 * y.abs().max(1.0), "n={n} quantity {i}: {x} vs {y}");
+            assert!(
+                (x - y).abs() < 1e-11 * y.abs().max(1.0),
+                "n={n} quantity {i}: {x} vs {y}"
+            );
         }
         for k in 0..n {
-            assert!((br.a_ddot[k] - r.a_ddot[k]).abs() < 1e-10 * r.a_ddot.amax(), "n={n} a_ddot[{k}]");
+            assert!(
+                (br.a_ddot[k] - r.a_ddot[k]).abs() < 1e-10 * r.a_ddot.amax(),
+                "n={n} a_ddot[{k}]"
+            );
         }
     }
 }

@@ -7,10 +7,11 @@
 //!
 //! - on the wake 0 < x < a: phi~(x) = int_0^x g1 (the panels of [`super::panels`]);
 //! - on the patch a < x < b, sigma = x - a, theta its angle on (0, l): model.md 2.4 with the wake
-//!   length a and the wetted width l, i.e. sum_n (l/2n) C_n[W] sin(n theta) (the stream function)
-//!   + (2/pi) phi~(a) arctan(sqrt(a (l - sigma))/sqrt(sigma (a + l))) (the wake's constant part)
-//!   - (R/pi) int_0^sqrt(a) 2 (phi~(a - w^2) - phi~(a)) / (sqrt(l + w^2) (-(w^2 + sigma))) dw,
-//!   R = sqrt(sigma (l - sigma)) (its remainder, Gauss-Legendre in w = sqrt(a - xi)).
+//!   length a and the wetted width l, i.e. the sum of
+//!   - sum_n (l/2n) C_n[W] sin(n theta) (the stream function),
+//!   - (2/pi) phi~(a) arctan(sqrt(a (l - sigma))/sqrt(sigma (a + l))) (the wake's constant part),
+//!   - and -(R/pi) int_0^sqrt(a) 2 (phi~(a - w^2) - phi~(a)) / (sqrt(l + w^2) (-(w^2 + sigma))) dw,
+//!     R = sqrt(sigma (l - sigma)) (its remainder, Gauss-Legendre in w = sqrt(a - xi)).
 //!
 //! This is [`crate::fluid::energy::bulk_energy`] with the interval (d, c) in place of (0, c);
 //! for d = 0 it is the same computation (tested). The two should become one when the base
@@ -79,7 +80,11 @@ pub fn bulk_energy(
     let (d, c, l) = (vals.d, vals.c, vals.width());
     let (c0, c1) = (vals.spectral(0), vals.spectral(1));
     let cw: Vec<f64> = (0..vals.layout.nc)
-        .map(|n| (0..a.len()).map(|k| a_dot[k] * c0[(n, k)] - a[k] * c1[(n, k)]).sum())
+        .map(|n| {
+            (0..a.len())
+                .map(|k| a_dot[k] * c0[(n, k)] - a[k] * c1[(n, k)])
+                .sum()
+        })
         .collect();
     let wp = WakePotential {
         wake,

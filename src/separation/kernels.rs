@@ -27,8 +27,9 @@
 //! | K8   | u^2 w_B            | K7 - l K6                         |
 //! | K9   | u^2 w_C            | K6 - l K5                         |
 //!
-//! K1..K6 are those of the base model (model.md 3.2, [`crate::fluid::wake::kernels`], called
-//! here so that d = 0 reproduces the base sums); K0 and K7..K9 are new. The differences of the
+//! K1..K6 are those of the base model (model.md 3.2, [`crate::fluid::wake::kernels`], written
+//! here by the same expressions so that d = 0 reproduces the base sums); K0 and K7..K9 are new;
+//! the wake sums use K0..K6 ([`core_kernels`], one logarithm per panel end). The differences of the
 //! antiderivatives over a panel of width w lose digits like (w/l)^(m + 1/2) relative to the values
 //! at u ~ l: for the u^2 moments on the open panel of a fine wake (w ~ 1e-4) that is ~1e-6
 //! relative, so a second-order wake must use their series at small u.
@@ -50,16 +51,36 @@ pub mod k {
 /// Number of kernels K0..K9.
 pub const KERNELS: usize = 10;
 
+/// Number of kernels the wake sums of the variant use (K0..K6).
+pub const CORE_KERNELS: usize = 7;
+
+/// K0..K6 at u >= 0 for a wetted width l > 0, with one logarithm: K1..K6 by the very
+/// expressions of [`crate::fluid::wake::kernels`] (so that d = 0 reproduces the base sums bit for
+/// bit while those stay as they are).
+#[inline]
+pub fn core_kernels(u: f64, l: f64) -> [f64; CORE_KERNELS] {
+    let su = u.sqrt();
+    let sd = (u + l).sqrt();
+    let root = su * sd;
+    let log = (su + sd).ln();
+    let k1 = root + l * log;
+    let k2 = root - l * log;
+    let k3 = 0.25 * (2.0 * u + l) * root - 0.25 * l * l * log;
+    let k4 = -2.0 * su / sd + 2.0 * log;
+    let k5 = k2 - l * k4;
+    let k6 = k3 - l * k2;
+    [2.0 * log, k1, k2, k3, k4, k5, k6]
+}
+
 /// The antiderivatives K0..K9 at u >= 0 for a wetted width l > 0.
 #[inline]
 pub fn kernels(u: f64, l: f64) -> [f64; KERNELS] {
-    let [k1, k2, k3, k4, k5, k6] = crate::fluid::wake::kernels(u, l);
+    let [k0, k1, k2, k3, k4, k5, k6] = core_kernels(u, l);
     let root = (u * (u + l)).sqrt();
-    let log = (u.sqrt() + (u + l).sqrt()).ln();
     let k7 = root * root * root / 3.0 - 0.5 * l * k3;
     let k8 = k7 - l * k6;
     let k9 = k6 - l * k5;
-    [2.0 * log, k1, k2, k3, k4, k5, k6, k7, k8, k9]
+    [k0, k1, k2, k3, k4, k5, k6, k7, k8, k9]
 }
 
 /// The integrands of K0..K9 at u > 0 (for tests and brute-force checks).
@@ -133,7 +154,8 @@ mod tests {
                     // Quadrature round-off, plus that of the terms of the antiderivatives whose
                     // difference is taken (R, l L, l^2 L ...: up to ~max(1, l^2) in size; the
                     // logarithm of a number near 1 is exact only to 1e-16 absolute).
-                    let tol = 1e-12 * q[i].abs() + 1e-15 * (k0[i].abs() + k1[i].abs() + l.max(1.0).powi(2));
+                    let tol = 1e-12 * q[i].abs()
+                        + 1e-15 * (k0[i].abs() + k1[i].abs() + l.max(1.0).powi(2));
                     assert!(
                         (diff - q[i]).abs() <= tol,
                         "K{i} on ({u0}, {u1}), l = {l}: {diff} vs {}",

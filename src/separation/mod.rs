@@ -17,8 +17,10 @@
 //! | pressure, C_b, C_a, P1 (modal and rigid closed forms) | BV3, BV5 | [`rear`] |
 //! | one stage: open panel, c_dot, a_ddot, P1, T_d | BV4, BV5, BV10 | [`stage`] |
 //! | TE/BV decision, root of P1(d), rear reversal | BV6, BV10, BV11 | [`root`] |
+//! | Brent's bracketing root-finder | BV6 | [`brent`] |
 //! | bulk energy with the rear point at t + d | BV8 | [`energy`] |
 
+pub mod brent;
 pub mod energy;
 pub mod kernels;
 pub mod panels;

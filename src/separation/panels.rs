@@ -20,7 +20,7 @@
 //! For d = 0 (every xi_j = t_j) beta = 1 and alpha = 0 exactly, and the sums are those of
 //! [`crate::fluid::wake::Wake::sums`].
 
-use super::kernels::{k, kernels, KERNELS};
+use super::kernels::{core_kernels, k, CORE_KERNELS};
 
 /// Wake integrals at (t, a, l) over the frozen panels, and the weights of the open panel.
 #[derive(Debug, Clone, Copy, Default)]
@@ -38,7 +38,7 @@ pub struct PanelSums {
     /// S0 = int Phi_x / sqrt(u (u + l)) (BV4: T_d = S0/2 + sum a_k dI_k/dd).
     pub s0: f64,
     /// Open-panel weights K(u_end) - K(0), u_end = a - (end of the frozen wake).
-    pub open: [f64; KERNELS],
+    pub open: [f64; CORE_KERNELS],
     /// beta of the open panel, (t - t_end)/(a - xi_end) (its alpha is 0).
     pub open_beta: f64,
 }
@@ -47,7 +47,7 @@ impl PanelSums {
     /// Adds a panel with values g1, g2, passage-time coefficients alpha, beta and kernel
     /// differences dk.
     #[inline]
-    fn add(&mut self, g1: f64, g2: f64, alpha: f64, beta: f64, dk: &[f64; KERNELS]) {
+    fn add(&mut self, g1: f64, g2: f64, alpha: f64, beta: f64, dk: &[f64; CORE_KERNELS]) {
         self.kutta += g1 * dk[k::K1];
         self.wagner10 += g1 * (alpha * dk[k::K1] + beta * dk[k::K3]) + g2 * dk[k::K1];
         self.wagner11 += g1 * (alpha * dk[k::K2] + beta * dk[k::K6]) + g2 * dk[k::K2];
@@ -80,6 +80,8 @@ pub struct PanelWake {
     pub t: Vec<f64>,
     pub g1: Vec<f64>,
     pub g2: Vec<f64>,
+    /// beta_j = (t_j - t_{j-1})/(xi_j - xi_{j-1}) = 1/(1 + d_dot_j), kept from `push`.
+    beta: Vec<f64>,
 }
 
 impl PanelWake {
@@ -89,6 +91,7 @@ impl PanelWake {
             t: Vec::with_capacity(n),
             g1: Vec::with_capacity(n),
             g2: Vec::with_capacity(n),
+            beta: Vec::with_capacity(n),
         }
     }
 
@@ -111,7 +114,9 @@ impl PanelWake {
     /// Freezes a panel [end, xi] reached at time t, with values g1, g2. The rear point must
     /// have moved forward: xi > end (1 + d_dot > 0), t > end time.
     pub fn push(&mut self, xi: f64, t: f64, g1: f64, g2: f64) {
-        debug_assert!(xi > self.end().0 && t > self.end().1);
+        let (xi0, t0) = self.end();
+        debug_assert!(xi > xi0 && t > t0);
+        self.beta.push((t - t0) / (xi - xi0));
         self.xi.push(xi);
         self.t.push(t);
         self.g1.push(g1);
@@ -124,6 +129,12 @@ impl PanelWake {
         self.t.truncate(n);
         self.g1.truncate(n);
         self.g2.truncate(n);
+        self.beta.truncate(n);
+    }
+
+    /// beta_j = 1/(1 + d_dot_j) of each panel.
+    pub fn beta(&self) -> &[f64] {
+        &self.beta
     }
 
     /// The wake integrals at time t with the rear point at a = t + d (beyond the frozen wake's
@@ -131,21 +142,21 @@ impl PanelWake {
     pub fn sums(&self, t: f64, a: f64, l: f64) -> PanelSums {
         let mut s = PanelSums::default();
         let (mut xi_prev, mut t_prev) = (0.0, 0.0);
-        let mut k_prev = kernels(a, l);
+        let mut k_prev = core_kernels(a, l);
         for j in 0..self.xi.len() {
             let (xi, tj) = (self.xi[j], self.t[j]);
-            let kj = kernels(a - xi, l);
-            let mut dk = [0.0; KERNELS];
+            let kj = core_kernels(a - xi, l);
+            let mut dk = [0.0; CORE_KERNELS];
             for (d, (p, q)) in dk.iter_mut().zip(k_prev.iter().zip(&kj)) {
                 *d = p - q;
             }
-            let beta = (tj - t_prev) / (xi - xi_prev);
+            let beta = self.beta[j];
             let alpha = t - t_prev - (a - xi_prev) * beta;
             s.add(self.g1[j], self.g2[j], alpha, beta, &dk);
             k_prev = kj;
             (xi_prev, t_prev) = (xi, tj);
         }
-        let k0 = kernels(0.0, l);
+        let k0 = core_kernels(0.0, l);
         for (o, (p, z)) in s.open.iter_mut().zip(k_prev.iter().zip(&k0)) {
             *o = p - z;
         }
@@ -257,14 +268,10 @@ mod tests {
                 let (wa, wb) = (((u + l) / u).sqrt(), (u / (u + l)).sqrt());
                 let (wc, w0) = (u.sqrt() * (u + l).powf(-1.5), 1.0 / (u * (u + l)).sqrt());
                 let g1 = p.g1[j];
-                for (qi, f) in q.iter_mut().zip([
-                    wa * g1,
-                    wa * phix,
-                    wb * phix,
-                    wb * g1,
-                    wc * phix,
-                    w0 * phix,
-                ]) {
+                for (qi, f) in
+                    q.iter_mut()
+                        .zip([wa * g1, wa * phix, wb * phix, wb * g1, wc * phix, w0 * phix])
+                {
                     *qi += f * dxi;
                 }
             }
@@ -273,7 +280,12 @@ mod tests {
         let got = [s.kutta, s.wagner10, s.wagner11, s.q, s.e, s.s0];
         for i in 0..6 {
             // Quadrature of a smooth integrand on 30 panels: round-off ~1e-14.
-            assert!((got[i] - q[i]).abs() < 1e-12 * q[i].abs().max(1.0), "{i}: {} vs {}", got[i], q[i]);
+            assert!(
+                (got[i] - q[i]).abs() < 1e-12 * q[i].abs().max(1.0),
+                "{i}: {} vs {}",
+                got[i],
+                q[i]
+            );
         }
         assert!((s.open_beta - 0.004 / (a - xi)).abs() < 1e-15);
     }

@@ -180,7 +180,7 @@ impl PatchValues {
             }
             let wp = 0.5 * l * (1.0 + cq) * wq;
             let wm = 0.5 * l * (1.0 - cq) * wq;
-            for k in 0..n {
+            for (k, c2k) in c2.iter_mut().enumerate() {
                 let psi = modes.eval(k, s);
                 let add = |out: &mut Self, v: Vector, x: f64| out.flat[layout.vec_off(v) + k] += x;
                 add(&mut out, Vector::P, wp * psi[0]);
@@ -189,12 +189,12 @@ impl PatchValues {
                 add(&mut out, Vector::I, wm * psi[0]);
                 add(&mut out, Vector::J, wm * psi[1]);
                 add(&mut out, Vector::Z, wq * psi[0]);
-                c2[k] += wm * 0.5 * l * (1.0 - cq) * psi[1];
+                *c2k += wm * 0.5 * l * (1.0 - cq) * psi[1];
                 for (deriv, p) in psi.iter().take(3).enumerate() {
                     let v = (2.0 / PI) * wq * sq * p;
                     let o = layout.spec_off(deriv) + nc * k;
-                    for m in 1..=nc {
-                        out.flat[o + m - 1] += v * sin_n[m];
+                    for (x, s) in out.flat[o..o + nc].iter_mut().zip(&sin_n[1..=nc]) {
+                        *x += v * s;
                     }
                 }
             }
@@ -220,7 +220,8 @@ impl PatchValues {
                 for k in 0..n {
                     let mut s = 0.0;
                     for m in 0..nc {
-                        s += self.flat[of + m + nc * j] * self.flat[og + m + nc * k] / (m + 1) as f64;
+                        s += self.flat[of + m + nc * j] * self.flat[og + m + nc * k]
+                            / (m + 1) as f64;
                     }
                     let o = self.layout.mat_off(mi) + j + n * k;
                     self.flat[o] = scale * s;
@@ -247,7 +248,10 @@ mod tests {
             let close = |x: &[f64], y: &[f64], what: &str| {
                 let scale = y.iter().fold(1e-300f64, |m, v| m.max(v.abs()));
                 for (i, (x, y)) in x.iter().zip(y).enumerate() {
-                    assert!((x - y).abs() <= 1e-13 * scale, "{what}[{i}] at c={c}: {x} vs {y}");
+                    assert!(
+                        (x - y).abs() <= 1e-13 * scale,
+                        "{what}[{i}] at c={c}: {x} vs {y}"
+                    );
                 }
             };
             close(v.p(), b.p(), "P");
@@ -263,12 +267,14 @@ mod tests {
                 (v.w(), b.w()),
             ];
             for (i, (x, y)) in mats.iter().enumerate() {
-                let (x, y): (Vec<f64>, Vec<f64>) = (x.iter().copied().collect(), y.iter().copied().collect());
+                let (x, y): (Vec<f64>, Vec<f64>) =
+                    (x.iter().copied().collect(), y.iter().copied().collect());
                 close(&x, &y, &format!("matrix {i}"));
             }
             for deriv in 0..3 {
                 let (x, y) = (v.spectral(deriv), b.spectral(deriv));
-                let (x, y): (Vec<f64>, Vec<f64>) = (x.iter().copied().collect(), y.iter().copied().collect());
+                let (x, y): (Vec<f64>, Vec<f64>) =
+                    (x.iter().copied().collect(), y.iter().copied().collect());
                 close(&x, &y, "spectral");
             }
         }

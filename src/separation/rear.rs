@@ -154,8 +154,14 @@ mod tests {
             let h = spray_strength(&v, &a, &ad, q);
             let hr = spray_strength_rigid(d, c, &a, &ad, q);
             assert!((h - hr).abs() < 1e-14, "H at ({d}, {c}): {h} vs {hr}");
-            let (pm, pr) = (p1(&v, &a, &ad, &add, opc, h), p1_rigid(d, c, &ad, &add, opc, h));
-            assert!((pm - pr).abs() < 1e-13 * pr.abs().max(1.0), "P1: {pm} vs {pr}");
+            let (pm, pr) = (
+                p1(&v, &a, &ad, &add, opc, h),
+                p1_rigid(d, c, &ad, &add, opc, h),
+            );
+            assert!(
+                (pm - pr).abs() < 1e-13 * pr.abs().max(1.0),
+                "P1: {pm} vs {pr}"
+            );
         }
     }
 
@@ -171,7 +177,9 @@ mod tests {
             let nc = 40;
             let (d, c) = (0.31, 0.83);
             let v = PatchValues::direct(&modes, &rule, nc, d, c);
-            let a: Vec<f64> = (0..n).map(|k| [0.13, 0.145, -0.01, 0.004][k.min(3)] / (1 + k) as f64).collect();
+            let a: Vec<f64> = (0..n)
+                .map(|k| [0.13, 0.145, -0.01, 0.004][k.min(3)] / (1 + k) as f64)
+                .collect();
             let ad: Vec<f64> = (0..n).map(|k| -0.9 + 0.3 * k as f64).collect();
             let add: Vec<f64> = (0..n).map(|k| 1.7 - 0.5 * k as f64).collect();
             let (opc, q) = (2.4, -0.35);
@@ -190,7 +198,10 @@ mod tests {
                 .collect();
             let fitted = neville_at_zero(&pts);
             let closed = p1(&v, &a, &ad, &add, opc, h);
-            assert!((fitted - closed).abs() < 1e-8, "n={n}: fitted {fitted} vs {closed}");
+            assert!(
+                (fitted - closed).abs() < 1e-8,
+                "n={n}: fitted {fitted} vs {closed}"
+            );
         }
     }
 

@@ -6,11 +6,14 @@
 //!
 //! - P1(0) >= 0 with lo = 0: the flow stays at the trailing edge (TE), d = 0;
 //! - otherwise the root of P1 above lo, on the branch that continues from the previous d (a
-//!   second, unphysical root exists near d -> c): bracketed next to the guess, then Brent;
+//!   second, unphysical root exists near d -> c): from the guess by secant steps that start with
+//!   the previous stage's slope dP1/dd (two or three evaluations), accepted at |P1| <= ftol; if
+//!   they do not settle, bracketed next to the guess and solved by Brent;
 //! - P1(lo) >= 0 with lo > 0: the root would need 1 + d_dot <= 0, a rear reversal (class R).
 //!
-//! Brent's method is written here (zeroin, Brent 1973, ch. 4): the crate has no root-finding
-//! dependency, and the phase-A brief allows new files only.
+//! Brent's method is [`super::brent`].
+
+use super::brent::brent;
 
 /// What the root-finder met.
 #[derive(Debug, Clone, PartialEq)]
@@ -38,6 +41,8 @@ pub struct RearPoint {
     pub last: f64,
     /// Number of evaluations of P1.
     pub evaluations: usize,
+    /// dP1/dd from the last two evaluations (the next stage's first secant slope).
+    pub slope: Option<f64>,
 }
 
 /// Settings of the search.
@@ -49,37 +54,76 @@ pub struct RearSearch {
     pub hi: f64,
     /// First bracketing step (grows by 4 per try).
     pub step: f64,
-    /// Absolute tolerance on d.
+    /// Absolute tolerance on d (Brent).
     pub tol: f64,
+    /// |P1| accepted as zero.
+    pub ftol: f64,
+}
+
+/// A starting point: the predicted d and, if known, dP1/dd there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Guess {
+    pub d: f64,
+    pub slope: Option<f64>,
 }
 
 struct Counted<F> {
     f: F,
     evaluations: usize,
-    last: f64,
+    /// The last two evaluations (x, P1), newest first.
+    last: (f64, f64),
+    before: (f64, f64),
 }
 
 impl<F: FnMut(f64) -> Result<f64, E>, E> Counted<F> {
     fn call(&mut self, x: f64) -> Result<f64, RearFailure<E>> {
         self.evaluations += 1;
-        self.last = x;
-        (self.f)(x).map_err(RearFailure::Evaluation)
+        let v = (self.f)(x).map_err(RearFailure::Evaluation)?;
+        (self.before, self.last) = (self.last, (x, v));
+        Ok(v)
+    }
+
+    fn slope(&self) -> Option<f64> {
+        let ((x1, v1), (x0, v0)) = (self.last, self.before);
+        let s = (v1 - v0) / (x1 - x0);
+        (s.is_finite() && s > 0.0).then_some(s)
+    }
+
+    fn found(&self, d: f64) -> RearPoint {
+        RearPoint {
+            d,
+            attached: false,
+            p1_edge: None,
+            last: self.last.0,
+            evaluations: self.evaluations,
+            slope: self.slope(),
+        }
     }
 }
 
 /// Solves the rear point from `guess` (None: the previous stage was attached).
 pub fn solve_rear<E>(
     p1: impl FnMut(f64) -> Result<f64, E>,
-    guess: Option<f64>,
+    guess: Option<Guess>,
     s: RearSearch,
 ) -> Result<RearPoint, RearFailure<E>> {
+    let nan = (f64::NAN, f64::NAN);
     let mut f = Counted {
         f: p1,
         evaluations: 0,
-        last: f64::NAN,
+        last: nan,
+        before: nan,
     };
-    let start = guess.filter(|g| *g > s.lo).map(|g| g.min(s.hi));
-    let x0 = start.unwrap_or(s.lo);
+    let start = guess.filter(|g| g.d > s.lo).map(|g| Guess {
+        d: g.d.min(s.hi),
+        ..g
+    });
+    if let Some(g) = start {
+        if let Some(x) = secant(&mut f, g, s)? {
+            return Ok(f.found(x));
+        }
+    }
+    let x0 = start.map_or(s.lo, |g| g.d);
     let v0 = f.call(x0)?;
     let p1_edge = (x0 <= 0.0).then_some(v0);
     let ((a, fa), (b, fb)) = if v0 < 0.0 {
@@ -92,14 +136,41 @@ pub fn solve_rear<E>(
             Err(v_lo) => return at_lower_end(s.lo, v_lo, f.evaluations),
         }
     };
-    let d = brent(&mut f, a, fa, b, fb, s.tol, 100)?;
+    let d = brent(|x| f.call(x), (a, fa), (b, fb), (s.tol, s.ftol), 100)?
+        .ok_or(RearFailure::NotConverged)?;
     Ok(RearPoint {
-        d,
-        attached: false,
         p1_edge,
-        last: f.last,
-        evaluations: f.evaluations,
+        ..f.found(d)
     })
+}
+
+/// Secant steps from the guess, the first with the guess's slope; Some(root) once |P1| <= ftol
+/// within (lo, hi), None if they do not settle in four steps (the caller then brackets).
+fn secant<F: FnMut(f64) -> Result<f64, E>, E>(
+    f: &mut Counted<F>,
+    g: Guess,
+    s: RearSearch,
+) -> Result<Option<f64>, RearFailure<E>> {
+    let Some(slope) = g.slope else {
+        return Ok(None);
+    };
+    let (mut x0, mut v0) = (g.d, f.call(g.d)?);
+    let mut x1 = x0 - v0 / slope;
+    for _ in 0..4 {
+        if v0.abs() <= s.ftol {
+            return Ok(Some(x0));
+        }
+        if !(x1 > s.lo && x1 < s.hi) {
+            return Ok(None);
+        }
+        let v1 = f.call(x1)?;
+        if v1.abs() > 0.5 * v0.abs() {
+            return Ok(None);
+        }
+        let x2 = x1 - v1 * (x1 - x0) / (v1 - v0);
+        (x0, v0, x1) = (x1, v1, x2);
+    }
+    Ok((v0.abs() <= s.ftol).then_some(x0))
 }
 
 /// P1 >= 0 at the lowest admissible d: attached if that is d = 0, else a reversal.
@@ -111,6 +182,7 @@ fn at_lower_end<E>(lo: f64, p1: f64, evaluations: usize) -> Result<RearPoint, Re
             p1_edge: Some(p1),
             last: 0.0,
             evaluations,
+            slope: None,
         })
     } else {
         Err(RearFailure::Reversal { lo, p1 })
@@ -161,65 +233,6 @@ fn bracket_down<F: FnMut(f64) -> Result<f64, E>, E>(
     }
 }
 
-/// Brent's zeroin on [a, b] with f(a) f(b) <= 0, to absolute tolerance `tol` in x.
-fn brent<F: FnMut(f64) -> Result<f64, E>, E>(
-    f: &mut Counted<F>,
-    a: f64,
-    fa: f64,
-    b: f64,
-    fb: f64,
-    tol: f64,
-    max_iter: usize,
-) -> Result<f64, RearFailure<E>> {
-    let (mut a, mut fa, mut b, mut fb) = (a, fa, b, fb);
-    let (mut c, mut fc) = (a, fa);
-    let (mut d, mut e) = (b - a, b - a);
-    for _ in 0..max_iter {
-        if (fb > 0.0) == (fc > 0.0) {
-            (c, fc, d) = (a, fa, b - a);
-            e = d;
-        }
-        if fc.abs() < fb.abs() {
-            (a, fa) = (b, fb);
-            (b, fb) = (c, fc);
-            (c, fc) = (a, fa);
-        }
-        let tol1 = 2.0 * f64::EPSILON * b.abs() + 0.5 * tol;
-        let xm = 0.5 * (c - b);
-        if xm.abs() <= tol1 || fb == 0.0 {
-            return Ok(b);
-        }
-        if e.abs() >= tol1 && fa.abs() > fb.abs() {
-            let s = fb / fa;
-            // a and c are the same point (bisection-secant case): identity of the stored value.
-            let (mut p, mut q) = if a.to_bits() == c.to_bits() {
-                (2.0 * xm * s, 1.0 - s)
-            } else {
-                let (q, r) = (fa / fc, fb / fc);
-                (
-                    s * (2.0 * xm * q * (q - r) - (b - a) * (r - 1.0)),
-                    (q - 1.0) * (r - 1.0) * (s - 1.0),
-                )
-            };
-            if p > 0.0 {
-                q = -q;
-            }
-            p = p.abs();
-            if 2.0 * p < (3.0 * xm * q - (tol1 * q).abs()).min((e * q).abs()) {
-                (e, d) = (d, p / q);
-            } else {
-                (d, e) = (xm, xm);
-            }
-        } else {
-            (d, e) = (xm, xm);
-        }
-        (a, fa) = (b, fb);
-        b += if d.abs() > tol1 { d } else { tol1.copysign(xm) };
-        fb = f.call(b)?;
-    }
-    Err(RearFailure::NotConverged)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -230,7 +243,12 @@ mod tests {
             hi: 0.9,
             step: 1e-3,
             tol: 1e-14,
+            ftol: 1e-13,
         }
+    }
+
+    fn guess(d: f64) -> Option<Guess> {
+        Some(Guess { d, slope: None })
     }
 
     /// A P1(d) with the features of BV6: increasing through a root at d*, an unphysical second
@@ -247,19 +265,63 @@ mod tests {
             let (mut lo, mut hi) = (r - 0.01, r + 0.01);
             for _ in 0..200 {
                 let m = 0.5 * (lo + hi);
-                if f(m).unwrap() < 0.0 { lo = m } else { hi = m }
+                if f(m).unwrap() < 0.0 {
+                    lo = m
+                } else {
+                    hi = m
+                }
             }
             0.5 * (lo + hi)
         };
-        for (r, guess) in [(0.3, Some(0.2999)), (0.3, Some(0.5)), (0.05, None), (0.3, Some(0.01))] {
-            let p = solve_rear(model(r), guess, search(0.0)).unwrap();
+        for (r, g) in [
+            (0.3, guess(0.2999)),
+            (0.3, guess(0.5)),
+            (0.05, None),
+            (0.3, guess(0.01)),
+        ] {
+            let p = solve_rear(model(r), g, search(0.0)).unwrap();
             assert!(!p.attached);
-            assert!((p.d - exact(r)).abs() < 1e-13, "root {r} from {guess:?}: {}", p.d);
+            // |P1| <= 1e-13 with dP1/dd ~ 2: d within ~1e-13.
+            assert!(
+                (p.d - exact(r)).abs() < 2e-13,
+                "root {r} from {g:?}: {}",
+                p.d
+            );
             // A good guess costs few evaluations (bracket of 2 plus superlinear Brent).
-            if guess == Some(0.2999) {
-                assert!(p.evaluations <= 8, "{} evaluations", p.evaluations);
+            if g == guess(0.2999) {
+                assert!(p.evaluations <= 7, "{} evaluations", p.evaluations);
             }
+            // The slope handed to the next stage is a secant of the last two evaluations: near
+            // the root its error is ~ P1'' |x1 - x0| / 2 (P1'' = 5 here), within 5 % for the
+            // steps the search ends with.
+            let exact_slope = 1.0 + 3.0 * r - 1e-4 / (1.0 - r).powi(2);
+            let ok = p
+                .slope
+                .is_some_and(|s| (s - exact_slope).abs() < 0.05 * exact_slope);
+            assert!(ok, "root {r} from {g:?}: {p:?}, dP1/dd = {exact_slope}");
         }
+        // With the slope of a previous stage the secant converges superlinearly: from a guess
+        // 1.75e-4 off, the errors are ~4e-8 (slope and curvature), ~1e-11, ~1e-19, so |P1| <=
+        // 1e-13 is met at the fourth evaluation (the third with a guess ~1e-6 off, as in a run).
+        let g = Some(Guess {
+            d: 0.2999,
+            slope: Some(1.9),
+        });
+        let p = solve_rear(model(0.3), g, search(0.0)).unwrap();
+        assert!(
+            (p.d - exact(0.3)).abs() < 2e-13 && p.evaluations <= 4,
+            "{p:?}"
+        );
+        let g = Some(Guess {
+            d: exact(0.3) - 1e-6,
+            slope: Some(1.9),
+        });
+        let p = solve_rear(model(0.3), g, search(0.0)).unwrap();
+        assert!(
+            (p.d - exact(0.3)).abs() < 2e-13 && p.evaluations <= 3,
+            "{p:?}"
+        );
+        assert!(p.last.to_bits() == p.d.to_bits());
     }
 
     #[test]
@@ -268,13 +330,13 @@ mod tests {
         assert!(p.attached && p.d == 0.0 && p.evaluations == 1);
         assert!(p.p1_edge.unwrap() > 0.0);
         // From a separated guess the downward search reaches d = 0 and re-attaches.
-        let p = solve_rear(model(-0.01), Some(0.02), search(0.0)).unwrap();
+        let p = solve_rear(model(-0.01), guess(0.02), search(0.0)).unwrap();
         assert!(p.attached && p.last == 0.0);
     }
 
     #[test]
     fn reversal_when_the_root_lies_behind_the_wake_end() {
-        let e = solve_rear(model(0.1), Some(0.2), search(0.15)).unwrap_err();
+        let e = solve_rear(model(0.1), guess(0.2), search(0.15)).unwrap_err();
         assert!(matches!(e, RearFailure::Reversal { lo, .. } if (lo - 0.15).abs() < 1e-15));
         let e = solve_rear(model(0.1), None, search(0.15)).unwrap_err();
         assert!(matches!(e, RearFailure::Reversal { .. }));
@@ -282,7 +344,7 @@ mod tests {
 
     #[test]
     fn no_root_below_hi_is_reported() {
-        let e = solve_rear(|d: f64| Ok::<f64, ()>(d - 5.0), Some(0.5), search(0.0)).unwrap_err();
+        let e = solve_rear(|d: f64| Ok::<f64, ()>(d - 5.0), guess(0.5), search(0.0)).unwrap_err();
         assert!(matches!(e, RearFailure::NoRoot { .. }));
     }
 }

@@ -4,11 +4,12 @@
 //!
 //! - k = 0: psi_0 = 1 (basis {1}).
 //! - k = 1: psi_1(d + x) = sqrt3 (2d - 1) + 2 sqrt3 x (basis {1, x}).
-//! - k >= 2: with psi_k(s) = ((1 + sigma)/2) e^(-lambda s) + (g/2) e^(lambda (s - 1)) + cos(lambda s)
-//!   - sigma sin(lambda s), g = e^lambda (1 - sigma) (plate::modes, without cancellation):
-//!   psi_k(d + x) = A e^(-lambda x) + B e^(lambda (x - l)) + C cos(lambda x) + D sin(lambda x) with
-//!   A = ((1 + sigma)/2) e^(-lambda d), B = (g/2) e^(lambda (c - 1)) (since d + x - 1 = c - 1 + x - l),
-//!   C = cos(lambda d) - sigma sin(lambda d), D = -sin(lambda d) - sigma cos(lambda d).
+//! - k >= 2: with psi_k(s) = ((1 + sigma)/2) e^(-lambda s) + (g/2) e^(lambda (s - 1)) +
+//!   cos(lambda s) - sigma sin(lambda s), g = e^lambda (1 - sigma) (plate::modes, without
+//!   cancellation), psi_k(d + x) = A e^(-lambda x) + B e^(lambda (x - l)) + C cos(lambda x) +
+//!   D sin(lambda x) with A = ((1 + sigma)/2) e^(-lambda d), B = (g/2) e^(lambda (c - 1)) (since
+//!   d + x - 1 = c - 1 + x - l), C = cos(lambda d) - sigma sin(lambda d) and
+//!   D = -sin(lambda d) - sigma cos(lambda d).
 //!
 //! Every basis function is bounded by 1 on 0 <= x <= l and every coefficient by
 //! e^(lambda (c_hi - 1)), so the sum has no cancellation. A derivative in s acts on the

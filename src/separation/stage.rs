@@ -95,7 +95,9 @@ pub enum StageError {
 impl std::fmt::Display for StageError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            StageError::PatchOutOfRange { d, c } => write!(f, "wetted patch d = {d}, c = {c} out of range"),
+            StageError::PatchOutOfRange { d, c } => {
+                write!(f, "wetted patch d = {d}, c = {c} out of range")
+            }
             StageError::RearBehindWake { a, wake_end } => {
                 write!(f, "rear point {a} not beyond the wake's end {wake_end}")
             }
@@ -171,7 +173,8 @@ impl<'m> BvSystem<'m> {
             return Err(StageError::RearBehindWake { a: a_pt, wake_end });
         }
         let l = c - d;
-        self.table.eval_into(d, c, Part::Core, &mut ws.vals, &mut ws.scratch);
+        self.table
+            .eval_into(d, c, Part::Core, &mut ws.vals, &mut ws.scratch);
         let v = &ws.vals;
         let mut sums = wake.sums(t, a_pt, l);
         let r9 = dot(v.p(), a_dot) - dot(v.p_prime(), a);
@@ -240,9 +243,15 @@ impl<'m> BvSystem<'m> {
     }
 
     /// Towing power P_tow = int p zeta_s ds = sum_k a_k G_k, G_k = int p psi_k' = -(n^T a_ddot)_k
-    /// + 2 (q a_dot)_k - (w a)_k + C_b J_k (BV8; C_a = 0). `ws.vals` must hold the core entries
+    /// \+ 2 (q a_dot)_k - (w a)_k + C_b J_k (BV8; C_a = 0). `ws.vals` must hold the core entries
     /// at the rates' (d, c) (as `evaluate` leaves them).
-    pub fn towing_power(&self, ws: &BvWorkspace, a: &DVector<f64>, a_dot: &DVector<f64>, r: &BvRates) -> f64 {
+    pub fn towing_power(
+        &self,
+        ws: &BvWorkspace,
+        a: &DVector<f64>,
+        a_dot: &DVector<f64>,
+        r: &BvRates,
+    ) -> f64 {
         let v = &ws.vals;
         let (nm, qm, wm) = (v.n(), v.q(), v.w());
         let c_b = -r.beta * r.h;
@@ -260,7 +269,12 @@ impl<'m> BvSystem<'m> {
     /// Plate energy E_p = (mu/2)|a_dot|^2 + (gamma/2) sum lambda^4 a^2 + mu kappa a_0 (BV8).
     pub fn plate_energy(&self, a: &DVector<f64>, a_dot: &DVector<f64>) -> f64 {
         let g = &self.groups;
-        let strain: f64 = self.stiffness.iter().zip(a.iter()).map(|(s, a)| s * a * a).sum();
+        let strain: f64 = self
+            .stiffness
+            .iter()
+            .zip(a.iter())
+            .map(|(s, a)| s * a * a)
+            .sum();
         0.5 * g.mu * a_dot.norm_squared() + 0.5 * strain + g.mu * g.kappa * a[0]
     }
 }

@@ -115,6 +115,8 @@ pub struct TableScratch {
     coef_c: Vec<f64>,
     /// alpha, D alpha, D^2 alpha per global basis.
     alpha: [Vec<f64>; 3],
+    /// l^2 B(E_b, E_b'), all nb x nb.
+    pairs: Vec<f64>,
 }
 
 impl PatchTable {
@@ -163,6 +165,7 @@ impl PatchTable {
             width: vec![0.0; self.width.len],
             coef_c: vec![0.0; self.nb],
             alpha: [vec![0.0; self.nb], vec![0.0; self.nb], vec![0.0; self.nb]],
+            pairs: vec![0.0; self.nb * self.nb],
         };
         (PatchValues::zeros(self.layout), scratch)
     }
@@ -175,7 +178,14 @@ impl PatchTable {
     }
 
     /// Evaluates the chosen entries at (d, c), 0 <= d < c <= c_hi, into `out`.
-    pub fn eval_into(&self, d: f64, c: f64, part: Part, out: &mut PatchValues, ws: &mut TableScratch) {
+    pub fn eval_into(
+        &self,
+        d: f64,
+        c: f64,
+        part: Part,
+        out: &mut PatchValues,
+        ws: &mut TableScratch,
+    ) {
         let l = c - d;
         (out.d, out.c) = (d, c);
         self.width.basis(l, &mut ws.t_l);
@@ -247,30 +257,42 @@ impl PatchTable {
         }
     }
 
-    /// B(f, g) for f, g given by coefficient sets (fa, ga) of modes j, k.
-    fn pair_form(&self, j: usize, k: usize, fa: &[f64], ga: &[f64], ws: &TableScratch) -> f64 {
-        let (fj, fk) = (self.first[j], self.first[k]);
-        let mut s = 0.0;
-        for b in fj..fj + self.shifts[j].len() {
-            for bb in fk..fk + self.shifts[k].len() {
-                let (lo, hi) = if b <= bb { (b, bb) } else { (bb, b) };
-                // Index of the pair (lo, hi), lo <= hi, in row-major upper-triangular order.
-                let idx = lo * self.nb - lo * (lo + 1) / 2 + hi;
-                s += fa[b] * ga[bb] * ws.width[self.pair_off() + idx];
+    /// m, n, r, q, w = l^2 sum over the bases of modes j, k of (coefficients of psi_j^(p)) B(E, E')
+    /// (coefficients of psi_k^(q)); the pair forms expanded into the full symmetric nb x nb
+    /// matrix first, then per pair of modes three block products and five dots.
+    fn matrices(&self, l: f64, out: &mut PatchValues, ws: &mut TableScratch) {
+        let (n, nb, lay) = (self.layout.n, self.nb, self.layout);
+        let mut idx = self.pair_off();
+        for b in 0..nb {
+            for bb in b..nb {
+                let v = l * l * ws.width[idx];
+                ws.pairs[b * nb + bb] = v;
+                ws.pairs[bb * nb + b] = v;
+                idx += 1;
             }
         }
-        s
-    }
-
-    fn matrices(&self, l: f64, out: &mut PatchValues, ws: &TableScratch) {
-        let (n, lay) = (self.layout.n, self.layout);
-        let l2 = l * l;
         let [a0, a1, a2] = &ws.alpha;
-        let sets = [(a0, a0), (a0, a1), (a0, a2), (a1, a1), (a1, a2)];
-        for (mi, (fa, ga)) in sets.iter().enumerate() {
+        for k in 0..n {
+            let (fk, nk) = (self.first[k], self.shifts[k].len());
             for j in 0..n {
-                for k in 0..n {
-                    out.flat[lay.mat_off(mi) + j + n * k] = l2 * self.pair_form(j, k, fa, ga, ws);
+                let (fj, nj) = (self.first[j], self.shifts[j].len());
+                let mut vals = [0.0; 5];
+                for b in fj..fj + nj {
+                    let row = &ws.pairs[b * nb + fk..b * nb + fk + nk];
+                    let mut u = [0.0; 3];
+                    for (x, bb) in row.iter().zip(fk..fk + nk) {
+                        u[0] += x * a0[bb];
+                        u[1] += x * a1[bb];
+                        u[2] += x * a2[bb];
+                    }
+                    vals[0] += a0[b] * u[0];
+                    vals[1] += a0[b] * u[1];
+                    vals[2] += a0[b] * u[2];
+                    vals[3] += a1[b] * u[1];
+                    vals[4] += a1[b] * u[2];
+                }
+                for (mi, v) in vals.iter().enumerate() {
+                    out.flat[lay.mat_off(mi) + j + n * k] = *v;
                 }
             }
         }
@@ -283,10 +305,10 @@ impl PatchTable {
                 let o = lay.spec_off(deriv) + nc * k;
                 let dst = &mut out.flat[o..o + nc];
                 dst.fill(0.0);
-                for b in *f..*f + sh.len() {
+                for (b, al) in alpha.iter().enumerate().skip(*f).take(sh.len()) {
                     let src = &ws.width[self.spec_off() + nc * b..self.spec_off() + nc * (b + 1)];
                     for (x, s) in dst.iter_mut().zip(src) {
-                        *x += alpha[b] * s;
+                        *x += al * s;
                     }
                 }
             }
@@ -365,7 +387,7 @@ mod tests {
                     let scale = y[from..to].iter().fold(1e-300f64, |m, v| m.max(v.abs()));
                     for e in from..to {
                         let err = (x[e] - y[e]).abs() / scale;
-                        assert!(err < 1e-11, "n={n} (d,c)=({d},{c}) entry {e}: {} vs {}", x[e], y[e]);
+                        assert!(err < 1e-11, "n={n} d={d} c={c} [{e}]: {} {}", x[e], y[e]);
                     }
                 }
             }
