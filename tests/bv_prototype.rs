@@ -1,0 +1,187 @@
+//! The independent end-to-end check of the Brillouin-Villat variant (issue 13 phase A, brief
+//! item 4): the prototype of `examples/bv_prototype/` (today's Heun scheme at a fixed step, the
+//! rear point by P1(d) = 0 at every stage) against model-bv.md BV13 and the acceptance of issue
+//! 13. The prototype's modules are compiled into this test as they are.
+//!
+//! Each assertion gives the issue's tolerance where it has one and, tighter, what the prototype
+//! reproduces; where model-bv.md's figure is not reproduced the comment says why (see also
+//! `tests/separation_onset.rs` and docs/separation.md).
+
+#[path = "../examples/bv_prototype/prototype.rs"]
+#[allow(dead_code)]
+mod prototype;
+#[path = "../examples/bv_prototype/report.rs"]
+#[allow(dead_code)]
+mod report;
+#[path = "../examples/bv_prototype/run.rs"]
+#[allow(dead_code)]
+mod run;
+#[path = "../examples/bv_prototype/watch.rs"]
+#[allow(dead_code)]
+mod watch;
+
+use plate_impact::{simulate, Case, Record};
+use prototype::{numerics, run_case, Options};
+use run::End;
+
+fn case(modes: usize) -> Case {
+    Case {
+        modes,
+        ..Case::paper()
+    }
+}
+
+fn options(dt: f64) -> Options {
+    Options {
+        dt,
+        pinned: false,
+        predictor_root: true,
+    }
+}
+
+/// Rigid paper case, dt 2.5e-4 (model-bv.md BV13's step; dt 1e-3 gives the same to the digits
+/// asserted except the energy residual, 1.1e-4 there).
+#[test]
+fn rigid_paper_case_reproduces_model_bv_13() {
+    let c = case(2);
+    let kn = c.scales().force_n_per_m / 1e3;
+    let s = run_case(&c, options(2.5e-4)).summary;
+    assert_eq!(s.end, End::FullyWetted);
+    // Issue: 0.4601 +- 0.0005; BV13: 0.46006; measured 0.4600644.
+    assert!((s.t_end - 0.46006).abs() < 1e-5, "t_end {}", s.t_end);
+    // Leaves the trailing edge: issue 0.1005 +- 0.001. Measured 0.10078, which is where the
+    // base model's own trailing-edge P1 crosses zero (tests/separation_onset.rs): BV13's 0.1005
+    // is 2.8e-4 early.
+    let leaves = s.leaves.expect("separates");
+    assert!(
+        (leaves - 0.1005).abs() < 1e-3 && (leaves - 0.10078).abs() < 2e-5,
+        "{leaves}"
+    );
+    // d at the end: issue 0.774 +- 0.005. Measured 0.7753 at t_end; BV13's 0.774 is d(0.46),
+    // 6e-5 earlier, where d_dot ~ 15 (measured 0.7743).
+    let (c_end, d_end, a1, a1_dot) = s.end_state.expect("ends within a step");
+    assert!(
+        (c_end - 1.0).abs() < 1e-12 && (d_end - 0.774).abs() < 5e-3,
+        "d {d_end}"
+    );
+    assert!(
+        (d_end - 0.7753).abs() < 1e-4 && (a1 - 0.0028).abs() < 1e-4,
+        "{d_end} {a1}"
+    );
+    assert!((a1_dot + 0.400).abs() < 1e-3, "a1_dot {a1_dot}");
+    // d(t) of BV13 to its three digits.
+    for (t, d) in [
+        (0.15, 0.065),
+        (0.19, 0.113),
+        (0.29, 0.226),
+        (0.39, 0.346),
+        (0.45, 0.628),
+        (0.46, 0.774),
+    ] {
+        let got = watch::d_at(&s.samples, t).expect("inside the run");
+        assert!((got - d).abs() < 6e-4, "d({t}) = {got}, BV13 {d}");
+    }
+    // Peak: issue 423.7 kN/m +- 1 % at 0.4535 +- 0.002; measured 423.70 at 0.4535, c 0.9308,
+    // d 0.6759 (BV13: c 0.931, d 0.677; d moves 1.5e-3 per 1e-4 of time there).
+    let (f, t, cp, dp) = s.peak;
+    assert!(
+        (f * kn - 423.7).abs() < 0.05 && (t - 0.4535).abs() < 1e-4,
+        "{} at {t}",
+        f * kn
+    );
+    assert!(
+        (cp - 0.931).abs() < 5e-4 && (dp - 0.677).abs() < 2e-3,
+        "c {cp} d {dp}"
+    );
+    // No suction on the patch (issue: >= -1e-6 of the pressure scale); P1 = 0 (issue 1e-9;
+    // the root-finder's |P1| tolerance is 1e-12).
+    assert!(
+        s.min_pressure.0 >= -1e-6,
+        "min pressure {:?}",
+        s.min_pressure
+    );
+    assert!(s.max_abs_p1 <= 1e-9, "max |P1| {}", s.max_abs_p1);
+    // Energy residual (issue <= 1e-4; measured 1.5e-5) and BV13's energies at the end.
+    let b = s.budget;
+    assert!(b.residual <= 1e-4, "energy residual {}", b.residual);
+    assert!(
+        (b.jet - 0.340).abs() < 1e-3 && (b.fluid - 0.063).abs() < 1e-3,
+        "{b:?}"
+    );
+    assert!((b.towing - 0.1505).abs() < 2e-4, "{b:?}");
+    // BV12 item 4: T_d = 0 and the residual of (11') (model-bv.md: <= 2e-6).
+    assert!(
+        s.max_t_d < 1e-5 && s.max_residual11 < 2e-6,
+        "{} {}",
+        s.max_t_d,
+        s.max_residual11
+    );
+}
+
+/// Elastic paper case, 7 modes, dt 2.5e-4.
+#[test]
+fn elastic_paper_case_reproduces_model_bv_13() {
+    let c = case(7);
+    let sc = c.scales();
+    let s = run_case(&c, options(2.5e-4)).summary;
+    // Issue: leaves at 0.1465 +- 0.002; measured 0.14648.
+    let leaves = s.leaves.expect("separates");
+    assert!((leaves - 0.1465).abs() < 1e-4, "leaves {leaves}");
+    // Issue: rear_reversal at 0.1775 +- 0.002. The reversal is met in the step from 0.17725 to
+    // 0.1775 (BV13 quotes the step's end); 1 + d_dot extrapolated from the last two panels
+    // reaches zero at 0.17715 here and at 0.17740 with dt 1e-4 and 5e-5 (the converged value).
+    assert_eq!(s.end, End::RearReversal);
+    assert!(
+        (s.t_end - 0.1775).abs() < 2e-3 && (s.t_end - 0.17725).abs() < 1e-9,
+        "{}",
+        s.t_end
+    );
+    let t_r = s.reversal.expect("rear reversal time");
+    assert!(
+        (t_r - 0.1775).abs() < 2e-3 && t_r > s.t_end - 2.5e-4,
+        "reversal at {t_r}"
+    );
+    // Peak so far: BV13 157 kN/m at 0.118 (the attached phase).
+    let (f, t, _, d) = s.peak;
+    let kn = sc.force_n_per_m / 1e3;
+    assert!((f * kn - 157.2).abs() < 0.1 && (t - 0.1182).abs() < 1e-4 && d == 0.0);
+    // Max stress: BV13's 87 MPa is the beam formula (E h/2) kappa with E from nu = 0.3; the
+    // library's 6 D kappa/h^2 (plane strain, README) is larger by 1/(1 - 0.3^2): 96.0 MPa.
+    let mpa = s.max_curvature.0 * sc.stress_pa / 1e6;
+    assert!(
+        (mpa - 96.0).abs() < 0.1 && (mpa * (1.0 - 0.09) - 87.0).abs() < 0.5,
+        "{mpa}"
+    );
+    assert!(s.min_pressure.0 >= -1e-6 && s.max_abs_p1 <= 1e-9, "{s:?}");
+    assert!(
+        s.budget.residual <= 1e-4,
+        "energy residual {}",
+        s.budget.residual
+    );
+}
+
+/// BV12 item 1: d pinned to 0, the prototype is the base model. Its t_end and peak equal the
+/// library's base solver at the same step (the same Heun scheme; measured equal to 7 digits).
+#[test]
+fn pinned_prototype_is_the_base_model() {
+    for (modes, dt) in [(2, 1e-3), (7, 5e-4)] {
+        let c = case(modes);
+        let o = Options {
+            pinned: true,
+            ..options(dt)
+        };
+        let s = run_case(&c, o).summary;
+        let base = simulate(&c, &numerics(dt), Record::Regime).expect("valid");
+        assert_eq!(s.end, End::FullyWetted);
+        assert!(
+            (s.t_end - base.t_end).abs() < 1e-8,
+            "{} vs {}",
+            s.t_end,
+            base.t_end
+        );
+        // The peaks are refined differently (a parabola here, the base tracker there).
+        let rel = (s.peak.0 - base.peak.force).abs() / base.peak.force;
+        assert!(rel < 1e-4, "peak {} vs {}", s.peak.0, base.peak.force);
+        assert!(s.leaves.is_none() && s.max_abs_p1 == 0.0);
+    }
+}
