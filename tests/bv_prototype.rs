@@ -39,6 +39,57 @@ fn options(dt: f64) -> Options {
     }
 }
 
+/// BV12 items 5 and 6 at the probed separated points: P1(d') increases through a single root,
+/// the rear point, on the admissible range up to 5 % of the wetted width short of c (the
+/// unphysical second root of BV6 lies in that last 5 %: measured at 1.7-3 % of l from c); and
+/// near the rear point p/(s-d)^(3/2) tends to P3 > 0: over the six grid points
+/// (s-d)/l = 9.4e-6 .. 1.1e-3 it varies linearly in s - d (the next term, P5 (s-d)), by at most
+/// 1.0e-3 relative (rigid, t = 0.45), so 3e-3 is asserted.
+fn check_probes(probes: &[watch::Probe], expected: usize) {
+    assert_eq!(probes.len(), expected);
+    for pr in probes {
+        let l = pr.c - pr.d;
+        let inner: Vec<_> = pr
+            .scan
+            .iter()
+            .filter(|(x, _)| *x < pr.c - 0.05 * l)
+            .collect();
+        assert!(inner.len() > 60, "t {}: {} scan points", pr.t, inner.len());
+        assert!(
+            inner.windows(2).all(|w| w[1].1 > w[0].1),
+            "t {}: P1 not increasing",
+            pr.t
+        );
+        let root = inner
+            .windows(2)
+            .find(|w| w[0].1 < 0.0 && w[1].1 >= 0.0)
+            .expect("a root");
+        assert!(
+            root[0].0 <= pr.d && pr.d <= root[1].0,
+            "t {}: root not at d = {}",
+            pr.t,
+            pr.d
+        );
+        let changes = pr
+            .scan
+            .windows(2)
+            .filter(|w| (w[0].1 < 0.0) != (w[1].1 < 0.0))
+            .count();
+        assert_eq!(
+            changes, 2,
+            "t {}: the physical root and the one near c",
+            pr.t
+        );
+        let (_, p3) = pr.p3[0];
+        assert!(p3 > 0.0, "t {}: P3 = {p3}", pr.t);
+        assert!(
+            pr.p3.iter().all(|(_, r)| (r - p3).abs() < 3e-3 * p3),
+            "{:?}",
+            pr.p3
+        );
+    }
+}
+
 /// Rigid paper case, dt 2.5e-4 (model-bv.md BV13's step; dt 1e-3 gives the same to the digits
 /// asserted except the energy residual, 1.1e-4 there).
 #[test]
@@ -115,7 +166,8 @@ fn rigid_paper_case_reproduces_model_bv_13() {
         "{} {}",
         s.max_t_d,
         s.max_residual11
-    );
+    ); // Probed at t = 0.15, 0.29, 0.45.
+    check_probes(&s.probes, 3);
 }
 
 /// Elastic paper case, 7 modes, dt 2.5e-4.
@@ -157,7 +209,8 @@ fn elastic_paper_case_reproduces_model_bv_13() {
         s.budget.residual <= 1e-4,
         "energy residual {}",
         s.budget.residual
-    );
+    ); // Probed at t = 0.15 (separated from 0.1465 to the reversal).
+    check_probes(&s.probes, 1);
 }
 
 /// BV12 item 1: d pinned to 0, the prototype is the base model. Its t_end and peak equal the

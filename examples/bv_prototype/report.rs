@@ -2,7 +2,7 @@
 //! a [`Summary`] (which `tests/bv_prototype.rs` asserts on), and their printout.
 
 use crate::run::{End, Point, Run};
-use crate::watch::{d_at, Sample, Watch};
+use crate::watch::{d_at, Probe, Sample, Watch};
 use plate_impact::fluid::energy::EnergyResolution;
 use plate_impact::separation::energy::bulk_energy;
 use plate_impact::separation::table::Part;
@@ -48,6 +48,8 @@ pub struct Summary {
     /// The accepted points, and the end point if the run ended on an event within a step.
     pub samples: Vec<Sample>,
     pub reattached: Vec<f64>,
+    /// BV12 items 5, 6 at a few separated points.
+    pub probes: Vec<Probe>,
     pub steps: usize,
     pub stages: usize,
     pub evaluations: usize,
@@ -73,6 +75,7 @@ pub fn summarise(run: &mut Run, w: &Watch, end: End, t_end: f64, last: &Point) -
         budget: budget(run, w, last),
         samples: w.samples(),
         reattached: w.reattached.clone(),
+        probes: w.probes.clone(),
         steps: w.hist.len() - 1,
         stages: run.stages,
         evaluations: run.evaluations,
@@ -163,6 +166,24 @@ impl Summary {
             "energy at t = {:.4}: plate initial {:.4}, towing {:.4}, jet {:.4}, fluid {:.4}, plate {:.4}; residual {:.1e}",
             b.t, b.plate_initial, b.towing, b.jet, b.fluid, b.plate, b.residual
         );
+        for pr in &self.probes {
+            let changes = pr
+                .scan
+                .windows(2)
+                .filter(|w| (w[0].1 < 0.0) != (w[1].1 < 0.0))
+                .count();
+            let rising = pr.scan.windows(2).take_while(|w| w[1].1 > w[0].1).count() + 1;
+            let until = pr.scan[rising.min(pr.scan.len()) - 1].0;
+            let p3: Vec<String> = pr
+                .p3
+                .iter()
+                .map(|(f, r)| format!("{r:.4} ({f:.1e})"))
+                .collect();
+            println!(
+                "probe t = {:.4}, d = {:.4}, c = {:.4}: P1(d') on ({:.4}, {:.4}) has {changes} sign change(s), increasing up to d' = {until:.4}; p/(s-d)^1.5 = {}",
+                pr.t, pr.d, pr.c, pr.scan[0].0, pr.scan.last().map_or(f64::NAN, |x| x.0), p3.join(", ")
+            );
+        }
         let per = self.evaluations as f64 / self.stages as f64;
         println!(
             "cost: {} steps, {} stages, {} evaluations ({per:.2} per stage), {:.3} s (table build {:.3} s)",

@@ -43,6 +43,22 @@ pub struct Watch<'m> {
     pub max_curvature: (f64, f64, f64),
     /// The end point interpolated onto the event.
     pub end: Option<Sample>,
+    /// Times after which the first separated point is probed (BV12 items 5, 6).
+    probe_times: Vec<f64>,
+    pub probes: Vec<Probe>,
+}
+
+/// BV12 items 5 and 6 at one separated point: P1 over the admissible d, and p/(s-d)^(3/2) at
+/// the grid points nearest the rear point.
+#[derive(Debug, Clone)]
+pub struct Probe {
+    pub t: f64,
+    pub d: f64,
+    pub c: f64,
+    /// (d', P1(d')) for d' from the lowest admissible d to c - 1e-3.
+    pub scan: Vec<(f64, f64)>,
+    /// ((s - d)/l, p/(s - d)^(3/2)) at the six grid points nearest the rear point.
+    pub p3: Vec<(f64, f64)>,
 }
 
 impl<'m> Watch<'m> {
@@ -64,6 +80,8 @@ impl<'m> Watch<'m> {
             plate_initial: 0.0,
             max_curvature: (0.0, 0.0, 0.0),
             end: None,
+            probe_times: vec![0.15, 0.29, 0.45],
+            probes: Vec::new(),
         }
     }
 
@@ -138,6 +156,10 @@ impl<'m> Watch<'m> {
                 self.min_pressure = (*v, p.y.t, d + self.grid.fraction[j] * (c - d));
             }
         }
+        if !p.attached && self.probe_times.first().is_some_and(|t| p.y.t >= *t) {
+            self.probe_times.remove(0);
+            self.probe(run, p);
+        }
         let n = self.model.n_modes();
         if n > 2 {
             for (j, s) in self.model.stress_s.iter().enumerate() {
@@ -148,6 +170,32 @@ impl<'m> Watch<'m> {
                 }
             }
         }
+    }
+
+    /// Scans P1(d') at the state of `p` (its own panel not frozen) and the pressure's
+    /// (s-d)^(3/2) coefficient near the rear point (`self.pressure` holds p's profile).
+    fn probe(&mut self, run: &mut Run, p: &Point) {
+        let (d, c) = (p.f.d, p.y.c);
+        let lo = run.wake.end().0 - p.y.t + 1e-9;
+        let hi = c - 1e-3;
+        let scan = (0..=80)
+            .map(|i| lo + (hi - lo) * i as f64 / 80.0)
+            .filter_map(|x| run.p1_at(p, x).map(|v| (x, v)))
+            .collect();
+        let l = c - d;
+        let p3 = (0..6)
+            .map(|j| {
+                let f = self.grid.fraction[j];
+                (f, self.pressure[j] / (f * l).powf(1.5))
+            })
+            .collect();
+        self.probes.push(Probe {
+            t: p.y.t,
+            d,
+            c,
+            scan,
+            p3,
+        });
     }
 
     /// The run ends at fraction x of the step from p0 to p1.
