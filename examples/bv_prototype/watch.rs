@@ -176,7 +176,8 @@ impl<'m> Watch<'m> {
     /// (s-d)^(3/2) coefficient near the rear point (`self.pressure` holds p's profile).
     fn probe(&mut self, run: &mut Run, p: &Point) {
         let (d, c) = (p.f.d, p.y.c);
-        let lo = run.wake.end().0 - p.y.t + 1e-9;
+        // Above d = 0 and beyond the frozen wake (the newest panel needs 1 + d_dot > 0).
+        let lo = (run.wake.end().0 - p.y.t).max(0.0) + 1e-9;
         let hi = c - 1e-3;
         let scan = (0..=80)
             .map(|i| lo + (hi - lo) * i as f64 / 80.0)
