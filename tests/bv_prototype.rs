@@ -16,6 +16,8 @@ mod report;
 #[path = "../examples/bv_prototype/run.rs"]
 #[allow(dead_code)]
 mod run;
+#[path = "../examples/bv_prototype/surface.rs"]
+mod surface;
 #[path = "../examples/bv_prototype/watch.rs"]
 #[allow(dead_code)]
 mod watch;
@@ -87,6 +89,18 @@ fn check_probes(probes: &[watch::Probe], expected: usize) {
             "{:?}",
             pr.p3
         );
+    }
+}
+
+/// BV12 item 7 at the probed separated points: the free surface lies below the dry plate,
+/// gap = zeta - eta > 0 for 0.2 d <= d - s <= 0.95 d (the point at 0.1 d is excluded: there gap
+/// is ~1e-5 and the first-order wake leaves errors of that size, 6.8e-6 measured between dt
+/// 2.5e-4 and 6.25e-5 at t = 0.15).
+fn check_gap(probes: &[watch::Probe]) {
+    for pr in probes {
+        for (r, g) in pr.gap.iter().filter(|(r, _)| *r >= 0.19 * pr.d) {
+            assert!(*g > 0.0, "t {}: gap {g} at d - s = {r}", pr.t);
+        }
     }
 }
 
@@ -166,8 +180,17 @@ fn rigid_paper_case_reproduces_model_bv_13() {
         "{} {}",
         s.max_t_d,
         s.max_residual11
-    ); // Probed at t = 0.15, 0.29, 0.45.
+    );
+    // Probed at t = 0.15, 0.29, 0.45.
     check_probes(&s.probes, 3);
+    check_gap(&s.probes);
+    // BV7 at t = 0.30: gap = 1.5-1.66 (d - s)^(5/2) on the whole dry part; here at t = 0.29,
+    // d - s = 0.1 d .. 0.95 d: 1.78 .. 1.52 (1.76 .. 1.53 with dt 6.25e-5), the 5/2 law that
+    // P1 = 0 predicts, with a slowly varying coefficient.
+    for (r, g) in &s.probes[1].gap {
+        let k = g / r.powf(2.5);
+        assert!((1.5..1.8).contains(&k), "gap/(d-s)^2.5 = {k} at {r}");
+    }
 }
 
 /// Elastic paper case, 7 modes, dt 2.5e-4.
@@ -209,8 +232,13 @@ fn elastic_paper_case_reproduces_model_bv_13() {
         s.budget.residual <= 1e-4,
         "energy residual {}",
         s.budget.residual
-    ); // Probed at t = 0.15 (separated from 0.1465 to the reversal).
+    );
+    // Probed at t = 0.15 (separated from 0.1465 to the reversal).
     check_probes(&s.probes, 1);
+    // No check_gap here: at t = 0.15 the elastic rear point moves at 1 + d_dot ~ 6, its panels
+    // are 1.5e-3 long, and gap is ~1e-6 on the dry part (d = 0.026); the computed gap there is
+    // -1.4e-4, -1.5e-5, -3e-6 at dt 2.5e-4, 6.25e-5, 2.5e-5 (the wake discretisation, falling
+    // like dt^1.5), so its sign is not resolved at this step.
 }
 
 /// BV12 item 1: d pinned to 0, the prototype is the base model. Its t_end and peak equal the
@@ -236,5 +264,38 @@ fn pinned_prototype_is_the_base_model() {
         let rel = (s.peak.0 - base.peak.force).abs() / base.peak.force;
         assert!(rel < 1e-4, "peak {} vs {}", s.peak.0, base.peak.force);
         assert!(s.leaves.is_none() && s.max_abs_p1 == 0.0);
+    }
+}
+
+/// BV3 and BV12 item 7 at the trailing edge of the base model (d pinned to 0): behind the edge
+/// the free surface lies below the plate's continuation by gap = e2 r^(3/2) + O(r^(5/2)) with
+/// e2 = -2 P1/3. Rigid, dt 2.5e-4, at r = 4e-3: e2 = 1.273 against 1.307 at t = 0.15 and 1.881
+/// against 1.875 at t = 0.29 (model-bv.md: 1.96 against 1.87, "the wake discretisation"); 4 %
+/// is asserted (dt 6.25e-5 gives 1.291 and 1.888). At t = 0.45 P1 > 0: the surface rises above
+/// the continuation (gap < 0), allowed behind the trailing edge.
+#[test]
+fn free_surface_behind_the_trailing_edge_follows_the_p1_law() {
+    let o = Options {
+        pinned: true,
+        ..options(2.5e-4)
+    };
+    let s = run_case(&case(2), o).summary;
+    assert_eq!(s.probes.len(), 3);
+    for pr in &s.probes {
+        let &(r, g) = pr
+            .gap
+            .iter()
+            .find(|(r, _)| (r - 4e-3).abs() < 1e-12)
+            .expect("r = 4e-3");
+        let (e2, law) = (g / r.powf(1.5), -2.0 * pr.p1 / 3.0);
+        if pr.p1 < 0.0 {
+            assert!(
+                (e2 - law).abs() < 0.04 * law,
+                "t {}: e2 {e2}, -2 P1/3 {law}",
+                pr.t
+            );
+        } else {
+            assert!(g < 0.0, "t {}: gap {g} with P1 {}", pr.t, pr.p1);
+        }
     }
 }

@@ -16,6 +16,7 @@
 mod prototype;
 mod report;
 mod run;
+mod surface;
 mod watch;
 
 use plate_impact::model::Model;

@@ -167,6 +167,26 @@ impl Summary {
             b.t, b.plate_initial, b.towing, b.jet, b.fluid, b.plate, b.residual
         );
         for pr in &self.probes {
+            let gaps: Vec<String> = pr
+                .gap
+                .iter()
+                .map(|(r, g)| {
+                    format!(
+                        "{g:.3e} = {:.4} r^2.5 = {:.4} r^1.5 (r {r:.0e})",
+                        g / r.powf(2.5),
+                        g / r.powf(1.5)
+                    )
+                })
+                .collect();
+            println!(
+                "probe t = {:.4}: P1 {:.4e}, gap {}",
+                pr.t,
+                pr.p1,
+                gaps.join("; ")
+            );
+            if pr.scan.is_empty() {
+                continue;
+            }
             let changes = pr
                 .scan
                 .windows(2)

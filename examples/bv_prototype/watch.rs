@@ -3,6 +3,7 @@
 //! bending curvature, the work integrals of model-bv.md BV8, and the end state.
 
 use crate::run::{Point, Run};
+use crate::surface::Surface;
 use plate_impact::model::Model;
 use plate_impact::separation::rear::{sine_coefficients, PatchGrid};
 use plate_impact::separation::table::Part;
@@ -59,6 +60,11 @@ pub struct Probe {
     pub scan: Vec<(f64, f64)>,
     /// ((s - d)/l, p/(s - d)^(3/2)) at the six grid points nearest the rear point.
     pub p3: Vec<(f64, f64)>,
+    /// (r, gap) at distances r behind the rear point: gap = zeta - eta, the plate (or its
+    /// continuation behind the trailing edge) above the free surface (BV7, BV12 item 7).
+    pub gap: Vec<(f64, f64)>,
+    /// P1 at this point (the trailing-edge law gap ~ -(2/3) P1 r^(3/2) when attached).
+    pub p1: f64,
 }
 
 impl<'m> Watch<'m> {
@@ -156,7 +162,8 @@ impl<'m> Watch<'m> {
                 self.min_pressure = (*v, p.y.t, d + self.grid.fraction[j] * (c - d));
             }
         }
-        if !p.attached && self.probe_times.first().is_some_and(|t| p.y.t >= *t) {
+        let probe = !p.attached || run.set.pinned;
+        if probe && self.probe_times.first().is_some_and(|t| p.y.t >= *t) {
             self.probe_times.remove(0);
             self.probe(run, p);
         }
@@ -179,10 +186,33 @@ impl<'m> Watch<'m> {
         // Above d = 0 and beyond the frozen wake (the newest panel needs 1 + d_dot > 0).
         let lo = (run.wake.end().0 - p.y.t).max(0.0) + 1e-9;
         let hi = c - 1e-3;
-        let scan = (0..=80)
-            .map(|i| lo + (hi - lo) * i as f64 / 80.0)
-            .filter_map(|x| run.p1_at(p, x).map(|v| (x, v)))
-            .collect();
+        let scan = if p.attached {
+            Vec::new()
+        } else {
+            (0..=80)
+                .map(|i| lo + (hi - lo) * i as f64 / 80.0)
+                .filter_map(|x| run.p1_at(p, x).map(|v| (x, v)))
+                .collect()
+        };
+        let surface = Surface {
+            t: p.y.t,
+            d,
+            c,
+            a: p.y.a.as_slice(),
+            modes: &self.model.modes,
+            wake: &run.wake,
+            open: (p.f.g1_open, p.f.g2_open, p.f.open_beta),
+        };
+        // Separated: across the dry part; attached: close behind the trailing edge (e2 law).
+        let rs: Vec<f64> = if p.attached {
+            vec![2e-3, 4e-3, 1e-2, 2e-2, 4e-2]
+        } else {
+            [0.1, 0.2, 0.4, 0.6, 0.8, 0.95]
+                .iter()
+                .map(|f| f * d)
+                .collect()
+        };
+        let gap = rs.into_iter().map(|r| (r, surface.gap(d - r))).collect();
         let l = c - d;
         let p3 = (0..6)
             .map(|j| {
@@ -196,6 +226,8 @@ impl<'m> Watch<'m> {
             c,
             scan,
             p3,
+            gap,
+            p1: p.f.p1,
         });
     }
 
