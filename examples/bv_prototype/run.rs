@@ -131,6 +131,7 @@ impl<'m> Run<'m> {
             }
             RearFailure::NotConverged => End::Failed("Brent did not converge".into()),
             RearFailure::Evaluation(e) => failed(e),
+            RearFailure::NonFinite { d } => End::Failed(format!("P1 not finite at d = {d}")),
         })?;
         if rp.last.to_bits() != rp.d.to_bits() {
             self.evaluations += 1;

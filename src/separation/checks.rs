@@ -320,3 +320,43 @@ fn attached_stage_is_the_base_evaluation() {
         }
     }
 }
+
+/// The stage refuses what it cannot evaluate, with the values: a patch outside 0 <= d < c <=
+/// c_hi, a rear point not beyond the frozen wake (the newest panel would have 1 + d_dot <= 0).
+#[test]
+fn stage_refuses_impossible_patches() {
+    use super::stage::{BvRates, BvSystem, StageError};
+    use super::table::PatchTable;
+    use crate::model::{Model, C_HI};
+    use nalgebra::DVector;
+    let model = Model::new(2, &crate::Numerics::default()).unwrap();
+    let table = PatchTable::build(&model.modes, &model.rule, model.sine_terms, C_HI, 30);
+    let bv = BvSystem::new(&table, &model.modes, crate::Case::paper().groups());
+    let (mut ws, mut r) = (bv.workspace(), BvRates::zeros(2));
+    let (a, ad) = (
+        DVector::from_vec(vec![0.2, 0.18]),
+        DVector::from_vec(vec![-1.1, -0.3]),
+    );
+    let mut wake = PanelWake::default();
+    wake.push(0.3, 0.25, 0.1, 0.0);
+    let mut eval = |t: f64, c: f64, d: f64| bv.evaluate(t, c, d, &a, &ad, &wake, &mut ws, &mut r);
+    for (c, d) in [
+        (0.4, 0.4),
+        (0.4, 0.5),
+        (0.4, -1e-3),
+        (1.2, 0.1),
+        (0.4, f64::NAN),
+    ] {
+        let e = eval(0.26, c, d).unwrap_err();
+        assert!(
+            matches!(e, StageError::PatchOutOfRange { .. }),
+            "c {c} d {d}: {e:?}"
+        );
+    }
+    // Rear point at t + d = 0.29 <= 0.3, the end of the frozen wake.
+    let e = eval(0.26, 0.4, 0.03).unwrap_err();
+    let behind = matches!(e, StageError::RearBehindWake { a, wake_end }
+        if (a - 0.29).abs() < 1e-15 && (wake_end - 0.3).abs() < 1e-15);
+    assert!(behind, "{e:?}");
+    assert!(eval(0.26, 0.4, 0.05).is_ok());
+}

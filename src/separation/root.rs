@@ -26,6 +26,8 @@ pub enum RearFailure<E> {
     NotConverged,
     /// An evaluation of P1 failed.
     Evaluation(E),
+    /// P1 was not finite at d (a NaN would otherwise read as "not negative": attached).
+    NonFinite { d: f64 },
 }
 
 /// The rear point found at one stage.
@@ -79,6 +81,9 @@ impl<F: FnMut(f64) -> Result<f64, E>, E> Counted<F> {
     fn call(&mut self, x: f64) -> Result<f64, RearFailure<E>> {
         self.evaluations += 1;
         let v = (self.f)(x).map_err(RearFailure::Evaluation)?;
+        if !v.is_finite() {
+            return Err(RearFailure::NonFinite { d: x });
+        }
         (self.before, self.last) = (self.last, (x, v));
         Ok(v)
     }
@@ -340,6 +345,16 @@ mod tests {
         assert!(matches!(e, RearFailure::Reversal { lo, .. } if (lo - 0.15).abs() < 1e-15));
         let e = solve_rear(model(0.1), None, search(0.15)).unwrap_err();
         assert!(matches!(e, RearFailure::Reversal { .. }));
+    }
+
+    /// A NaN from the evaluation is a failure, never a sign (it compares as not negative).
+    #[test]
+    fn non_finite_p1_is_a_failure_not_attachment() {
+        let e = solve_rear(|_: f64| Ok::<f64, ()>(f64::NAN), None, search(0.0)).unwrap_err();
+        assert!(matches!(e, RearFailure::NonFinite { d } if d == 0.0));
+        let nan_above = |d: f64| Ok::<f64, ()>(if d > 0.25 { f64::NAN } else { d - 0.3 });
+        let e = solve_rear(nan_above, guess(0.2), search(0.0)).unwrap_err();
+        assert!(matches!(e, RearFailure::NonFinite { .. }), "{e:?}");
     }
 
     #[test]
