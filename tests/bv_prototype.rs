@@ -191,6 +191,17 @@ fn rigid_paper_case_reproduces_model_bv_13() {
         let k = g / r.powf(2.5);
         assert!((1.5..1.8).contains(&k), "gap/(d-s)^2.5 = {k} at {r}");
     }
+    // Closest to the rear point (d - s = 0.1 d) the coefficient is the local expansion's
+    // 2 P3 / (5 (1 + d_dot)^2) (BV3 one order further; measured 1.4 % and 0.9 % off at t = 0.29
+    // and 0.45), where gap is resolved (> 1e-5, ten times the discretisation error; at t = 0.15
+    // it is 6e-6).
+    for pr in s.probes.iter().filter(|pr| pr.gap[0].1 > 1e-5) {
+        let (r, g) = pr.gap[0];
+        let law = 2.0 * pr.p3[0].1 / (5.0 * pr.speed * pr.speed);
+        let k = g / r.powf(2.5);
+        assert!((k - law).abs() < 0.03 * law, "t {}: {k} vs {law}", pr.t);
+    }
+    assert!(s.probes.iter().filter(|pr| pr.gap[0].1 > 1e-5).count() == 2);
 }
 
 /// Elastic paper case, 7 modes, dt 2.5e-4.

@@ -178,10 +178,12 @@ impl Summary {
                     )
                 })
                 .collect();
+            let (p3, v) = (pr.p3.first().map_or(f64::NAN, |x| x.1), pr.speed);
             println!(
-                "probe t = {:.4}: P1 {:.4e}, gap {}",
+                "probe t = {:.4}: P1 {:.4e}, 1 + d_dot {v:.4}, 2 P3/(5 (1 + d_dot)^2) {:.4}, gap {}",
                 pr.t,
                 pr.p1,
+                2.0 * p3 / (5.0 * v * v),
                 gaps.join("; ")
             );
             if pr.scan.is_empty() {

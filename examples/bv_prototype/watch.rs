@@ -65,6 +65,8 @@ pub struct Probe {
     pub gap: Vec<(f64, f64)>,
     /// P1 at this point (the trailing-edge law gap ~ -(2/3) P1 r^(3/2) when attached).
     pub p1: f64,
+    /// 1 + d_dot of the open panel.
+    pub speed: f64,
 }
 
 impl<'m> Watch<'m> {
@@ -228,6 +230,7 @@ impl<'m> Watch<'m> {
             p3,
             gap,
             p1: p.f.p1,
+            speed: 1.0 / p.f.open_beta,
         });
     }
 
