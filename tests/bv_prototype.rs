@@ -310,3 +310,36 @@ fn free_surface_behind_the_trailing_edge_follows_the_p1_law() {
         }
     }
 }
+
+/// The switching both ways (BV6) and class C (BV11): a rigid plate at V = 2 m/s (else the
+/// paper's) leaves the trailing edge at 0.26463, re-attaches once at 0.7255-0.7260 (the first
+/// attached step; 0.72600, 0.72600, 0.72575, 0.725625 at dt 1e-3 .. 1.25e-4) and exits at
+/// 0.736114 (dt 1e-3; 0.7361085 at 2.5e-4 and 1.25e-4) with d = 0, as model-bv.md BV11 says of
+/// every exit in its maps.
+#[test]
+fn rigid_plate_at_low_speed_reattaches_then_exits() {
+    let c = Case {
+        v_m_s: 2.0,
+        ..case(2)
+    };
+    let s = run_case(&c, options(1e-3)).summary;
+    assert_eq!(s.end, End::Exit);
+    assert!((s.t_end - 0.7361085).abs() < 1e-5, "t_end {}", s.t_end);
+    let leaves = s.leaves.expect("separates");
+    assert!((leaves - 0.26463).abs() < 1e-4, "leaves {leaves}");
+    assert_eq!(s.reattached.len(), 1);
+    assert!(
+        (0.7250..0.7265).contains(&s.reattached[0]),
+        "{:?}",
+        s.reattached
+    );
+    let (_, d_end, _, _) = s.end_state.expect("ends within a step");
+    assert!(d_end == 0.0, "d at the exit {d_end}");
+    assert!(s.min_pressure.0 >= -1e-6 && s.max_abs_p1 <= 1e-9, "{s:?}");
+    // dt 1e-3: 2.3e-5 measured (3.3e-6 at 2.5e-4).
+    assert!(
+        s.budget.residual <= 1e-4,
+        "energy residual {}",
+        s.budget.residual
+    );
+}

@@ -11,6 +11,7 @@
 //! cargo run --release --example bv_prototype -- rigid dt=1e-3 modes=2 quiet
 //! cargo run --release --example bv_prototype -- rigid base       # the library's base solver only
 //! cargo run --release --example bv_prototype -- rigid loose      # no root solve at the predictor
+//! cargo run --release --example bv_prototype -- rigid V=2 alpha=6  # another impact (m/s, deg)
 //! ```
 
 mod prototype;
@@ -33,9 +34,15 @@ fn main() {
     let default_modes = if flag("elastic") { 7 } else { 2 };
     let modes: usize = value("modes").map_or(default_modes, |v| v.parse().expect("modes"));
     let dt: f64 = value("dt").map_or(2.5e-4, |v| v.parse().expect("dt"));
+    let paper = Case::paper();
+    let number = |key: &str, default: f64| value(key).map_or(default, |v| v.parse().expect(key));
+    // Other impacts than the paper's: V, alpha, U (m/s, degrees, m/s).
     let case = Case {
         modes,
-        ..Case::paper()
+        v_m_s: number("V", paper.v_m_s),
+        alpha_deg: number("alpha", paper.alpha_deg),
+        u_m_s: number("U", paper.u_m_s),
+        ..paper
     };
     let model = || Model::new(modes, &numerics(dt)).expect("valid numerics");
     if flag("base") {
