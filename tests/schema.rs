@@ -55,7 +55,10 @@ fn every_kind_of_output_validates() {
     assert!(failed.contains("\"termination\": \"failed\"") && failed.contains("null"));
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(d.join("rigid.json")).unwrap()).unwrap();
-    assert_eq!(v["format_version"], 1);
+    assert_eq!(
+        v["format_version"],
+        plate_impact::provenance::FORMAT_VERSION
+    );
     assert_eq!(
         v["generator"],
         format!("plate-impact {}", env!("CARGO_PKG_VERSION"))

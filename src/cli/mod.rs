@@ -21,6 +21,7 @@ macro_rules! tell {
 
 pub mod args;
 mod check;
+mod design;
 mod docs;
 pub mod error;
 pub mod output;
@@ -48,8 +49,11 @@ Exit status:
 const EXAMPLES: &str = "\
 Examples:
   plate-impact run --alpha-deg 8.6 --v-m-s 6 --json paper.json
-  plate-impact sweep                    # shipped fig2a-rigid -> output/fig2a-rigid.json, .svg
+  plate-impact run --material steel --thickness-m 0.04 --json steel.json   # D from E, nu, h
+  plate-impact sweep                    # shipped fig2a-rigid -> output/fig2a-rigid.json, .svg, .csv
   plate-impact sweep fig2a-elastic --refine --threads 2
+  plate-impact sweep thickness-steel    # a design map: thickness x V, stress against yield
+  plate-impact plot output/thickness-steel.json --field stress_to_yield --contour 1
   plate-impact sweeps                   # the shipped sweeps
   plate-impact sweep my.json --shard auto --resume   # inside a Slurm job array";
 
@@ -69,13 +73,14 @@ pub struct Cli {
 pub enum Command {
     /// Integrate one impact from first touch to termination.
     Run(Box<RunArgs>),
-    /// Map the termination class over a grid of (alpha, V) from a sweep file, in parallel.
+    /// Map the termination class and design fields over a grid of two inputs from a sweep
+    /// file, in parallel.
     Sweep(SweepArgs),
     /// List the sweeps shipped inside the program (`sweep NAME` runs one).
     Sweeps,
     /// Evaluate a sweep file's `expect` list: exit 0 if all hold, 1 if any fails.
     Check(CheckArgs),
-    /// Redraw a regime map's SVG from its JSON, without solving.
+    /// Redraw a map's SVGs from its JSON, without solving.
     Plot(PlotArgs),
     /// Combine the shard files of one sweep into the map a single run writes.
     Merge(MergeArgs),

@@ -1,8 +1,8 @@
 //! The sweep driver: plan -> this shard's cells -> the ones a checkpoint does not hold yet ->
 //! a pure parallel map of solves (`grid.rs`: each finished cell appended to the checkpoint by a
 //! writer thread; no I/O inside the map) -> cells in grid order -> refinement -> the map
-//! document, its JSON and SVG written as a pair, or a shard file. The checkpoint is removed
-//! once the result is in place.
+//! document, its JSON, SVGs (class map and field maps) and CSV written as one all-or-none set,
+//! or a shard file. The checkpoint is removed once the result is in place.
 //!
 //! Every path the sweep writes is checked before it solves; `DIR/<stem>.lock` is held
 //! throughout and checked before each write (a directory deleted and recreated under a running
@@ -15,14 +15,16 @@
 //! reports progress through an [`Observer`]; it prints nothing and installs no signal handler.
 
 use super::cancel::Cancel;
-use super::cell::{grid_points, Cell};
+use super::cell::Cell;
 use super::checkpoint::{self, checkpoint_path, read_checkpoint, Checkpoint, CheckpointError};
 use super::checkpoint::{CheckpointWriter, Indexed};
-use super::grid::{missing, owned, solve_grid};
+use super::fields::map_files;
+use super::parallel::{missing, owned, solve_grid};
+use super::plan::{Refine, SweepPlan};
 use super::refine::refine_observed;
 use super::result::SweepResult;
 use super::shard::{Merged, Shard, ShardFile};
-use super::spec::{Refine, SweepPlan};
+use super::table;
 use crate::io::{self, IoError, LockFile, LockProbe};
 use crate::model::Model;
 use crate::plot::PlotError;
@@ -114,7 +116,8 @@ pub struct Context<'a> {
     pub observer: &'a dyn Observer,
 }
 
-/// A finished sweep: the map written as `<name>.json` and `<name>.svg`, or a shard file.
+/// A finished sweep: the map written as `<name>.json`, `<name>.svg`, ..., or a shard file.
+#[allow(clippy::large_enum_variant)] // returned once per sweep
 #[derive(Debug)]
 pub enum Finished {
     Map(MapWritten),
@@ -125,12 +128,14 @@ pub enum Finished {
     },
 }
 
-/// A map document and the two files it was written to.
+/// A map document and its files: JSON, class map, field maps and CSV (`files`, in that order;
+/// see [`map_files`]).
 #[derive(Debug)]
 pub struct MapWritten {
     pub result: SweepResult,
     pub json: PathBuf,
     pub svg: PathBuf,
+    pub files: Vec<PathBuf>,
 }
 
 /// Runs a sweep to its end: see the module documentation.
@@ -142,14 +147,14 @@ pub fn execute(
 ) -> Result<Finished, SweepError> {
     let name = &plan.file.name;
     let stem = options.shard.map_or(name.clone(), |s| s.stem(name));
-    let targets = prepare_outputs(options, name, &stem)?;
+    let targets = prepare_outputs(options, plan, &stem)?;
     let lock = lock(&options.out_dir, &stem, observer)?;
     let ckpt = checkpoint_path(&options.out_dir, &stem);
     if ckpt.exists() && !options.resume && !options.fresh {
         let cells = checkpoint::saved_cells(&ckpt);
         return Err(SweepError::CheckpointExists { path: ckpt, cells });
     }
-    let points = grid_points(plan);
+    let points = plan.grid.points();
     let mine = owned(&points, options.shard);
     let prior = if options.resume && ckpt.exists() {
         read_checkpoint(&ckpt, &plan.file, &points)?
@@ -231,17 +236,18 @@ fn write_shard(
 
 /// Checks before any work that every file the sweep writes can be written: the directory
 /// (created if need be), names the file system takes (the checkpoint's and the lock's too), no
-/// directory or special file in the way of a result file, and no result over the input file.
-/// Returns the result files.
-fn prepare_outputs(options: &Options, name: &str, stem: &str) -> Result<Vec<PathBuf>, IoError> {
+/// directory or special file in the way of a result file (the JSON, every SVG, the CSV), and
+/// no result over the input file. Returns the result files.
+fn prepare_outputs(
+    options: &Options,
+    plan: &SweepPlan,
+    stem: &str,
+) -> Result<Vec<PathBuf>, IoError> {
     let dir = &options.out_dir;
     io::ensure_writable_dir(dir)?;
     let targets: Vec<PathBuf> = match options.shard {
         Some(_) => vec![dir.join(format!("{stem}.json"))],
-        None => vec![
-            dir.join(format!("{name}.json")),
-            dir.join(format!("{name}.svg")),
-        ],
+        None => result_paths(dir, plan),
     };
     io::check_name_length(&checkpoint_path(dir, stem))?;
     io::check_name_length(&lock_path(dir, stem))?;
@@ -253,6 +259,14 @@ fn prepare_outputs(options: &Options, name: &str, stem: &str) -> Result<Vec<Path
         io::check_not_input(input, &refs)?;
     }
     Ok(targets)
+}
+
+/// The files of the map of `plan` in `dir`, in the order of [`map_files`].
+fn result_paths(dir: &Path, plan: &SweepPlan) -> Vec<PathBuf> {
+    map_files(&plan.file.name, &plan.maps)
+        .iter()
+        .map(|f| dir.join(f))
+        .collect()
 }
 
 fn lock_path(dir: &Path, stem: &str) -> PathBuf {
@@ -277,8 +291,8 @@ fn lock(dir: &Path, stem: &str, observer: &dyn Observer) -> Result<LockFile, Swe
     Ok(lock)
 }
 
-/// Refines (if asked), assembles and writes `<name>.json` and `<name>.svg` into `out_dir`
-/// together, if the lock still holds. Used by [`execute`] and by [`merge_map`]. Cancelled
+/// Refines (if asked), assembles and writes the map's files (JSON, SVGs, CSV: see [`map_files`])
+/// into `out_dir` all together or none, if the lock still holds. Used by [`execute`] and by [`merge_map`]. Cancelled
 /// during the refinement: [`SweepError::Cancelled`], nothing written.
 pub fn complete_map(
     plan: &SweepPlan,
@@ -290,15 +304,8 @@ pub fn complete_map(
 ) -> Result<MapWritten, SweepError> {
     let refined = match refinement {
         Some(r) => Some(
-            refine_observed(
-                plan,
-                model,
-                &cells,
-                r.tolerance_m_s,
-                ctx.observer,
-                ctx.cancel,
-            )
-            .ok_or(SweepError::Cancelled)?,
+            refine_observed(plan, model, &cells, r.tolerance, ctx.observer, ctx.cancel)
+                .ok_or(SweepError::Cancelled)?,
         ),
         None => None,
     };
@@ -306,19 +313,23 @@ pub fn complete_map(
         return Err(SweepError::Cancelled);
     }
     let result = SweepResult::assemble(plan, cells, refined);
-    let json = serde_json::to_string_pretty(&result).expect("result serialises");
-    let svg = crate::plot::map::regime_map_svg(&result)?;
-    let jp = out_dir.join(format!("{}.json", result.name));
-    let sp = out_dir.join(format!("{}.svg", result.name));
+    let mut texts = vec![serde_json::to_string_pretty(&result).expect("result serialises")];
+    texts.extend(crate::plot::map::all_maps(&result)?);
+    texts.push(table::csv(&result));
+    let paths = result_paths(out_dir, plan);
+    debug_assert_eq!(paths.len(), texts.len());
+    let pairs: Vec<(&Path, &[u8])> = paths
+        .iter()
+        .zip(&texts)
+        .map(|(p, t)| (p.as_path(), t.as_bytes()))
+        .collect();
     ctx.lock.check()?;
-    io::write_all_atomic(&[
-        (jp.as_path(), json.as_bytes()),
-        (sp.as_path(), svg.as_bytes()),
-    ])?;
+    io::write_all_atomic(&pairs)?;
     Ok(MapWritten {
         result,
-        json: jp,
-        svg: sp,
+        json: paths[0].clone(),
+        svg: paths[1].clone(),
+        files: paths,
     })
 }
 
@@ -334,8 +345,9 @@ pub fn merge_map(
 ) -> Result<MapWritten, SweepError> {
     let name = merged.plan.file.name.clone();
     io::ensure_writable_dir(out_dir)?;
-    for ext in ["json", "svg"] {
-        io::ensure_writable_file(&out_dir.join(format!("{name}.{ext}")))?;
+    io::check_name_length(&lock_path(out_dir, &name))?;
+    for path in result_paths(out_dir, &merged.plan) {
+        io::ensure_writable_file(&path)?;
     }
     let lock = lock(out_dir, &name, observer)?;
     let ctx = Context {
