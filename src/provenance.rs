@@ -7,6 +7,9 @@
 /// 2 (issue 10): a map's axes may be any two inputs, its cells carry their coordinates under
 /// the axes' names and the design fields, `plate` and `u_m_s` are absent when an axis sets
 /// them.
+/// Also 2 (issue 9, no release between): `dt` is null under error control, the numerics'
+/// `max_dc`, `c_exit`, `jump_speed` are gone for `tolerance`, and runs and cells say whether
+/// their loads are converged (`peak_force_converged`, `min_pressure_converged`).
 pub const FORMAT_VERSION: u32 = 2;
 
 /// "plate-impact X.Y.Z", the version of this build.

@@ -22,8 +22,8 @@ mod surface;
 #[allow(dead_code)]
 mod watch;
 
-use plate_impact::{simulate, Case, Record};
-use prototype::{numerics, run_case, Options};
+use plate_impact::{simulate, Case, Numerics, Record};
+use prototype::{run_case, Options};
 use run::End;
 
 fn case(modes: usize) -> Case {
@@ -252,8 +252,12 @@ fn elastic_paper_case_reproduces_model_bv_13() {
     // like dt^1.5), so its sign is not resolved at this step.
 }
 
-/// BV12 item 1: d pinned to 0, the prototype is the base model. Its t_end and peak equal the
-/// library's base solver at the same step (the same Heun scheme; measured equal to 7 digits).
+/// BV12 item 1: d pinned to 0, the prototype is the base model. The prototype is the Heun
+/// scheme at a fixed step (the base solver's before issue 9, with which it agreed to 7 digits);
+/// the base solver is now error-controlled and converged (tolerance 2e-6), so they agree to the
+/// Heun scheme's own discretisation error: t_end within 1e-4 (issue 9's criterion; Heun at
+/// dt 1e-3 was 3.2e-5 late on the rigid case) and the peak within 0.2 % (Heun at dt 5.9e-4 was
+/// 0.06 % low on the elastic one).
 #[test]
 fn pinned_prototype_is_the_base_model() {
     for (modes, dt) in [(2, 1e-3), (7, 5e-4)] {
@@ -263,17 +267,20 @@ fn pinned_prototype_is_the_base_model() {
             ..options(dt)
         };
         let s = run_case(&c, o).summary;
-        let base = simulate(&c, &numerics(dt), Record::Regime).expect("valid");
+        let base = simulate(&c, &Numerics::default(), Record::Regime).expect("valid");
         assert_eq!(s.end, End::FullyWetted);
+        eprintln!(
+            "{modes} modes: t_end {} vs {}, peak {} vs {}",
+            s.t_end, base.t_end, s.peak.0, base.peak.force
+        );
         assert!(
-            (s.t_end - base.t_end).abs() < 1e-8,
+            (s.t_end - base.t_end).abs() < 1e-4,
             "{} vs {}",
             s.t_end,
             base.t_end
         );
-        // The peaks are refined differently (a parabola here, the base tracker there).
         let rel = (s.peak.0 - base.peak.force).abs() / base.peak.force;
-        assert!(rel < 1e-4, "peak {} vs {}", s.peak.0, base.peak.force);
+        assert!(rel < 2e-3, "peak {} vs {}", s.peak.0, base.peak.force);
         assert!(s.leaves.is_none() && s.max_abs_p1 == 0.0);
     }
 }

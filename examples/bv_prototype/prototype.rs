@@ -48,7 +48,8 @@ pub fn run_case(case: &Case, o: Options) -> Outcome {
         dt: o.dt,
         pinned: o.pinned,
         t_max: 1.0,
-        max_dc: numerics.max_dc,
+        // The Heun scheme's own step control (the base solver's before issue 9).
+        max_dc: 0.01,
         predictor_root: o.predictor_root,
     };
     let mut run = Run::new(&sys, set);

@@ -162,9 +162,9 @@ impl<'m> Run<'m> {
     pub fn solve(&mut self, watch: &mut Watch) -> (End, f64, Point) {
         let groups = self.sys.groups;
         let n = self.sys.table.layout.n;
-        let lambda = start::self_similar(&groups).lambda;
+        let lambda = start::self_similar(&groups).map_or(f64::NAN, |s| s.lambda);
         let y0 = start::initial_state(&groups, n);
-        let y1 = start::self_similar_step(&y0, lambda, &groups, self.set.dt);
+        let y1 = self_similar_step(&y0, lambda, &groups, self.set.dt);
         let blank = || Point {
             y: y0.clone(),
             f: BvRates::zeros(n),
@@ -284,4 +284,26 @@ fn event(p0: &Point, p1: &Point) -> Option<(End, f64)> {
         consider(End::Exit, cross(l0 - 1e-3, l1 - 1e-3));
     }
     best
+}
+
+/// The self-similar state at t1 (model.md 2.10, with gravity's O(t^2) in a_0): the Heun
+/// scheme's first step (the base solver's before issue 9, which now starts from
+/// `start::self_similar_state` at a t_1 chosen from its tolerance).
+fn self_similar_step(
+    y0: &State,
+    lambda: f64,
+    groups: &plate_impact::params::Groups,
+    t1: f64,
+) -> State {
+    let kappa = groups.kappa;
+    let mut y = State {
+        t: t1,
+        c: lambda * t1,
+        a: y0.a.clone(),
+        a_dot: y0.a_dot.clone(),
+    };
+    y.a.axpy(t1, &y0.a_dot, 1.0);
+    y.a[0] -= 0.5 * kappa * t1 * t1;
+    y.a_dot[0] -= kappa * t1;
+    y
 }

@@ -7,7 +7,6 @@ use crate::surface::Surface;
 use plate_impact::model::Model;
 use plate_impact::separation::rear::{sine_coefficients, PatchGrid};
 use plate_impact::separation::table::Part;
-use plate_impact::solver::monitors::Work;
 use plate_impact::solver::step::State;
 
 /// One accepted point of the history.
@@ -300,4 +299,34 @@ pub fn d_at(samples: &[Sample], t: f64) -> Option<f64> {
 /// P_jet = (1 + c_dot) H^2/(2 pi l) = beta H^2/2 (BV8).
 pub fn jet_power(p: &Point) -> f64 {
     0.5 * p.f.beta * p.f.h * p.f.h
+}
+
+/// The work integrals of model.md 2.11 by the trapezoidal rule over the Heun steps (the base
+/// solver's before issue 9, which now integrates in the arc length by a parabola).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Work {
+    p_tow: f64,
+    p_jet: f64,
+    pub towing: f64,
+    pub jet: f64,
+}
+
+impl Work {
+    /// The work from t = 0 (both powers vanish there) to the first state at t1.
+    pub fn start(t1: f64, p_tow: f64, p_jet: f64) -> Self {
+        Self {
+            p_tow,
+            p_jet,
+            towing: 0.5 * t1 * p_tow,
+            jet: 0.5 * t1 * p_jet,
+        }
+    }
+
+    /// Adds a step of size h ending with powers (p_tow, p_jet).
+    pub fn advance(&mut self, h: f64, p_tow: f64, p_jet: f64) {
+        self.towing += 0.5 * h * (self.p_tow + p_tow);
+        self.jet += 0.5 * h * (self.p_jet + p_jet);
+        self.p_tow = p_tow;
+        self.p_jet = p_jet;
+    }
 }

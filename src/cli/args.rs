@@ -186,7 +186,16 @@ pub struct CaseArgs {
 /// Numerical settings; see `Numerics` for the reasons behind each default.
 #[derive(Debug, Clone, Args)]
 pub struct NumericsArgs {
-    /// Time step, units L/U [default: min(1e-3, 0.25/omega_max)].
+    /// Local error tolerance of the error-controlled time stepping, in [1e-9, 1e-3]; every
+    /// reported number is converged at the default (README, "Convergence").
+    // The text of Numerics::TOLERANCE (tests/issue9.rs checks that they agree), as the default
+    // would print as 0.000002.
+    #[arg(long, default_value = "2e-6", allow_hyphen_values = true)]
+    pub tolerance: f64,
+    /// Fixed time step, units L/U, in [1e-7, 0.01], for convergence studies in dt: the same
+    /// integrator at steps of dt (any dt is stable; the error falls like dt^2), shortened only
+    /// where the local error exceeds 1e-3 (dt does not resolve the run). Without it the step
+    /// is chosen by --tolerance.
     #[arg(long, allow_hyphen_values = true)]
     pub dt: Option<f64>,
     /// Largest time, units L/U.
@@ -271,6 +280,7 @@ impl CaseArgs {
 impl NumericsArgs {
     pub fn to_numerics(&self) -> Result<Numerics, CliError> {
         let n = Numerics {
+            tolerance: self.tolerance,
             dt: self.dt,
             t_max: self.t_max,
             quadrature: self.quadrature,
@@ -306,7 +316,7 @@ pub fn parse_times(text: &str, flag: &str) -> Result<Vec<f64>, CliError> {
     Ok(out)
 }
 
-/// A validated `run`: the case, the numerics (stable for it) and the times asked for.
+/// A validated `run`: the case, the numerics and the times asked for.
 #[derive(Debug, Clone)]
 pub struct RunRequest {
     pub case: Case,
@@ -327,9 +337,6 @@ impl RunArgs {
         let (case, material) = self.case.to_case_and_material()?;
         let criteria = self.case.to_criteria(material.as_ref())?;
         let numerics = self.numerics.to_numerics()?;
-        numerics
-            .check_stability(case.omega_max())
-            .map_err(flag_error)?;
         let snapshot_times = match &self.snapshots {
             Some(s) => Some(parse_times(s, "--snapshots")?),
             None => None,

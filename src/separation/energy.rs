@@ -156,6 +156,8 @@ mod tests {
         let e = bulk_energy(&v, &pw, 0.0, t, &a, &ad, res);
         let base = ModalValues::direct(&modes, &rule, 24, c);
         let eb = crate::fluid::energy::bulk_energy(&base, &w, t, &a, &ad, res);
-        assert!((e - eb).abs() < 1e-12 * eb, "{e} vs {eb}");
+        // The base's bulk energy (issue 9) prepares the wake remainder once per evaluation and
+        // interleaves its sine recurrences, which rounds differently: 3e-12 relative measured.
+        assert!((e - eb).abs() < 1e-11 * eb, "{e} vs {eb}");
     }
 }

@@ -230,8 +230,15 @@ mod tests {
         for (i, (x, y)) in pairs.iter().enumerate() {
             assert!((x - y).abs() <= 1e-14 * y.abs(), "sum {i}: {x} vs {y}");
         }
+        // The base's open-cell weights use `ln_fast` (within 4 ulp of f64::ln, issue 9); the
+        // weights are differences K(delta) - K(0) of O(1) antiderivatives, so their round-off
+        // is absolute: 1.1e-16 measured on 0.0102 (K4), 1e-15 allowed.
         for (i, j) in [(1, 0), (2, 1), (3, 2), (4, 3), (5, 4), (6, 5)] {
-            assert!((s.open[i] - b.open[j]).abs() <= 1e-15 * b.open[j].abs());
+            let (x, y) = (s.open[i], b.open[j]);
+            assert!(
+                (x - y).abs() <= 1e-14 * y.abs() + 1e-15,
+                "open {j}: {x} vs {y}"
+            );
         }
         assert!((s.open_beta - 1.0).abs() < 1e-15);
     }

@@ -30,10 +30,15 @@ pub struct Cell {
     #[serde(with = "nan_as_null")]
     #[schemars(with = "Option<f64>")]
     pub peak_force_kn_per_m: f64,
+    /// False when the peak is the singular spike of a wetting jump (model.md 2.6), or the run
+    /// failed: then the number depends on the numerics and is no load to design for.
+    pub peak_force_converged: bool,
     /// Lowest gauge pressure on the wetted part over the run.
     #[serde(with = "nan_as_null")]
     #[schemars(with = "Option<f64>")]
     pub min_pressure_kpa: f64,
+    /// False when the lowest pressure is the singular end of a wetting jump, or the run failed.
+    pub min_pressure_converged: bool,
     /// Largest bending stress 6 D |zeta_ss| alpha / (h^2 L) over the run (0 for a rigid plate).
     #[serde(with = "nan_as_null")]
     #[schemars(with = "Option<f64>")]
@@ -75,7 +80,9 @@ impl Cell {
             t_end: s.t_end,
             t_end_s: sc.seconds(s.t_end),
             peak_force_kn_per_m: sc.force_kn_per_m(s.peak.force),
+            peak_force_converged: s.peak.converged,
             min_pressure_kpa: min_pressure,
+            min_pressure_converged: s.min_pressure_converged,
             max_bending_stress_mpa: stress,
             stress_to_yield: criteria.stress_to_yield(stress, case.modes > 2),
             cavitation: criteria.cavitation(min_pressure, s.termination),
@@ -93,7 +100,9 @@ impl Cell {
             t_end: f64::NAN,
             t_end_s: f64::NAN,
             peak_force_kn_per_m: f64::NAN,
+            peak_force_converged: false,
             min_pressure_kpa: f64::NAN,
+            min_pressure_converged: false,
             max_bending_stress_mpa: f64::NAN,
             stress_to_yield: criteria.stress_to_yield(f64::NAN, true),
             cavitation: None,

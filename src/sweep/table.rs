@@ -1,7 +1,7 @@
 //! The flat table of a map, `DIR/<name>.csv`: one row per cell in grid order, the columns
 //! named as the cell's JSON fields, whose names carry their units (`v_m_s`,
 //! `peak_force_kn_per_m`, `min_pressure_kpa`; `t_end` is in L/U, `stress_to_yield` a ratio,
-//! `cavitation` true/false). Numbers are written with the shortest text that reads back to the
+//! `cavitation`, `peak_force_converged`, `min_pressure_converged` true/false). Numbers are written with the shortest text that reads back to the
 //! same f64; a missing value (a failed cell) is an empty field. RFC 4180 quoting, so that
 //! `pandas.read_csv` loads it as it is.
 
@@ -16,6 +16,9 @@ pub fn columns(r: &SweepResult) -> Vec<String> {
     cols.push("failure".into());
     for f in present_fields(r) {
         cols.push(f.name().into());
+        if let Some((name, _)) = flag_after(f) {
+            cols.push(name.into());
+        }
         if f == Field::MaxBendingStressMpa {
             // Ahead of the optional columns, as in the JSON.
             cols.push("cavitation".into());
@@ -43,6 +46,19 @@ fn present_fields(r: &SweepResult) -> Vec<Field> {
         out.push(Field::PlateMassKgM2);
     }
     out
+}
+
+/// A true/false column of a cell.
+type CellFlag = fn(&Cell) -> bool;
+
+/// The flag column that follows a field's column in the JSON, and its value: whether a load
+/// is converged (false at a wetting jump's singular spike and for a failed cell).
+fn flag_after(f: Field) -> Option<(&'static str, CellFlag)> {
+    match f {
+        Field::PeakForceKnPerM => Some(("peak_force_converged", |c| c.peak_force_converged)),
+        Field::MinPressureKpa => Some(("min_pressure_converged", |c| c.min_pressure_converged)),
+        _ => None,
+    }
 }
 
 /// A number as CSV: the shortest round-trip text, empty for NaN.
@@ -74,6 +90,9 @@ fn row(c: &Cell, fields: &[Field]) -> String {
         // stress_to_yield sits between the stress and cavitation in the JSON; the table keeps
         // the stress columns together and cavitation after them (see `columns`).
         out.push(number(f.of(c)));
+        if let Some((_, flag)) = flag_after(*f) {
+            out.push(flag(c).to_string());
+        }
         if *f == Field::MaxBendingStressMpa {
             out.push(c.cavitation.map_or(String::new(), |b| b.to_string()));
         }

@@ -254,8 +254,9 @@ fn field_path(
 }
 
 /// Every check of a single run at the four corners of the grid (each input's range, the thin
-/// plate h <= 0.2 L, V from v0, D from E and h), and the time step's stability for the
-/// stiffest of them: each of these is monotonic in every input, so the corners bound the grid.
+/// plate h <= 0.2 L, V from v0, D from E and h): each of these is monotonic in every input, so
+/// the corners bound the grid. (No step is checked for stability: the stiff structural part
+/// is integrated exactly, docs/numerics.md.)
 fn check_corners(plan: &SweepPlan, axes: &[Named; 2]) -> Result<(), InputError> {
     let n = &plan.numerics;
     n.validate().map_err(|e| InputError {
@@ -295,12 +296,6 @@ fn check_corners(plan: &SweepPlan, axes: &[Named; 2]) -> Result<(), InputError> 
                 (field, None) => InputError { field, ..e },
             }
         })?;
-        n.check_stability(case.omega_max())
-            .map_err(|e| InputError {
-                field: format!("numerics.{}", e.field),
-                allowed: format!("{} ({at})", e.allowed),
-                ..e
-            })?;
     }
     Ok(())
 }
