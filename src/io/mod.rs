@@ -185,16 +185,21 @@ pub fn ensure_writable_file(path: &Path) -> Result<(), IoError> {
     })
 }
 
-/// Refuses to write over the input file itself.
+/// Refuses to write over the input file itself: an output at the input's path, or a symbolic
+/// link to it (a write follows a link and replaces its target, [`atomic`]).
 pub fn check_not_input(input: &Path, outputs: &[&Path]) -> Result<(), IoError> {
     let Ok(inp) = input.canonicalize() else {
         return Ok(());
     };
     for o in outputs {
-        if let (Ok(d), Some(n)) = (parent_dir(o).canonicalize(), o.file_name()) {
-            if d.join(n) == inp {
-                return Err(IoError::OverwritesInput { path: o.into() });
-            }
+        // An existing output resolves through its links to the file a write replaces; a new
+        // one is its directory's real path and its name.
+        let real = o.canonicalize().ok().or_else(|| {
+            let d = parent_dir(o).canonicalize().ok()?;
+            Some(d.join(o.file_name()?))
+        });
+        if real.as_deref() == Some(inp.as_path()) {
+            return Err(IoError::OverwritesInput { path: o.into() });
         }
     }
     Ok(())
@@ -212,6 +217,25 @@ mod tests {
             e.to_string(),
             format!("{}: cannot read: not a regular file", dir.path().display())
         );
+    }
+
+    #[test]
+    fn a_symbolic_link_to_the_input_is_the_input() {
+        // A sweep file linked as DIR/<name>.json once had the result written over it.
+        let dir = tempfile::tempdir().unwrap();
+        let (input, link) = (dir.path().join("src.json"), dir.path().join("k.json"));
+        std::fs::write(&input, "{}").unwrap();
+        std::os::unix::fs::symlink("src.json", &link).unwrap();
+        let other = dir.path().join("k.svg");
+        let e = check_not_input(&input, &[&other, &link]).unwrap_err();
+        assert!(
+            matches!(e, IoError::OverwritesInput { ref path } if path == &link),
+            "{e}"
+        );
+        assert!(check_not_input(&input, &[&other]).is_ok());
+        // A dangling link is no input.
+        std::os::unix::fs::symlink("gone.json", &other).unwrap();
+        assert!(check_not_input(&input, &[&other]).is_ok());
     }
 
     #[test]
