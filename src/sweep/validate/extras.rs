@@ -191,6 +191,7 @@ fn expectation(plan: &SweepPlan, i: usize, e: &ExpectEntry) -> Result<Expect, In
     match (e.value(yi), &e.termination, &e.boundary, e.within(yi)) {
         (Some(y), Some(t), None, None) => {
             in_range(yi, at(yi.name()), y)?;
+            runnable(plan, i, x, y)?;
             Ok(Expect::Point { at: At::new([xi, yi], x, y), termination: class(i, "termination", t)? })
         }
         (None, None, Some([lo, hi]), Some([a, b])) => {
@@ -199,6 +200,9 @@ fn expectation(plan: &SweepPlan, i: usize, e: &ExpectEntry) -> Result<Expect, In
             if a >= b {
                 return Err(InputError::new(at(&within_key), format!("[{}, {}]", show(a), show(b)), "must be an increasing pair [low, high]"));
             }
+            // Every check of a run is monotonic in each input: the bracket's ends bound it.
+            runnable(plan, i, x, a)?;
+            runnable(plan, i, x, b)?;
             let (lower, upper) = (class(i, "boundary[0]", lo)?, class(i, "boundary[1]", hi)?);
             if lower == upper {
                 return Err(InputError::new(at("boundary"), format!("[{lo:?}, {hi:?}]"), "must name two different classes"));
@@ -209,6 +213,28 @@ fn expectation(plan: &SweepPlan, i: usize, e: &ExpectEntry) -> Result<Expect, In
             format!("expect[{i}]"),
             serde_json::to_string(e).unwrap_or_default(),
             format!("must be {{{xi}, {yi}, termination}} or {{{xi}, boundary: [lower, upper], {within_key}: [low, high]}}"),
+        )),
+    }
+}
+
+/// `expect[i]` at (x, y) must be a run the model takes, as every grid point is (an expectation
+/// off the grid at h > 0.2 L was once solved and could pass): the single run's checks, and
+/// the stability of a given time step there.
+fn runnable(plan: &SweepPlan, i: usize, x: f64, y: f64) -> Result<(), InputError> {
+    let case = plan.case_at(x, y);
+    let why = case
+        .validate()
+        .and_then(|_| plan.numerics.check_stability(case.omega_max()))
+        .err();
+    match why {
+        None => Ok(()),
+        Some(e) => Err(InputError::new(
+            format!("expect[{i}]"),
+            At::new(plan.axes(), x, y).describe(),
+            format!(
+                "is not a run the model takes: {} = {}: {}",
+                e.field, e.value, e.allowed
+            ),
         )),
     }
 }
