@@ -1,15 +1,19 @@
 //! A sweep result read back from disk (`plot`), checked before it is drawn: it must be the map
 //! its own spec defines (a valid spec; axes and their values, model, plate, fixed inputs,
 //! material, criteria and maps as the spec gives them; one whole cell at each grid point;
-//! boundaries on the map's axes; counts that are the cells'), so that an edited or
-//! contradictory document (`modes` 99, a repeated axis value) is refused instead of drawn.
+//! the fields of each cell that follow from its class, values and the spec; boundaries on the
+//! map's axes, at a grid value, inside the axis; counts that are the cells'), so that an
+//! edited or contradictory document (`modes` 99, a repeated axis value, a boundary at V = 1e6)
+//! is refused instead of drawn.
 
+use super::cell::Cell;
 use super::checkpoint::is_whole;
 use super::grid::GridAxis;
 use super::plan::SweepPlan;
-use super::result::SweepResult;
+use super::result::{Boundary, SweepResult};
 use super::spec::{self, SpecError};
 use crate::error::show;
+use crate::termination::Termination;
 
 /// The fields of a map document that follow from its spec alone, besides the grid.
 const FROM_SPEC: [&str; 9] = [
@@ -117,15 +121,106 @@ fn check_cells(r: &SweepResult, plan: &SweepPlan) -> Result<(), String> {
                 c.termination
             ));
         }
+        derived(c, plan).map_err(|f| format!("field `cells[{i}].{f}`: {CONTRADICTS}"))?;
     }
-    let mut boundaries = r.boundaries.iter().flatten().enumerate();
-    if let Some((i, b)) = boundaries.find(|(_, b)| b.at.axes() != plan.axes()) {
+    let mut last: Option<(usize, f64)> = None;
+    for (i, b) in r.boundaries.iter().flatten().enumerate() {
+        let bad = |why: String| format!("field `boundaries[{i}]`: {why}");
+        let k = boundary(b, plan).map_err(bad)?;
+        // In the order refinement writes them, x outer and y inner, brackets apart.
+        if last.is_some_and(|(k0, hi0)| k < k0 || (k == k0 && b.bracket[0] < hi0)) {
+            return Err(bad(format!(
+                "at {}: not after the boundary before it (x outer, y inner, brackets apart)",
+                b.at.describe()
+            )));
+        }
+        last = Some((k, b.bracket[1]));
+    }
+    Ok(())
+}
+
+const CONTRADICTS: &str = "contradicts the cell's class and values and the spec (edited?)";
+
+/// Whether `a` and `b` are the same number as written by one computation (both NaN, or equal
+/// to 1e-12: a later build may round a product differently).
+fn same(a: f64, b: f64) -> bool {
+    (a.is_nan() && b.is_nan()) || (a - b).abs() <= 1e-12 * a.abs().max(b.abs())
+}
+
+/// The fields of a cell that follow from its class, its values and the spec (the failure
+/// text, the end time in seconds, stress against yield, cavitation, the plate's D and mass):
+/// the first that does not.
+fn derived(c: &Cell, plan: &SweepPlan) -> Result<(), &'static str> {
+    let cr = &plan.criteria;
+    let failed = c.termination == Termination::Failed;
+    if c.failure.is_some() != failed {
+        return Err("failure");
+    }
+    let ratio = cr.stress_to_yield(c.max_bending_stress_mpa, plan.template.modes > 2);
+    let ratio_ok = match (ratio, c.stress_to_yield) {
+        (Some(a), Some(b)) => same(a, b),
+        (a, b) => a.is_none() && b.is_none(),
+    };
+    if !ratio_ok {
+        return Err("stress_to_yield");
+    }
+    if cr.cavitation(c.min_pressure_kpa, c.termination) != c.cavitation {
+        return Err("cavitation");
+    }
+    let case = plan.case_at(c.at.x.1, c.at.y.1);
+    if !same(c.t_end_s, case.scales().seconds(c.t_end)) {
+        return Err("t_end_s");
+    }
+    let plate = case.plate;
+    let varies = plan.plate_varies();
+    let fits = |got: Option<f64>, want: f64| match got {
+        Some(v) => varies && same(v, want),
+        None => !varies,
+    };
+    if !fits(c.plate_rigidity_n_m, plate.rigidity_n_m) {
+        return Err("plate_rigidity_n_m");
+    }
+    if !fits(c.plate_mass_kg_m2, plate.mass_kg_m2()) {
+        return Err("plate_mass_kg_m2");
+    }
+    Ok(())
+}
+
+/// A refined boundary of the map: on its axes, at a grid value of x, from a class to another
+/// (the lower never `failed`: no boundary is refined next to a failed cell), its bracket
+/// increasing inside the second axis and its y the bracket's midpoint.
+/// Returns the index of its x.
+fn boundary(b: &Boundary, plan: &SweepPlan) -> Result<usize, String> {
+    let (xs, ys) = (&plan.grid.x.values, &plan.grid.y.values);
+    if b.at.axes() != plan.axes() {
         return Err(format!(
-            "field `boundaries[{i}]`: at {}, not on the map's axes {} and {}",
+            "at {}, not on the map's axes {} and {}",
             b.at.describe(),
             plan.grid.x.input,
             plan.grid.y.input
         ));
     }
-    Ok(())
+    // Identity: x is a grid value and y the midpoint, as computed and round-tripped.
+    let Some(k) = xs.iter().position(|x| x.to_bits() == b.at.x.1.to_bits()) else {
+        return Err(format!("at {}: x is not a grid value", b.at.describe()));
+    };
+    if b.lower == b.upper || b.lower == Termination::Failed {
+        return Err(format!(
+            "from `{}` to `{}`: not a change of class",
+            b.lower, b.upper
+        ));
+    }
+    let [lo, hi] = b.bracket;
+    let inside = ys[0] <= lo && lo < hi && hi <= ys[ys.len() - 1];
+    if !inside || (0.5 * (lo + hi)).to_bits() != b.at.y.1.to_bits() {
+        return Err(format!(
+            "bracket [{}, {}] at {}: not an increasing bracket inside the axis [{}, {}] with the boundary at its midpoint",
+            show(lo),
+            show(hi),
+            b.at.describe(),
+            show(ys[0]),
+            show(ys[ys.len() - 1])
+        ));
+    }
+    Ok(k)
 }
