@@ -15,6 +15,16 @@ pub const AMBIENT_PRESSURE_KPA: f64 = 101.325;
 /// Vapour pressure of water at 20 C, kPa (2.339 kPa, IAPWS-95; printed to the digits used).
 pub const VAPOUR_PRESSURE_KPA: f64 = 2.34;
 
+/// The yield stresses taken, Pa: 1 MPa (below any structural material: lead yields at about
+/// 5 MPa) to 100 GPa. A yield stress of 1e-300 Pa was once taken and gave a `stress_to_yield`
+/// of 1e305, printed with 300 digits.
+pub const YIELD_STRESS_PA: (f64, f64) = (1e6, 1e11);
+
+/// Checks a yield stress against [`YIELD_STRESS_PA`] (field `yield_stress_pa`).
+pub fn check_yield_stress(y: f64) -> Result<(), InputError> {
+    check_closed("yield_stress_pa", y, YIELD_STRESS_PA.0, YIELD_STRESS_PA.1)
+}
+
 /// The limits a run is judged against.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Criteria {
@@ -39,7 +49,7 @@ impl Default for Criteria {
 
 impl Criteria {
     /// Every limit in its range (canonical field names): ambient in (0, 1e5] kPa, vapour in
-    /// [0, ambient), yield in (0, 1e11] Pa.
+    /// [0, ambient), yield in [1e6, 1e11] Pa.
     pub fn validate(&self) -> Result<(), InputError> {
         check_open_closed("ambient_pressure_kpa", self.ambient_pressure_kpa, 0.0, 1e5)?;
         check_closed("vapour_pressure_kpa", self.vapour_pressure_kpa, 0.0, 1e5)?;
@@ -54,7 +64,7 @@ impl Criteria {
             ));
         }
         if let Some(y) = self.yield_stress_pa {
-            check_open_closed("yield_stress_pa", y, 0.0, 1e11)?;
+            check_yield_stress(y)?;
         }
         Ok(())
     }
@@ -128,5 +138,24 @@ mod tests {
             ..Criteria::default()
         };
         assert_eq!(bad.validate().unwrap_err().field, "ambient_pressure_kpa");
+        // A yield stress no material has: 1 Pa would make every plate yield a million times.
+        for y in [1e-300, 1.0, 999e3, 2e11] {
+            let bad = Criteria {
+                yield_stress_pa: Some(y),
+                ..Criteria::default()
+            };
+            let e = bad.validate().unwrap_err();
+            assert_eq!(e.field, "yield_stress_pa", "{y}");
+            assert!(
+                e.allowed.contains("[1000000, 100000000000]"),
+                "{}",
+                e.allowed
+            );
+        }
+        let ok = Criteria {
+            yield_stress_pa: Some(1e6),
+            ..Criteria::default()
+        };
+        assert!(ok.validate().is_ok());
     }
 }

@@ -85,7 +85,7 @@ impl Material {
         }
         check_open_closed("density_kg_m3", self.density_kg_m3, 0.0, 1e5)?;
         if let Some(y) = self.yield_stress_pa {
-            check_open_closed("yield_stress_pa", y, 0.0, 1e11)?;
+            crate::criteria::check_yield_stress(y)?;
         }
         Ok(())
     }
