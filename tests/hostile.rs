@@ -118,3 +118,113 @@ fn an_expectation_at_a_run_the_model_refuses_is_refused_not_solved() {
         "{err}"
     );
 }
+
+/// TH swept with refinement into `dir/r`: the result's path and its JSON.
+fn refined_result(dir: &Path) -> (PathBuf, serde_json::Value) {
+    let src = write(dir, "s.json", &sweep_text(""));
+    let res = dir.join("r");
+    let out = run(&[
+        "sweep".as_ref(),
+        src.as_os_str(),
+        "--out-dir".as_ref(),
+        res.as_os_str(),
+        "--refine".as_ref(),
+        "-q".as_ref(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let json = res.join("th.json");
+    let v = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    (json, v)
+}
+
+#[test]
+fn plot_refuses_a_result_whose_boundaries_or_cells_were_edited() {
+    // `plot` drew a boundary at V = 1e6 m/s, one from `failed`, one repeated, and cells whose
+    // failure text, cavitation, stress_to_yield or t_end_s contradict their own values: exit 0.
+    let dir = tempfile::tempdir().unwrap();
+    let (json, v) = refined_result(dir.path());
+    assert!(
+        !v["boundaries"].as_array().unwrap().is_empty(),
+        "no boundary to edit"
+    );
+    let svg = json.with_extension("svg");
+    let before = std::fs::read(&svg).unwrap();
+    let edits: [(&str, fn(&mut serde_json::Value)); 8] = [
+        ("boundaries[0]`: bracket [1000000, 2000000]", |v| {
+            v["boundaries"][0]["bracket"] = serde_json::json!([1e6, 2e6]);
+            v["boundaries"][0]["v_m_s"] = serde_json::json!(1.5e6);
+        }),
+        ("boundaries[0]`: at h = 0.5 m", |v| {
+            v["boundaries"][0]["thickness_m"] = serde_json::json!(0.5)
+        }),
+        ("not a change of class", |v| {
+            v["boundaries"][0]["lower"] = serde_json::json!("failed")
+        }),
+        ("boundaries[1]`: at", |v| {
+            let b = v["boundaries"][0].clone();
+            v["boundaries"].as_array_mut().unwrap().insert(0, b);
+        }),
+        ("cells[0].failure`", |v| {
+            v["cells"][0]["failure"] = serde_json::json!("x")
+        }),
+        ("cells[0].cavitation`", |v| {
+            v["cells"][0]["min_pressure_kpa"] = serde_json::json!(-500.0)
+        }),
+        ("cells[0].t_end_s`", |v| {
+            v["cells"][0]["t_end_s"] = serde_json::json!(1.0)
+        }),
+        ("cells[0].plate_mass_kg_m2`", |v| {
+            v["cells"][0]["plate_mass_kg_m2"] = serde_json::json!(1.0)
+        }),
+    ];
+    for (needle, edit) in edits {
+        let mut e = v.clone();
+        edit(&mut e);
+        std::fs::write(&json, serde_json::to_string_pretty(&e).unwrap()).unwrap();
+        let out = run(&["plot".as_ref(), json.as_os_str()]);
+        let err = stderr(&out);
+        assert_eq!(out.status.code(), Some(2), "{needle}: {err}");
+        assert!(err.contains(needle), "{needle}: {err}");
+        assert_eq!(std::fs::read(&svg).unwrap(), before, "{needle}: drawn");
+    }
+    // The result as written is drawn.
+    std::fs::write(&json, serde_json::to_string_pretty(&v).unwrap()).unwrap();
+    let out = run(&["plot".as_ref(), json.as_os_str()]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+}
+
+#[test]
+fn a_yield_stress_no_material_has_is_refused() {
+    // `run --yield-stress-pa 1e-300` printed a stress-to-yield ratio of 300 digits, exit 0;
+    // the sweep file's plate.yield_stress_pa took it too.
+    let out = bin()
+        .args(["run", "--modes", "2", "--yield-stress-pa", "1e-300"])
+        .output()
+        .unwrap();
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("--yield-stress-pa = 1e-300: must be in [1000000, 100000000000]"),
+        "{err}"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let text = sweep_text("").replace(
+        r#""length_m": 2.4}"#,
+        r#""length_m": 2.4, "yield_stress_pa": 1.0}"#,
+    );
+    let f = write(dir.path(), "s.json", &text);
+    let res = dir.path().join("r");
+    let out = run(&[
+        "sweep".as_ref(),
+        f.as_os_str(),
+        "--out-dir".as_ref(),
+        res.as_os_str(),
+    ]);
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("field `plate.yield_stress_pa` = 1: must be in [1000000"),
+        "{err}"
+    );
+    assert!(!res.join("th.json").exists());
+}
