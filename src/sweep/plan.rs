@@ -14,6 +14,7 @@ use crate::termination::Termination;
 use serde::de::{Error as _, MapAccess, Visitor};
 use serde::ser::SerializeMap;
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
+use std::collections::BTreeMap;
 
 /// Boundary refinement: bisection along the second axis down to a bracket of `tolerance`, in
 /// the unit of that axis. Written `{"tolerance_<unit>": value}` (`{"tolerance_m_s": 0.005}`
@@ -88,6 +89,38 @@ impl schemars::JsonSchema for Refine {
             "maxProperties": 1
         })
     }
+}
+
+/// `refine` as a map whose keys are each given once: `{"tolerance_m_s": 0.5,
+/// "tolerance_m_s": 0.01}` once took the last value silently, where every other object of the
+/// file refuses a duplicate field.
+pub(super) fn unique_tolerances<'de, D: Deserializer<'de>>(
+    d: D,
+) -> Result<Option<BTreeMap<String, f64>>, D::Error> {
+    struct Unique(BTreeMap<String, f64>);
+    impl<'de> Deserialize<'de> for Unique {
+        fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            struct V;
+            impl<'de> Visitor<'de> for V {
+                type Value = Unique;
+                fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                    f.write_str("{\"tolerance_<unit>\": value}")
+                }
+                fn visit_map<A: MapAccess<'de>>(self, mut m: A) -> Result<Unique, A::Error> {
+                    let mut out = BTreeMap::new();
+                    while let Some((k, v)) = m.next_entry::<String, f64>()? {
+                        if out.contains_key(&k) {
+                            return Err(serde::de::Error::custom(format!("duplicate field `{k}`")));
+                        }
+                        out.insert(k, v);
+                    }
+                    Ok(Unique(out))
+                }
+            }
+            d.deserialize_map(V)
+        }
+    }
+    Ok(Option::<Unique>::deserialize(d)?.map(|u| u.0))
 }
 
 /// A validated expectation.
@@ -212,6 +245,27 @@ mod tests {
         ] {
             assert!(serde_json::from_str::<Refine>(bad).is_err(), "{bad}");
         }
+        // A tolerance given twice in a sweep file is refused, not the last one taken.
+        #[derive(Deserialize)]
+        struct F {
+            #[serde(deserialize_with = "unique_tolerances")]
+            refine: Option<BTreeMap<String, f64>>,
+        }
+        let twice = r#"{"refine": {"tolerance_m_s": 0.5, "tolerance_m_s": 0.01}}"#;
+        let e = serde_json::from_str::<F>(twice).err().unwrap();
+        assert!(
+            e.to_string().contains("duplicate field `tolerance_m_s`"),
+            "{e}"
+        );
+        let once = serde_json::from_str::<F>(r#"{"refine": {"tolerance_m_s": 0.5}}"#).unwrap();
+        assert_eq!(
+            once.refine.unwrap()["tolerance_m_s"].to_bits(),
+            0.5f64.to_bits()
+        );
+        assert!(serde_json::from_str::<F>(r#"{"refine": null}"#)
+            .unwrap()
+            .refine
+            .is_none());
         // The command line's default when the file names none, per second axis.
         let d = Refine::resolve(None, true, r).unwrap();
         assert_eq!(d, r);

@@ -260,7 +260,11 @@ pub struct SweepFile {
     #[serde(default)]
     pub numerics: Numerics,
     /// `{"tolerance_<unit of the second axis>": value}`, or `{}` for the default.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "super::plan::unique_tolerances"
+    )]
     pub refine: Option<BTreeMap<String, f64>>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub maps: Option<Vec<MapEntry>>,
