@@ -228,3 +228,27 @@ fn a_yield_stress_no_material_has_is_refused() {
     );
     assert!(!res.join("th.json").exists());
 }
+
+#[test]
+fn a_contour_level_is_labelled_as_written() {
+    // `plot --field t_end --contour 1e-300` labelled the contour and its legend row with the
+    // 300 digits of 1e-300.
+    let dir = tempfile::tempdir().unwrap();
+    let (json, _) = refined_result(dir.path());
+    let out = run(&[
+        "plot".as_ref(),
+        json.as_os_str(),
+        "--field".as_ref(),
+        "t_end".as_ref(),
+        "--contour".as_ref(),
+        "1e-300,0.5".as_ref(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let svg = std::fs::read_to_string(json.with_extension("t_end.svg")).unwrap();
+    assert!(svg.contains("contour at 1e-300"), "label not as written");
+    assert!(svg.contains("contour at 0.5"));
+    assert!(
+        !svg.contains("0.00000000000"),
+        "digits the value does not have"
+    );
+}

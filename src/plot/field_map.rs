@@ -6,6 +6,7 @@ use super::contour;
 use super::frame::{self, esc, legend_row, swatch, tick_text, Frame};
 use super::palette::{hex, viridis};
 use super::PlotError;
+use crate::error::show;
 use crate::sweep::fields::{Field, MapSpec};
 use crate::sweep::result::SweepResult;
 use plotters::style::RGBColor;
@@ -233,7 +234,7 @@ fn contours(r: &SweepResult, f: &Frame, spec: &MapSpec, scale: &Scale) -> String
             "<path d=\"{d}\" stroke=\"#000000\" stroke-width=\"2\" stroke-dasharray=\"7,4\"/>"
         );
         if let Some([a, _]) = segs.get(segs.len() / 2) {
-            let _ = writeln!(out, "<text x=\"{:.1}\" y=\"{:.1}\" font-family=\"sans-serif\" font-size=\"13\" font-weight=\"bold\" fill=\"#000000\" stroke=\"#ffffff\" stroke-width=\"3\" paint-order=\"stroke\">{}</text>", a.0 + 4.0, a.1 - 4.0, esc(&level.to_string()));
+            let _ = writeln!(out, "<text x=\"{:.1}\" y=\"{:.1}\" font-family=\"sans-serif\" font-size=\"13\" font-weight=\"bold\" fill=\"#000000\" stroke=\"#ffffff\" stroke-width=\"3\" paint-order=\"stroke\">{}</text>", a.0 + 4.0, a.1 - 4.0, esc(&show(*level)));
         }
     }
     out.push_str("</g>\n");
@@ -342,7 +343,7 @@ fn legend(r: &SweepResult, f: &Frame, spec: &MapSpec, values: &[f64]) -> String 
     for c in &spec.contours {
         row(
             "<path d=\"M0 8H22\" stroke=\"#000000\" stroke-width=\"2\" stroke-dasharray=\"7,4\"/>",
-            format!("contour at {c}"),
+            format!("contour at {}", show(*c)),
         );
     }
     out.push_str("</g>\n");
