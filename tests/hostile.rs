@@ -252,3 +252,38 @@ fn a_contour_level_is_labelled_as_written() {
         "digits the value does not have"
     );
 }
+
+#[test]
+fn a_failed_cell_is_drawn_without_a_value_on_a_field_map() {
+    // With numerics.max_steps 200 every run stops at t = 0.2 `failed`, with the peak force of
+    // its first 200 steps: the field map coloured those on viridis (setting the colour scale)
+    // beside a legend saying "failed: no value".
+    let dir = tempfile::tempdir().unwrap();
+    let text = sweep_text(r#", "numerics": {"max_steps": 200}, "maps": ["peak_force_kn_per_m"]"#);
+    let src = write(dir.path(), "s.json", &text);
+    let res = dir.path().join("r");
+    let out = run(&[
+        "sweep".as_ref(),
+        src.as_os_str(),
+        "--out-dir".as_ref(),
+        res.as_os_str(),
+        "-q".as_ref(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(res.join("th.json")).unwrap()).unwrap();
+    assert_eq!(
+        v["counts"]["failed"], 4,
+        "not every run failed: {}",
+        v["counts"]
+    );
+    assert!(v["cells"][0]["peak_force_kn_per_m"].is_number());
+    let svg = std::fs::read_to_string(res.join("th.peak_force_kn_per_m.svg")).unwrap();
+    // Every cell rectangle (one per grid point, with its hover title) is the no-value grey.
+    assert_eq!(svg.matches("><title>").count(), 4);
+    assert_eq!(
+        svg.matches("fill=\"#d9d9d9\"><title>").count(),
+        4,
+        "a failed cell in colour"
+    );
+}

@@ -154,9 +154,12 @@ pub fn field_map_svg(r: &SweepResult, spec: &MapSpec) -> Result<String, PlotErro
     Ok(frame::finish(svg, &layers))
 }
 
-/// The value a map draws: the field's, NaN where it is not converged.
+/// The value a map draws: the field's, NaN where it is not converged and for a failed cell
+/// (whose numbers, where it has them, are those of a run stopped part way: drawn in colour they
+/// once set the scale and the contours, beside a legend saying "failed: no value").
 fn value(field: Field, c: &crate::sweep::cell::Cell) -> f64 {
-    if field.converged(c.termination) {
+    let failed = c.termination == crate::termination::Termination::Failed;
+    if field.converged(c.termination) && !failed {
         field.of(c)
     } else {
         f64::NAN
