@@ -136,8 +136,10 @@ fn two_inputs<'de, T: Deserialize<'de>, A: MapAccess<'de>>(
     let mut got: Vec<(Input, T)> = Vec::with_capacity(2);
     while let Some(key) = m.next_key::<String>()? {
         let input = Input::from_name(&key).ok_or_else(|| {
+            // The map is flattened into a cell or a document, whose own fields are taken
+            // first: a key left over is neither one of them nor an input's name.
             A::Error::custom(format!(
-                "unknown field `{key}` (a coordinate is one of {})",
+                "unknown field `{key}`: not a field here, nor the name of an input ({})",
                 Input::names()
             ))
         })?;
@@ -306,6 +308,12 @@ mod tests {
         assert_eq!(text, r#"{"thickness_m":0.0125,"v_m_s":3.5}"#);
         let back: At = serde_json::from_str(&text).unwrap();
         assert_eq!(back, at);
+        let e = serde_json::from_str::<At>(r#"{"zzz":0.1,"v_m_s":3.5}"#).unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("unknown field `zzz`: not a field here, nor the name of an input"),
+            "{e}"
+        );
         for bad in [
             r#"{"thickness":0.1,"v_m_s":3.5}"#,
             r#"{"v_m_s":3.5}"#,
