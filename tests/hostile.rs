@@ -287,3 +287,27 @@ fn a_failed_cell_is_drawn_without_a_value_on_a_field_map() {
         "a failed cell in colour"
     );
 }
+
+#[test]
+fn a_boundary_bracket_narrower_than_the_resolution_is_refused() {
+    // `check` sampled [2, 2.0000000000000004] at nine equal points and reported FAIL (exit 1),
+    // as if the model had no boundary there.
+    let (code, err, out) = check(
+        2,
+        r#", "expect": [{"thickness_m": 0.04, "boundary": ["exit", "zero_angle"],
+        "v_m_s_within": [2.0, 2.0000000000000004]}]"#,
+    );
+    assert_eq!(code, Some(2), "{err}{out}");
+    assert!(
+        err.contains(
+            "field `expect[0].v_m_s_within` = [2, 2.0000000000000004]: must be an increasing pair"
+        ) && err.contains("1e-9 of the larger end"),
+        "{err}"
+    );
+    let (code, err, _) = check(
+        2,
+        r#", "expect": [{"thickness_m": 0.04, "boundary": ["exit", "zero_angle"], "v_m_s_within": [3.0, 1.0]}]"#,
+    );
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("must be an increasing pair"), "{err}");
+}

@@ -197,8 +197,10 @@ fn expectation(plan: &SweepPlan, i: usize, e: &ExpectEntry) -> Result<Expect, In
         (None, None, Some([lo, hi]), Some([a, b])) => {
             in_range(yi, at(&format!("{within_key}[0]")), a)?;
             in_range(yi, at(&format!("{within_key}[1]")), b)?;
-            if a >= b {
-                return Err(InputError::new(at(&within_key), format!("[{}, {}]", show(a), show(b)), "must be an increasing pair [low, high]"));
+            // Samples closer than the resolution are one input (a bracket of one ulp once gave
+            // nine samples at one point and a FAIL that blamed the model).
+            if b - a < RESOLUTION * b.abs().max(a.abs()) {
+                return Err(InputError::new(at(&within_key), format!("[{}, {}]", show(a), show(b)), format!("must be an increasing pair [low, high], high - low at least {RESOLUTION:e} of the larger end")));
             }
             // Every check of a run is monotonic in each input: the bracket's ends bound it.
             runnable(plan, i, x, a)?;
