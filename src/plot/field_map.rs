@@ -352,3 +352,16 @@ fn legend(r: &SweepResult, f: &Frame, spec: &MapSpec, values: &[f64]) -> String 
     out.push_str("</g>\n");
     out
 }
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn zero_on_an_axis_of_large_values_is_0() {
+        // A rigidity axis from 1e14 had its tick at 0 labelled "0e0".
+        let t = super::tick_text;
+        assert_eq!(
+            [t(0.0, 2e14), t(4e14, 2e14), t(0.0, 0.5)],
+            ["0", "4e14", "0.0"]
+        );
+    }
+}

@@ -92,6 +92,9 @@ pub(super) fn tick_text(v: f64, step: f64) -> String {
     let step = step.abs().max(f64::MIN_POSITIVE);
     let m = v.abs().max(step);
     if !(1e-3..1e5).contains(&m) {
+        if v.abs() < 1e-9 * step {
+            return "0".into(); // not "0e0" (a rigidity axis from 1e14)
+        }
         let digits = (m.log10().floor() - step.log10().floor()).clamp(0.0, 6.0) as usize;
         format!("{:.*e}", digits, v)
     } else {
