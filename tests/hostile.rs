@@ -311,3 +311,49 @@ fn a_boundary_bracket_narrower_than_the_resolution_is_refused() {
     assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("must be an increasing pair"), "{err}");
 }
+
+#[test]
+fn merge_refuses_a_shard_cell_that_contradicts_itself() {
+    // A shard cell edited to `"cavitation": true` beside its own lowest pressure of a few kPa
+    // was merged into the map and hatched on it, exit 0.
+    let dir = tempfile::tempdir().unwrap();
+    let src = write(dir.path(), "s.json", &sweep_text(""));
+    let sh = dir.path().join("sh");
+    for k in ["1/2", "2/2"] {
+        let out = run(&[
+            "sweep".as_ref(),
+            src.as_os_str(),
+            "--out-dir".as_ref(),
+            sh.as_os_str(),
+            "--shard".as_ref(),
+            k.as_ref(),
+            "-q".as_ref(),
+        ]);
+        assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    }
+    let two = sh.join("th.shard-2-of-2.json");
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&two).unwrap()).unwrap();
+    let cell = &mut v["cells"][0];
+    assert_eq!(cell["i"], 1);
+    let cav = cell["cavitation"]
+        .as_bool()
+        .expect("a rigid run knows its cavitation");
+    cell["cavitation"] = serde_json::json!(!cav);
+    std::fs::write(&two, serde_json::to_string(&v).unwrap()).unwrap();
+    let res = dir.path().join("r");
+    let out = run(&[
+        "merge".as_ref(),
+        sh.join("th.shard-1-of-2.json").as_os_str(),
+        two.as_os_str(),
+        "--out-dir".as_ref(),
+        res.as_os_str(),
+    ]);
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("th.shard-2-of-2.json: cell 1: field `cavitation` contradicts"),
+        "{err}"
+    );
+    assert!(!res.join("th.json").exists());
+}

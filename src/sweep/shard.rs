@@ -248,6 +248,10 @@ pub fn merge(shards: &[(String, ShardFile)]) -> Result<Merged, MergeError> {
     }
     let cells = merge_cells(shards)?;
     check_grid(&plan, &cells, first)?;
+    super::verify::cells_follow(&plan, &cells).map_err(|(i, why)| {
+        let owner = shards.iter().find(|(_, s)| s.shard.owns(i));
+        SpecError::invalid(owner.map_or(first, |(n, _)| n), format!("cell {i}: {why}"))
+    })?;
     let refine = shards[0].1.refine;
     if let Some((name, _)) = shards.iter().find(|(_, s)| s.refine != refine) {
         return Err(MergeError::RefineDiffers {

@@ -141,6 +141,19 @@ fn check_cells(r: &SweepResult, plan: &SweepPlan) -> Result<(), String> {
 
 const CONTRADICTS: &str = "contradicts the cell's class and values and the spec (edited?)";
 
+/// The first of `cells` (merged shards) with a field that does not follow from its own values
+/// and the spec: its index and why.
+pub(super) fn cells_follow(plan: &SweepPlan, cells: &[Cell]) -> Result<(), (usize, String)> {
+    let bad = cells
+        .iter()
+        .enumerate()
+        .find_map(|(i, c)| derived(c, plan).err().map(|f| (i, f)));
+    match bad {
+        Some((i, f)) => Err((i, format!("field `{f}` {CONTRADICTS}"))),
+        None => Ok(()),
+    }
+}
+
 /// Whether `a` and `b` are the same number as written by one computation (both NaN, or equal
 /// to 1e-12: a later build may round a product differently).
 fn same(a: f64, b: f64) -> bool {
