@@ -137,6 +137,9 @@ fn refined_result(dir: &Path) -> (PathBuf, serde_json::Value) {
     (json, v)
 }
 
+/// An edit of a result document.
+type Edit = fn(&mut serde_json::Value);
+
 #[test]
 fn plot_refuses_a_result_whose_boundaries_or_cells_were_edited() {
     // `plot` drew a boundary at V = 1e6 m/s, one from `failed`, one repeated, and cells whose
@@ -149,7 +152,7 @@ fn plot_refuses_a_result_whose_boundaries_or_cells_were_edited() {
     );
     let svg = json.with_extension("svg");
     let before = std::fs::read(&svg).unwrap();
-    let edits: [(&str, fn(&mut serde_json::Value)); 8] = [
+    let edits: [(&str, Edit); 8] = [
         ("boundaries[0]`: bracket [1000000, 2000000]", |v| {
             v["boundaries"][0]["bracket"] = serde_json::json!([1e6, 2e6]);
             v["boundaries"][0]["v_m_s"] = serde_json::json!(1.5e6);
@@ -356,4 +359,48 @@ fn merge_refuses_a_shard_cell_that_contradicts_itself() {
         "{err}"
     );
     assert!(!res.join("th.json").exists());
+}
+
+#[test]
+fn a_shard_or_a_sweep_file_given_to_plot_and_a_result_given_to_check_are_named() {
+    // `plot shard.json` said "unknown field `i`", `plot sweep.json` "written by an earlier
+    // version of plate-impact", `check result.json` "field `format_version`: unknown field".
+    let dir = tempfile::tempdir().unwrap();
+    let src = write(dir.path(), "s.json", &sweep_text(""));
+    let sh = dir.path().join("sh");
+    let out = run(&[
+        "sweep".as_ref(),
+        src.as_os_str(),
+        "--out-dir".as_ref(),
+        sh.as_os_str(),
+        "--shard".as_ref(),
+        "1/2".as_ref(),
+        "-q".as_ref(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let (json, _) = refined_result(dir.path());
+    let shard = sh.join("th.shard-1-of-2.json");
+    for (cmd, file, needle) in [
+        (
+            "plot",
+            &shard,
+            "a shard file, not a sweep result: merge the shards first",
+        ),
+        ("plot", &src, "a sweep file, not a sweep result: run it"),
+        (
+            "check",
+            &json,
+            "a result of plate-impact (a map or a shard), not a sweep file",
+        ),
+        (
+            "check",
+            &shard,
+            "a result of plate-impact (a map or a shard), not a sweep file",
+        ),
+    ] {
+        let out = run(&[cmd.as_ref(), file.as_os_str()]);
+        let err = stderr(&out);
+        assert_eq!(out.status.code(), Some(2), "{cmd}: {err}");
+        assert!(err.contains(needle), "{cmd}: {err}");
+    }
 }

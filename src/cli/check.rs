@@ -96,6 +96,9 @@ fn read_result(path: &Path) -> Result<SweepResult, CliError> {
     let not_result =
         |e: serde_json::Error| CliError::Input(format!("{name}: not a sweep result: {e}"));
     let value: serde_json::Value = serde_json::from_str(&text).map_err(not_result)?;
+    if let Some(kind) = not_a_result(&value) {
+        return Err(CliError::Input(format!("{name}: {kind}")));
+    }
     if let Some(found) = crate::provenance::other_layout(&value) {
         return Err(CliError::Input(format!(
             "{name}: field `format_version`: written by {found}; this build reads format_version {} (run its sweep again to redraw it)",
@@ -105,6 +108,19 @@ fn read_result(path: &Path) -> Result<SweepResult, CliError> {
     let result: SweepResult = serde_json::from_str(&text).map_err(not_result)?;
     crate::sweep::verify::verify(&result, &name)?;
     Ok(result)
+}
+
+/// What a document given to `plot` is when it is no map: a shard (once "unknown field `i`") or
+/// a sweep file (once "written by an earlier version of plate-impact").
+fn not_a_result(v: &serde_json::Value) -> Option<&'static str> {
+    let has = |k: &str| v.get(k).is_some();
+    if has("shard") && has("cells") {
+        Some("a shard file, not a sweep result: merge the shards first (plate-impact merge DIR/<name>.shard-*-of-N.json), then plot DIR/<name>.json")
+    } else if !has("cells") && !has("format_version") && has("plate") && has("modes") {
+        Some("a sweep file, not a sweep result: run it (plate-impact sweep FILE), then plot DIR/<name>.json")
+    } else {
+        None
+    }
 }
 
 /// `plate-impact plot`: every map of the result, or the one `--field` names, written

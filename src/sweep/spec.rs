@@ -323,8 +323,14 @@ pub fn parse(text: &str, file: &str) -> Result<SweepPlan, SpecError> {
         None => (text, false),
     };
     let de = &mut serde_json::Deserializer::from_str(text);
-    let raw: SweepFile = serde_path_to_error::deserialize(&mut *de)
-        .map_err(|e| SpecError::invalid(file, serde_message(e)))?;
+    let raw: SweepFile = serde_path_to_error::deserialize(&mut *de).map_err(|e| {
+        let v = serde_json::from_str::<serde_json::Value>(text).unwrap_or_default();
+        match v.get("cells").is_some() && v.get("format_version").is_some() {
+            // Once "field `format_version`: unknown field".
+            true => SpecError::invalid(file, "a result of plate-impact (a map or a shard), not a sweep file: give the sweep file it was made from (its field `spec`)".into()),
+            false => SpecError::invalid(file, serde_message(e)),
+        }
+    })?;
     de.end().map_err(|e| {
         SpecError::invalid(
             file,
