@@ -91,7 +91,10 @@ impl Scale {
                 self.lo.log10().ceil() as i32,
                 self.hi.log10().floor() as i32,
             );
-            let decades: Vec<f64> = (a..=b).map(|k| 10f64.powi(k)).collect();
+            // At most 8 labels on the bar: every decade, or every second, third, ... (a log map
+            // of a rigidity from 1e-3 to 1e15 N m once put 19 labels on 300 pixels).
+            let every = ((b - a + 1).max(0) as usize).div_ceil(8).max(1);
+            let decades: Vec<f64> = (a..=b).step_by(every).map(|k| 10f64.powi(k)).collect();
             if decades.len() >= 2 {
                 return decades;
             }
@@ -355,6 +358,23 @@ fn legend(r: &SweepResult, f: &Frame, spec: &MapSpec, values: &[f64]) -> String 
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn a_log_colour_bar_has_at_most_8_labels() {
+        let scale = |lo: f64, hi: f64| super::Scale {
+            lo,
+            hi,
+            log: true,
+            floor: None,
+        };
+        let t = scale(1e-3, 1e15).ticks();
+        assert_eq!(t.len(), 7, "{t:?}"); // every third decade: 1e-3, 1, ..., 1e15
+        assert!(
+            (t[1] - 1.0).abs() < 1e-12 && (t[6] / 1e15 - 1.0).abs() < 1e-12,
+            "{t:?}"
+        );
+        assert_eq!(scale(1.0, 1e5).ticks().len(), 6); // six decades: all of them
+    }
+
     #[test]
     fn zero_on_an_axis_of_large_values_is_0() {
         // A rigidity axis from 1e14 had its tick at 0 labelled "0e0".
