@@ -26,6 +26,13 @@ fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
     p
 }
 
+/// `sweep FILE --out-dir OUT -q` and `extra`.
+fn sweep(file: &Path, out: &Path, extra: &[&str]) -> Output {
+    let mut c = bin();
+    c.arg("sweep").arg(file).arg("--out-dir").arg(out).arg("-q");
+    c.args(extra).output().unwrap()
+}
+
 fn run(args: &[&std::ffi::OsStr]) -> Output {
     bin().args(args).output().unwrap()
 }
@@ -38,12 +45,7 @@ fn a_result_is_never_written_through_a_link_to_the_sweep_file() {
     let text = sweep_text("");
     let src = write(dir.path(), "src.json", &text);
     std::os::unix::fs::symlink("src.json", dir.path().join("th.json")).unwrap();
-    let out = run(&[
-        "sweep".as_ref(),
-        src.as_os_str(),
-        "--out-dir".as_ref(),
-        dir.path().as_os_str(),
-    ]);
+    let out = sweep(&src, dir.path(), &[]);
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
     assert!(
         stderr(&out).contains("would overwrite the input file"),
@@ -63,13 +65,7 @@ fn plot_never_writes_an_svg_through_a_link_to_its_result() {
     let dir = tempfile::tempdir().unwrap();
     let src = write(dir.path(), "s.json", &sweep_text(""));
     let res = dir.path().join("r");
-    let out = run(&[
-        "sweep".as_ref(),
-        src.as_os_str(),
-        "--out-dir".as_ref(),
-        res.as_os_str(),
-        "-q".as_ref(),
-    ]);
+    let out = sweep(&src, &res, &[]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let json = res.join("th.json");
     let before = std::fs::read(&json).unwrap();
@@ -123,14 +119,7 @@ fn an_expectation_at_a_run_the_model_refuses_is_refused_not_solved() {
 fn refined_result(dir: &Path) -> (PathBuf, serde_json::Value) {
     let src = write(dir, "s.json", &sweep_text(""));
     let res = dir.join("r");
-    let out = run(&[
-        "sweep".as_ref(),
-        src.as_os_str(),
-        "--out-dir".as_ref(),
-        res.as_os_str(),
-        "--refine".as_ref(),
-        "-q".as_ref(),
-    ]);
+    let out = sweep(&src, &res, &["--refine"]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let json = res.join("th.json");
     let v = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
@@ -217,12 +206,7 @@ fn a_yield_stress_no_material_has_is_refused() {
     );
     let f = write(dir.path(), "s.json", &text);
     let res = dir.path().join("r");
-    let out = run(&[
-        "sweep".as_ref(),
-        f.as_os_str(),
-        "--out-dir".as_ref(),
-        res.as_os_str(),
-    ]);
+    let out = sweep(&f, &res, &[]);
     let err = stderr(&out);
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(
@@ -265,13 +249,7 @@ fn a_failed_cell_is_drawn_without_a_value_on_a_field_map() {
     let text = sweep_text(r#", "numerics": {"max_steps": 200}, "maps": ["peak_force_kn_per_m"]"#);
     let src = write(dir.path(), "s.json", &text);
     let res = dir.path().join("r");
-    let out = run(&[
-        "sweep".as_ref(),
-        src.as_os_str(),
-        "--out-dir".as_ref(),
-        res.as_os_str(),
-        "-q".as_ref(),
-    ]);
+    let out = sweep(&src, &res, &[]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(res.join("th.json")).unwrap()).unwrap();
@@ -323,15 +301,7 @@ fn merge_refuses_a_shard_cell_that_contradicts_itself() {
     let src = write(dir.path(), "s.json", &sweep_text(""));
     let sh = dir.path().join("sh");
     for k in ["1/2", "2/2"] {
-        let out = run(&[
-            "sweep".as_ref(),
-            src.as_os_str(),
-            "--out-dir".as_ref(),
-            sh.as_os_str(),
-            "--shard".as_ref(),
-            k.as_ref(),
-            "-q".as_ref(),
-        ]);
+        let out = sweep(&src, &sh, &["--shard", k]);
         assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     }
     let two = sh.join("th.shard-2-of-2.json");
@@ -368,15 +338,7 @@ fn a_shard_or_a_sweep_file_given_to_plot_and_a_result_given_to_check_are_named()
     let dir = tempfile::tempdir().unwrap();
     let src = write(dir.path(), "s.json", &sweep_text(""));
     let sh = dir.path().join("sh");
-    let out = run(&[
-        "sweep".as_ref(),
-        src.as_os_str(),
-        "--out-dir".as_ref(),
-        sh.as_os_str(),
-        "--shard".as_ref(),
-        "1/2".as_ref(),
-        "-q".as_ref(),
-    ]);
+    let out = sweep(&src, &sh, &["--shard", "1/2"]);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     let (json, _) = refined_result(dir.path());
     let shard = sh.join("th.shard-1-of-2.json");
