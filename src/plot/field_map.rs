@@ -6,6 +6,7 @@ use super::contour;
 use super::frame::{self, esc, legend_row, swatch, tick_text, Frame};
 use super::palette::{hex, viridis};
 use super::PlotError;
+use crate::error::show;
 use crate::sweep::fields::{Field, MapSpec};
 use crate::sweep::result::SweepResult;
 use plotters::style::RGBColor;
@@ -90,7 +91,10 @@ impl Scale {
                 self.lo.log10().ceil() as i32,
                 self.hi.log10().floor() as i32,
             );
-            let decades: Vec<f64> = (a..=b).map(|k| 10f64.powi(k)).collect();
+            // At most 8 labels on the bar: every decade, or every second, third, ... (a log map
+            // of a rigidity from 1e-3 to 1e15 N m once put 19 labels on 300 pixels).
+            let every = ((b - a + 1).max(0) as usize).div_ceil(8).max(1);
+            let decades: Vec<f64> = (a..=b).step_by(every).map(|k| 10f64.powi(k)).collect();
             if decades.len() >= 2 {
                 return decades;
             }
@@ -153,9 +157,12 @@ pub fn field_map_svg(r: &SweepResult, spec: &MapSpec) -> Result<String, PlotErro
     Ok(frame::finish(svg, &layers))
 }
 
-/// The value a map draws: the field's, NaN where it is not converged.
+/// The value a map draws: the field's, NaN where it is not converged and for a failed cell
+/// (whose numbers, where it has them, are those of a run stopped part way: drawn in colour they
+/// once set the scale and the contours, beside a legend saying "failed: no value").
 fn value(field: Field, c: &crate::sweep::cell::Cell) -> f64 {
-    if field.converged(c.termination) {
+    let failed = c.termination == crate::termination::Termination::Failed;
+    if field.converged(c.termination) && !failed {
         field.of(c)
     } else {
         f64::NAN
@@ -233,7 +240,7 @@ fn contours(r: &SweepResult, f: &Frame, spec: &MapSpec, scale: &Scale) -> String
             "<path d=\"{d}\" stroke=\"#000000\" stroke-width=\"2\" stroke-dasharray=\"7,4\"/>"
         );
         if let Some([a, _]) = segs.get(segs.len() / 2) {
-            let _ = writeln!(out, "<text x=\"{:.1}\" y=\"{:.1}\" font-family=\"sans-serif\" font-size=\"13\" font-weight=\"bold\" fill=\"#000000\" stroke=\"#ffffff\" stroke-width=\"3\" paint-order=\"stroke\">{}</text>", a.0 + 4.0, a.1 - 4.0, esc(&level.to_string()));
+            let _ = writeln!(out, "<text x=\"{:.1}\" y=\"{:.1}\" font-family=\"sans-serif\" font-size=\"13\" font-weight=\"bold\" fill=\"#000000\" stroke=\"#ffffff\" stroke-width=\"3\" paint-order=\"stroke\">{}</text>", a.0 + 4.0, a.1 - 4.0, esc(&show(*level)));
         }
     }
     out.push_str("</g>\n");
@@ -342,9 +349,39 @@ fn legend(r: &SweepResult, f: &Frame, spec: &MapSpec, values: &[f64]) -> String 
     for c in &spec.contours {
         row(
             "<path d=\"M0 8H22\" stroke=\"#000000\" stroke-width=\"2\" stroke-dasharray=\"7,4\"/>",
-            format!("contour at {c}"),
+            format!("contour at {}", show(*c)),
         );
     }
     out.push_str("</g>\n");
     out
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn a_log_colour_bar_has_at_most_8_labels() {
+        let scale = |lo: f64, hi: f64| super::Scale {
+            lo,
+            hi,
+            log: true,
+            floor: None,
+        };
+        let t = scale(1e-3, 1e15).ticks();
+        assert_eq!(t.len(), 7, "{t:?}"); // every third decade: 1e-3, 1, ..., 1e15
+        assert!(
+            (t[1] - 1.0).abs() < 1e-12 && (t[6] / 1e15 - 1.0).abs() < 1e-12,
+            "{t:?}"
+        );
+        assert_eq!(scale(1.0, 1e5).ticks().len(), 6); // six decades: all of them
+    }
+
+    #[test]
+    fn zero_on_an_axis_of_large_values_is_0() {
+        // A rigidity axis from 1e14 had its tick at 0 labelled "0e0".
+        let t = super::tick_text;
+        assert_eq!(
+            [t(0.0, 2e14), t(4e14, 2e14), t(0.0, 0.5)],
+            ["0", "4e14", "0.0"]
+        );
+    }
 }
