@@ -101,18 +101,8 @@ fn an_expectation_at_a_run_the_model_refuses_is_refused_not_solved() {
             && err.contains("0.2 length_m"),
         "{err}"
     );
-    // A given time step unstable at a boundary's bracket end off the grid (h = 0.3 m: the
-    // grid itself, h <= 0.06 m, is stable at dt = 0.004 with 3 modes).
-    let (code, err, _) = check(
-        3,
-        r#", "numerics": {"dt": 0.004},
-        "expect": [{"thickness_m": 0.3, "boundary": ["exit", "zero_angle"], "v_m_s_within": [1.0, 3.0]}]"#,
-    );
-    assert_eq!(code, Some(2), "{err}");
-    assert!(
-        err.contains("expect[0]") && err.contains("dt = 0.004"),
-        "{err}"
-    );
+    // (A given numerics.dt once had a stability limit, checked at each bracket end too; since
+    // issue 9 a fixed step is stable at any size, docs/numerics.md.)
 }
 
 /// TH swept with refinement into `dir/r`: the result's path and its JSON.

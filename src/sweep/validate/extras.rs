@@ -220,14 +220,10 @@ fn expectation(plan: &SweepPlan, i: usize, e: &ExpectEntry) -> Result<Expect, In
 }
 
 /// `expect[i]` at (x, y) must be a run the model takes, as every grid point is (an expectation
-/// off the grid at h > 0.2 L was once solved and could pass): the single run's checks, and
-/// the stability of a given time step there.
+/// off the grid at h > 0.2 L was once solved and could pass): the single run's checks. (No
+/// step has a stability limit since issue 9: the stiff structural part is integrated exactly.)
 fn runnable(plan: &SweepPlan, i: usize, x: f64, y: f64) -> Result<(), InputError> {
-    let case = plan.case_at(x, y);
-    let why = case
-        .validate()
-        .and_then(|_| plan.numerics.check_stability(case.omega_max()))
-        .err();
+    let why = plan.case_at(x, y).validate().err();
     match why {
         None => Ok(()),
         Some(e) => Err(InputError::new(
