@@ -7,10 +7,12 @@
 /// 2 (issue 10): a map's axes may be any two inputs, its cells carry their coordinates under
 /// the axes' names and the design fields, `plate` and `u_m_s` are absent when an axis sets
 /// them.
-/// Also 2 (issue 9, no release between): `dt` is null under error control, the numerics'
-/// `max_dc`, `c_exit`, `jump_speed` are gone for `tolerance`, and runs and cells say whether
-/// their loads are converged (`peak_force_converged`, `min_pressure_converged`).
-pub const FORMAT_VERSION: u32 = 2;
+/// 3 (issue 9): `dt` is null under error control, the numerics' `max_dc`, `c_exit`,
+/// `jump_speed` are gone for `tolerance`, and runs and cells say whether their loads are
+/// converged (`peak_force_converged`, `min_pressure_converged`, `impulse_kn_s_per_m`). Version
+/// 2 was on main with the fixed-step solver, so its checkpoints and shards, whose cells another
+/// integrator computed, are refused rather than mixed into a map of this one.
+pub const FORMAT_VERSION: u32 = 3;
 
 /// "plate-impact X.Y.Z", the version of this build.
 pub fn generator() -> String {
