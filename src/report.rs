@@ -4,6 +4,7 @@
 #![deny(clippy::float_cmp)]
 
 use crate::criteria::Criteria;
+use crate::error::show;
 use crate::material::Material;
 use crate::numerics::Numerics;
 use crate::params::{Case, Groups, Scales};
@@ -277,13 +278,13 @@ impl RunReport {
              peak force {:.1} kN/m{} at t = {:.4} (c = {:.3}); impulse {:.2} kN s/m; c_dot(0) = {:.5}\n\
              min pressure {:.1} kPa{} at t = {:.4}, s = {:.3}; max bending stress {:.1} MPa at t = {:.4}, s = {:.3}\n\
              energy at t = {:.4} (units {:.2} kJ/m): plate {:.4} + towing {:.4} -> jet {:.4} + fluid {:.4} + plate {:.4}; residual {:.1e}\n",
-            c.plate.length_m,
-            c.plate.thickness_m,
-            c.plate.density_kg_m3,
-            c.plate.rigidity_n_m,
-            c.u_m_s,
-            c.alpha_deg,
-            c.v_m_s,
+            show(c.plate.length_m),
+            show(c.plate.thickness_m),
+            show(c.plate.density_kg_m3),
+            show(c.plate.rigidity_n_m),
+            show(c.u_m_s),
+            show(c.alpha_deg),
+            show(c.v_m_s),
             self.nondimensional.mu,
             self.nondimensional.gamma,
             self.nondimensional.kappa,

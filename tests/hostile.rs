@@ -356,3 +356,29 @@ fn a_shard_or_a_sweep_file_given_to_plot_and_a_result_given_to_check_are_named()
         assert!(err.contains(needle), "{cmd}: {err}");
     }
 }
+
+/// The run summary printed a tiny input in full: `run --v-m-s 1e-300` wrote V as 300 digits
+/// (the JSON was right). Inputs print as error messages do (`error::show`): exponent form
+/// outside [1e-4, 1e16), as written inside.
+#[test]
+fn a_tiny_input_prints_in_exponent_form_in_the_summary() {
+    let out = bin()
+        .args([
+            "run", "--modes", "2", "--v-m-s", "1e-300", "--t-max", "0.05",
+        ])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    let line = text.lines().nth(1).unwrap_or_default();
+    assert!(
+        line.contains("V = 1e-300 m/s") && line.len() < 200,
+        "{line}"
+    );
+    assert!(
+        text.lines()
+            .next()
+            .unwrap_or_default()
+            .contains("D = 2860000 N m"),
+        "{text}"
+    );
+}
