@@ -91,6 +91,77 @@ impl Material {
     }
 }
 
+/// What one run was given of its plate's material (the CLI's flags, the Python `run`'s
+/// keywords): a preset name and/or E and nu, with the density and yield stress that override.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct MaterialInputs<'a> {
+    pub material: Option<&'a str>,
+    pub youngs_modulus_pa: Option<f64>,
+    pub poisson_ratio: Option<f64>,
+    pub density_kg_m3: Option<f64>,
+    pub yield_stress_pa: Option<f64>,
+    /// A rigidity was given as well (refused: D follows from the material).
+    pub rigidity_given: bool,
+}
+
+impl MaterialInputs<'_> {
+    /// The plate's material, when one is asked for (a preset name, E or nu); `None` otherwise.
+    /// The density is the given one, else the preset material's, else `plate_density` (the
+    /// plate preset's). Errors name the input (its field name), the value and what is allowed.
+    pub fn resolve(&self, plate_density: f64) -> Result<Option<Material>, InputError> {
+        let asked = self.material.is_some()
+            || self.youngs_modulus_pa.is_some()
+            || self.poisson_ratio.is_some();
+        if !asked {
+            return Ok(None);
+        }
+        if self.rigidity_given {
+            return Err(InputError::new(
+                "rigidity_n_m",
+                "given",
+                "must be absent when a material is given (D = E h^3 / (12 (1 - nu^2)) then)",
+            ));
+        }
+        let base = match self.material {
+            Some(name) => Material::preset(name).ok_or_else(|| {
+                InputError::new(
+                    "material",
+                    name,
+                    format!("must be one of {}", Material::PRESETS.join(", ")),
+                )
+            })?,
+            None => {
+                let (Some(e), Some(nu)) = (self.youngs_modulus_pa, self.poisson_ratio) else {
+                    let missing = if self.youngs_modulus_pa.is_none() {
+                        "youngs_modulus_pa"
+                    } else {
+                        "poisson_ratio"
+                    };
+                    return Err(InputError::new(
+                        missing,
+                        "missing",
+                        "must be given: a material needs both Young's modulus and Poisson's ratio, or a preset material",
+                    ));
+                };
+                Material {
+                    youngs_modulus_pa: e,
+                    poisson_ratio: nu,
+                    density_kg_m3: plate_density,
+                    yield_stress_pa: None,
+                }
+            }
+        };
+        let m = Material {
+            youngs_modulus_pa: self.youngs_modulus_pa.unwrap_or(base.youngs_modulus_pa),
+            poisson_ratio: self.poisson_ratio.unwrap_or(base.poisson_ratio),
+            density_kg_m3: self.density_kg_m3.unwrap_or(base.density_kg_m3),
+            yield_stress_pa: self.yield_stress_pa.or(base.yield_stress_pa),
+        };
+        m.validate()?;
+        Ok(Some(m))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -6,6 +6,8 @@ use crate::convert::{to_py, Json};
 use crate::errors::{bad, input_error};
 use crate::inputs::{snapshot_times, CaseKw, NumericsKw};
 use plate_impact::analysis::{self, Analysis};
+use plate_impact::criteria::Criteria;
+use plate_impact::material::MaterialInputs;
 use plate_impact::params::Scales;
 use plate_impact::report::RunReport;
 use plate_impact::snapshots::{self, PLATE_POINTS};
@@ -283,6 +285,12 @@ impl Run {
     thickness_m = None,
     density_kg_m3 = None,
     rigidity_n_m = None,
+    material = None,
+    youngs_modulus_pa = None,
+    poisson_ratio = None,
+    yield_stress_pa = None,
+    ambient_pressure_kpa = plate_impact::criteria::AMBIENT_PRESSURE_KPA,
+    vapour_pressure_kpa = plate_impact::criteria::VAPOUR_PRESSURE_KPA,
     water_density_kg_m3 = 1000.0,
     gravity_m_s2 = 9.81,
     tolerance = plate_impact::Numerics::TOLERANCE,
@@ -294,6 +302,8 @@ impl Run {
 ),
 text_signature = "(*, alpha_deg=8.6, v_m_s=6.0, plate='paper-steel', modes=7, u_m_s=24.0, \
     length_m=None, thickness_m=None, density_kg_m3=None, rigidity_n_m=None, \
+    material=None, youngs_modulus_pa=None, poisson_ratio=None, yield_stress_pa=None, \
+    ambient_pressure_kpa=101.325, vapour_pressure_kpa=2.34, \
     water_density_kg_m3=1000.0, gravity_m_s2=9.81, tolerance=2e-06, \
     dt=None, t_max=3.0, quadrature=128, \
     sine_terms=None, snapshots=None)")]
@@ -309,6 +319,12 @@ pub fn run<'py>(
     thickness_m: Option<f64>,
     density_kg_m3: Option<f64>,
     rigidity_n_m: Option<f64>,
+    material: Option<String>,
+    youngs_modulus_pa: Option<f64>,
+    poisson_ratio: Option<f64>,
+    yield_stress_pa: Option<f64>,
+    ambient_pressure_kpa: f64,
+    vapour_pressure_kpa: f64,
     water_density_kg_m3: f64,
     gravity_m_s2: f64,
     tolerance: f64,
@@ -336,6 +352,33 @@ pub fn run<'py>(
         modes,
     }
     .to_case(py)?;
+    // A plate from a material, as the CLI's --material / --youngs-modulus-pa / --poisson-ratio:
+    // D = E h^3 / (12 (1 - nu^2)) with the plate's length and thickness.
+    let (case, material) = {
+        let given = MaterialInputs {
+            material: material.as_deref(),
+            youngs_modulus_pa,
+            poisson_ratio,
+            density_kg_m3,
+            yield_stress_pa,
+            rigidity_given: rigidity_n_m.is_some(),
+        };
+        let mut case = case;
+        let m = given
+            .resolve(case.plate.density_kg_m3)
+            .map_err(|e| input_error(py, &e))?;
+        if let Some(m) = &m {
+            case.plate = m.plate(case.plate.length_m, case.plate.thickness_m);
+            case.validate().map_err(|e| input_error(py, &e))?;
+        }
+        (case, m)
+    };
+    let criteria = Criteria {
+        yield_stress_pa: yield_stress_pa.or(material.and_then(|m| m.yield_stress_pa)),
+        ambient_pressure_kpa,
+        vapour_pressure_kpa,
+    };
+    criteria.validate().map_err(|e| input_error(py, &e))?;
     let numerics = NumericsKw {
         tolerance,
         dt,
@@ -346,9 +389,10 @@ pub fn run<'py>(
     .to_numerics(py)?;
     let times = snapshots.map(|t| snapshot_times(py, t)).transpose()?;
     // The CLI's path (analysis::analyse): the same validation, solve, report and snapshots.
-    let solved = py
+    let mut solved = py
         .detach(|| analysis::analyse(&case, &numerics, Record::Full, times.as_deref()))
         .map_err(|e| input_error(py, &e))?;
+    solved.report.assess(&criteria, material);
     for msg in solved.notes() {
         PyErr::warn(
             py,

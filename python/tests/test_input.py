@@ -31,6 +31,14 @@ BAD = [
     (dict(t_max=0.0), ["--t-max", "0"], "t_max"),
     (dict(quadrature=8), ["--quadrature", "8"], "quadrature"),
     (dict(sine_terms=4), ["--sine-terms", "4"], "sine_terms"),
+    # A plate from a material (issue 10's flags of run).
+    (dict(material="titanium"), ["--material", "titanium"], "material"),
+    (dict(youngs_modulus_pa=2e11), ["--youngs-modulus-pa", "2e11"], "poisson_ratio"),
+    (dict(material="steel", rigidity_n_m=5.0), ["--material", "steel", "--rigidity-n-m", "5"],
+     "rigidity_n_m"),
+    (dict(material="steel", poisson_ratio=0.6), ["--material", "steel", "--poisson-ratio", "0.6"],
+     "poisson_ratio"),
+    (dict(yield_stress_pa=1.0), ["--yield-stress-pa", "1"], "yield_stress_pa"),
 ]
 
 

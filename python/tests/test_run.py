@@ -26,7 +26,7 @@ def flags_for(**kw):
         elif k == "snapshots":
             out += ["--snapshots", ",".join(repr(t) for t in v)]
         else:
-            out += ["--" + k.replace("_", "-"), repr(v)]
+            out += ["--" + k.replace("_", "-"), v if isinstance(v, str) else repr(v)]
     return out
 
 
@@ -76,15 +76,30 @@ CASES = [
          gravity_m_s2=0.0, t_max=1.0, quadrature=96, sine_terms=40, tolerance=1e-5),
     # Preset with one plate value overridden, as --preset with --thickness-m.
     dict(plate="paper-steel", thickness_m=0.03, alpha_deg=4.0, v_m_s=4.0, modes=3),
+    # A plate from a material, D from E, nu and h, with its yield stress (stress_to_yield).
+    dict(material="steel", thickness_m=0.02, alpha_deg=8.6, v_m_s=4.0, modes=3),
+    # Another material with its own criteria, given by hand.
+    dict(material="aluminium", length_m=1.2, thickness_m=0.012, yield_stress_pa=2e8,
+         ambient_pressure_kpa=90.0, vapour_pressure_kpa=3.0, modes=2, v_m_s=3.0),
 ]
 
 
-@pytest.mark.parametrize("kw", CASES, ids=["rigid-exit", "plate-dict", "preset-override"])
+@pytest.mark.parametrize("kw", CASES, ids=["rigid-exit", "plate-dict", "preset-override",
+                                           "material-steel", "material-aluminium-criteria"])
 def test_other_cases_equal_the_cli(cli, kw):
     text, csv = cli.run(*flags_for(**kw))
     r = plate_impact.run(**kw)
     assert r.to_json() == text
     assert r.to_csv() == csv
+
+
+def test_a_material_plate_reports_its_stress_to_yield():
+    # Steel (yield 355 MPa): the ratio is the largest bending stress over the yield stress.
+    r = plate_impact.run(material="steel", thickness_m=0.02, v_m_s=4.0, modes=3)
+    assert r.stress_to_yield == pytest.approx(r.max_bending_stress_mpa / 355.0, rel=1e-12)
+    # D = E h^3 / (12 (1 - nu^2)) (model.md 1.3), E 210 GPa, nu 0.3.
+    assert r.case["plate"]["rigidity_n_m"] == pytest.approx(
+        210e9 * 0.02**3 / (12 * (1 - 0.3**2)), rel=1e-12)
 
 
 def test_dropped_snapshot_times_warn_and_match_the_cli(cli):

@@ -5,65 +5,24 @@
 use super::args::CaseArgs;
 use super::error::{flag_error, CliError};
 use crate::criteria::Criteria;
-use crate::material::Material;
+use crate::material::{Material, MaterialInputs};
 use crate::params::{Case, Plate};
 
 impl CaseArgs {
     /// The plate's material, when one is asked for (--material, --youngs-modulus-pa or
     /// --poisson-ratio; D then follows from E, nu and h, and --rigidity-n-m is refused).
     fn to_material(&self) -> Result<Option<Material>, CliError> {
-        let asked = self.material.is_some()
-            || self.youngs_modulus_pa.is_some()
-            || self.poisson_ratio.is_some();
-        if !asked {
-            return Ok(None);
+        let plate_density = Plate::preset(&self.preset).map_or(f64::NAN, |p| p.density_kg_m3);
+        MaterialInputs {
+            material: self.material.as_deref(),
+            youngs_modulus_pa: self.youngs_modulus_pa,
+            poisson_ratio: self.poisson_ratio,
+            density_kg_m3: self.density_kg_m3,
+            yield_stress_pa: self.yield_stress_pa,
+            rigidity_given: self.rigidity_n_m.is_some(),
         }
-        if self.rigidity_n_m.is_some() {
-            return Err(CliError::Input(
-                "--rigidity-n-m: D follows from --youngs-modulus-pa, --poisson-ratio and --thickness-m here (a material was given); give one or the other".into(),
-            ));
-        }
-        let base = match &self.material {
-            Some(name) => Material::preset(name).ok_or_else(|| {
-                CliError::Input(format!(
-                    "--material = {name}: must be one of {}",
-                    Material::PRESETS.join(", ")
-                ))
-            })?,
-            None => {
-                let missing = if self.youngs_modulus_pa.is_none() {
-                    "--youngs-modulus-pa"
-                } else {
-                    "--poisson-ratio"
-                };
-                let (Some(e), Some(nu)) = (self.youngs_modulus_pa, self.poisson_ratio) else {
-                    return Err(CliError::Input(format!(
-                        "{missing}: missing: a material needs --youngs-modulus-pa and --poisson-ratio (or --material)"
-                    )));
-                };
-                Material {
-                    youngs_modulus_pa: e,
-                    poisson_ratio: nu,
-                    density_kg_m3: f64::NAN,
-                    yield_stress_pa: None,
-                }
-            }
-        };
-        let preset_density = Plate::preset(&self.preset).map_or(f64::NAN, |p| p.density_kg_m3);
-        let m = Material {
-            youngs_modulus_pa: self.youngs_modulus_pa.unwrap_or(base.youngs_modulus_pa),
-            poisson_ratio: self.poisson_ratio.unwrap_or(base.poisson_ratio),
-            density_kg_m3: self
-                .density_kg_m3
-                .unwrap_or(if base.density_kg_m3.is_nan() {
-                    preset_density
-                } else {
-                    base.density_kg_m3
-                }),
-            yield_stress_pa: self.yield_stress_pa.or(base.yield_stress_pa),
-        };
-        m.validate().map_err(flag_error)?;
-        Ok(Some(m))
+        .resolve(plate_density)
+        .map_err(flag_error)
     }
 
     /// The limits of the design criteria: yield stress (the material's unless given), ambient
