@@ -78,7 +78,9 @@ pub fn ln_fast(x: f64) -> f64 {
     const LN2_HI: f64 = 6.931_471_803_691_238e-1;
     const LN2_LO: f64 = 1.908_214_929_270_587_7e-10;
     let bits = x.to_bits();
-    let e = ((bits >> 52) as i64 - 1023) as f64;
+    // The unbiased exponent as f64 by the 2^52 trick (exact, and vectorisable, unlike an
+    // integer-to-float conversion): bits >> 52 <= 2047 for x > 0.
+    let e = f64::from_bits((bits >> 52) | 0x4330_0000_0000_0000) - 4_503_599_627_371_519.0;
     let m = f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000);
     let big = m > std::f64::consts::SQRT_2;
     let m = if big { 0.5 * m } else { m };
@@ -136,6 +138,8 @@ pub struct Wake {
     xb: Vec<f64>,
     dg1: Vec<f64>,
     dg2: Vec<f64>,
+    /// Multipole blocks of the frozen boundaries (all but the last, whose weight changes).
+    tree: far::Tree,
 }
 
 impl Wake {
@@ -147,6 +151,7 @@ impl Wake {
             xb: Vec::with_capacity(n + 1),
             dg1: Vec::with_capacity(n + 1),
             dg2: Vec::with_capacity(n + 1),
+            tree: far::Tree::with_capacity(n + 1),
         }
     }
 
@@ -179,6 +184,8 @@ impl Wake {
         self.xi.push(xi);
         self.g1.push(g1);
         self.g2.push(g2);
+        let fixed = self.xb.len() - 1;
+        self.tree.extend(fixed, &self.xb, &self.dg1, &self.dg2);
     }
 
     /// Drops cells beyond the first `n`.
@@ -189,6 +196,7 @@ impl Wake {
         self.xi.truncate(n);
         self.g1.truncate(n);
         self.g2.truncate(n);
+        self.tree.truncate(n);
         if n == 0 {
             self.xb.clear();
             self.dg1.clear();
@@ -202,18 +210,75 @@ impl Wake {
         self.dg2[n] = -self.g2[n - 1];
     }
 
-    /// The wake integrals at time t >= end() and wetted length c > 0 (one pass, no allocation).
+    /// The wake integrals at time t >= end() and wetted length c > 0 (no allocation): blocks
+    /// of old cells far from t by their multipole expansions ([`far`], relative truncation
+    /// below 1e-12 of the sums' scale), the rest exactly; O(log n) blocks per evaluation.
     pub fn sums(&self, t: f64, c: f64) -> WakeSums {
-        let mut s = WakeSums::default();
-        // Accumulators: kutta = sum K1 dg1; wagner10 = sum K3 dg1 + K1 dg2;
-        // wagner11 = sum K6 dg1 + K2 dg2; q = sum K2 dg1; e = sum K5 dg1 + K4 dg2.
-        // Four independent lanes (a fixed summation order, so the result does not depend on
-        // the machine), which lets the compiler vectorise the kernels.
+        let mut acc = [0.0f64; 5];
+        let mut exact = |lo: usize, hi: usize, acc: &mut [f64; 5]| {
+            let r = self.exact_range(lo, hi, t, c);
+            for (a, r) in acc.iter_mut().zip(r) {
+                *a += r;
+            }
+        };
+        self.tree.visit(t, c, &mut acc, &mut exact);
+        exact(self.tree.leaves() * far::LEAF, self.xb.len(), &mut acc);
+        self.finish(acc, t, c)
+    }
+
+    /// The exact O(n) sums over every cell boundary (the reference for [`Wake::sums`]).
+    pub fn sums_exact(&self, t: f64, c: f64) -> WakeSums {
+        let acc = self.exact_range(0, self.xb.len(), t, c);
+        self.finish(acc, t, c)
+    }
+
+    /// The five sums as [kutta, wagner10, wagner11, q, e] into WakeSums, with the open cell.
+    fn finish(&self, acc: [f64; 5], t: f64, c: f64) -> WakeSums {
+        let mut s = WakeSums {
+            kutta: acc[0],
+            wagner10: acc[1],
+            wagner11: acc[2],
+            q: acc[3],
+            e: acc[4],
+            open: [0.0; 6],
+        };
+        let k_last = kernels_fast(t - self.end(), c);
+        let k0 = kernels_fast(0.0, c);
+        for (o, (kp, k0)) in s.open.iter_mut().zip(k_last.iter().zip(k0.iter())) {
+            *o = kp - k0;
+        }
+        s
+    }
+
+    /// Exact sums over the boundaries lo..hi, dispatched to AVX2 where the CPU has it.
+    fn exact_range(&self, lo: usize, hi: usize, t: f64, c: f64) -> [f64; 5] {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (checked above).
+            return unsafe { self.exact_range_avx2(lo, hi, t, c) };
+        }
+        self.exact_range_base(lo, hi, t, c)
+    }
+
+    /// [`Wake::exact_range_base`] compiled for AVX2 (4 lanes). Without FMA and with the same
+    /// operations in the same order, so the result is bit-identical to the baseline build.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn exact_range_avx2(&self, lo: usize, hi: usize, t: f64, c: f64) -> [f64; 5] {
+        self.exact_range_base(lo, hi, t, c)
+    }
+
+    /// Accumulators: kutta = sum K1 dg1; wagner10 = sum K3 dg1 + K1 dg2; wagner11 = sum K6 dg1
+    /// + K2 dg2; q = sum K2 dg1; e = sum K5 dg1 + K4 dg2. Four independent lanes (a fixed
+    /// summation order, so the result does not depend on the machine), which lets the compiler
+    /// vectorise the kernels.
+    #[inline(always)]
+    fn exact_range_base(&self, lo: usize, hi: usize, t: f64, c: f64) -> [f64; 5] {
         const L: usize = 4;
         let mut acc = [[0.0f64; L]; 5];
-        let xb = self.xb.chunks_exact(L);
-        let d1 = self.dg1.chunks_exact(L);
-        let d2 = self.dg2.chunks_exact(L);
+        let xb = self.xb[lo..hi].chunks_exact(L);
+        let d1 = self.dg1[lo..hi].chunks_exact(L);
+        let d2 = self.dg2[lo..hi].chunks_exact(L);
         let (rx, r1, r2) = (xb.remainder(), d1.remainder(), d2.remainder());
         for ((x, g1), g2) in xb.zip(d1).zip(d2) {
             for l in 0..L {
@@ -234,24 +299,13 @@ impl Wake {
             acc[4][l] += k[4] * r1[l] + k[3] * r2[l];
         }
         let total = |a: &[f64; L]| (a[0] + a[1]) + (a[2] + a[3]);
-        let (kutta, w10, w11, q, e) = (
+        [
             total(&acc[0]),
             total(&acc[1]),
             total(&acc[2]),
             total(&acc[3]),
             total(&acc[4]),
-        );
-        s.kutta = kutta;
-        s.wagner10 = w10;
-        s.wagner11 = w11;
-        s.q = q;
-        s.e = e;
-        let k_last = kernels_fast(t - self.end(), c);
-        let k0 = kernels_fast(0.0, c);
-        for (o, (kp, k0)) in s.open.iter_mut().zip(k_last.iter().zip(k0.iter())) {
-            *o = kp - k0;
-        }
-        s
+        ]
     }
 
     /// The wake integrals by the direct cell-by-cell differences with `f64::ln` (the reference
@@ -323,6 +377,8 @@ impl Wake {
         acc
     }
 }
+
+mod far;
 
 #[cfg(test)]
 mod tests;

@@ -71,3 +71,63 @@ fn potential_is_running_integral() {
     assert!((w.potential(0.2) - (0.2 - 0.1)).abs() < 1e-15);
     assert!((w.potential(0.3) - (0.2 - 0.2)).abs() < 1e-15);
 }
+
+/// A wake like the solver's: n cells of growing width ending at t_end, g1 and g2 smooth with a
+/// steep start (the self-similar start has g ~ const, the end steepens).
+fn solver_like_wake(n: usize, t_end: f64) -> Wake {
+    let mut w = Wake::with_capacity(n);
+    for i in 1..=n {
+        let s = i as f64 / n as f64;
+        let x = t_end * s.powf(1.3);
+        w.push(x, -1.2 + 0.8 * s * s + 0.05 * (9.0 * s).sin(), 0.4 * s - 0.3 * s.powi(3));
+    }
+    w
+}
+
+#[test]
+fn far_field_sums_match_exact_sums() {
+    // The multipole sums agree with the exact O(n) sums to 1e-11 of the sums' scale (the bound
+    // in far.rs is ~5e-13 of each block's scale; the scale here is sum |dg| |K| ~ the largest
+    // K times the total variation of g), over wakes of 20..5000 cells, t just after the end
+    // and far beyond it, and wetted lengths from 1e-3 to 2.
+    for n in [20usize, 100, 700, 5000] {
+        let w = solver_like_wake(n, 0.5);
+        let h = 0.5 / n as f64;
+        for dt in [1e-9, 0.3 * h, 3.0 * h, 0.2] {
+            for c in [1e-3, 0.3, 0.9, 2.0] {
+                let t = w.end() + dt;
+                let (a, b) = (w.sums(t, c), w.sums_exact(t, c));
+                let k = kernels(t, c);
+                let scale = 4.0 * k.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+                let pairs = [
+                    (a.kutta, b.kutta),
+                    (a.wagner10, b.wagner10),
+                    (a.wagner11, b.wagner11),
+                    (a.q, b.q),
+                    (a.e, b.e),
+                ];
+                for (i, (p, q)) in pairs.into_iter().enumerate() {
+                    assert!(
+                        (p - q).abs() <= 1e-11 * scale,
+                        "n {n} dt {dt} c {c} sum {i}: {p} vs {q} ({:e})",
+                        (p - q) / scale
+                    );
+                }
+                assert_eq!(a.open, b.open);
+            }
+        }
+    }
+}
+
+#[test]
+fn far_field_survives_truncation() {
+    // Blocks beyond a truncation are dropped and rebuilt from the new cells.
+    let mut w = solver_like_wake(700, 0.5);
+    w.truncate(333);
+    for i in 0..400 {
+        w.push(w.end() + 4e-4, 0.3 + 1e-3 * i as f64, -0.1);
+    }
+    let t = w.end() + 1e-4;
+    let (a, b) = (w.sums(t, 0.8), w.sums_exact(t, 0.8));
+    assert!((a.q - b.q).abs() < 1e-11 && (a.e - b.e).abs() < 1e-11, "{a:?} {b:?}");
+}

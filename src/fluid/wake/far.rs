@@ -1,0 +1,242 @@
+//! Far-field (multipole) sums of the frozen wake: O(log n) work per evaluation instead of O(n).
+//!
+//! The by-parts sums of [`super::Wake`] are sum_b dg_b K(t - x_b, c) over the cell boundaries
+//! x_b. Group the frozen boundaries into aligned blocks (leaves of [`LEAF`] boundaries, and
+//! binary unions of them); a block with centre xc and half-width w has, with z_b = (x_b - xc)/w
+//! in [-1, 1] and u0 = t - xc,
+//!
+//!   sum_b dg_b K(u0 - w z_b) = K(u0) M_0 - pref w sum_{m>=1} e_{m-1} M_m / m,
+//!
+//! where M_m = sum_b dg_b z_b^m are the block's moments (fixed once its boundaries are frozen,
+//! independent of t and c) and pref sum_k e_k z^k is the Taylor series of the integrand
+//! dK/du = u^a (u + c)^b at u0 - w z. Every integrand is sqrt(u (u + c)) divided by u, u + c or
+//! (u + c)^2, so with alpha = w/u0, beta = w/(u0 + c) and h(z) = sqrt((1 - alpha z)(1 - beta z)):
+//!   (k + 1) h_{k+1} = (alpha + beta)(k - 1/2) h_k - alpha beta (k - 2) h_{k-1},  h_0 = 1,
+//! (from 2 Q h' = Q' h, Q = h^2) and the divisions by (1 - alpha z), (1 - beta z) are one-term
+//! recurrences. The recurrence for h is forward-stable: the wanted solution (~alpha^k) is the
+//! dominant one (alpha >= beta).
+//!
+//! **Error bound.** The nearest singularity of the integrands in z is at z = 1/alpha (u = 0),
+//! and (1 - alpha z)^(-1/2) is the worst factor, whose coefficients are <= alpha^k; so the
+//! remainder after [`ORDER`] terms is at most pref w sum_b |dg_b| alpha^(P+1)/((P+1)(1 - alpha))
+//! (times a factor <= 2 from the other factor (1 - beta z)^(1/2) or its inverse powers, beta <=
+//! alpha). A block is used only when alpha <= [`THETA`]: with THETA = 1/4 and P = 18 the
+//! relative truncation is <= 2 * 4^-19 / (19 * 0.75) ~ 5e-13 of the block's scale pref w
+//! sum |dg| (tests: against the exact sums over solver wakes, `tests.rs`). Blocks closer to t
+//! are split into their halves, and leaves closer than that are summed exactly.
+
+use super::kernels;
+
+/// Boundaries per leaf block.
+pub const LEAF: usize = 16;
+/// Taylor order of the block expansions.
+pub const ORDER: usize = 18;
+/// A block is used when its half-width is at most THETA times its distance t - xc.
+pub const THETA: f64 = 0.25;
+/// Levels kept: blocks of up to LEAF * 2^(LEVELS - 1) boundaries.
+const LEVELS: usize = 24;
+
+/// One block: centre, half-width and the moments of dg1, dg2 (M_m / m for m >= 1).
+#[derive(Debug, Clone, Copy)]
+pub struct Block {
+    xc: f64,
+    w: f64,
+    m1: [f64; ORDER + 1],
+    m2: [f64; ORDER + 1],
+}
+
+impl Block {
+    fn new(xb: &[f64], dg1: &[f64], dg2: &[f64]) -> Self {
+        let (lo, hi) = (xb[0], xb[xb.len() - 1]);
+        let xc = 0.5 * (lo + hi);
+        let w = (0.5 * (hi - lo)).max(f64::MIN_POSITIVE);
+        let mut b = Block {
+            xc,
+            w,
+            m1: [0.0; ORDER + 1],
+            m2: [0.0; ORDER + 1],
+        };
+        for ((x, g1), g2) in xb.iter().zip(dg1).zip(dg2) {
+            let z = ((x - xc) / w).clamp(-1.0, 1.0);
+            let mut p = 1.0;
+            for m in 0..=ORDER {
+                b.m1[m] += g1 * p;
+                b.m2[m] += g2 * p;
+                p *= z;
+            }
+        }
+        for m in 1..=ORDER {
+            b.m1[m] /= m as f64;
+            b.m2[m] /= m as f64;
+        }
+        b
+    }
+
+    /// Whether the expansion holds at t to the bound above.
+    #[inline]
+    fn accepts(&self, t: f64) -> bool {
+        self.w <= THETA * (t - self.xc)
+    }
+
+    /// Adds the block's share of the five wake sums (kutta, wagner10, wagner11, q, e) to `out`.
+    fn add_to(&self, t: f64, c: f64, out: &mut [f64; 5]) {
+        let u0 = t - self.xc;
+        let k = kernels(u0, c);
+        let (alpha, beta) = (self.w / u0, self.w / (u0 + c));
+        let (ab, apb) = (alpha * beta, alpha + beta);
+        // h_k and the series of h/(1 - alpha z), h/(1 - beta z), h/(1 - beta z)^2.
+        let (mut h_prev, mut h) = (0.0, 1.0);
+        let (mut e1, mut e2, mut e4) = (0.0, 0.0, 0.0);
+        let mut acc = [0.0f64; 8];
+        for m in 1..=ORDER {
+            let kk = (m - 1) as f64;
+            e1 = h + alpha * e1;
+            e2 = h + beta * e2;
+            e4 = e2 + beta * e4;
+            let (a1, a2) = (self.m1[m], self.m2[m]);
+            acc[0] += e1 * a1;
+            acc[1] += e1 * a2;
+            acc[2] += e2 * a1;
+            acc[3] += e2 * a2;
+            acc[4] += h * a1;
+            acc[5] += h * a2;
+            acc[6] += e4 * a1;
+            acc[7] += e4 * a2;
+            let h_next = (apb * (kk - 0.5) * h - ab * (kk - 2.0) * h_prev) / (kk + 1.0);
+            h_prev = h;
+            h = h_next;
+        }
+        let root = (u0 * (u0 + c)).sqrt();
+        let r = (u0 / (u0 + c)).sqrt();
+        // Prefactors times w: f1 = sqrt((u0+c)/u0), f2 = sqrt(u0/(u0+c)), f3 = root,
+        // f4 = f2/(u0+c).
+        let pref = [
+            self.w / r,
+            self.w * r,
+            self.w * root,
+            self.w * r / (u0 + c),
+        ];
+        // s[2 (i - 1) + j - 1] = sum_b dg_j K_i for i = 1..4, j = 1, 2.
+        let mut s = [0.0f64; 8];
+        for i in 0..4 {
+            let j = 2 * i;
+            s[j] = k[i] * self.m1[0] - pref[i] * acc[j];
+            s[j + 1] = k[i] * self.m2[0] - pref[i] * acc[j + 1];
+        }
+        // K5 = K2 - c K4, K6 = K3 - c K2 (module docs of `wake`).
+        out[0] += s[0];
+        out[1] += s[4] + s[1];
+        out[2] += (s[4] - c * s[2]) + s[3];
+        out[3] += s[2];
+        out[4] += (s[2] - c * s[6]) + s[7];
+    }
+}
+
+/// The block tree over the frozen boundaries of a wake.
+#[derive(Debug, Clone, Default)]
+pub struct Tree {
+    /// levels[l][j]: the block of leaves j 2^l .. (j + 1) 2^l.
+    levels: Vec<Vec<Block>>,
+}
+
+impl Tree {
+    /// Reserves room for the blocks of `n` boundaries.
+    pub fn with_capacity(n: usize) -> Self {
+        let levels = (0..LEVELS)
+            .map(|l| Vec::with_capacity((n / (LEAF << l)) + 1))
+            .collect();
+        Self { levels }
+    }
+
+    /// Leaves complete so far.
+    pub fn leaves(&self) -> usize {
+        self.levels.first().map_or(0, Vec::len)
+    }
+
+    /// Builds the blocks that `final_len` frozen (final) boundaries complete.
+    pub fn extend(&mut self, final_len: usize, xb: &[f64], dg1: &[f64], dg2: &[f64]) {
+        if self.levels.is_empty() {
+            self.levels = (0..LEVELS).map(|_| Vec::new()).collect();
+        }
+        while (self.leaves() + 1) * LEAF <= final_len {
+            let j = self.leaves();
+            for l in 0..LEVELS {
+                let span = LEAF << l;
+                if (j + 1) % (1 << l) != 0 {
+                    break;
+                }
+                let hi = (j + 1) * LEAF;
+                let lo = hi - span;
+                let b = Block::new(&xb[lo..hi], &dg1[lo..hi], &dg2[lo..hi]);
+                self.levels[l].push(b);
+            }
+        }
+    }
+
+    /// Keeps only the blocks within the first `final_len` boundaries.
+    pub fn truncate(&mut self, final_len: usize) {
+        let leaves = final_len / LEAF;
+        for (l, v) in self.levels.iter_mut().enumerate() {
+            v.truncate(leaves >> l);
+        }
+    }
+
+    /// Visits the complete leaves in order: accepted blocks are added into `s`, the boundary
+    /// ranges of rejected leaves are passed to `exact` (merged when contiguous).
+    pub fn visit(
+        &self,
+        t: f64,
+        c: f64,
+        s: &mut [f64; 5],
+        exact: &mut impl FnMut(usize, usize, &mut [f64; 5]),
+    ) {
+        let n = self.leaves();
+        let mut pending = (0usize, 0usize);
+        let mut j = 0;
+        while j < n {
+            // The largest aligned complete block starting at leaf j.
+            let mut l = 0;
+            while l + 1 < self.levels.len()
+                && j % (2 << l) == 0
+                && j + (2 << l) <= n
+            {
+                l += 1;
+            }
+            self.descend(l, j >> l, t, c, s, &mut pending, exact);
+            j += 1 << l;
+        }
+        if pending.1 > pending.0 {
+            exact(pending.0, pending.1, s);
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn descend(
+        &self,
+        l: usize,
+        j: usize,
+        t: f64,
+        c: f64,
+        s: &mut [f64; 5],
+        pending: &mut (usize, usize),
+        exact: &mut impl FnMut(usize, usize, &mut [f64; 5]),
+    ) {
+        let b = &self.levels[l][j];
+        if b.accepts(t) {
+            b.add_to(t, c, s);
+        } else if l == 0 {
+            let (lo, hi) = (j * LEAF, (j + 1) * LEAF);
+            if pending.1 == lo {
+                pending.1 = hi;
+            } else {
+                if pending.1 > pending.0 {
+                    exact(pending.0, pending.1, s);
+                }
+                *pending = (lo, hi);
+            }
+        } else {
+            self.descend(l - 1, 2 * j, t, c, s, pending, exact);
+            self.descend(l - 1, 2 * j + 1, t, c, s, pending, exact);
+        }
+    }
+}
