@@ -76,6 +76,43 @@ impl PressureGrid {
         an: &mut [f64],
         out: &mut [f64],
     ) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (checked above).
+            return unsafe { self.profile_avx2(vals, a, a_dot, a_ddot, beta_h, an, out) };
+        }
+        self.profile_base(vals, a, a_dot, a_ddot, beta_h, an, out)
+    }
+
+    /// [`PressureGrid::profile_base`] compiled for AVX2 (no FMA: bit-identical results).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    #[allow(clippy::too_many_arguments)]
+    unsafe fn profile_avx2(
+        &self,
+        vals: &ModalValues,
+        a: &[f64],
+        a_dot: &[f64],
+        a_ddot: &[f64],
+        beta_h: f64,
+        an: &mut [f64],
+        out: &mut [f64],
+    ) {
+        self.profile_base(vals, a, a_dot, a_ddot, beta_h, an, out)
+    }
+
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn profile_base(
+        &self,
+        vals: &ModalValues,
+        a: &[f64],
+        a_dot: &[f64],
+        a_ddot: &[f64],
+        beta_h: f64,
+        an: &mut [f64],
+        out: &mut [f64],
+    ) {
         let c = vals.c;
         let nc = self.nc;
         let (c0, c1, c2) = (vals.spectral(0), vals.spectral(1), vals.spectral(2));

@@ -113,8 +113,38 @@ impl ModalTable {
         v
     }
 
-    /// dst = sum_k t_k coef[p, k, range] over the given terms.
+    /// dst = sum_k t_k coef[p, k, range] over the given terms, on AVX2 where the CPU has it.
     fn accumulate(&self, p: usize, t: &[f64], range: std::ops::Range<usize>, dst: &mut [f64]) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (checked above).
+            return unsafe { self.accumulate_avx2(p, t, range, dst) };
+        }
+        self.accumulate_base(p, t, range, dst)
+    }
+
+    /// [`ModalTable::accumulate_base`] compiled for AVX2: no FMA, the same operations in the
+    /// same order, so bit-identical to the baseline build.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn accumulate_avx2(
+        &self,
+        p: usize,
+        t: &[f64],
+        range: std::ops::Range<usize>,
+        dst: &mut [f64],
+    ) {
+        self.accumulate_base(p, t, range, dst)
+    }
+
+    #[inline(always)]
+    fn accumulate_base(
+        &self,
+        p: usize,
+        t: &[f64],
+        range: std::ops::Range<usize>,
+        dst: &mut [f64],
+    ) {
         let len = self.layout.len();
         let base = p * self.degree * len + range.start;
         // Blocks of B entries accumulated over all terms in registers, stored once; the
