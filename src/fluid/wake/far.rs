@@ -33,6 +33,21 @@ pub const LEAF: usize = 16;
 pub const ORDER: usize = 18;
 /// A block is used when its half-width is at most THETA times its distance t - xc.
 pub const THETA: f64 = 0.25;
+/// Recurrence factors of h: RA[k] = (k - 1/2)/(k + 1), RB[k] = (k - 2)/(k + 1) (no division
+/// in the dependency chain of the series).
+const RA: [f64; ORDER] = factors(-0.5);
+const RB: [f64; ORDER] = factors(-2.0);
+
+const fn factors(shift: f64) -> [f64; ORDER] {
+    let mut r = [0.0; ORDER];
+    let mut k = 0;
+    while k < ORDER {
+        r[k] = (k as f64 + shift) / (k as f64 + 1.0);
+        k += 1;
+    }
+    r
+}
+
 /// Levels kept: blocks of up to LEAF * 2^(LEVELS - 1) boundaries.
 const LEVELS: usize = 24;
 
@@ -89,7 +104,6 @@ impl Block {
         let (mut e1, mut e2, mut e4) = (0.0, 0.0, 0.0);
         let mut acc = [0.0f64; 8];
         for m in 1..=ORDER {
-            let kk = (m - 1) as f64;
             e1 = h + alpha * e1;
             e2 = h + beta * e2;
             e4 = e2 + beta * e4;
@@ -102,7 +116,7 @@ impl Block {
             acc[5] += h * a2;
             acc[6] += e4 * a1;
             acc[7] += e4 * a2;
-            let h_next = (apb * (kk - 0.5) * h - ab * (kk - 2.0) * h_prev) / (kk + 1.0);
+            let h_next = apb * RA[m - 1] * h - ab * RB[m - 1] * h_prev;
             h_prev = h;
             h = h_next;
         }
