@@ -25,7 +25,7 @@
 //! sum |dg| (tests: against the exact sums over solver wakes, `tests.rs`). Blocks closer to t
 //! are split into their halves, and leaves closer than that are summed exactly.
 
-use super::kernels;
+use super::kernels_fast;
 
 /// Boundaries per leaf block.
 pub const LEAF: usize = 16;
@@ -93,56 +93,123 @@ impl Block {
         self.w <= THETA * (t - self.xc)
     }
 
-    /// Adds the block's share of the five wake sums (kutta, wagner10, wagner11, q, e) to `out`.
-    fn add_to(&self, t: f64, c: f64, out: &mut [f64; 5]) {
-        let u0 = t - self.xc;
-        let k = kernels(u0, c);
-        let (alpha, beta) = (self.w / u0, self.w / (u0 + c));
-        let (ab, apb) = (alpha * beta, alpha + beta);
-        // h_k and the series of h/(1 - alpha z), h/(1 - beta z), h/(1 - beta z)^2.
-        let (mut h_prev, mut h) = (0.0, 1.0);
-        let (mut e1, mut e2, mut e4) = (0.0, 0.0, 0.0);
-        let mut acc = [0.0f64; 8];
-        for m in 1..=ORDER {
-            e1 = h + alpha * e1;
-            e2 = h + beta * e2;
-            e4 = e2 + beta * e4;
-            let (a1, a2) = (self.m1[m], self.m2[m]);
-            acc[0] += e1 * a1;
-            acc[1] += e1 * a2;
-            acc[2] += e2 * a1;
-            acc[3] += e2 * a2;
-            acc[4] += h * a1;
-            acc[5] += h * a2;
-            acc[6] += e4 * a1;
-            acc[7] += e4 * a2;
-            let h_next = apb * RA[m - 1] * h - ab * RB[m - 1] * h_prev;
-            h_prev = h;
-            h = h_next;
+}
+
+/// Accepted blocks waiting to be evaluated, four at a time.
+struct Batch<'a> {
+    blocks: [Option<&'a Block>; LANES],
+    len: usize,
+}
+
+const LANES: usize = 4;
+
+impl<'a> Batch<'a> {
+    fn push(&mut self, b: &'a Block, t: f64, c: f64, out: &mut [f64; 5]) {
+        self.blocks[self.len] = Some(b);
+        self.len += 1;
+        if self.len == LANES {
+            self.flush(t, c, out);
         }
+    }
+
+    /// Evaluates the pending blocks (a partial batch is padded with copies of its first block
+    /// of weight 0).
+    fn flush(&mut self, t: f64, c: f64, out: &mut [f64; 5]) {
+        let Some(first) = self.blocks[0] else {
+            return;
+        };
+        let mut lanes = [first; LANES];
+        let mut weight = [0.0f64; LANES];
+        for l in 0..self.len {
+            lanes[l] = self.blocks[l].unwrap_or(first);
+            weight[l] = 1.0;
+        }
+        add_lanes(&lanes, &weight, t, c, out);
+        self.blocks = [None; LANES];
+        self.len = 0;
+    }
+}
+
+/// Adds the blocks' shares of the five wake sums (kutta, wagner10, wagner11, q, e) to `out`,
+/// on AVX2 where the CPU has it (the lanes are independent blocks).
+fn add_lanes(b: &[&Block; LANES], weight: &[f64; LANES], t: f64, c: f64, out: &mut [f64; 5]) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2 (checked above).
+        return unsafe { add_lanes_avx2(b, weight, t, c, out) };
+    }
+    add_lanes_base(b, weight, t, c, out)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn add_lanes_avx2(
+    b: &[&Block; LANES],
+    weight: &[f64; LANES],
+    t: f64,
+    c: f64,
+    out: &mut [f64; 5],
+) {
+    add_lanes_base(b, weight, t, c, out)
+}
+
+#[inline(always)]
+fn add_lanes_base(b: &[&Block; LANES], weight: &[f64; LANES], t: f64, c: f64, out: &mut [f64; 5]) {
+    const L: usize = LANES;
+    let mut u0 = [0.0; L];
+    let (mut alpha, mut beta, mut ab, mut apb) = ([0.0; L], [0.0; L], [0.0; L], [0.0; L]);
+    for l in 0..L {
+        u0[l] = t - b[l].xc;
+        alpha[l] = b[l].w / u0[l];
+        beta[l] = b[l].w / (u0[l] + c);
+        ab[l] = alpha[l] * beta[l];
+        apb[l] = alpha[l] + beta[l];
+    }
+    // h_k and the series of h/(1 - alpha z), h/(1 - beta z), h/(1 - beta z)^2, lane by lane.
+    let (mut h_prev, mut h) = ([0.0; L], [1.0; L]);
+    let (mut e1, mut e2, mut e4) = ([0.0; L], [0.0; L], [0.0; L]);
+    let mut acc = [[0.0f64; L]; 8];
+    for m in 1..=ORDER {
+        for l in 0..L {
+            e1[l] = h[l] + alpha[l] * e1[l];
+            e2[l] = h[l] + beta[l] * e2[l];
+            e4[l] = e2[l] + beta[l] * e4[l];
+            let (a1, a2) = (b[l].m1[m], b[l].m2[m]);
+            acc[0][l] += e1[l] * a1;
+            acc[1][l] += e1[l] * a2;
+            acc[2][l] += e2[l] * a1;
+            acc[3][l] += e2[l] * a2;
+            acc[4][l] += h[l] * a1;
+            acc[5][l] += h[l] * a2;
+            acc[6][l] += e4[l] * a1;
+            acc[7][l] += e4[l] * a2;
+            let h_next = apb[l] * RA[m - 1] * h[l] - ab[l] * RB[m - 1] * h_prev[l];
+            h_prev[l] = h[l];
+            h[l] = h_next;
+        }
+    }
+    for l in 0..L {
+        let (u0, w) = (u0[l], b[l].w);
+        let k = kernels_fast(u0, c);
         let root = (u0 * (u0 + c)).sqrt();
         let r = (u0 / (u0 + c)).sqrt();
         // Prefactors times w: f1 = sqrt((u0+c)/u0), f2 = sqrt(u0/(u0+c)), f3 = root,
         // f4 = f2/(u0+c).
-        let pref = [
-            self.w / r,
-            self.w * r,
-            self.w * root,
-            self.w * r / (u0 + c),
-        ];
+        let pref = [w / r, w * r, w * root, w * r / (u0 + c)];
         // s[2 (i - 1) + j - 1] = sum_b dg_j K_i for i = 1..4, j = 1, 2.
         let mut s = [0.0f64; 8];
         for i in 0..4 {
             let j = 2 * i;
-            s[j] = k[i] * self.m1[0] - pref[i] * acc[j];
-            s[j + 1] = k[i] * self.m2[0] - pref[i] * acc[j + 1];
+            s[j] = k[i] * b[l].m1[0] - pref[i] * acc[j][l];
+            s[j + 1] = k[i] * b[l].m2[0] - pref[i] * acc[j + 1][l];
         }
         // K5 = K2 - c K4, K6 = K3 - c K2 (module docs of `wake`).
-        out[0] += s[0];
-        out[1] += s[4] + s[1];
-        out[2] += (s[4] - c * s[2]) + s[3];
-        out[3] += s[2];
-        out[4] += (s[2] - c * s[6]) + s[7];
+        let g = weight[l];
+        out[0] += g * s[0];
+        out[1] += g * (s[4] + s[1]);
+        out[2] += g * ((s[4] - c * s[2]) + s[3]);
+        out[3] += g * s[2];
+        out[4] += g * ((s[2] - c * s[6]) + s[7]);
     }
 }
 
@@ -206,6 +273,10 @@ impl Tree {
     ) {
         let n = self.leaves();
         let mut pending = (0usize, 0usize);
+        let mut batch = Batch {
+            blocks: [None; LANES],
+            len: 0,
+        };
         let mut j = 0;
         while j < n {
             // The largest aligned complete block starting at leaf j.
@@ -216,28 +287,29 @@ impl Tree {
             {
                 l += 1;
             }
-            self.descend(l, j >> l, t, c, s, &mut pending, exact);
+            self.descend(l, j >> l, (t, c), s, &mut batch, &mut pending, exact);
             j += 1 << l;
         }
+        batch.flush(t, c, s);
         if pending.1 > pending.0 {
             exact(pending.0, pending.1, s);
         }
     }
 
     #[allow(clippy::too_many_arguments)]
-    fn descend(
-        &self,
+    fn descend<'a>(
+        &'a self,
         l: usize,
         j: usize,
-        t: f64,
-        c: f64,
+        (t, c): (f64, f64),
         s: &mut [f64; 5],
+        batch: &mut Batch<'a>,
         pending: &mut (usize, usize),
         exact: &mut impl FnMut(usize, usize, &mut [f64; 5]),
     ) {
         let b = &self.levels[l][j];
         if b.accepts(t) {
-            b.add_to(t, c, s);
+            batch.push(b, t, c, s);
         } else if l == 0 {
             let (lo, hi) = (j * LEAF, (j + 1) * LEAF);
             if pending.1 == lo {
@@ -249,8 +321,8 @@ impl Tree {
                 *pending = (lo, hi);
             }
         } else {
-            self.descend(l - 1, 2 * j, t, c, s, pending, exact);
-            self.descend(l - 1, 2 * j + 1, t, c, s, pending, exact);
+            self.descend(l - 1, 2 * j, (t, c), s, batch, pending, exact);
+            self.descend(l - 1, 2 * j + 1, (t, c), s, batch, pending, exact);
         }
     }
 }
