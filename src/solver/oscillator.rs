@@ -60,20 +60,23 @@ impl Oscillator {
     /// diagonal stiffness `k`, with Jacobi started from the eigenvectors `warm` (the last
     /// step's; `None`: from the identity). False if `m` is not positive definite.
     pub fn build(&mut self, m: &[f64], k: &[f64], warm: Option<&Oscillator>) -> bool {
-        if !self.build_s(m, k) {
-            return false;
-        }
         let n = self.n;
         match warm {
             Some(w) => {
-                // S' = W^T S W, nearly diagonal; then U = W V.
-                let w = &w.u;
-                mat_mul(n, &self.s, w, &mut self.tmp);
-                mat_t_mul(n, w, &self.tmp, &mut self.s);
+                // S' = W^T S W = X^T K X with X = L^-T W, nearly diagonal; then U = W V.
+                if !self.factor(m) {
+                    return false;
+                }
+                self.warm_s(k, &w.u);
                 jacobi_eigen(n, &mut self.s, &mut self.v);
-                mat_mul(n, w, &self.v, &mut self.u);
+                mat_mul(n, &w.u, &self.v, &mut self.u);
             }
-            None => jacobi_eigen(n, &mut self.s, &mut self.u),
+            None => {
+                if !self.build_s(m, k) {
+                    return false;
+                }
+                jacobi_eigen(n, &mut self.s, &mut self.u);
+            }
         }
         for i in 0..n {
             self.omega[i] = self.s[i + n * i].max(0.0).sqrt();
@@ -81,8 +84,8 @@ impl Oscillator {
         true
     }
 
-    /// L from M and S = L^-1 K L^-T (symmetrised).
-    fn build_s(&mut self, m: &[f64], k: &[f64]) -> bool {
+    /// L = chol(M), its upper triangle zeroed; false if M is not positive definite.
+    fn factor(&mut self, m: &[f64]) -> bool {
         let n = self.n;
         self.l.copy_from_slice(&m[..n * n]);
         if !cholesky_in_place(n, &mut self.l) {
@@ -92,6 +95,38 @@ impl Oscillator {
             for i in 0..j {
                 self.l[i + n * j] = 0.0;
             }
+        }
+        true
+    }
+
+    /// s = X^T diag(k) X (symmetric by construction) with X = L^-T W, X in `tmp`: one
+    /// triangular solve per column and half a product, instead of forming S = L^-1 K L^-T
+    /// and two products W^T S W.
+    fn warm_s(&mut self, k: &[f64], w: &[f64]) {
+        let n = self.n;
+        let mut col = [0.0; MODES_MAX];
+        for j in 0..n {
+            col[..n].copy_from_slice(&w[n * j..n * j + n]);
+            self.lt_solve(&mut col[..n]);
+            self.tmp[n * j..n * j + n].copy_from_slice(&col[..n]);
+        }
+        let x = &self.tmp;
+        for j in 0..n {
+            let xj = &x[n * j..n * j + n];
+            for i in 0..=j {
+                let xi = &x[n * i..n * i + n];
+                let v: f64 = (0..n).map(|r| xi[r] * k[r] * xj[r]).sum();
+                self.s[i + n * j] = v;
+                self.s[j + n * i] = v;
+            }
+        }
+    }
+
+    /// L from M and S = L^-1 K L^-T (symmetrised).
+    fn build_s(&mut self, m: &[f64], k: &[f64]) -> bool {
+        let n = self.n;
+        if !self.factor(m) {
+            return false;
         }
         // Column j of S: L^-1 K L^-T e_j.
         let mut col = [0.0; MODES_MAX];
@@ -194,19 +229,6 @@ fn mat_mul(n: usize, a: &[f64], b: &[f64], c: &mut [f64]) {
     }
 }
 
-/// c = a^T b for n x n column-major matrices.
-fn mat_t_mul(n: usize, a: &[f64], b: &[f64], c: &mut [f64]) {
-    for j in 0..n {
-        for i in 0..n {
-            c[i + n * j] = a[n * i..n * i + n]
-                .iter()
-                .zip(&b[n * j..n * j + n])
-                .map(|(x, y)| x * y)
-                .sum();
-        }
-    }
-}
-
 /// Eigen-decomposition of the symmetric n x n matrix `a` (column-major) by cyclic Jacobi:
 /// eigenvalues left on the diagonal of `a`, eigenvectors in the columns of `v`.
 fn jacobi_eigen(n: usize, a: &mut [f64], v: &mut [f64]) {
@@ -225,9 +247,16 @@ fn jacobi_eigen(n: usize, a: &mut [f64], v: &mut [f64]) {
         if off <= JACOBI_OFF * diag {
             break;
         }
+        // Entries whose square is below the stopping bound shared over all n (n - 1)/2 of them
+        // are left (they cannot keep the sum above the bound): in a warm start most couplings
+        // of the low modes are that small after one sweep.
+        let skip = JACOBI_OFF * diag / (n * (n - 1) / 2) as f64;
         for p in 0..n {
             for q in p + 1..n {
-                rotate(n, a, v, p, q);
+                let apq = a[p + n * q];
+                if apq * apq > skip {
+                    rotate(n, a, v, p, q);
+                }
             }
         }
     }
