@@ -34,19 +34,24 @@ fn kernels(c: &mut Criterion) {
             b.iter(|| global.eval_into(black_box(0.637), part, &mut v_old))
         });
     }
-    let mut w = Wake::default();
-    let mut x = 0.0;
-    for i in 0..400 {
-        x += 1.2e-3;
-        w.push(x, -3.0 + 1e-3 * i as f64, 0.1);
+    for cells in [400usize, 4000] {
+        let mut w = Wake::default();
+        let mut x = 0.0;
+        for i in 0..cells {
+            x += 0.48 / cells as f64;
+            w.push(x, -3.0 + 1e-3 * i as f64, 0.1);
+        }
+        let t = w.end() + 1e-3;
+        g.bench_function(format!("wake_sums_far_field_{cells}"), |b| {
+            b.iter(|| w.sums(black_box(t), black_box(0.8)))
+        });
+        g.bench_function(format!("wake_sums_exact_by_parts_{cells}"), |b| {
+            b.iter(|| w.sums_exact(black_box(t), black_box(0.8)))
+        });
+        g.bench_function(format!("wake_sums_direct_{cells}"), |b| {
+            b.iter(|| w.sums_direct(black_box(t), black_box(0.8)))
+        });
     }
-    let t = w.end() + 1e-3;
-    g.bench_function("wake_sums_by_parts_400", |b| {
-        b.iter(|| w.sums(black_box(t), black_box(0.8)))
-    });
-    g.bench_function("wake_sums_direct_400", |b| {
-        b.iter(|| w.sums_direct(black_box(t), black_box(0.8)))
-    });
     let case = Case::paper();
     let s = solve(case.groups(), &model, &num, Record::Full);
     let h = s.history.unwrap();

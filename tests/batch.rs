@@ -162,15 +162,15 @@ fn sigterm_and_sigint_save_the_cells_and_resume_gives_the_uninterrupted_bytes() 
 
 #[test]
 fn a_second_signal_ends_the_program_at_once() {
-    // One cell of several seconds (alpha = 4 deg, V = 1 m/s ends zero_angle late; dt 12 times
-    // below the default: 8.7 s on the 2-core machine): the first SIGTERM waits for the cell in
+    // One cell of several seconds (alpha = 4 deg, V = 1 m/s ends zero_angle late; fixed dt
+    // 2e-6: ~5 s on the 2-core machine with the O(log n) wake sums of issue 9): the first SIGTERM waits for the cell in
     // flight, which would then be saved and reported; the second ends the program before that
     // cell is done, so nothing more is saved or said.
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("k.json");
     let text = r#"{"name": "k", "plate": "paper-steel", "u_m_s": 24.0, "modes": 7,
         "alpha_deg": {"from": 4.0, "to": 4.0, "count": 1},
-        "v_m_s": {"from": 1.0, "to": 1.0, "count": 1}, "numerics": {"dt": 5e-5}}"#;
+        "v_m_s": {"from": 1.0, "to": 1.0, "count": 1}, "numerics": {"dt": 2e-6}}"#;
     std::fs::write(&file, text).unwrap();
     let out = dir.path().join("out");
     let partial = out.join("k.partial.jsonl");

@@ -71,8 +71,9 @@ impl Block {
             m1: [0.0; ORDER + 1],
             m2: [0.0; ORDER + 1],
         };
+        let iw = 1.0 / w;
         for ((x, g1), g2) in xb.iter().zip(dg1).zip(dg2) {
-            let z = ((x - xc) / w).clamp(-1.0, 1.0);
+            let z = ((x - xc) * iw).clamp(-1.0, 1.0);
             let mut p = 1.0;
             for m in 0..=ORDER {
                 b.m1[m] += g1 * p;
