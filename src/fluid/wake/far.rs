@@ -28,7 +28,7 @@
 use super::kernels_fast;
 
 /// Boundaries per leaf block.
-pub const LEAF: usize = 16;
+pub const LEAF: usize = 32;
 /// Taylor order of the block expansions.
 pub const ORDER: usize = 18;
 /// A block is used when its half-width is at most THETA times its distance t - xc.
