@@ -138,13 +138,7 @@ impl ModalTable {
     }
 
     #[inline(always)]
-    fn accumulate_base(
-        &self,
-        p: usize,
-        t: &[f64],
-        range: std::ops::Range<usize>,
-        dst: &mut [f64],
-    ) {
+    fn accumulate_base(&self, p: usize, t: &[f64], range: std::ops::Range<usize>, dst: &mut [f64]) {
         let len = self.layout.len();
         let base = p * self.degree * len + range.start;
         // Blocks of B entries accumulated over all terms in registers, stored once; the

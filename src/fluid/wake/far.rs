@@ -93,7 +93,6 @@ impl Block {
     fn accepts(&self, t: f64) -> bool {
         self.w <= THETA * (t - self.xc)
     }
-
 }
 
 /// Accepted blocks waiting to be evaluated, four at a time.
@@ -282,10 +281,7 @@ impl Tree {
         while j < n {
             // The largest aligned complete block starting at leaf j.
             let mut l = 0;
-            while l + 1 < self.levels.len()
-                && j % (2 << l) == 0
-                && j + (2 << l) <= n
-            {
+            while l + 1 < self.levels.len() && j % (2 << l) == 0 && j + (2 << l) <= n {
                 l += 1;
             }
             self.descend(l, j >> l, (t, c), s, &mut batch, &mut pending, exact);

@@ -79,7 +79,11 @@ fn solver_like_wake(n: usize, t_end: f64) -> Wake {
     for i in 1..=n {
         let s = i as f64 / n as f64;
         let x = t_end * s.powf(1.3);
-        w.push(x, -1.2 + 0.8 * s * s + 0.05 * (9.0 * s).sin(), 0.4 * s - 0.3 * s.powi(3));
+        w.push(
+            x,
+            -1.2 + 0.8 * s * s + 0.05 * (9.0 * s).sin(),
+            0.4 * s - 0.3 * s.powi(3),
+        );
     }
     w
 }
@@ -129,5 +133,8 @@ fn far_field_survives_truncation() {
     }
     let t = w.end() + 1e-4;
     let (a, b) = (w.sums(t, 0.8), w.sums_exact(t, 0.8));
-    assert!((a.q - b.q).abs() < 1e-11 && (a.e - b.e).abs() < 1e-11, "{a:?} {b:?}");
+    assert!(
+        (a.q - b.q).abs() < 1e-11 && (a.e - b.e).abs() < 1e-11,
+        "{a:?} {b:?}"
+    );
 }
