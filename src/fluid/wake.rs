@@ -268,10 +268,10 @@ impl Wake {
         self.exact_range_base(lo, hi, t, c)
     }
 
-    /// Accumulators: kutta = sum K1 dg1; wagner10 = sum K3 dg1 + K1 dg2; wagner11 = sum K6 dg1
-    /// + K2 dg2; q = sum K2 dg1; e = sum K5 dg1 + K4 dg2. Four independent lanes (a fixed
-    /// summation order, so the result does not depend on the machine), which lets the compiler
-    /// vectorise the kernels.
+    /// Accumulators: kutta = sum K1 dg1; wagner10 = sum K3 dg1 + K1 dg2; wagner11 =
+    /// sum K6 dg1 + K2 dg2; q = sum K2 dg1; e = sum K5 dg1 + K4 dg2. Four independent lanes (a
+    /// fixed summation order, so the result does not depend on the machine), which lets the
+    /// compiler vectorise the kernels.
     #[inline(always)]
     fn exact_range_base(&self, lo: usize, hi: usize, t: f64, c: f64) -> [f64; 5] {
         const L: usize = 4;

@@ -243,7 +243,7 @@ impl Tree {
             let j = self.leaves();
             for l in 0..LEVELS {
                 let span = LEAF << l;
-                if (j + 1) % (1 << l) != 0 {
+                if !(j + 1).is_multiple_of(1 << l) {
                     break;
                 }
                 let hi = (j + 1) * LEAF;
@@ -281,7 +281,7 @@ impl Tree {
         while j < n {
             // The largest aligned complete block starting at leaf j.
             let mut l = 0;
-            while l + 1 < self.levels.len() && j % (2 << l) == 0 && j + (2 << l) <= n {
+            while l + 1 < self.levels.len() && j.is_multiple_of(2 << l) && j + (2 << l) <= n {
                 l += 1;
             }
             self.descend(l, j >> l, (t, c), s, &mut batch, &mut pending, exact);

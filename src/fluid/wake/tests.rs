@@ -117,7 +117,10 @@ fn far_field_sums_match_exact_sums() {
                         (p - q) / scale
                     );
                 }
-                assert_eq!(a.open, b.open);
+                // The open-cell weights are computed by the same code on both paths.
+                for (x, y) in a.open.iter().zip(&b.open) {
+                    assert!(x.to_bits() == y.to_bits(), "{x} vs {y}");
+                }
             }
         }
     }
