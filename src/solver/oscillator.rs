@@ -277,16 +277,23 @@ fn rotate(n: usize, a: &mut [f64], v: &mut [f64], p: usize, q: usize) {
     };
     let c = 1.0 / (t * t + 1.0).sqrt();
     let s = t * c;
+    // a stays symmetric: rows and columns p, q off the 2 x 2 block together, then the block
+    // in closed form (t is the root of t^2 + 2 theta t = 1, so a[p, q] becomes 0).
     for k in 0..n {
+        if k == p || k == q {
+            continue;
+        }
         let (akp, akq) = (a[k + n * p], a[k + n * q]);
-        a[k + n * p] = c * akp - s * akq;
-        a[k + n * q] = s * akp + c * akq;
+        let (xp, xq) = (c * akp - s * akq, s * akp + c * akq);
+        a[k + n * p] = xp;
+        a[p + n * k] = xp;
+        a[k + n * q] = xq;
+        a[q + n * k] = xq;
     }
-    for k in 0..n {
-        let (apk, aqk) = (a[p + n * k], a[q + n * k]);
-        a[p + n * k] = c * apk - s * aqk;
-        a[q + n * k] = s * apk + c * aqk;
-    }
+    a[p + n * p] = app - t * apq;
+    a[q + n * q] = aqq + t * apq;
+    a[p + n * q] = 0.0;
+    a[q + n * p] = 0.0;
     for k in 0..n {
         let (vkp, vkq) = (v[k + n * p], v[k + n * q]);
         v[k + n * p] = c * vkp - s * vkq;
