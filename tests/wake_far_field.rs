@@ -31,13 +31,7 @@ fn check(w: &Wake, c_end: f64) {
             let t = w.end() + dt;
             let (a, b) = (w.sums(t, c), w.sums_exact(t, c));
             let scale = 4.0 * kernels(t, c).iter().fold(1.0f64, |m, v| m.max(v.abs()));
-            for (p, q) in [
-                (a.kutta, b.kutta),
-                (a.wagner10, b.wagner10),
-                (a.wagner11, b.wagner11),
-                (a.q, b.q),
-                (a.e, b.e),
-            ] {
+            for (p, q) in a.values().into_iter().zip(b.values()) {
                 assert!(
                     (p - q).abs() <= 1e-11 * scale,
                     "{} cells, t {t}, c {c}: {p} vs {q} ({:e} of the scale)",

@@ -62,6 +62,11 @@ impl WakeSums {
         self.e += g1 * dk[4] + g2 * dk[3];
     }
 
+    /// The five sums as [kutta, wagner10, wagner11, q, e].
+    pub fn values(&self) -> [f64; 5] {
+        [self.kutta, self.wagner10, self.wagner11, self.q, self.e]
+    }
+
     /// Includes the open cell with values g1, g2.
     pub fn close_open_cell(&mut self, g1: f64, g2: f64) {
         let w = self.open;

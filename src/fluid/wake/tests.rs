@@ -38,13 +38,7 @@ fn sums_by_parts_match_direct_sums() {
             (w.end() + 0.1, 1e-3),
         ] {
             let (a, b) = (w.sums(t, c), w.sums_direct(t, c));
-            let pairs = [
-                (a.kutta, b.kutta),
-                (a.wagner10, b.wagner10),
-                (a.wagner11, b.wagner11),
-                (a.q, b.q),
-                (a.e, b.e),
-            ];
+            let pairs = a.values().into_iter().zip(b.values());
             for (p, q) in pairs {
                 assert!(
                     (p - q).abs() <= 1e-12 * (1.0 + q.abs()),
@@ -103,14 +97,8 @@ fn far_field_sums_match_exact_sums() {
                 let (a, b) = (w.sums(t, c), w.sums_exact(t, c));
                 let k = kernels(t, c);
                 let scale = 4.0 * k.iter().fold(1.0f64, |m, v| m.max(v.abs()));
-                let pairs = [
-                    (a.kutta, b.kutta),
-                    (a.wagner10, b.wagner10),
-                    (a.wagner11, b.wagner11),
-                    (a.q, b.q),
-                    (a.e, b.e),
-                ];
-                for (i, (p, q)) in pairs.into_iter().enumerate() {
+                let pairs = a.values().into_iter().zip(b.values());
+                for (i, (p, q)) in pairs.enumerate() {
                     assert!(
                         (p - q).abs() <= 1e-11 * scale,
                         "n {n} dt {dt} c {c} sum {i}: {p} vs {q} ({:e})",
