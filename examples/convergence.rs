@@ -2,14 +2,15 @@
 //! the default settings against a run 100 times tighter (tolerance 2e-8), and the class at
 //! fixed steps.
 //!
-//! `cargo run --release --example convergence [-- --dts 1e-3,1e-4,1e-5 --max-fixed-steps N]`
+//! `cargo run --release --example convergence [-- --dts 1e-3,1e-4,1e-5,1e-6 --max-fixed-steps N]`
 //!
 //! Criteria (issue 9): the same class; t_end within 1e-4; peak force, minimum pressure and
 //! largest bending stress within 0.5 %. The force and pressure of a wetting jump are singular
 //! at the jump (model.md 2.6) and are not compared (the run JSON flags them
 //! `peak_force_converged: false`); their impulse and the stress are. A fixed-step run that
-//! would take more than `--max-fixed-steps` (default 60 000: the wake sum is O(n) per
-//! evaluation, O(n^2) per run) is skipped and shown as such. Exit status 1 if a criterion
+//! would take more than `--max-fixed-steps` (default 1 000 000; the wake sum is O(log n) per
+//! evaluation, so dt = 1e-6 for all 18 cases takes ~6 min on two cores) is skipped and shown as
+//! such. Exit status 1 if a criterion
 //! fails.
 
 use plate_impact::{simulate, Case, Numerics, Record, Solution, Termination};
@@ -165,11 +166,11 @@ fn arg<'a>(args: &'a [String], flag: &str) -> Option<&'a str> {
 fn main() -> std::process::ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let dts: Vec<f64> = arg(&args, "--dts")
-        .unwrap_or("1e-3,1e-4,1e-5")
+        .unwrap_or("1e-3,1e-4,1e-5,1e-6")
         .split(',')
         .map(|s| s.parse().expect("--dts: numbers separated by commas"))
         .collect();
-    let max_steps: f64 = arg(&args, "--max-fixed-steps").map_or(60_000.0, |s| {
+    let max_steps: f64 = arg(&args, "--max-fixed-steps").map_or(1_000_000.0, |s| {
         s.parse().expect("--max-fixed-steps: a number")
     });
     let mut ok = true;
