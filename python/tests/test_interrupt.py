@@ -1,7 +1,8 @@
 """Ctrl-C stops a long sweep: KeyboardInterrupt within a moment, nothing half-written.
 
-Each test runs a sweep in a child Python (1600 elastic cells, minutes on two cores; or 900
-rigid ones, 4-5 s), sends it SIGINT a second after it starts, and times its exit.
+Each test runs a sweep in a child Python (1600 elastic cells, 5-10 s on two cores; or 900
+rigid ones at a tolerance 10 times tighter than the default, 4-5 s), sends it SIGINT a second
+after it starts, and times its exit.
 """
 
 import json
@@ -12,8 +13,11 @@ import time
 
 import pytest
 
-# 900 rigid cells: 4-5 s on two threads, so a resume after a second's work has most to do.
+# 900 rigid cells at tolerance 2e-7: 4-5 s on two threads (2026-12-15, after issue 9's speed
+# work; at the default tolerance they took 0.8 s and the sweep finished before the signal), so
+# a resume after a second's work has most to do.
 RIGID = {"name": "big", "plate": "paper-steel", "u_m_s": 24.0, "modes": 2,
+         "numerics": {"tolerance": 2e-7},
          "alpha_deg": {"from": 0.5, "to": 20.0, "count": 30},
          "v_m_s": {"from": 0.5, "to": 10.0, "count": 30}}
 
