@@ -8,7 +8,7 @@ use crate::numerics::Numerics;
 use crate::params::Case;
 use crate::report::RunReport;
 use crate::snapshots::{self, Skipped};
-use crate::solver::{solve, Record, Solution};
+use crate::solver::{solve_with, Record, Solution};
 
 /// A solved impact with its report and the model it was solved with (for post-processing:
 /// pressure profiles, plate shapes, figures).
@@ -56,7 +56,7 @@ pub fn analyse(
     snapshot_times: Option<&[f64]>,
 ) -> Result<Analysis, InputError> {
     let model = prepare(case, numerics)?;
-    let solution = solve(case.groups(), &model, numerics, record);
+    let solution = solve_with(case.groups(), case.separation, &model, numerics, record);
     let mut report = RunReport::new(case, numerics, &solution);
     let mut skipped = Vec::new();
     if record == Record::Full {

@@ -61,6 +61,6 @@ pub mod termination;
 
 pub use model::Model;
 pub use numerics::Numerics;
-pub use params::{Case, Groups, Plate};
-pub use solver::{simulate, solve, Failure, Record, Solution};
+pub use params::{Case, Groups, Plate, Separation};
+pub use solver::{simulate, solve, solve_with, Failure, Record, Solution};
 pub use termination::Termination;

@@ -8,6 +8,8 @@ use crate::fluid::pressure::PressureGrid;
 use crate::fluid::quadrature::ThetaRule;
 use crate::numerics::Numerics;
 use crate::plate::Modes;
+use crate::separation::table::PatchTable;
+use std::sync::OnceLock;
 
 /// Upper end of the c range of the table: a little beyond 1 so that predictor stages and the
 /// step that crosses c = 1 are evaluated on the same interpolant. Not much more: beyond s = 1
@@ -48,6 +50,9 @@ pub struct Model {
     stress_psi2_by_mode: Vec<f64>,
     pub sine_terms: usize,
     pub quadrature: usize,
+    /// The modal integrals on the wetted patch (d, c) of the separation variant (issue 13),
+    /// built on first use and then shared by every run of the model.
+    patch: OnceLock<PatchTable>,
 }
 
 impl Model {
@@ -94,7 +99,21 @@ impl Model {
             stress_psi2_by_mode,
             sine_terms,
             quadrature: numerics.quadrature,
+            patch: OnceLock::new(),
         }
+    }
+
+    /// The patch table of the separation variant (built on the first call, ~0.1-1 s; then
+    /// shared): 30 + 1.05 lambda_max Chebyshev terms in l and in s, the base table's rule for
+    /// entries that oscillate like cos(2 lambda l) (docs/separation.md, ~1e-13 relative).
+    pub fn patch_table(&self) -> &PatchTable {
+        self.patch.get_or_init(|| {
+            let lmax = (0..self.n_modes())
+                .map(|k| self.modes.lambda(k))
+                .fold(0.0, f64::max);
+            let degree = 30 + (1.05 * lmax).ceil() as usize;
+            PatchTable::build(&self.modes, &self.rule, self.sine_terms, C_HI, degree)
+        })
     }
 
     pub fn n_modes(&self) -> usize {

@@ -75,7 +75,37 @@ impl Default for Environment {
     }
 }
 
-/// One impact: plate, speeds, angle, environment and the number of modes.
+/// How the flow leaves the plate at the rear: the model of [P] (trailing edge, Kutta) or early
+/// detachment at a Brillouin-Villat point d (issue 13, model-bv.md; `crate::separation`).
+#[derive(
+    Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize, schemars::JsonSchema,
+)]
+#[serde(rename_all = "snake_case")]
+pub enum Separation {
+    /// The flow leaves the trailing edge (model.md 2; [P]).
+    #[default]
+    TrailingEdge,
+    /// The rear point d is free and set by P1 = 0 (model-bv.md BV3, BV6).
+    BrillouinVillat,
+}
+
+impl Separation {
+    /// The JSON name.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Separation::TrailingEdge => "trailing_edge",
+            Separation::BrillouinVillat => "brillouin_villat",
+        }
+    }
+
+    /// Whether this is the base model (its outputs carry no separation fields).
+    pub fn is_trailing_edge(&self) -> bool {
+        *self == Separation::TrailingEdge
+    }
+}
+
+/// One impact: plate, speeds, angle, environment, the number of modes and the separation
+/// model.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Case {
     pub plate: Plate,
@@ -88,6 +118,9 @@ pub struct Case {
     pub environment: Environment,
     /// Number of dry modes k = 0..modes-1 (2 = rigid plate).
     pub modes: usize,
+    /// The separation model (default trailing edge; absent from the JSON then).
+    #[serde(default, skip_serializing_if = "Separation::is_trailing_edge")]
+    pub separation: Separation,
 }
 
 impl Case {
@@ -100,6 +133,7 @@ impl Case {
             v_m_s: 6.0,
             environment: Environment::default(),
             modes: 7,
+            separation: Separation::TrailingEdge,
         }
     }
 

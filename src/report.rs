@@ -13,6 +13,9 @@ use crate::solver::Solution;
 use crate::termination::Termination;
 use serde::Serialize;
 
+mod separation;
+pub use separation::SeparationReport;
+
 /// The plate model in words, from its number of modes: 2 is the rigid plate (heave and pitch),
 /// more is elastic. The one source of the label of the run summary, the figures and the map.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -62,6 +65,9 @@ pub struct Series {
     pub force_kn_per_m: Vec<f64>,
     /// Modal amplitudes a_k at each time (zeta = sum a_k psi_k, deflection alpha L zeta).
     pub a: Vec<Vec<f64>>,
+    /// The separation point d (the wetted patch is d < s < c), Brillouin-Villat runs only.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub d: Option<Vec<f64>>,
 }
 
 #[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
@@ -131,6 +137,9 @@ pub struct RunReport {
     /// peak force and the end), with the full time series only.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub snapshots: Option<Vec<PressureSnapshot>>,
+    /// The separation point of the Brillouin-Villat variant (absent for the trailing edge).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub separation: Option<SeparationReport>,
 }
 
 /// The rigid plate's run beside an elastic one: its class, peak and lowest pressure.
@@ -184,6 +193,7 @@ impl RunReport {
             c_dot: h.c_dot.clone(),
             force_kn_per_m: h.force.iter().map(|f| f * kn).collect(),
             a: (0..h.len()).map(|i| h.a_at(i).to_vec()).collect(),
+            d: (!case.separation.is_trailing_edge()).then(|| h.d.clone()),
         });
 
         RunReport {
@@ -225,12 +235,14 @@ impl RunReport {
             dt: s.dt,
             case: *case,
             numerics: *numerics,
+            separation: s.separation.map(|p| SeparationReport::new(case, &p)),
             series,
             snapshots: None,
         }
     }
 
-    /// The time series as CSV: t, t_s, c, c_dot, force_kn_per_m, a0..a{N-1}.
+    /// The time series as CSV: t, t_s, c, c_dot, force_kn_per_m, a0..a{N-1} (and d with the
+    /// Brillouin-Villat variant).
     pub fn csv(&self) -> String {
         let mut out = String::new();
         let Some(s) = &self.series else {
@@ -241,6 +253,9 @@ impl RunReport {
         for k in 0..n {
             out.push_str(&format!(",a{k}"));
         }
+        if s.d.is_some() {
+            out.push_str(",d");
+        }
         out.push('\n');
         for i in 0..s.t.len() {
             out.push_str(&format!(
@@ -249,6 +264,9 @@ impl RunReport {
             ));
             for a in &s.a[i] {
                 out.push_str(&format!(",{a:.10e}"));
+            }
+            if let Some(d) = &s.d {
+                out.push_str(&format!(",{:.10e}", d[i]));
             }
             out.push('\n');
         }
@@ -325,6 +343,9 @@ impl RunReport {
             e.residual_rel
         );
         s.push_str(&self.design_summary());
+        if let Some(sep) = &self.separation {
+            s.push_str(&sep.summary());
+        }
         s.push_str(&format!(
             "Wagner (11) residual max {:.1e}\n",
             self.wagner_residual_max

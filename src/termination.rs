@@ -31,18 +31,23 @@ pub enum Termination {
     WettingJump,
     /// Nothing happened by t_max.
     TimeLimit,
+    /// Brillouin-Villat variant only (issue 13, model-bv.md BV6/BV11): the separation point would
+    /// have to move backwards (1 + d_dot -> 0), where the rear regime is not pinned down (W mode
+    /// is not implemented). Never one of the paper's regimes.
+    RearReversal,
     /// Non-finite state or other numerical failure.
     Failed,
 }
 
 impl Termination {
-    pub const ALL: [Termination; 7] = [
+    pub const ALL: [Termination; 8] = [
         Termination::FullyWetted,
         Termination::ZeroAngle,
         Termination::Exit,
         Termination::ContactReversal,
         Termination::WettingJump,
         Termination::TimeLimit,
+        Termination::RearReversal,
         Termination::Failed,
     ];
 
@@ -55,6 +60,7 @@ impl Termination {
             Termination::ContactReversal => "contact_reversal",
             Termination::WettingJump => "wetting_jump",
             Termination::TimeLimit => "time_limit",
+            Termination::RearReversal => "rear_reversal",
             Termination::Failed => "failed",
         }
     }
@@ -68,6 +74,7 @@ impl Termination {
             Termination::ContactReversal => "contact reversal",
             Termination::WettingJump => "wetting jump",
             Termination::TimeLimit => "time limit",
+            Termination::RearReversal => "rear reversal",
             Termination::Failed => "failed",
         }
     }

@@ -135,6 +135,7 @@ impl CaseKw<'_> {
                 gravity_m_s2: self.gravity_m_s2,
             },
             modes: count(self.modes),
+            separation: plate_impact::Separation::TrailingEdge,
         };
         case.validate().map_err(|e| input_error(py, &e))?;
         Ok(case)

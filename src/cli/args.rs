@@ -238,6 +238,25 @@ pub struct RunArgs {
     /// 0, 0.10, 0.19, 0.29, 0.39, 0.48]; a time after the end is moved to the end.
     #[arg(long, value_name = "T1,T2,...", allow_hyphen_values = true)]
     pub motion_times: Option<String>,
+    /// Rear separation: trailing-edge (the paper's Kutta condition) or brillouin-villat (issue 13)
+    #[arg(long, value_enum, default_value = "trailing-edge")]
+    pub separation: SeparationArg,
+}
+
+/// The values of `--separation`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum SeparationArg {
+    TrailingEdge,
+    BrillouinVillat,
+}
+
+impl From<SeparationArg> for crate::params::Separation {
+    fn from(s: SeparationArg) -> Self {
+        match s {
+            SeparationArg::TrailingEdge => Self::TrailingEdge,
+            SeparationArg::BrillouinVillat => Self::BrillouinVillat,
+        }
+    }
 }
 
 impl CaseArgs {
@@ -271,6 +290,7 @@ impl CaseArgs {
                 gravity_m_s2: self.gravity_m_s2,
             },
             modes: self.modes as usize,
+            separation: crate::params::Separation::TrailingEdge,
         };
         case.validate().map_err(flag_error)?;
         Ok(case)
@@ -334,7 +354,8 @@ pub struct RunRequest {
 
 impl RunArgs {
     pub fn request(&self) -> Result<RunRequest, CliError> {
-        let (case, material) = self.case.to_case_and_material()?;
+        let (mut case, material) = self.case.to_case_and_material()?;
+        case.separation = self.separation.into();
         let criteria = self.case.to_criteria(material.as_ref())?;
         let numerics = self.numerics.to_numerics()?;
         let snapshot_times = match &self.snapshots {

@@ -40,6 +40,9 @@ pub fn energy(run: &RunPanel) -> Result<String, PlotError> {
 /// The energies against time, with the conserved combination dashed.
 fn energies(area: &Area<'_>, run: &RunPanel) -> Result<(), PlotError> {
     let (r, e) = (run.report, &run.data.energy);
+    if e.t.is_empty() {
+        return no_energies(area);
+    }
     let curves: [(&str, &Vec<f64>, RGBColor); 4] = [
         (
             "plate energy (kinetic + elastic + gravity)",
@@ -166,6 +169,28 @@ fn no_stress(area: &Area<'_>, x_desc: &str) -> Result<(), PlotError> {
         0.0,
         PALETTE[4],
         "rigid plate: no bending",
+    )?;
+    legend(&mut ch, SeriesLabelPosition::UpperLeft)
+}
+
+/// An empty energy panel: the series is not computed for this run (the separation variant of
+/// issue 13 keeps its panel wake, which the series' bulk energy does not yet read); the end
+/// budget is in the JSON.
+fn no_energies(area: &Area<'_>) -> Result<(), PlotError> {
+    let mut ch = chart(
+        area,
+        (0.0, 1.0),
+        (-1.0, 1.0),
+        "time t",
+        "energy",
+        Some("energies against time"),
+    )?;
+    hline(
+        &mut ch,
+        (0.0, 1.0),
+        0.0,
+        PALETTE[4],
+        "not computed for this run (the budget at the end is in the JSON)",
     )?;
     legend(&mut ch, SeriesLabelPosition::UpperLeft)
 }

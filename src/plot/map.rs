@@ -47,6 +47,11 @@ fn legend(r: &SweepResult, f: &Frame) -> String {
     y += 16.0;
     for t in Termination::ALL {
         let n = r.counts.get(&t).copied().unwrap_or(0);
+        // The separation model's own class (issue 13) only where it occurs: the base model's
+        // maps stay as they were.
+        if t == Termination::RearReversal && n == 0 {
+            continue;
+        }
         out.push_str(&legend_row(
             x,
             y,

@@ -10,7 +10,7 @@
 use crate::termination::Termination;
 use plotters::style::RGBColor;
 
-/// The eight Okabe-Ito colours, one per class: seven today and one free for the class that
+/// The eight Okabe-Ito colours, one per class: the seven of the base model and the class that
 /// the separation model (issue 13, `rear_reversal`) adds. Every pair stays at least
 /// CIEDE2000 10 apart under simulated protanopia, deuteranopia and tritanopia.
 pub const CLASS_PALETTE: [RGBColor; 8] = [
@@ -21,7 +21,7 @@ pub const CLASS_PALETTE: [RGBColor; 8] = [
     RGBColor(204, 121, 167), // reddish purple: wetting jump
     RGBColor(240, 228, 66),  // yellow: time limit
     RGBColor(0, 0, 0),       // black: failed, never a regime
-    RGBColor(86, 180, 233),  // sky blue: free for the next class
+    RGBColor(86, 180, 233),  // sky blue: rear reversal (separation model, issue 13)
 ];
 
 /// The colour of a class.
@@ -34,6 +34,7 @@ pub fn class_colour(t: Termination) -> RGBColor {
         Termination::WettingJump => 4,
         Termination::TimeLimit => 5,
         Termination::Failed => 6,
+        Termination::RearReversal => 7,
     };
     CLASS_PALETTE[k]
 }

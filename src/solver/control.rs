@@ -6,7 +6,6 @@
 
 use super::point::Point;
 use super::step::Integrator;
-use crate::fluid::wake::Wake;
 use crate::params::Groups;
 
 /// Tolerance factor of the elastic (curvature-energy) group: the bending stress is reported
@@ -46,7 +45,7 @@ pub struct Control {
     kappa_ref: f64,
     /// Largest |dv_0/ds| so far (the force scale).
     force_ref: f64,
-    /// Largest c so far.
+    /// Largest wetted width l = c - d so far (c in the base model): the exit event's scale.
     pub c_max: f64,
     /// phi~ at the end of the frozen wake, and max(1, |phi~|) there.
     phi_end: f64,
@@ -141,7 +140,16 @@ impl Control {
 
     /// After the end-point evaluation: the errors of the force (dv_0/ds) and of dc/ds,
     /// corrector minus predictor, Milne-scaled; and the wake-resolution indicator.
-    pub fn end_error(&self, milne: f64, st: &Point, out: &Point, wake: &Wake, t0: f64) -> f64 {
+    /// `last` = g1, g2 of the newest frozen cell; `cell` the open cell's length in xi, (1 +
+    /// d_dot) dt (dt at the trailing edge).
+    pub fn end_error(
+        &self,
+        milne: f64,
+        st: &Point,
+        out: &Point,
+        last: Option<(f64, f64)>,
+        cell: f64,
+    ) -> f64 {
         let tol = self.tol;
         let f_ref = out.dv[0]
             .abs()
@@ -150,19 +158,19 @@ impl Control {
             .max(1e-300);
         let ef = (milne * (out.dv[0] - st.dv[0]) / (tol * FORCE_FACTOR * f_ref)).abs();
         let ec = (milne * (out.dc - st.dc) / (tol * out.dc.abs().max(1.0))).abs();
-        ef.max(ec).max(self.wake_error(out, wake, t0))
+        ef.max(ec).max(self.wake_error(out, last, cell))
     }
 
     /// The wake cells are the steps: the jump of g1, g2 from the last frozen cell times the
     /// new cell's length (~ g' dt^2, the piecewise-constant error of phi~ on the cell),
     /// relative to max(1, |phi~|); second order in the step, raised to 3/2 so that one
     /// controller exponent serves.
-    fn wake_error(&self, out: &Point, wake: &Wake, t0: f64) -> f64 {
-        let (Some(g1), Some(g2)) = (wake.g1.last(), wake.g2.last()) else {
+    fn wake_error(&self, out: &Point, last: Option<(f64, f64)>, cell: f64) -> f64 {
+        let Some((g1, g2)) = last else {
             return 0.0;
         };
         let jump = (out.sp.g1_open - g1).abs().max((out.sp.g2_open - g2).abs());
-        let e = jump * (out.y.t - t0) / (self.tol * WAKE_FACTOR * self.phi_ref);
+        let e = jump * cell / (self.tol * WAKE_FACTOR * self.phi_ref);
         e.powf(1.5)
     }
 
@@ -201,17 +209,17 @@ impl Control {
 
     /// The scales at the first point p (its wake cell [0, t_1] frozen).
     pub fn begin(&mut self, p: &Point) {
-        self.c_max = p.y.c;
+        self.c_max = p.width();
         self.phi_end = p.sp.g1_open * p.y.t;
         self.phi_ref = self.phi_end.abs().max(1.0);
     }
 
     /// Updates the run's scales with the accepted point p (its wake cell frozen, of length
     /// `cell`).
-    pub fn observe(&mut self, p: &Point, wake: &Wake, cell: f64) {
+    pub fn observe(&mut self, p: &Point, last: Option<(f64, f64)>, cell: f64) {
         self.force_ref = self.force_ref.max(p.dv[0].abs());
-        self.c_max = self.c_max.max(p.y.c);
-        self.phi_end += wake.g1.last().copied().unwrap_or(0.0) * cell;
+        self.c_max = self.c_max.max(p.width());
+        self.phi_end += last.map_or(0.0, |(g1, _)| g1) * cell;
         self.phi_ref = self.phi_end.abs().max(1.0);
         let a = &p.y.a;
         if a.len() > 2 {

@@ -20,6 +20,8 @@ pub enum Stage {
     Start,
     /// The point on which the run ends (an event).
     Event,
+    /// The attempts of a step (the rear point of the separation variant, issue 13).
+    Step,
 }
 
 /// What went wrong numerically.
@@ -48,6 +50,7 @@ impl std::fmt::Display for FailureKind {
             FailureKind::Evaluation { stage, error } => match stage {
                 Stage::Start => write!(f, "start: {error}"),
                 Stage::Event => write!(f, "event: {error}"),
+                Stage::Step => write!(f, "step: {error}"),
             },
             FailureKind::StepBound(n) => write!(f, "step bound {n} reached"),
             FailureKind::StepUnderflow => f.write_str("step size underflow"),
@@ -132,9 +135,10 @@ pub const EVENTS: [Termination; 6] = [
 /// | time limit | t - t_max |
 /// | contact reversal | H (1 + c_dot = -H/B falls through 0 with B > 0) |
 /// | wetting jump | -B (the bracket of model.md 2.6 falls through 0, c_dot -> infinity) |
-/// | exit | EXIT_FRACTION c_max - c |
+/// | exit | EXIT_FRACTION l_max - l (l = c - d the wetted width, c in the base model) |
 ///
 /// The two that need the evaluation are NaN (never crossed) if the point is not evaluated.
+/// `c_max` is the run's largest wetted width.
 pub fn functions(p: &Point, evaluated: bool, t_max: f64, c_max: f64) -> [f64; 6] {
     let (h, b) = if evaluated {
         (p.sp.h, -p.sp.bracket)
@@ -147,7 +151,7 @@ pub fn functions(p: &Point, evaluated: bool, t_max: f64, c_max: f64) -> [f64; 6]
         p.y.t - t_max,
         h,
         b,
-        EXIT_FRACTION * c_max - p.y.c,
+        EXIT_FRACTION * c_max - p.width(),
     ]
 }
 

@@ -10,28 +10,40 @@
 //! table on (d, c) serves the pressure and the towing power; the stepper, the events and the
 //! loop stay as they are.
 
-use super::point::Point;
+pub mod brillouin_villat;
+
+pub use brillouin_villat::BrillouinVillat;
+
+use super::point::{Point, Rear};
 use super::step::State;
 use crate::dynamics::{EvalError, Split, System, Workspace};
 use crate::fluid::energy::{bulk_energy, EnergyResolution};
 use crate::fluid::modal::Part;
 use crate::fluid::wake::Wake;
+use crate::params::Separation;
 
 /// One hydrodynamic model: evaluation, wake, and the loads the monitors need.
 pub trait Flow {
     /// The split evaluation (model.md 2.6, 2.8) at the state y with the frozen wake; the open
-    /// wake cell [wake end, y.t] is solved inside and returned in `out` (not frozen).
-    fn evaluate(&mut self, y: &State, out: &mut Split) -> Result<(), EvalError>;
-    /// Freezes the open cell of the evaluation `sp` at the accepted point y.
-    fn freeze(&mut self, y: &State, sp: &Split);
+    /// wake cell [wake end, y.t + d] is solved inside and returned in `out` (not frozen); the
+    /// rear point d of the evaluation is returned (d = 0 at the trailing edge). On (d, c) `out`
+    /// holds the patch's H, B, I, J, r0 and M.
+    fn evaluate(&mut self, y: &State, out: &mut Split) -> Result<Rear, EvalError>;
+    /// Freezes the open cell of the evaluated point p (accepted).
+    fn freeze(&mut self, p: &Point);
     /// Drops every frozen cell (the start tries several first points).
     fn clear(&mut self);
-    /// The frozen wake.
-    fn wake(&self) -> &Wake;
-    /// The frozen wake, handed over at the end of the run.
-    fn into_wake(self) -> Wake
+    /// g1, g2 of the newest frozen cell (the wake-resolution indicator), None if none.
+    fn last_cell(&self) -> Option<(f64, f64)>;
+    /// Number of frozen cells.
+    fn cells(&self) -> usize;
+    /// The frozen wake of the base model, handed over at the end of the run (None where the
+    /// wake is the variant's panels).
+    fn into_wake(self) -> Option<Wake>
     where
         Self: Sized;
+    /// Which separation model this is.
+    fn separation(&self) -> Separation;
     /// dt/ds times the towing power (model.md 2.11) at an evaluated point, finite at the
     /// wetting jump.
     fn towing_power_scaled(&mut self, p: &Point) -> f64;
@@ -71,28 +83,36 @@ impl<'m> TrailingEdge<'m> {
 }
 
 impl Flow for TrailingEdge<'_> {
-    fn evaluate(&mut self, y: &State, out: &mut Split) -> Result<(), EvalError> {
+    fn evaluate(&mut self, y: &State, out: &mut Split) -> Result<Rear, EvalError> {
         self.dynamics_c = f64::NAN;
         self.sys
             .evaluate_split(y.t, y.c, &y.a, &y.a_dot, &self.wake, &mut self.ws, out)?;
         self.dynamics_c = y.c;
-        Ok(())
+        Ok(Rear::EDGE)
     }
 
-    fn freeze(&mut self, y: &State, sp: &Split) {
-        self.wake.push(y.t, sp.g1_open, sp.g2_open);
+    fn freeze(&mut self, p: &Point) {
+        self.wake.push(p.y.t, p.sp.g1_open, p.sp.g2_open);
     }
 
     fn clear(&mut self) {
         self.wake.truncate(0);
     }
 
-    fn wake(&self) -> &Wake {
-        &self.wake
+    fn last_cell(&self) -> Option<(f64, f64)> {
+        Some((*self.wake.g1.last()?, *self.wake.g2.last()?))
     }
 
-    fn into_wake(self) -> Wake {
-        self.wake
+    fn cells(&self) -> usize {
+        self.wake.len()
+    }
+
+    fn into_wake(self) -> Option<Wake> {
+        Some(self.wake)
+    }
+
+    fn separation(&self) -> Separation {
+        Separation::TrailingEdge
     }
 
     fn towing_power_scaled(&mut self, p: &Point) -> f64 {

@@ -37,6 +37,8 @@ pub struct History {
     pub jet: Vec<f64>,
     /// Number of frozen wake cells at each step.
     pub wake_len: Vec<usize>,
+    /// The rear end of the wetted part d (0 at the trailing edge; issue 13).
+    pub d: Vec<f64>,
 }
 
 /// The energies recorded with a state: plate energy and the cumulative towing and jet work.
@@ -64,6 +66,7 @@ impl History {
             towing: Vec::with_capacity(cap),
             jet: Vec::with_capacity(cap),
             wake_len: Vec::with_capacity(cap),
+            d: Vec::with_capacity(cap),
         }
     }
 
@@ -98,6 +101,7 @@ impl History {
         self.a_ddot.extend((0..y.a.len()).map(|k| p.a_ddot(k)));
         self.force.push(force);
         self.beta_h.push(p.beta_h());
+        self.d.push(p.rear.d);
         self.energy_columns(e, wake_len);
     }
 
@@ -112,6 +116,7 @@ impl History {
         self.a_ddot
             .extend((0..y.a.len()).map(|k| if k == 0 { -kappa } else { 0.0 }));
         self.beta_h.push(0.0);
+        self.d.push(0.0);
         self.energy_columns(e, 0);
     }
 

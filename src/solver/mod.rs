@@ -27,6 +27,8 @@ mod locate;
 pub mod monitors;
 pub mod oscillator;
 pub mod point;
+mod retry;
+pub mod separated;
 pub mod solution;
 pub mod start;
 pub mod step;
@@ -34,15 +36,17 @@ pub mod step;
 pub use events::{Ending, Failure, FailureKind, Stage};
 pub use history::{History, Record};
 pub use monitors::{EnergyBudget, Extremum, Peak};
+pub use separated::{solve_with, SeparationSummary};
 pub use solution::Solution;
 
+use crate::dynamics::EvalError;
 use crate::dynamics::System;
 use crate::error::InputError;
 use crate::model::Model;
 use crate::numerics::Numerics;
-use crate::params::{Case, Groups};
+use crate::params::{Case, Groups, Separation};
 use control::Control;
-use flow::{Flow, TrailingEdge};
+use flow::Flow;
 use history::Energies;
 use monitors::{Monitors, Work};
 use point::{Point, Variable};
@@ -73,24 +77,20 @@ const REJECTIONS: usize = 20;
 /// ```
 pub fn simulate(case: &Case, numerics: &Numerics, record: Record) -> Result<Solution, InputError> {
     let model = crate::analysis::prepare(case, numerics)?;
-    Ok(solve(case.groups(), &model, numerics, record))
+    Ok(solve_with(
+        case.groups(),
+        case.separation,
+        &model,
+        numerics,
+        record,
+    ))
 }
 
-/// Integrates one impact from first touch to termination. The inputs are taken as valid (see
-/// [`simulate`] for the validating entry point).
+/// Integrates one impact from first touch to termination with the flow leaving the trailing
+/// edge. The inputs are taken as valid (see [`simulate`] for the validating entry point,
+/// [`solve_with`] for the separation model's choice).
 pub fn solve(groups: Groups, model: &Model, numerics: &Numerics, record: Record) -> Solution {
-    let sys = System::new(model, groups);
-    let flow = TrailingEdge::new(System::new(model, groups), numerics.step_bound() + 2);
-    let mut run = Run::new(sys, flow, numerics, record);
-    let ending = match run.begin() {
-        Some(ending) => ending,
-        None => loop {
-            if let Some(ending) = run.step() {
-                break ending;
-            }
-        },
-    };
-    run.finish(ending)
+    solve_with(groups, Separation::TrailingEdge, model, numerics, record)
 }
 
 /// A run in progress: the plate, the flow, the integrator and its control, the last two
@@ -124,6 +124,9 @@ struct Run<'m, F: Flow> {
     evaluations: usize,
     /// Attempts rejected since the last accepted step.
     streak: usize,
+    /// The error of the last failed evaluation of the attempt (the rear point's, issue 13).
+    last_error: Option<EvalError>,
+    track: separated::Track,
 }
 
 impl<'m, F: Flow> Run<'m, F> {
@@ -137,6 +140,7 @@ impl<'m, F: Flow> Run<'m, F> {
         let var = Variable::ArcLength;
         let y0 = start::initial_state(&sys.groups, n);
         let reserve = numerics.step_bound().min(RESERVE_MAX) + 2;
+        let separation = flow.separation();
         Self {
             int: Integrator::new(&sys.stiffness),
             plate_initial: sys.plate_energy(&y0.a, &y0.a_dot),
@@ -161,6 +165,8 @@ impl<'m, F: Flow> Run<'m, F> {
             rejected: 0,
             evaluations: 0,
             streak: 0,
+            last_error: None,
+            track: separated::Track::new(separation),
             sys,
         }
     }
@@ -248,6 +254,7 @@ impl<'m, F: Flow> Run<'m, F> {
     /// not be made or the predictor not evaluated.
     fn attempt(&mut self, sigma: f64) -> Result<f64, ()> {
         self.nx_ok = false;
+        self.last_error = None;
         let (p, prev) = (&self.p, &self.prev);
         self.int
             .predict(p, prev, sigma, self.sigma_prev, &mut self.st)
@@ -256,7 +263,7 @@ impl<'m, F: Flow> Run<'m, F> {
         let k = &self.sys.stiffness;
         self.st
             .evaluate(&mut self.flow, k, self.var)
-            .map_err(|_| ())?;
+            .map_err(|e| self.last_error = Some(e))?;
         self.int.correct(&self.p, &self.st, sigma, &mut self.nx);
         let err = self.control.state_error(&self.int, &self.st, &self.nx);
         Ok(self.control.guarded(err))
@@ -269,10 +276,11 @@ impl<'m, F: Flow> Run<'m, F> {
         if !self.nx_ok {
             return err;
         }
-        let wake = self.flow.wake();
+        let (last, (nx, p)) = (self.flow.last_cell(), (&self.nx, &self.p));
+        let cell = nx.y.t + nx.rear.d - (p.y.t + p.rear.d);
         let e = self
             .control
-            .end_error(self.int.milne, &self.st, &self.nx, wake, self.p.y.t);
+            .end_error(self.int.milne, &self.st, nx, last, cell);
         err.max(self.control.guarded(e))
     }
 
@@ -280,37 +288,9 @@ impl<'m, F: Flow> Run<'m, F> {
     fn evaluate_nx(&mut self) {
         self.evaluations += 1;
         let k = &self.sys.stiffness;
-        self.nx_ok = self.nx.evaluate(&mut self.flow, k, self.var).is_ok();
-    }
-
-    /// A failed or rejected attempt: the step shrinks by `factor`; the run fails when
-    /// `REJECTIONS` attempts in a row fail, or when the step no longer changes t or c in
-    /// floating point (relative to the state).
-    fn retry(&mut self, factor: f64) -> Option<Ending> {
-        self.rejected += 1;
-        self.streak += 1;
-        self.sigma *= factor;
-        let p = &self.p;
-        let (t, c) = (p.y.t, p.y.c);
-        let change = self.sigma * (p.tau.abs() + p.dc.abs());
-        if change <= 16.0 * f64::EPSILON * (t.abs() + c.abs()) {
-            return Some(Ending::failed(FailureKind::StepUnderflow, t, c));
-        }
-        (self.streak >= REJECTIONS).then(|| Ending::failed(FailureKind::Rejected(REJECTIONS), t, c))
-    }
-
-    /// A rejected attempt with error `err` > 1.
-    fn retry_after(&mut self, err: f64) -> Option<Ending> {
-        let factor = self.control.shrunk(1.0, err);
-        self.retry(factor)
-    }
-
-    /// The step bound, counting every attempt.
-    fn step_guard(&self) -> Option<Ending> {
-        let bound = self.numerics.step_bound();
-        let y = &self.p.y;
-        (self.steps + self.rejected >= bound)
-            .then(|| Ending::failed(FailureKind::StepBound(bound), y.t, y.c))
+        let r = self.nx.evaluate(&mut self.flow, k, self.var);
+        self.nx_ok = r.is_ok();
+        self.last_error = r.err().or(self.last_error.take());
     }
 
     /// Accepts the attempt's end point: its wake cell frozen, the work integrals, the points
@@ -324,8 +304,8 @@ impl<'m, F: Flow> Run<'m, F> {
             return Some(e);
         }
         self.sigma = self.control.limited(next, &self.p);
-        let cell = self.p.y.t - self.prev.y.t;
-        self.control.observe(&self.p, self.flow.wake(), cell);
+        let cell = self.p.y.t + self.p.rear.d - (self.prev.y.t + self.prev.rear.d);
+        self.control.observe(&self.p, self.flow.last_cell(), cell);
         None
     }
 
@@ -334,7 +314,7 @@ impl<'m, F: Flow> Run<'m, F> {
     fn advance_to_nx(&mut self, sigma: f64) {
         self.streak = 0;
         self.int.accept();
-        self.flow.freeze(&self.nx.y, &self.nx.sp);
+        self.flow.freeze(&self.nx);
         self.steps += 1;
         let powers = (
             self.flow.towing_power_scaled(&self.nx),
@@ -351,6 +331,7 @@ impl<'m, F: Flow> Run<'m, F> {
         let model = self.sys.model;
         let g = self.sys.groups;
         self.monitors.observe(&self.p, &g, model, &mut self.flow);
+        self.track.observe(&self.p, self.p.force(&g));
         self.record_p();
     }
 
@@ -362,7 +343,7 @@ impl<'m, F: Flow> Run<'m, F> {
         let e_p = self.sys.plate_energy(&self.p.y.a, &self.p.y.a_dot);
         let e = self.energies(e_p);
         let force = self.p.force(&self.sys.groups);
-        let cells = self.flow.wake().len();
+        let cells = self.flow.cells();
         if let Some(h) = self.history.as_mut() {
             h.push(&self.p, force, e, cells);
         }

@@ -191,7 +191,9 @@ impl Monitors {
             }
             let grid = &model.pressure_grid;
             let (th, v) = refine_max(&grid.theta, &self.pressure);
-            self.suction.sample(t, v, 0.5 * (1.0 - th.cos()) * p.y.c);
+            // On the wetted part d < s < c (d = 0 in the base model; issue 13).
+            let s = p.rear.d + 0.5 * (1.0 - th.cos()) * p.width();
+            self.suction.sample(t, v, s);
         }
     }
 

@@ -23,16 +23,45 @@ pub enum Variable {
     Time,
 }
 
+/// The rear end of the wetted part at an evaluation: the separation point d (0 at the
+/// trailing edge, always so in the base model) and what the variant of issue 13 found there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rear {
+    /// d: the wetted part is d < s < c.
+    pub d: f64,
+    /// The flow leaves the trailing edge (d = 0 with P1(0) >= 0, or the base model).
+    pub attached: bool,
+    /// The Brillouin-Villat coefficient P1 at d (NaN in the base model).
+    pub p1: f64,
+    /// P1 at d = 0 where the root search evaluated it (the TE/BV decision), else NaN.
+    pub p1_edge: f64,
+    /// 1 + d_dot of the open panel [wake end, t + d] (1 at the trailing edge).
+    pub speed: f64,
+}
+
+impl Rear {
+    /// The trailing edge of the base model.
+    pub const EDGE: Rear = Rear {
+        d: 0.0,
+        attached: true,
+        p1: f64::NAN,
+        p1_edge: f64::NAN,
+        speed: 1.0,
+    };
+}
+
 /// A state and its evaluation.
 #[derive(Debug, Clone)]
 pub struct Point {
     pub y: State,
     pub sp: Split,
+    /// The rear end of the wetted part.
+    pub rear: Rear,
     /// dt/ds.
     pub tau: f64,
     /// dc/ds.
     pub dc: f64,
-    /// tau beta = tau (1 + c_dot) / (pi c).
+    /// tau beta = tau (1 + c_dot) / (pi l), l = c - d the wetted width.
     pub tb: f64,
     /// The non-stiff generalised force times tau: tau r0 - tau beta H I.
     pub fs: DVector<f64>,
@@ -52,6 +81,7 @@ impl Point {
                 a_dot: DVector::zeros(n),
             },
             sp: Split::zeros(n),
+            rear: Rear::EDGE,
             tau: 0.0,
             dc: 0.0,
             tb: 0.0,
@@ -67,6 +97,7 @@ impl Point {
         self.y.a.copy_from(&o.y.a);
         self.y.a_dot.copy_from(&o.y.a_dot);
         self.sp.copy_from(&o.sp);
+        self.rear = o.rear;
         self.tau = o.tau;
         self.dc = o.dc;
         self.tb = o.tb;
@@ -75,16 +106,17 @@ impl Point {
         self.chol.copy_from(&o.chol);
     }
 
-    /// Evaluates the flow at `self.y` and the derivatives with respect to s (`stiffness` =
-    /// gamma lambda_k^4).
+    /// Evaluates the flow at `self.y` (and its rear point) and the derivatives with respect to
+    /// s (`stiffness` = gamma lambda_k^4).
     pub fn evaluate<F: Flow>(
         &mut self,
         flow: &mut F,
         stiffness: &[f64],
         var: Variable,
     ) -> Result<(), EvalError> {
-        flow.evaluate(&self.y, &mut self.sp)?;
-        let (b, h, c) = (self.sp.bracket, self.sp.h, self.y.c);
+        self.rear = flow.evaluate(&self.y, &mut self.sp)?;
+        // The wetted width l = c - d (c in the base model, where d = 0).
+        let (b, h, c) = (self.sp.bracket, self.sp.h, self.y.c - self.rear.d);
         match var {
             Variable::Time => {
                 self.tau = 1.0;
@@ -126,6 +158,11 @@ impl Point {
     /// a_ddot_k = (dv/ds)_k / tau.
     pub fn a_ddot(&self, k: usize) -> f64 {
         self.dv[k] / self.tau
+    }
+
+    /// The wetted width l = c - d.
+    pub fn width(&self) -> f64 {
+        self.y.c - self.rear.d
     }
 
     /// The hydrodynamic force F_0 = mu (a_ddot_0 + kappa) (lambda_0 = 0; model.md 2.8).

@@ -3,7 +3,7 @@
 
 use super::flow::Flow;
 use super::monitors::{EnergyBudget, Extremum, Peak};
-use super::{Ending, Failure, History, Record, Run};
+use super::{Ending, Failure, History, Record, Run, SeparationSummary};
 use crate::fluid::wake::Wake;
 use crate::termination::Termination;
 
@@ -40,8 +40,10 @@ pub struct Solution {
     /// Largest |residual of (11)| over the run.
     pub wagner_residual_max: f64,
     pub history: Option<History>,
-    /// The frozen wake up to the end (Record::Full).
+    /// The frozen wake up to the end (Record::Full; the base model only).
     pub wake: Option<Wake>,
+    /// The separation point (the Brillouin-Villat variant only).
+    pub separation: Option<SeparationSummary>,
 }
 
 impl<F: Flow> Run<'_, F> {
@@ -77,7 +79,10 @@ impl<F: Flow> Run<'_, F> {
             energy,
             wagner_residual_max: self.monitors.wagner_residual_max,
             history: self.history,
-            wake: (self.record == Record::Full).then(|| self.flow.into_wake()),
+            separation: self.track.summary(),
+            wake: (self.record == Record::Full)
+                .then(|| self.flow.into_wake())
+                .flatten(),
         }
     }
 }

@@ -97,7 +97,7 @@ pub fn first_point<F: Flow>(
     }
     match last {
         Ok(()) => {
-            flow.freeze(&p.y, &p.sp);
+            flow.freeze(p);
             Ok(())
         }
         Err(kind) => Err(Ending::failed(kind, p.y.t, p.y.c)),

@@ -7,7 +7,7 @@ use crate::criteria::Criteria;
 use crate::model::Model;
 use crate::nan_serde::{nan_as_null, opt_nan_as_null};
 use crate::params::Case;
-use crate::solver::{solve, Record, Solution};
+use crate::solver::{solve_with, Record, Solution};
 use crate::termination::Termination;
 use serde::{Deserialize, Serialize};
 
@@ -119,7 +119,13 @@ pub fn solve_cell(plan: &SweepPlan, model: &Model, x: f64, y: f64) -> Cell {
     let at = At::new(plan.axes(), x, y);
     let varies = plan.plate_varies();
     let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        solve(case.groups(), model, &plan.numerics, Record::Regime)
+        solve_with(
+            case.groups(),
+            case.separation,
+            model,
+            &plan.numerics,
+            Record::Regime,
+        )
     }));
     match result {
         Ok(s) => Cell::from_solution(at, &case, &s, &plan.criteria, varies),

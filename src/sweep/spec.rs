@@ -12,7 +12,7 @@ pub use super::plan::{Expect, Refine, SweepPlan};
 use crate::error::InputError;
 use crate::io::IoError;
 use crate::numerics::Numerics;
-use crate::params::Environment;
+use crate::params::{Environment, Separation};
 use serde::de::{MapAccess, Visitor};
 use serde::{Deserialize, Deserializer, Serialize};
 use std::collections::BTreeMap;
@@ -242,6 +242,9 @@ pub struct SweepFile {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub u_m_s: Option<f64>,
     pub modes: usize,
+    /// The separation model (issue 13); absent: "trailing_edge".
+    #[serde(default, skip_serializing_if = "Separation::is_trailing_edge")]
+    pub separation: Separation,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub alpha_deg: Option<ValueOrAxis>,
     #[serde(default, skip_serializing_if = "Option::is_none")]

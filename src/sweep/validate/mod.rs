@@ -84,6 +84,7 @@ pub(super) fn validate(raw: SweepFile, file: &str) -> Result<SweepPlan, SpecErro
             gravity_m_s2: raw.gravity_m_s2,
         },
         modes: raw.modes,
+        separation: raw.separation,
     };
     let mut plan = SweepPlan {
         template,

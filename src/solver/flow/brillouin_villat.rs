@@ -1,0 +1,305 @@
+//! The second separation model (issue 13, model-bv.md): the flow leaves the plate at a free
+//! rear point s = d, set by the linearised Brillouin-Villat condition P1 = 0 (BV3, BV6), or at
+//! the trailing edge while P1(0) >= 0. One [`Flow`] like [`super::TrailingEdge`]: the stepper,
+//! its error control, the events and the monitors are the base model's.
+//!
+//! At every evaluation (predictor and end point of each attempt, and every trial of an event's
+//! root) the rear point is solved from the state by [`solve_rear`] (docs/separation.md 4.2):
+//! the guess is the last accepted d moved on at its panel's speed 1 + d_dot, the first secant
+//! slope the previous root's dP1/dd. The modal integrals on (d, c) come from the model's
+//! [`crate::separation::table::PatchTable`] (built once per mode count), the wake is the
+//! panels of [`PanelWake`], whose ends move with the rear point x = t + d. The evaluation is
+//! handed to the stepper as the base model's [`Split`] on the patch (H, B, r0, I, J, M), so
+//! that the exponential integrator's structural part is unchanged.
+//!
+//! Switching: TE -> BV where P1(0) < 0, BV -> TE where the root reaches d = 0 (inside the root
+//! search); a rear reversal (P1 >= 0 at the lowest admissible d, 1 + d_dot -> 0) is the error
+//! [`EvalError::RearReversal`], which the loop turns into the class `rear_reversal`.
+
+use super::Flow;
+use crate::dynamics::{EvalError, Split};
+use crate::fluid::energy::EnergyResolution;
+use crate::fluid::wake::Wake;
+use crate::model::Model;
+use crate::params::{Groups, Separation};
+use crate::separation::energy::bulk_energy;
+use crate::separation::panels::PanelWake;
+use crate::separation::rear::{sine_coefficients, PatchGrid};
+use crate::separation::root::{solve_rear, Guess, RearFailure, RearSearch};
+use crate::separation::stage::{BvRates, BvSystem, BvWorkspace, StageError};
+use crate::separation::table::Part;
+use crate::solver::point::{Point, Rear};
+use crate::solver::step::State;
+
+/// The lowest admissible d lies this fraction of the step beyond the wake's end: the newest
+/// panel has 1 + d_dot >= 1e-3 (model-bv.md BV10, the prototype's margin); below it the rear
+/// point is reversing.
+const REAR_MARGIN: f64 = 1e-3;
+/// The highest admissible d lies this far short of c: the unphysical second root of P1 lies
+/// within 1.7-3 % of l from c (tests/bv_prototype.rs), the physical one far below.
+const CONTACT_GAP: f64 = 1e-4;
+/// |P1| accepted as zero (the issue asks for 1e-9 along the run).
+const P1_TOL: f64 = 1e-12;
+
+/// What the last accepted point hands to the next root: its time, d, 1 + d_dot of its panel,
+/// and whether it was at the trailing edge.
+#[derive(Debug, Clone, Copy)]
+struct Accepted {
+    t: f64,
+    d: f64,
+    speed: f64,
+    attached: bool,
+}
+
+const START: Accepted = Accepted {
+    t: 0.0,
+    d: 0.0,
+    speed: 1.0,
+    attached: true,
+};
+
+/// The Brillouin-Villat variant: the system on the patch, the panel wake and the scratch.
+pub struct BrillouinVillat<'m> {
+    sys: BvSystem<'m>,
+    wake: PanelWake,
+    ws: BvWorkspace,
+    rates: BvRates,
+    last: Accepted,
+    /// dP1/dd of the last root (the next root's first secant slope).
+    slope: Option<f64>,
+    grid: PatchGrid,
+    /// Scratch: sine coefficients of the pressure, physical accelerations.
+    an: Vec<f64>,
+    acc: Vec<f64>,
+}
+
+impl<'m> BrillouinVillat<'m> {
+    /// The model for `groups` on `model` (its patch table built here if it is not yet), with
+    /// room for `cells` wake panels.
+    pub fn new(model: &'m Model, groups: Groups, cells: usize) -> Self {
+        let sys = BvSystem::new(model.patch_table(), &model.modes, groups);
+        let n = model.n_modes();
+        let points = model.pressure_grid.theta.len();
+        Self {
+            ws: sys.workspace(),
+            rates: BvRates::zeros(n),
+            wake: PanelWake::with_capacity(cells),
+            last: START,
+            slope: None,
+            grid: PatchGrid::midpoints(points, model.sine_terms),
+            an: vec![0.0; model.sine_terms],
+            acc: vec![0.0; n],
+            sys,
+        }
+    }
+
+    /// The search of the rear point at the state y, from the frozen wake's end.
+    fn search(&self, y: &State) -> (RearSearch, Option<Guess>) {
+        let (xi_end, t_end) = self.wake.end();
+        let h = y.t - t_end;
+        let search = RearSearch {
+            lo: (xi_end - y.t + REAR_MARGIN * h).max(0.0),
+            hi: y.c - CONTACT_GAP,
+            step: 1e-2 * h,
+            tol: 1e-14,
+            ftol: P1_TOL,
+        };
+        let last = self.last;
+        let guess = (!last.attached).then_some(Guess {
+            d: last.d + (y.t - last.t) * (last.speed - 1.0),
+            slope: self.slope,
+        });
+        (search, guess)
+    }
+
+    /// The evaluation at (y, d) into `self.rates` (and the core entries into `self.ws`).
+    fn stage(&mut self, y: &State, d: f64) -> Result<(), EvalError> {
+        let (sys, wake) = (&self.sys, &self.wake);
+        sys.evaluate(
+            y.t,
+            y.c,
+            d,
+            &y.a,
+            &y.a_dot,
+            wake,
+            &mut self.ws,
+            &mut self.rates,
+        )
+        .map_err(|e| stage_error(e, d))
+    }
+
+    /// The base model's split evaluation on the patch, from the rates and core entries of the
+    /// last stage.
+    fn split(&self, y: &State, out: &mut Split) {
+        let (v, r, g) = (&self.ws.vals, &self.rates, &self.sys.groups);
+        (out.h, out.bracket, out.q) = (r.h, r.bracket, r.q);
+        (out.g1_open, out.g2_open) = (r.g1_open, r.g2_open);
+        out.wagner_residual = r.wagner_residual;
+        out.r0.gemv(2.0, &v.n(), &y.a_dot, 0.0);
+        out.r0.gemv(-1.0, &v.r(), &y.a, 1.0);
+        out.r0[0] -= g.mu * g.kappa;
+        out.i.as_mut_slice().copy_from_slice(v.i());
+        out.j.as_mut_slice().copy_from_slice(v.j());
+        out.mass.copy_from(&v.added_mass());
+        for k in 0..out.mass.nrows() {
+            out.mass[(k, k)] += g.mu;
+        }
+    }
+
+    /// The entries `part` at the patch of the point p into `self.ws.vals`.
+    fn entries_at(&mut self, d: f64, c: f64, part: Part) {
+        let ws = &mut self.ws;
+        self.sys
+            .table
+            .eval_into(d, c, part, &mut ws.vals, &mut ws.scratch);
+    }
+}
+
+/// A failed stage as an evaluation error.
+fn stage_error(e: StageError, d: f64) -> EvalError {
+    match e {
+        StageError::PatchOutOfRange { d, .. } => EvalError::RearPoint {
+            reason: "wetted patch out of the table's range",
+            d,
+        },
+        StageError::RearBehindWake { .. } => EvalError::RearPoint {
+            reason: "rear point behind the wake's end",
+            d,
+        },
+        StageError::MassNotPositive => EvalError::MassNotPositive,
+        StageError::NonFinite(w) => EvalError::NonFinite(w),
+    }
+}
+
+/// A failed root as an evaluation error: a reversal is the class `rear_reversal`, the rest
+/// numerical failures.
+fn root_error(e: RearFailure<EvalError>) -> EvalError {
+    match e {
+        RearFailure::Reversal { lo, .. } => EvalError::RearReversal { lo },
+        RearFailure::NoRoot { hi, .. } => EvalError::RearPoint {
+            reason: "no sign change of P1 below c",
+            d: hi,
+        },
+        RearFailure::NotConverged => EvalError::RearPoint {
+            reason: "Brent's method did not converge",
+            d: f64::NAN,
+        },
+        RearFailure::Evaluation(e) => e,
+        RearFailure::NonFinite { d } => EvalError::RearPoint {
+            reason: "P1 not finite",
+            d,
+        },
+    }
+}
+
+impl Flow for BrillouinVillat<'_> {
+    fn evaluate(&mut self, y: &State, out: &mut Split) -> Result<Rear, EvalError> {
+        let (search, guess) = self.search(y);
+        let found = {
+            let (sys, wake, ws, rates) = (&self.sys, &self.wake, &mut self.ws, &mut self.rates);
+            let p1 = |d: f64| {
+                sys.evaluate(y.t, y.c, d, &y.a, &y.a_dot, wake, ws, rates)
+                    .map(|()| rates.p1)
+                    .map_err(|e| stage_error(e, d))
+            };
+            solve_rear(p1, guess, search).map_err(root_error)?
+        };
+        if found.last.to_bits() != found.d.to_bits() {
+            self.stage(y, found.d)?;
+        }
+        self.slope = found.slope.or(self.slope);
+        self.split(y, out);
+        Ok(Rear {
+            d: found.d,
+            attached: found.attached,
+            p1: self.rates.p1,
+            p1_edge: found.p1_edge.unwrap_or(f64::NAN),
+            speed: 1.0 / self.rates.open_beta,
+        })
+    }
+
+    fn freeze(&mut self, p: &Point) {
+        let (t, r) = (p.y.t, p.rear);
+        self.wake.push(t + r.d, t, p.sp.g1_open, p.sp.g2_open);
+        self.last = Accepted {
+            t,
+            d: r.d,
+            speed: r.speed,
+            attached: r.attached,
+        };
+    }
+
+    fn clear(&mut self) {
+        self.wake.truncate(0);
+        self.last = START;
+        self.slope = None;
+    }
+
+    fn last_cell(&self) -> Option<(f64, f64)> {
+        Some((*self.wake.g1.last()?, *self.wake.g2.last()?))
+    }
+
+    fn cells(&self) -> usize {
+        self.wake.len()
+    }
+
+    fn into_wake(self) -> Option<Wake> {
+        None
+    }
+
+    fn separation(&self) -> Separation {
+        Separation::BrillouinVillat
+    }
+
+    /// dt/ds P_tow = sum_k a_k tau G_k, tau G_k = -(n^T dv)_k + tau (2 q a_dot - w a)_k - tau
+    /// beta H J_k (BV8, C_a = 0), on the patch of p.
+    fn towing_power_scaled(&mut self, p: &Point) -> f64 {
+        let (a, a_dot, tau) = (p.y.a.as_slice(), p.y.a_dot.as_slice(), p.tau);
+        self.entries_at(p.rear.d, p.y.c, Part::Core);
+        let v = &self.ws.vals;
+        let (nm, qm, wm) = (v.n(), v.q(), v.w());
+        let bh = p.tb * p.sp.h;
+        let mut power = 0.0;
+        for k in 0..a.len() {
+            let mut gk = -bh * v.j()[k];
+            for j in 0..a.len() {
+                gk +=
+                    -nm[(j, k)] * p.dv[j] + tau * (2.0 * qm[(k, j)] * a_dot[j] - wm[(k, j)] * a[j]);
+            }
+            power += a[k] * gk;
+        }
+        power
+    }
+
+    /// The pressure at the grid's theta on the patch, s = d + l (1 - cos theta)/2 (BV3).
+    fn pressure_profile(&mut self, p: &Point, out: &mut [f64]) {
+        self.entries_at(p.rear.d, p.y.c, Part::Spectral);
+        for (o, d) in self.acc.iter_mut().zip(p.dv.iter()) {
+            *o = d / p.tau;
+        }
+        let (a, a_dot) = (p.y.a.as_slice(), p.y.a_dot.as_slice());
+        sine_coefficients(&self.ws.vals, a, a_dot, &self.acc, &mut self.an);
+        self.grid
+            .profile(p.width(), &self.an, -p.beta_h(), 0.0, out);
+    }
+
+    /// The bulk energy with the rear point of the last frozen panel (BV8).
+    fn bulk_energy(&mut self, y: &State) -> f64 {
+        let d = if self.last.t.to_bits() == y.t.to_bits() {
+            self.last.d
+        } else {
+            (self.wake.end().0 - y.t).max(0.0)
+        };
+        self.entries_at(d, y.c, Part::Spectral);
+        let open_g1 = self.wake.g1.last().copied().unwrap_or(0.0);
+        bulk_energy(
+            &self.ws.vals,
+            &self.wake,
+            open_g1,
+            y.t,
+            y.a.as_slice(),
+            y.a_dot.as_slice(),
+            EnergyResolution::default(),
+        )
+    }
+}

@@ -1,0 +1,63 @@
+//! The time loop of the separation variant (issue 13) does not allocate either: a rigid run with
+//! the Brillouin-Villat point makes as many heap allocations to t = 0.15 as to 0.45 (both past
+//! the separation at t = 0.1008, so the root search runs in both), the patch table built before.
+
+use plate_impact::{solve_with, Case, Model, Numerics, Record, Separation};
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+struct Counting;
+static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+        ALLOCS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.alloc(l) }
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        unsafe { System.dealloc(p, l) }
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
+        ALLOCS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.realloc(p, l, n) }
+    }
+}
+
+#[global_allocator]
+static A: Counting = Counting;
+
+fn allocations(model: &Model, t_max: f64, record: Record) -> (usize, usize) {
+    let case = Case {
+        modes: 2,
+        ..Case::paper()
+    };
+    let num = Numerics {
+        t_max,
+        ..Numerics::default()
+    };
+    let before = ALLOCS.load(Ordering::Relaxed);
+    let s = solve_with(
+        case.groups(),
+        Separation::BrillouinVillat,
+        model,
+        &num,
+        record,
+    );
+    (ALLOCS.load(Ordering::Relaxed) - before, s.steps)
+}
+
+#[test]
+fn separation_loop_allocations_do_not_grow_with_steps() {
+    let model = Model::new(2, &Numerics::default()).expect("valid model");
+    model.patch_table();
+    for record in [Record::Regime, Record::Full] {
+        let (a1, s1) = allocations(&model, 0.15, record);
+        let (a2, s2) = allocations(&model, 0.45, record);
+        assert!(s2 > s1 + 100, "{s1} vs {s2} steps");
+        // Exactly equal: the same buffers are reserved up front whatever the run's length.
+        assert_eq!(
+            a1, a2,
+            "{record:?}: {a1} allocations for {s1} steps, {a2} for {s2}"
+        );
+    }
+}

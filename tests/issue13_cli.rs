@@ -1,0 +1,121 @@
+//! Issue 13 phase B through the binary: `--separation trailing-edge` (the default) writes
+//! exactly what main (60ee5fb) wrote, and `--separation brillouin-villat` adds the separation
+//! point to the summary, the JSON and the CSV.
+
+mod common;
+
+use common::{bin, stderr, stdout, validate_output};
+use std::path::Path;
+
+/// FNV-1a, 64 bits: a fingerprint of the bytes main's binary wrote.
+fn fnv(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
+fn run_in(dir: &Path, extra: &[&str], name: &str) -> String {
+    let (json, csv) = (format!("{name}.json"), format!("{name}.csv"));
+    let out = bin()
+        .current_dir(dir)
+        .args(["run", "--json", &json, "--csv", &csv])
+        .args(extra)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{extra:?}: {}", stderr(&out));
+    stdout(&out)
+}
+
+/// The paper case, rigid and elastic, with and without the flag: length and FNV-1a of the JSON,
+/// the CSV and standard output as main's binary (commit 60ee5fb) wrote them on this machine
+/// (`run --modes 2 --json rigid.json --csv rigid.csv`, and the same with 7 modes).
+#[test]
+fn trailing_edge_output_is_byte_identical_to_main() {
+    let expected = [
+        ("rigid", "json", 129_077, 0x8b88_1644_1bb1_e967u64),
+        ("rigid", "csv", 52_399, 0x97da_be96_1b48_9fe6),
+        ("rigid", "txt", 755, 0xc8bc_f598_93b2_9041),
+        ("elastic", "json", 260_089, 0x7e78_1f3f_9294_ded4),
+        ("elastic", "csv", 120_804, 0x9044_4ad9_db02_5659),
+        ("elastic", "txt", 806, 0xf3cf_4ea6_76ea_7174),
+    ];
+    for flag in [&[][..], &["--separation", "trailing-edge"][..]] {
+        let dir = tempfile::tempdir().unwrap();
+        let mut text = std::collections::HashMap::new();
+        text.insert(
+            "rigid",
+            run_in(dir.path(), &[&["--modes", "2"], flag].concat(), "rigid"),
+        );
+        text.insert("elastic", run_in(dir.path(), flag, "elastic"));
+        for (name, ext, len, hash) in expected {
+            let bytes = match ext {
+                "txt" => text[name].clone().into_bytes(),
+                _ => std::fs::read(dir.path().join(format!("{name}.{ext}"))).unwrap(),
+            };
+            assert_eq!(
+                (bytes.len(), fnv(&bytes)),
+                (len, hash),
+                "{name}.{ext} with {flag:?} differs from main's"
+            );
+        }
+    }
+}
+
+#[test]
+fn brillouin_villat_run_reports_its_separation_point() {
+    let dir = tempfile::tempdir().unwrap();
+    let args = ["--modes", "2", "--separation", "brillouin-villat"];
+    let summary = run_in(dir.path(), &args, "bv");
+    assert!(summary.contains("termination: fully wetted"), "{summary}");
+    assert!(
+        summary.contains("separation (Brillouin-Villat): leaves the trailing edge at t = 0.1008"),
+        "{summary}"
+    );
+    let path = dir.path().join("bv.json");
+    assert_eq!(validate_output(&path), Some("run.schema.json"));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    assert_eq!(v["case"]["separation"], "brillouin_villat");
+    let sep = &v["separation"];
+    assert_eq!(sep["model"], "brillouin_villat");
+    // model-bv.md BV13, as tests/issue13.rs asserts through the library.
+    let t_leave = sep["t_leave"].as_f64().unwrap();
+    assert!((t_leave - 0.1005).abs() <= 1e-3, "{sep}");
+    let d_max = sep["d_max"].as_f64().unwrap();
+    assert!((d_max - 0.774).abs() <= 5e-3, "{sep}");
+    assert!(sep["wetted_width_at_peak"].as_f64().unwrap() > 0.2, "{sep}");
+    let d = v["series"]["d"].as_array().expect("the d series");
+    assert_eq!(d.len(), v["series"]["t"].as_array().unwrap().len());
+    assert_eq!(d.last().unwrap().as_f64(), Some(d_max));
+    let csv = std::fs::read_to_string(dir.path().join("bv.csv")).unwrap();
+    assert!(
+        csv.lines().next().unwrap().ends_with(",a0,a1,d"),
+        "{}",
+        &csv[..80]
+    );
+    // The elastic case ends in its own class, with exit status 0 (a regime, not a failure).
+    let out = bin()
+        .args(["run", "--separation", "brillouin-villat"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(
+        stdout(&out).contains("termination: rear reversal"),
+        "{}",
+        stdout(&out)
+    );
+}
+
+#[test]
+fn a_bad_separation_value_is_an_input_error() {
+    let out = bin()
+        .args(["run", "--separation", "kutta"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let e = stderr(&out);
+    assert!(
+        e.contains("--separation") && e.contains("brillouin-villat"),
+        "{e}"
+    );
+}
