@@ -119,3 +119,73 @@ fn a_bad_separation_value_is_an_input_error() {
         "{e}"
     );
 }
+
+/// A 3 x 3 rigid sweep `s` in `dir/<file>.json` (so that the two models' files may differ).
+fn small_sweep(dir: &Path, file: &str, separation: Option<&str>) -> String {
+    let name = "s";
+    let sep = separation.map_or(String::new(), |s| format!("\"separation\": \"{s}\","));
+    let text = format!(
+        r#"{{"name": "{name}", "plate": "paper-steel", "u_m_s": 24.0, "modes": 2, {sep}
+  "alpha_deg": {{"from": 8.0, "to": 12.0, "count": 3}}, "v_m_s": {{"from": 3.0, "to": 7.0, "count": 3}}}}"#
+    );
+    let path = dir.join(format!("{file}.json"));
+    std::fs::write(&path, text).unwrap();
+    path.to_str().unwrap().to_string()
+}
+
+/// A sweep file chooses the model; the result records it in its spec, and a checkpoint or shard
+/// of one model is never merged with the other's cells (the spec differs).
+#[test]
+fn sweeps_carry_the_separation_model() {
+    let dir = tempfile::tempdir().unwrap();
+    let (d, out) = (dir.path(), dir.path().join("out"));
+    let bv = small_sweep(d, "bv", Some("brillouin_villat"));
+    let run = |args: &[&str]| {
+        bin()
+            .args(args)
+            .arg("--out-dir")
+            .arg(&out)
+            .output()
+            .unwrap()
+    };
+    let r = run(&["sweep", &bv, "--quiet"]);
+    assert_eq!(r.status.code(), Some(0), "{}", stderr(&r));
+    let path = out.join("s.json");
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    assert_eq!(v["spec"]["separation"], "brillouin_villat");
+    // alpha = 10 deg, V = 5 m/s: fully wetted at the trailing edge, zero angle with the
+    // variant (its boundary lies at V = 6.81 m/s, sweeps/fig2a-rigid-bv.json).
+    let cell = v["cells"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["alpha_deg"] == 10.0 && c["v_m_s"] == 5.0)
+        .expect("the centre cell");
+    assert_eq!(cell["termination"], "zero_angle", "{cell}");
+    // Shards of the two models do not merge.
+    let te = small_sweep(d, "te", None);
+    let r = run(&["sweep", &te, "--quiet", "--shard", "1/2"]);
+    assert_eq!(r.status.code(), Some(0), "{}", stderr(&r));
+    let r = run(&["sweep", &bv, "--quiet", "--shard", "2/2"]);
+    assert_eq!(r.status.code(), Some(0), "{}", stderr(&r));
+    let shards = [
+        out.join("s.shard-1-of-2.json"),
+        out.join("s.shard-2-of-2.json"),
+    ];
+    let merged = d.join("merged");
+    let r = bin()
+        .arg("merge")
+        .args(&shards)
+        .arg("--out-dir")
+        .arg(&merged)
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(2), "shards of two models merged");
+    assert!(stderr(&r).contains("foreign shard"), "{}", stderr(&r));
+    // A bad value names the field.
+    let bad = small_sweep(d, "bad", Some("kutta"));
+    let r = run(&["sweep", &bad, "--quiet"]);
+    assert_eq!(r.status.code(), Some(2));
+    assert!(stderr(&r).contains("separation"), "{}", stderr(&r));
+}

@@ -1,7 +1,10 @@
-//! [P] Figure 2(b): the plate in the fluid frame at chosen times, contact points marked.
+//! [P] Figure 2(b): the plate in the fluid frame at chosen times, contact points marked; with
+//! the separation variant (issue 13) the rear point and the wetted patch d..c too.
 
 use super::style::*;
 use super::{PlotError, RunPanel};
+use crate::report::RunReport;
+use crate::snapshots::PlateShape;
 use plotters::prelude::*;
 
 /// Figure 2(b): the plate in the fluid frame at the chosen times, contact points marked.
@@ -51,14 +54,58 @@ pub fn motion(run: &RunPanel) -> Result<String, PlotError> {
                 Some(format!("t = {:.2}, c = {:.3}", s.t, s.c)),
             )?;
             marker(&mut ch, (s.contact_x, s.contact_zeta), 6, color.filled())?;
+            if let Some(d) = rear_point(r, s.t) {
+                wetted_patch(&mut ch, s, d, yr, color)?;
+            }
         }
         marker_legend(
             &mut ch,
             "contact point x = t + c (spray root)".into(),
             BLACK.filled(),
         )?;
+        if r.separation.is_some() {
+            marker_legend(
+                &mut ch,
+                "rear point x = t + d (separation); wetted patch d..c thick".into(),
+                BLACK.stroke_width(sw(2)),
+            )?;
+        }
         legend(&mut ch, SeriesLabelPosition::UpperRight)?;
         root.present().map_err(err)?;
     }
     Ok(display_size(svg, SIZE))
+}
+
+/// The separation point d at time t, interpolated linearly in the recorded series (runs of the
+/// Brillouin-Villat variant only, issue 13).
+fn rear_point(r: &RunReport, t: f64) -> Option<f64> {
+    let s = r.series.as_ref()?;
+    let d = s.d.as_ref()?;
+    let i =
+        s.t.partition_point(|&x| x < t)
+            .min(s.t.len().checked_sub(1)?);
+    if i == 0 || s.t[i] <= t {
+        return d.get(i).copied();
+    }
+    let w = (t - s.t[i - 1]) / (s.t[i] - s.t[i - 1]);
+    Some(d[i - 1] + w * (d[i] - d[i - 1]))
+}
+
+/// The wetted patch d < s < c of the shape, thick, and its rear point x = t + d, hollow.
+fn wetted_patch<'a, 'b: 'a>(
+    ch: &mut Chart<'a, 'b>,
+    s: &PlateShape,
+    d: f64,
+    yr: (f64, f64),
+    color: RGBColor,
+) -> Result<(), PlotError> {
+    let patch: Vec<(f64, f64)> =
+        s.x.iter()
+            .zip(&s.zeta)
+            .filter(|(x, _)| (d..=s.c).contains(&(**x - s.t)))
+            .map(|(x, z)| (*x, *z))
+            .collect();
+    line(ch, &patch, yr, color.stroke_width(sw(7)), false, None)?;
+    let k = s.x.partition_point(|x| x - s.t < d).min(s.x.len() - 1);
+    marker(ch, (s.t + d, s.zeta[k]), 6, color.stroke_width(sw(2)))
 }

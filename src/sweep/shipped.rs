@@ -18,12 +18,18 @@ pub struct Shipped {
 pub const DEFAULT: &str = "fig2a-rigid";
 
 /// Every shipped sweep; `tests/install.rs` checks that this is every file in `sweeps/`.
-pub const SHIPPED: [Shipped; 5] = [
+pub const SHIPPED: [Shipped; 6] = [
     Shipped {
         name: "fig2a-rigid",
         source: "sweeps/fig2a-rigid.json",
         text: include_str!("../../sweeps/fig2a-rigid.json"),
         about: "[P] Figure 2(a), rigid plate (the default)",
+    },
+    Shipped {
+        name: "fig2a-rigid-bv",
+        source: "sweeps/fig2a-rigid-bv.json",
+        text: include_str!("../../sweeps/fig2a-rigid-bv.json"),
+        about: "Figure 2(a)'s grid, rigid plate, Brillouin-Villat separation (issue 13)",
     },
     Shipped {
         name: "fig2a-elastic",
