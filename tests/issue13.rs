@@ -49,7 +49,7 @@ fn rigid_paper_case_matches_bv13() {
     // No suction on the patch: the gauge pressure never below -1e-6 of the pressure scale
     // (measured: +3.5e-6, the pressure vanishes like (s - d)^(3/2) at the rear point).
     assert!(s.min_pressure.value >= -1e-6, "{:?}", s.min_pressure);
-    // P1 = 0 at every separated accepted point to the root's tolerance 1e-12 (issue: 1e-9).
+    // P1 = 0 at every separated accepted point to the root's tolerance 1e-10 (issue: 1e-9).
     assert!(sep.p1_max <= 1e-9, "{sep:?}");
     // Energy (BV8): residual 2.6e-5 measured.
     assert!(s.energy.residual_rel.abs() <= 1e-4, "{:?}", s.energy);

@@ -189,3 +189,55 @@ fn sweeps_carry_the_separation_model() {
     assert_eq!(r.status.code(), Some(2));
     assert!(stderr(&r).contains("separation"), "{}", stderr(&r));
 }
+
+/// The figures: trailing-edge ones as main wrote them (`run --modes 2 --plot DIR`); a
+/// Brillouin-Villat run marks its rear points and wetted patch, and `--compare-separation`
+/// overlays the other model's force, named in the title and legend.
+#[test]
+fn figures_mark_the_patch_and_compare_the_models() {
+    let dir = tempfile::tempdir().unwrap();
+    let te = dir.path().join("te");
+    let out = bin()
+        .args(["run", "--modes", "2", "--plot"])
+        .arg(&te)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    for (f, len, hash) in [
+        ("motion.svg", 40_700, 0xb000_d5ac_6a81_b668u64),
+        ("force.svg", 25_318, 0x932c_dd72_53b2_8ffb),
+        ("pressure.svg", 34_763, 0xc9fc_45b3_08c6_b99a),
+        ("energy.svg", 50_500, 0x2c1f_28d1_fed9_d569),
+    ] {
+        let bytes = std::fs::read(te.join(f)).unwrap();
+        assert_eq!(
+            (bytes.len(), fnv(&bytes)),
+            (len, hash),
+            "{f} differs from main's"
+        );
+    }
+    let bv = dir.path().join("bv");
+    let out = bin()
+        .args(["run", "--modes", "2", "--separation", "brillouin-villat"])
+        .args(["--compare-separation", "--plot"])
+        .arg(&bv)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(
+        stdout(&out).contains("separation comparison (trailing_edge): peak force 217.7 kN/m"),
+        "{}",
+        stdout(&out)
+    );
+    let motion = std::fs::read_to_string(bv.join("motion.svg")).unwrap();
+    assert!(
+        motion.contains("rear point x = t + d"),
+        "no rear-point legend"
+    );
+    let force = std::fs::read_to_string(bv.join("force.svg")).unwrap();
+    assert!(
+        force.contains("Brillouin-Villat separation (solid) and rigid, 2 modes, trailing-edge separation (dashed)"),
+        "force title"
+    );
+    assert!(force.contains("peak 423.7 kN/m") && force.contains("peak 217.7 kN/m"));
+}

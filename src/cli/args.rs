@@ -3,6 +3,7 @@
 //! here ([`flag_error`]).
 
 use super::error::{flag_error, CliError};
+use super::separation::SeparationArg;
 use crate::criteria::Criteria;
 use crate::material::Material;
 use crate::numerics::Numerics;
@@ -241,22 +242,10 @@ pub struct RunArgs {
     /// Rear separation: trailing-edge (the paper's Kutta condition) or brillouin-villat (issue 13)
     #[arg(long, value_enum, default_value = "trailing-edge")]
     pub separation: SeparationArg,
-}
-
-/// The values of `--separation`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum SeparationArg {
-    TrailingEdge,
-    BrillouinVillat,
-}
-
-impl From<SeparationArg> for crate::params::Separation {
-    fn from(s: SeparationArg) -> Self {
-        match s {
-            SeparationArg::TrailingEdge => Self::TrailingEdge,
-            SeparationArg::BrillouinVillat => Self::BrillouinVillat,
-        }
-    }
+    /// Also solve the case with the other separation model and overlay its force, dashed, on
+    /// force.svg (its peak and class in the summary)
+    #[arg(long)]
+    pub compare_separation: bool,
 }
 
 impl CaseArgs {

@@ -27,6 +27,7 @@ pub mod error;
 pub mod output;
 mod progress;
 mod run;
+pub mod separation;
 mod shard;
 mod signals;
 mod sweep;

@@ -105,7 +105,11 @@ pub fn run(args: &RunArgs) -> Result<i32, CliError> {
         false => None,
     };
     main.report.rigid_comparison = rigid.as_ref().map(|r| RigidComparison::of(&r.report));
-    write_outputs(args, &main, rigid.as_ref())?;
+    let other = match args.compare_separation {
+        true => Some(compare_separation(&req, plot_times)?),
+        false => None,
+    };
+    write_outputs(args, &main, rigid.as_ref(), other.as_ref())?;
     Ok(if main.report.termination == Termination::Failed {
         1
     } else {
@@ -148,8 +152,31 @@ fn compare_rigid(
     Ok(r)
 }
 
+/// The same case with the other separation model (issue 13), for the force figure.
+fn compare_separation(req: &RunRequest, plot_times: Option<&[f64]>) -> Result<Solved, CliError> {
+    let case = Case {
+        separation: super::separation::other(req.case.separation),
+        ..req.case
+    };
+    let r = solve_case(req, &case, None, plot_times)?;
+    say!(
+        "separation comparison ({}): peak force {:.1} kN/m at t = {:.4}; {} at t = {:.4}",
+        case.separation.name(),
+        r.report.peak_force_kn_per_m,
+        r.report.t_peak,
+        r.report.termination.words(),
+        r.report.t_end
+    );
+    Ok(r)
+}
+
 /// Writes `--json`, `--csv` and the figures of `--plot` all together or none of them.
-fn write_outputs(args: &RunArgs, main: &Solved, rigid: Option<&Solved>) -> Result<(), CliError> {
+fn write_outputs(
+    args: &RunArgs,
+    main: &Solved,
+    rigid: Option<&Solved>,
+    other: Option<&Solved>,
+) -> Result<(), CliError> {
     let mut files: Vec<(PathBuf, Vec<u8>, &str)> = Vec::new();
     if let Some(p) = &args.json {
         let text = serde_json::to_string_pretty(&main.report).expect("report serialises");
@@ -160,7 +187,8 @@ fn write_outputs(args: &RunArgs, main: &Solved, rigid: Option<&Solved>) -> Resul
     }
     if let (Some(dir), Some(panel)) = (&args.plot, main.panel()) {
         let rigid_panel = rigid.and_then(|r| r.panel());
-        for (name, svg) in plot::render(&panel, rigid_panel.as_ref())? {
+        let other_panel = other.and_then(|r| r.panel());
+        for (name, svg) in plot::render(&panel, rigid_panel.as_ref(), other_panel.as_ref())? {
             files.push((dir.join(name), svg.into_bytes(), "--plot"));
         }
     }

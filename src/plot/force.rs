@@ -1,4 +1,5 @@
-//! [P] Figure 2(c): force per metre span in time, peak marked; the rigid run dashed.
+//! [P] Figure 2(c): force per metre span in time, peak marked; the rigid run (or the other
+//! separation model's, issue 13) dashed.
 
 use super::style::*;
 use super::{PlotError, RunPanel};
@@ -11,7 +12,17 @@ pub fn force(run: &RunPanel, rigid: Option<&RunPanel>) -> Result<String, PlotErr
     let mut svg = String::new();
     {
         let root = canvas(&mut svg, SIZE);
+        let models = rigid.is_some_and(|g| g.report.case.separation != r.case.separation);
+        let label = |p: &RunPanel| match (models, p.report.case.separation.is_trailing_edge()) {
+            (true, true) => format!("{}, trailing-edge separation", p.label()),
+            _ => p.label(),
+        };
         let title = match rigid {
+            Some(g) if models => format!(
+                "(c) Force per metre span: {} (solid) and {} (dashed)",
+                label(run),
+                label(g)
+            ),
             Some(_) => format!(
                 "(c) Force per metre span: {} (solid) and rigid plate (dashed)",
                 run.label()
@@ -54,7 +65,7 @@ pub fn force(run: &RunPanel, rigid: Option<&RunPanel>) -> Result<String, PlotErr
                 *dashed,
                 Some(format!(
                     "{}: peak {:.1} kN/m at t = {:.4}; {} at t = {:.4}",
-                    p.label(),
+                    label(p),
                     p.report.peak_force_kn_per_m,
                     p.report.t_peak,
                     p.report.termination.words(),

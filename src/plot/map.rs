@@ -15,11 +15,14 @@ pub use super::palette::class_colour;
 
 /// The class map as an SVG document.
 pub fn regime_map_svg(r: &SweepResult) -> Result<String, PlotError> {
-    let title = format!(
+    let mut title = format!(
         "Regime map: termination class over {} and {}",
         r.axes[0].symbol(),
         r.axes[1].symbol()
     );
+    if !r.spec.separation.is_trailing_edge() {
+        title.push_str(", Brillouin-Villat separation");
+    }
     let (svg, f) = frame::axes(r, &title)?;
     let mut layers = frame::cells(r, &f, |c| hex(class_colour(c.termination)));
     layers.push_str(&frame::boundaries(r, &f, false));

@@ -21,6 +21,7 @@ pub mod palette;
 pub mod pressure;
 mod style;
 
+use crate::params::Separation;
 use crate::report::{ModelLabel, RunReport};
 use crate::snapshots::FigureData;
 use thiserror::Error;
@@ -61,7 +62,11 @@ pub struct RunPanel<'a> {
 impl RunPanel<'_> {
     /// "elastic, 7 modes" or "rigid, 2 modes".
     pub fn label(&self) -> String {
-        ModelLabel(self.report.case.modes).long()
+        let model = ModelLabel(self.report.case.modes).long();
+        match self.report.case.separation {
+            Separation::TrailingEdge => model,
+            Separation::BrillouinVillat => format!("{model}, Brillouin-Villat separation"),
+        }
     }
 }
 
@@ -69,14 +74,16 @@ impl RunPanel<'_> {
 pub const FIGURE_FILES: [&str; 4] = ["motion.svg", "force.svg", "pressure.svg", "energy.svg"];
 
 /// All figures of one run as (file name, SVG text), in the order of [`FIGURE_FILES`]; with
-/// `rigid`, the rigid plate is overlaid on the force and pressure figures.
+/// `rigid`, the rigid plate is overlaid on the force and pressure figures; with `other` (the
+/// case with the other separation model) on the force figure instead of the rigid plate.
 pub fn render(
     run: &RunPanel,
     rigid: Option<&RunPanel>,
+    other: Option<&RunPanel>,
 ) -> Result<Vec<(&'static str, String)>, PlotError> {
     Ok(vec![
         (FIGURE_FILES[0], motion::motion(run)?),
-        (FIGURE_FILES[1], force::force(run, rigid)?),
+        (FIGURE_FILES[1], force::force(run, other.or(rigid))?),
         (FIGURE_FILES[2], pressure::pressure(run, rigid)?),
         (FIGURE_FILES[3], energy::energy(run)?),
     ])

@@ -43,10 +43,10 @@ impl SeparationReport {
 
     /// The summary line: "separation (Brillouin-Villat): leaves the trailing edge at t = ...".
     pub fn summary(&self) -> String {
-        let leave = match self.t_leave {
-            Some(t) => format!("leaves the trailing edge at t = {t:.4}"),
-            None => "stays at the trailing edge".to_string(),
+        let Some(t) = self.t_leave else {
+            return "separation (Brillouin-Villat): stays at the trailing edge throughout\n".into();
         };
+        let leave = format!("leaves the trailing edge at t = {t:.4}");
         format!(
             "separation (Brillouin-Villat): {leave}; d max {:.3} at t = {:.4}; wetted width {:.3} (d = {:.3}) at peak force; |P1| <= {:.0e}\n",
             self.d_max, self.t_d_max, self.wetted_width_at_peak, self.d_at_peak, self.p1_max

@@ -44,6 +44,10 @@ pub trait Flow {
         Self: Sized;
     /// Which separation model this is.
     fn separation(&self) -> Separation;
+    /// Whether the next evaluations are an attempt's predictor, whose rates only serve the
+    /// corrector: the variant then takes the extrapolated rear point instead of its root
+    /// (docs/separation.md 4.2). The base model has nothing to skip.
+    fn predictor(&mut self, _on: bool) {}
     /// dt/ds times the towing power (model.md 2.11) at an evaluated point, finite at the
     /// wetting jump.
     fn towing_power_scaled(&mut self, p: &Point) -> f64;

@@ -261,9 +261,10 @@ impl<'m, F: Flow> Run<'m, F> {
             .map_err(|_| ())?;
         self.evaluations += 1;
         let k = &self.sys.stiffness;
-        self.st
-            .evaluate(&mut self.flow, k, self.var)
-            .map_err(|e| self.last_error = Some(e))?;
+        self.flow.predictor(true);
+        let r = self.st.evaluate(&mut self.flow, k, self.var);
+        self.flow.predictor(false);
+        r.map_err(|e| self.last_error = Some(e))?;
         self.int.correct(&self.p, &self.st, sigma, &mut self.nx);
         let err = self.control.state_error(&self.int, &self.st, &self.nx);
         Ok(self.control.guarded(err))

@@ -38,8 +38,10 @@ const REAR_MARGIN: f64 = 1e-3;
 /// The highest admissible d lies this far short of c: the unphysical second root of P1 lies
 /// within 1.7-3 % of l from c (tests/bv_prototype.rs), the physical one far below.
 const CONTACT_GAP: f64 = 1e-4;
-/// |P1| accepted as zero (the issue asks for 1e-9 along the run).
-const P1_TOL: f64 = 1e-12;
+/// |P1| accepted as zero: the issue asks for 1e-9 along the run. From the extrapolated guess
+/// one or two secant steps with the last root's slope reach 1e-10 (measured, rigid paper case: 3.2
+/// evaluations of the wake sums per separated root where 1e-12 takes 3.6).
+const P1_TOL: f64 = 1e-10;
 
 /// What the last accepted point hands to the next root: its time, d, 1 + d_dot of its panel,
 /// and whether it was at the trailing edge.
@@ -67,6 +69,8 @@ pub struct BrillouinVillat<'m> {
     last: Accepted,
     /// dP1/dd of the last root (the next root's first secant slope).
     slope: Option<f64>,
+    /// Evaluating a predictor: the extrapolated d, no root, where it is admissible.
+    loose: bool,
     grid: PatchGrid,
     /// Scratch: sine coefficients of the pressure, physical accelerations.
     an: Vec<f64>,
@@ -86,6 +90,7 @@ impl<'m> BrillouinVillat<'m> {
             wake: PanelWake::with_capacity(cells),
             last: START,
             slope: None,
+            loose: false,
             grid: PatchGrid::midpoints(points, model.sine_terms),
             an: vec![0.0; model.sine_terms],
             acc: vec![0.0; n],
@@ -146,6 +151,21 @@ impl<'m> BrillouinVillat<'m> {
         }
     }
 
+    /// A predictor's evaluation at the extrapolated rear point d (separated, admissible): its
+    /// P1 is O(h^2), which enters the corrected step at O(h^3); the end point's root restores
+    /// P1 = 0.
+    fn at_guess(&mut self, y: &State, d: f64, out: &mut Split) -> Result<Rear, EvalError> {
+        self.stage(y, d)?;
+        self.split(y, out);
+        Ok(Rear {
+            d,
+            attached: false,
+            p1: self.rates.p1,
+            p1_edge: f64::NAN,
+            speed: 1.0 / self.rates.open_beta,
+        })
+    }
+
     /// The entries `part` at the patch of the point p into `self.ws.vals`.
     fn entries_at(&mut self, d: f64, c: f64, part: Part) {
         let ws = &mut self.ws;
@@ -195,6 +215,9 @@ fn root_error(e: RearFailure<EvalError>) -> EvalError {
 impl Flow for BrillouinVillat<'_> {
     fn evaluate(&mut self, y: &State, out: &mut Split) -> Result<Rear, EvalError> {
         let (search, guess) = self.search(y);
+        if let Some(g) = guess.filter(|g| self.loose && g.d > search.lo && g.d < search.hi) {
+            return self.at_guess(y, g.d, out);
+        }
         let found = {
             let (sys, wake, ws, rates) = (&self.sys, &self.wake, &mut self.ws, &mut self.rates);
             let p1 = |d: f64| {
@@ -249,6 +272,10 @@ impl Flow for BrillouinVillat<'_> {
 
     fn separation(&self) -> Separation {
         Separation::BrillouinVillat
+    }
+
+    fn predictor(&mut self, on: bool) {
+        self.loose = on;
     }
 
     /// dt/ds P_tow = sum_k a_k tau G_k, tau G_k = -(n^T dv)_k + tau (2 q a_dot - w a)_k - tau
