@@ -71,6 +71,8 @@ pub struct BrillouinVillat<'m> {
     slope: Option<f64>,
     /// Evaluating a predictor: the extrapolated d, no root, where it is admissible.
     loose: bool,
+    /// The predictor's root estimate d - P1/slope: the guess of the end point's root.
+    refined: Option<f64>,
     grid: PatchGrid,
     /// Scratch: sine coefficients of the pressure, physical accelerations.
     an: Vec<f64>,
@@ -91,6 +93,7 @@ impl<'m> BrillouinVillat<'m> {
             last: START,
             slope: None,
             loose: false,
+            refined: None,
             grid: PatchGrid::midpoints(points, model.sine_terms),
             an: vec![0.0; model.sine_terms],
             acc: vec![0.0; n],
@@ -99,7 +102,7 @@ impl<'m> BrillouinVillat<'m> {
     }
 
     /// The search of the rear point at the state y, from the frozen wake's end.
-    fn search(&self, y: &State) -> (RearSearch, Option<Guess>) {
+    fn search(&mut self, y: &State) -> (RearSearch, Option<Guess>) {
         let (xi_end, t_end) = self.wake.end();
         let h = y.t - t_end;
         let search = RearSearch {
@@ -110,8 +113,9 @@ impl<'m> BrillouinVillat<'m> {
             ftol: P1_TOL,
         };
         let last = self.last;
+        let refined = self.refined.take().filter(|_| !self.loose);
         let guess = (!last.attached).then_some(Guess {
-            d: last.d + (y.t - last.t) * (last.speed - 1.0),
+            d: refined.unwrap_or(last.d + (y.t - last.t) * (last.speed - 1.0)),
             slope: self.slope,
         });
         (search, guess)
@@ -157,6 +161,7 @@ impl<'m> BrillouinVillat<'m> {
     fn at_guess(&mut self, y: &State, d: f64, out: &mut Split) -> Result<Rear, EvalError> {
         self.stage(y, d)?;
         self.split(y, out);
+        self.refined = self.slope.map(|k| d - self.rates.p1 / k);
         Ok(Rear {
             d,
             attached: false,
@@ -256,6 +261,7 @@ impl Flow for BrillouinVillat<'_> {
         self.wake.truncate(0);
         self.last = START;
         self.slope = None;
+        self.refined = None;
     }
 
     fn last_cell(&self) -> Option<(f64, f64)> {
