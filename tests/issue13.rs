@@ -84,3 +84,17 @@ fn trailing_edge_has_no_separation_point() {
     assert!(s.separation.is_none());
     assert!(s.history.expect("full").d.iter().all(|d| *d == 0.0));
 }
+
+/// The rear point's error is controlled (the predictor's extrapolated d against the end point's
+/// root): at tolerance 1e-4 the elastic reversal is where the default puts it (0.17799 against
+/// 0.17743; without that indicator 0.2208: d moved unresolved). Issue's tolerance, 0.002.
+#[test]
+fn the_reversal_time_holds_at_a_coarser_tolerance() {
+    let num = Numerics {
+        tolerance: 1e-4,
+        ..Numerics::default()
+    };
+    let s = simulate(&case(7), &num, Record::Summary).expect("valid");
+    assert_eq!(s.termination, Termination::RearReversal, "{:?}", s.failure);
+    assert!((s.t_end - 0.1775).abs() <= 2e-3, "t_end {}", s.t_end);
+}

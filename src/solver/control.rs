@@ -13,6 +13,10 @@ use crate::params::Groups;
 const ELASTIC_FACTOR: f64 = 30.0;
 /// Tolerance factor of the force, relative to the run's force scale.
 const FORCE_FACTOR: f64 = 3.0;
+/// Tolerance factor of the rear point's error (separation variant): with 50 the elastic paper
+/// case's rear reversal is at 0.17799 at tolerance 1e-4 (0.2208 without the indicator) and
+/// 0.17743 at the default, for 3 % more steps; with 1 the default's steps double.
+const REAR_FACTOR: f64 = 50.0;
 /// Tolerance factor of the wake-resolution indicator.
 const WAKE_FACTOR: f64 = 5.0;
 /// The spray-root speed 1 + c_dot above which a fixed step is held in the spray-root position
@@ -158,7 +162,15 @@ impl Control {
             .max(1e-300);
         let ef = (milne * (out.dv[0] - st.dv[0]) / (tol * FORCE_FACTOR * f_ref)).abs();
         let ec = (milne * (out.dc - st.dc) / (tol * out.dc.abs().max(1.0))).abs();
-        ef.max(ec).max(self.wake_error(out, last, cell))
+        let e = ef.max(ec).max(self.wake_error(out, last, cell));
+        if out.rear.d > 0.0 || st.rear.d > 0.0 {
+            // The separation variant (issue 13): its predictor takes the extrapolated rear point,
+            // the end point the root, so their difference is the step's error in d, O(h^2);
+            // the wetted width is O(1) like c, so the tolerance is on d itself.
+            e.max((out.rear.d - st.rear.d).abs() / (tol * REAR_FACTOR))
+        } else {
+            e
+        }
     }
 
     /// The wake cells are the steps: the jump of g1, g2 from the last frozen cell times the
