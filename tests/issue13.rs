@@ -56,7 +56,7 @@ fn rigid_paper_case_matches_bv13() {
 }
 
 /// Elastic paper case, 7 modes: leaves at 0.14648 (issue: 0.1465 +- 0.002), rear reversal at
-/// 0.17742 (issue: 0.1775 +- 0.002), a class of its own, never failed.
+/// 0.17743 (issue: 0.1775 +- 0.002), a class of its own, never failed.
 #[test]
 fn elastic_paper_case_ends_in_rear_reversal() {
     let s = run(7);
