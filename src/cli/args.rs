@@ -3,6 +3,7 @@
 //! here ([`flag_error`]).
 
 use super::error::{flag_error, CliError};
+use super::separation::SeparationArg;
 use crate::criteria::Criteria;
 use crate::material::Material;
 use crate::numerics::Numerics;
@@ -238,6 +239,13 @@ pub struct RunArgs {
     /// 0, 0.10, 0.19, 0.29, 0.39, 0.48]; a time after the end is moved to the end.
     #[arg(long, value_name = "T1,T2,...", allow_hyphen_values = true)]
     pub motion_times: Option<String>,
+    /// Rear separation: trailing-edge (the paper's Kutta condition) or brillouin-villat (issue 13)
+    #[arg(long, value_enum, default_value = "trailing-edge")]
+    pub separation: SeparationArg,
+    /// Also solve the case with the other separation model and overlay its force, dashed, on
+    /// force.svg (its peak and class in the summary)
+    #[arg(long)]
+    pub compare_separation: bool,
 }
 
 impl CaseArgs {
@@ -271,6 +279,7 @@ impl CaseArgs {
                 gravity_m_s2: self.gravity_m_s2,
             },
             modes: self.modes as usize,
+            separation: crate::params::Separation::TrailingEdge,
         };
         case.validate().map_err(flag_error)?;
         Ok(case)
@@ -334,7 +343,8 @@ pub struct RunRequest {
 
 impl RunArgs {
     pub fn request(&self) -> Result<RunRequest, CliError> {
-        let (case, material) = self.case.to_case_and_material()?;
+        let (mut case, material) = self.case.to_case_and_material()?;
+        case.separation = self.separation.into();
         let criteria = self.case.to_criteria(material.as_ref())?;
         let numerics = self.numerics.to_numerics()?;
         let snapshot_times = match &self.snapshots {

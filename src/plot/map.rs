@@ -15,11 +15,14 @@ pub use super::palette::class_colour;
 
 /// The class map as an SVG document.
 pub fn regime_map_svg(r: &SweepResult) -> Result<String, PlotError> {
-    let title = format!(
+    let mut title = format!(
         "Regime map: termination class over {} and {}",
         r.axes[0].symbol(),
         r.axes[1].symbol()
     );
+    if !r.spec.separation.is_trailing_edge() {
+        title.push_str(", Brillouin-Villat separation");
+    }
     let (svg, f) = frame::axes(r, &title)?;
     let mut layers = frame::cells(r, &f, |c| hex(class_colour(c.termination)));
     layers.push_str(&frame::boundaries(r, &f, false));
@@ -47,6 +50,11 @@ fn legend(r: &SweepResult, f: &Frame) -> String {
     y += 16.0;
     for t in Termination::ALL {
         let n = r.counts.get(&t).copied().unwrap_or(0);
+        // The separation model's own class (issue 13) only where it occurs: the base model's
+        // maps stay as they were.
+        if t == Termination::RearReversal && n == 0 {
+            continue;
+        }
         out.push_str(&legend_row(
             x,
             y,
