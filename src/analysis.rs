@@ -43,7 +43,7 @@ impl Analysis {
 /// [`Numerics::validate`]) and builds the model.
 pub fn prepare(case: &Case, numerics: &Numerics) -> Result<Model, InputError> {
     case.validate()?;
-    numerics.validate()?;
+    numerics.validate_for(case.separation)?;
     Model::new(case.modes, numerics)
 }
 

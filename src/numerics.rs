@@ -1,6 +1,7 @@
 //! Numerical settings, all in one place with their reasons (docs/numerics.md).
 
 use crate::error::{check_closed, check_count, check_open_closed, InputError};
+use crate::params::Separation;
 use serde::{Deserialize, Serialize};
 
 /// Numerical settings of a run. Every default gives a converged answer: the convergence study
@@ -64,6 +65,8 @@ impl Numerics {
     /// Tightest and loosest tolerance accepted: below 1e-9 the table's round-off (1e-13
     /// relative) and the error estimate meet; above 1e-3 no reported digit would be earned.
     pub const TOLERANCE_RANGE: (f64, f64) = (1e-9, 1e-3);
+    /// Loosest tolerance accepted with the Brillouin-Villat separation ([`Numerics::validate_for`]).
+    pub const BV_TOLERANCE_MAX: f64 = 1e-4;
     /// Shortest and longest fixed step accepted: dt = 1e-7 already takes ~5e6 steps for the
     /// paper's case (hours); beyond 0.01 the start of the run is not resolved.
     pub const DT_RANGE: (f64, f64) = (1e-7, 0.01);
@@ -101,6 +104,31 @@ impl Numerics {
         check_count("pressure_points", self.pressure_points, 8, 4096)?;
         check_count("stress_points", self.stress_points, 3, 4096)?;
         check_count("max_steps", self.max_steps, 100, 10_000_000)?;
+        Ok(())
+    }
+
+    /// [`Numerics::validate`], and the tolerance the separation model resolves: the
+    /// Brillouin-Villat rear point moves at 1 + d_dot up to ~16 and its reversal is a
+    /// threshold event, so above [`Numerics::BV_TOLERANCE_MAX`] the elastic paper case ends
+    /// `rear_reversal` at 0.219 (3e-4) or 0.295 (1e-3) instead of the converged 0.1774
+    /// (1e-4: 0.17799; tests/issue13.rs).
+    pub fn validate_for(&self, separation: Separation) -> Result<(), InputError> {
+        self.validate()?;
+        if separation == Separation::BrillouinVillat && self.dt.is_none() {
+            check_closed(
+                "tolerance",
+                self.tolerance,
+                Self::TOLERANCE_RANGE.0,
+                Self::BV_TOLERANCE_MAX,
+            )
+            .map_err(|e| InputError {
+                allowed: format!(
+                    "{} with separation brillouin_villat (looser tolerances do not resolve the rear point's reversal)",
+                    e.allowed
+                ),
+                ..e
+            })?;
+        }
         Ok(())
     }
 }

@@ -1,5 +1,5 @@
 //! Issue 13 phase B through the binary: `--separation trailing-edge` (the default) writes
-//! exactly what main (60ee5fb) wrote, and `--separation brillouin-villat` adds the separation
+//! exactly what main wrote before the variant landed (7283616, issue 9's speed work), and `--separation brillouin-villat` adds the separation
 //! point to the summary, the JSON and the CSV.
 
 mod common;
@@ -27,16 +27,18 @@ fn run_in(dir: &Path, extra: &[&str], name: &str) -> String {
 }
 
 /// The paper case, rigid and elastic, with and without the flag: length and FNV-1a of the JSON,
-/// the CSV and standard output as main's binary (commit 60ee5fb) wrote them on this machine
-/// (`run --modes 2 --json rigid.json --csv rigid.csv`, and the same with 7 modes).
+/// the CSV and standard output as main's binary before the variant (commit 7283616; the
+/// speed work moved the JSON's and CSV's last digits from 60ee5fb's, the summary's not) wrote
+/// them on this machine (`run --modes 2 --json rigid.json --csv rigid.csv`, and the same with
+/// 7 modes).
 #[test]
 fn trailing_edge_output_is_byte_identical_to_main() {
     let expected = [
-        ("rigid", "json", 129_077, 0x8b88_1644_1bb1_e967u64),
-        ("rigid", "csv", 52_399, 0x97da_be96_1b48_9fe6),
+        ("rigid", "json", 129_108, 0x046c_76ed_c705_65bau64),
+        ("rigid", "csv", 52_399, 0xedb1_6f55_edc0_05b7),
         ("rigid", "txt", 755, 0xc8bc_f598_93b2_9041),
-        ("elastic", "json", 260_089, 0x7e78_1f3f_9294_ded4),
-        ("elastic", "csv", 120_804, 0x9044_4ad9_db02_5659),
+        ("elastic", "json", 260_085, 0xde8f_828b_5ff7_a40d),
+        ("elastic", "csv", 120_804, 0x641f_f421_5726_1aae),
         ("elastic", "txt", 806, 0xf3cf_4ea6_76ea_7174),
     ];
     for flag in [&[][..], &["--separation", "trailing-edge"][..]] {
@@ -240,4 +242,61 @@ fn figures_mark_the_patch_and_compare_the_models() {
         "force title"
     );
     assert!(force.contains("peak 423.7 kN/m") && force.contains("peak 217.7 kN/m"));
+}
+
+/// Above 1e-4 the elastic paper case's rear reversal comes out at 0.219 (3e-4) or 0.295 (1e-3)
+/// against the converged 0.1774, with exit status 0: such a tolerance is refused for the
+/// variant, on `run` and in a sweep file, naming the field and the range.
+#[test]
+fn a_tolerance_that_does_not_resolve_the_rear_point_is_refused() {
+    let out = bin()
+        .args([
+            "run",
+            "--separation",
+            "brillouin-villat",
+            "--tolerance",
+            "3e-4",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2), "{}", stdout(&out));
+    let e = stderr(&out);
+    assert!(e.contains("--tolerance") && e.contains("0.0001"), "{e}");
+    // The base model keeps its range, and a fixed step is not bound by it.
+    for args in [
+        &["--tolerance", "3e-4"][..],
+        &[
+            "--separation",
+            "brillouin-villat",
+            "--dt",
+            "1e-3",
+            "--tolerance",
+            "1e-3",
+        ][..],
+    ] {
+        let out = bin().arg("run").args(args).output().unwrap();
+        assert_eq!(out.status.code(), Some(0), "{args:?}: {}", stderr(&out));
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let spec = dir.path().join("bv.json");
+    std::fs::write(
+        &spec,
+        r#"{"name": "bv", "plate": "paper-steel", "u_m_s": 24.0, "modes": 2,
+            "separation": "brillouin_villat", "numerics": {"tolerance": 1e-3},
+            "alpha_deg": {"from": 4, "to": 12, "count": 2},
+            "v_m_s": {"from": 2, "to": 8, "count": 2}}"#,
+    )
+    .unwrap();
+    let out = bin()
+        .current_dir(dir.path())
+        .args(["sweep", "bv.json", "--quiet"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let e = stderr(&out);
+    assert!(
+        e.contains("numerics.tolerance") && e.contains("brillouin_villat"),
+        "{e}"
+    );
+    assert!(!dir.path().join("output").join("bv.json").exists());
 }

@@ -260,10 +260,11 @@ fn field_path(
 /// is integrated exactly, docs/numerics.md.)
 fn check_corners(plan: &SweepPlan, axes: &[Named; 2]) -> Result<(), InputError> {
     let n = &plan.numerics;
-    n.validate().map_err(|e| InputError {
-        field: format!("numerics.{}", e.field),
-        ..e
-    })?;
+    n.validate_for(plan.template.separation)
+        .map_err(|e| InputError {
+            field: format!("numerics.{}", e.field),
+            ..e
+        })?;
     let (xs, ys) = (&plan.grid.x.values, &plan.grid.y.values);
     let corners = [
         (0, 0),
