@@ -12,6 +12,7 @@
 //! cargo run --release --example bv_prototype -- rigid base       # the library's base solver only
 //! cargo run --release --example bv_prototype -- rigid loose      # no root solve at the predictor
 //! cargo run --release --example bv_prototype -- rigid V=2 alpha=6  # another impact (m/s, deg)
+//! cargo run --release --example bv_prototype -- elastic D=1e10     # another rigidity (N m)
 //! ```
 
 mod prototype;
@@ -42,6 +43,10 @@ fn main() {
         v_m_s: number("V", paper.v_m_s),
         alpha_deg: number("alpha", paper.alpha_deg),
         u_m_s: number("U", paper.u_m_s),
+        plate: plate_impact::params::Plate {
+            rigidity_n_m: number("D", paper.plate.rigidity_n_m),
+            ..paper.plate
+        },
         ..paper
     };
     let model = || Model::new(modes, &numerics(dt)).expect("valid numerics");
