@@ -1,23 +1,26 @@
 //! Post-processing of a recorded run (`Record::Full`): pressure snapshots for the JSON and the
 //! figures, plate shapes, the energy budget in time and the bending stress along the plate.
 //!
-//! Everything here runs after the solve, from the [`History`] and the frozen [`Wake`]; nothing is
-//! evaluated inside the time loop. A state between two recorded steps is interpolated linearly
-//! in time (c, a, a_dot, a_ddot, beta H and the force); the steps are error-controlled
+//! Everything here runs after the solve, from the [`History`] and the frozen wake (the base
+//! model's cells, or the variant's panels: `snapshots/patch.rs`); nothing is evaluated inside
+//! the time loop. A state between two recorded steps is interpolated linearly in time (c, d, a,
+//! a_dot, a_ddot, beta H and the force); the steps are error-controlled
 //! (`Numerics::tolerance`), so the interpolation error is second order in the step.
 //!
 //! Units: s and x in L, t in L/U, zeta in alpha L (deflection y' = alpha L zeta), pressure in kPa,
 //! energies in kJ per metre span, stresses in MPa (via [`Scales`]).
 
-use crate::fluid::energy::{bulk_energy, EnergyResolution};
 use crate::fluid::modal::Part;
 use crate::fluid::pressure::PressureGrid;
-use crate::fluid::wake::Wake;
 use crate::model::Model;
 use crate::params::Scales;
 use crate::solver::{History, Solution};
-use rayon::prelude::*;
 use serde::Serialize;
+
+mod energy;
+mod patch;
+
+pub use energy::{energy_series, EnergySeries};
 
 /// The times of [P] Figure 2(b) (plate and contact point positions).
 pub const PAPER_MOTION_TIMES: [f64; 6] = [0.0, 0.10, 0.19, 0.29, 0.39, 0.48];
@@ -40,7 +43,13 @@ pub struct PressureSnapshot {
     pub t: f64,
     /// Wetted length, units L.
     pub c: f64,
-    /// Plate coordinate, units L, 0 = trailing edge, increasing to the spray root at s = c.
+    /// The rear separation point d, units L (Brillouin-Villat runs only; absent at the
+    /// trailing edge model): the curve covers the wetted patch d < s < c only, its first s just
+    /// above d; the dry part 0 < s < d carries no pressure and is not sampled.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub d: Option<f64>,
+    /// Plate coordinate, units L, 0 = trailing edge, increasing to the spray root at s = c
+    /// (from d with the Brillouin-Villat variant).
     pub s: Vec<f64>,
     /// Gauge pressure at each s, kPa.
     pub p_kpa: Vec<f64>,
@@ -58,6 +67,8 @@ pub struct Skipped {
 pub struct StateAt {
     pub t: f64,
     pub c: f64,
+    /// The rear point (0 at the trailing edge).
+    pub d: f64,
     pub force: f64,
     pub a: Vec<f64>,
     pub a_dot: Vec<f64>,
@@ -85,6 +96,7 @@ pub fn state_at(h: &History, t: f64) -> Option<StateAt> {
     Some(StateAt {
         t,
         c: lerp(h.c[i], h.c[j]),
+        d: lerp(h.d[i], h.d[j]),
         force: lerp(h.force[i], h.force[j]),
         a: mix(h.a_at(i), h.a_at(j)),
         a_dot: mix(h.a_dot_at(i), h.a_dot_at(j)),
@@ -128,6 +140,17 @@ pub fn pressure_snapshots(
             });
             continue;
         }
+        if solution.separation.is_some() {
+            let (s, p) = patch::patch_pressure(model, &st);
+            taken.push(PressureSnapshot {
+                t,
+                c: st.c,
+                d: Some(st.d),
+                s,
+                p_kpa: p.iter().map(|v| v * kpa).collect(),
+            });
+            continue;
+        }
         model.table.eval_into(st.c, Part::Spectral, &mut vals);
         grid.profile(
             &vals, &st.a, &st.a_dot, &st.a_ddot, st.beta_h, &mut an, &mut p,
@@ -135,6 +158,7 @@ pub fn pressure_snapshots(
         taken.push(PressureSnapshot {
             t,
             c: st.c,
+            d: None,
             s: grid.s_over_c.iter().map(|f| f * st.c).collect(),
             p_kpa: p.iter().map(|v| v * kpa).collect(),
         });
@@ -190,87 +214,6 @@ pub fn plate_shapes(model: &Model, h: &History, times: &[f64]) -> Vec<PlateShape
             }
         })
         .collect()
-}
-
-/// The energy budget of model.md 2.11 in time, kJ per metre span.
-#[derive(Debug, Clone, Default)]
-pub struct EnergySeries {
-    pub t: Vec<f64>,
-    /// Plate energy (kinetic + elastic + gravity potential).
-    pub plate: Vec<f64>,
-    /// Cumulative work of the towing force that keeps U constant.
-    pub towing: Vec<f64>,
-    /// Cumulative energy carried away by the jet.
-    pub jet: Vec<f64>,
-    /// Bulk kinetic energy of the flow.
-    pub fluid: Vec<f64>,
-}
-
-/// The energies at about `samples` recorded steps spread evenly over the run, plus t = 0 and the
-/// solver's own budget at its end. The bulk fluid energy at step i uses the wake as it was then
-/// (its first `wake_len[i]` cells), so each sample is the budget a run ending there would report.
-pub fn energy_series(
-    model: &Model,
-    solution: &Solution,
-    scales: &Scales,
-    samples: usize,
-) -> EnergySeries {
-    let (Some(h), Some(wake)) = (solution.history.as_ref(), solution.wake.as_ref()) else {
-        return EnergySeries::default();
-    };
-    if h.is_empty() {
-        return EnergySeries::default();
-    }
-    let t_budget = solution.energy.t;
-    // Steps whose wake ends at their own time (all accepted steps; not the interpolated end
-    // point, whose last cell was never frozen).
-    let accepted = |i: usize| {
-        let n = h.wake_len[i];
-        n > 0 && (wake.xi[n - 1] - h.t[i]).abs() <= 1e-12 * h.t[i].max(1.0) && h.t[i] < t_budget
-    };
-    let mut idx: Vec<usize> = Vec::with_capacity(samples + 1);
-    for m in 1..samples {
-        let target = t_budget * m as f64 / samples as f64;
-        let i = h.t.partition_point(|&x| x < target).min(h.len() - 1);
-        if accepted(i) && idx.last() != Some(&i) {
-            idx.push(i);
-        }
-    }
-    let fluid: Vec<f64> = idx
-        .par_iter()
-        .map(|&i| {
-            let mut w: Wake = wake.clone();
-            w.truncate(h.wake_len[i]);
-            let mut vals = model.table.values();
-            model.table.eval_into(h.c[i], Part::Spectral, &mut vals);
-            bulk_energy(
-                &vals,
-                &w,
-                h.t[i],
-                h.a_at(i),
-                h.a_dot_at(i),
-                EnergyResolution::default(),
-            )
-        })
-        .collect();
-    let kj = scales.energy_j_per_m / 1e3;
-    let e = &solution.energy;
-    let mut out = EnergySeries::default();
-    let mut push = |t: f64, plate: f64, towing: f64, jet: f64, fluid: f64| {
-        out.t.push(t);
-        out.plate.push(plate * kj);
-        out.towing.push(towing * kj);
-        out.jet.push(jet * kj);
-        out.fluid.push(fluid * kj);
-    };
-    push(0.0, e.plate_initial, 0.0, 0.0, 0.0);
-    for (&i, f) in idx.iter().zip(&fluid) {
-        push(h.t[i], h.plate_energy[i], h.towing[i], h.jet[i], *f);
-    }
-    if e.fluid.is_finite() {
-        push(e.t, e.plate_final, e.towing, e.jet, e.fluid);
-    }
-    out
 }
 
 /// Bending stress along the plate at the time of its largest value.
@@ -355,6 +298,7 @@ mod tests {
             n_modes: 2,
             t: vec![0.0, 0.1, 0.3],
             c: vec![0.0, 0.2, 0.4],
+            d: vec![0.0; 3],
             force: vec![0.0, 1.0, 3.0],
             a: vec![0.5, 0.3, 0.4, 0.2, 0.2, 0.0],
             a_dot: vec![0.0; 6],

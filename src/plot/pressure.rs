@@ -1,5 +1,7 @@
 //! [P] Figure 2(d): gauge pressure along the plate at the snapshot times, lowest point of each
-//! curve marked; the rigid run thin dashed.
+//! curve marked; the rigid run thin dashed. With the Brillouin-Villat variant (issue 13) each
+//! curve covers its wetted patch d < s < c only (the dry part s < d carries no pressure and is
+//! not drawn) and its rear point s = d is marked, hollow, on p = 0.
 
 use super::style::*;
 use super::{PlotError, RunPanel};
@@ -22,11 +24,17 @@ pub fn pressure(run: &RunPanel, rigid: Option<&RunPanel>) -> Result<String, Plot
         let area = titled(&root, &title(run, rigid, el), r)?;
         let (x_hi, yr) = frame(el, rg);
         let l = r.case.plate.length_m;
+        let patch = el.iter().chain(rg.iter()).any(|s| s.d.is_some());
+        let wetted = if patch {
+            "wetted patch d < s < c (dry s < d)"
+        } else {
+            "wetted part 0 < s < c"
+        };
         let mut ch = chart(
             &area,
             (0.0, x_hi),
             yr,
-            &format!("s, distance from the trailing edge (units L = {l} m); wetted part 0 < s < c"),
+            &format!("s, distance from the trailing edge (units L = {l} m); {wetted}"),
             "gauge pressure p (kPa)",
             None,
         )?;
@@ -50,6 +58,13 @@ pub fn pressure(run: &RunPanel, rigid: Option<&RunPanel>) -> Result<String, Plot
             "lowest pressure of each curve (open: rigid)".into(),
             BLACK.filled(),
         )?;
+        if patch {
+            marker_legend(
+                &mut ch,
+                "rear point s = d (separation): p ~ (s - d)^(3/2)".into(),
+                BLACK.stroke_width(sw(2)),
+            )?;
+        }
         legend(&mut ch, SeriesLabelPosition::UpperLeft)?;
         let note = "p ~ (c - s)^(-1/2) at the spray root s = c: the peaks leave the frame";
         ch.draw_series(std::iter::once(Text::new(
@@ -95,7 +110,11 @@ fn frame(el: &[PressureSnapshot], rg: &[PressureSnapshot]) -> (f64, (f64, f64)) 
         .flat_map(|s| {
             s.s.iter()
                 .zip(&s.p_kpa)
-                .filter(move |(x, _)| **x <= 0.9 * s.c)
+                .filter(move |(x, _)| match s.d {
+                    // 10 % of the patch's width from the root.
+                    Some(d) => **x <= s.c - 0.1 * (s.c - d),
+                    None => **x <= 0.9 * s.c,
+                })
                 .map(|(_, p)| *p)
         })
         .fold(0.0f64, f64::max);
@@ -144,5 +163,9 @@ fn curve<'a, 'b: 'a>(
     } else {
         (6, color.filled())
     };
-    marker(ch, (s_min, p_min), radius, mark)
+    marker(ch, (s_min, p_min), radius, mark)?;
+    match s.d {
+        Some(d) => marker(ch, (d, 0.0), radius + 3, color.stroke_width(sw(2))),
+        None => Ok(()),
+    }
 }

@@ -21,6 +21,7 @@ use crate::fluid::energy::{bulk_energy, EnergyResolution};
 use crate::fluid::modal::Part;
 use crate::fluid::wake::Wake;
 use crate::params::Separation;
+use crate::separation::panels::PanelWake;
 
 /// One hydrodynamic model: evaluation, wake, and the loads the monitors need.
 pub trait Flow {
@@ -42,6 +43,11 @@ pub trait Flow {
     fn into_wake(self) -> Option<Wake>
     where
         Self: Sized;
+    /// The variant's frozen panel wake, taken out at the end of the run (None for the base
+    /// model, whose wake is [`Flow::into_wake`]'s); the figures' energy series reads it.
+    fn take_panels(&mut self) -> Option<PanelWake> {
+        None
+    }
     /// Which separation model this is.
     fn separation(&self) -> Separation;
     /// Whether the next evaluations are an attempt's predictor, whose rates only serve the

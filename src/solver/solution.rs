@@ -5,6 +5,7 @@ use super::flow::Flow;
 use super::monitors::{EnergyBudget, Extremum, Peak};
 use super::{Ending, Failure, History, Record, Run, SeparationSummary};
 use crate::fluid::wake::Wake;
+use crate::separation::panels::PanelWake;
 use crate::termination::Termination;
 
 /// The result of one run, nondimensional (see [`crate::params::Scales`]).
@@ -42,6 +43,8 @@ pub struct Solution {
     pub history: Option<History>,
     /// The frozen wake up to the end (Record::Full; the base model only).
     pub wake: Option<Wake>,
+    /// The frozen panel wake up to the end (Record::Full; the Brillouin-Villat variant only).
+    pub panels: Option<PanelWake>,
     /// The separation point (the Brillouin-Villat variant only).
     pub separation: Option<SeparationSummary>,
 }
@@ -80,6 +83,9 @@ impl<F: Flow> Run<'_, F> {
             wagner_residual_max: self.monitors.wagner_residual_max,
             history: self.history,
             separation: self.track.summary(),
+            panels: (self.record == Record::Full)
+                .then(|| self.flow.take_panels())
+                .flatten(),
             wake: (self.record == Record::Full)
                 .then(|| self.flow.into_wake())
                 .flatten(),

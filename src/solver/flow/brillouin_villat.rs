@@ -276,6 +276,10 @@ impl Flow for BrillouinVillat<'_> {
         None
     }
 
+    fn take_panels(&mut self) -> Option<PanelWake> {
+        Some(std::mem::take(&mut self.wake))
+    }
+
     fn separation(&self) -> Separation {
         Separation::BrillouinVillat
     }
