@@ -166,7 +166,7 @@ fn pressure_figure_draws_the_patch_only() {
         Some("run.schema.json")
     );
     let svg = std::fs::read_to_string(dir.path().join("figs/pressure.svg")).unwrap();
-    assert!(svg.contains("rear point s = d (separation)"));
+    assert!(svg.contains("rear point s = d (separated: p ~ (s - d)^(3/2)"));
     assert!(svg.contains("wetted patch d &lt; s &lt; c") || svg.contains("wetted patch d < s < c"));
     let (circles, polys) = shapes(&svg);
     // The rear points: hollow, in a curve's colour (the legend's are black).

@@ -61,7 +61,8 @@ pub fn pressure(run: &RunPanel, rigid: Option<&RunPanel>) -> Result<String, Plot
         if patch {
             marker_legend(
                 &mut ch,
-                "rear point s = d (separation): p ~ (s - d)^(3/2)".into(),
+                "rear point s = d (separated: p ~ (s - d)^(3/2); d = 0: at the trailing edge)"
+                    .into(),
                 BLACK.stroke_width(sw(2)),
             )?;
         }
