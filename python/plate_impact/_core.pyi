@@ -146,4 +146,5 @@ def run(
     quadrature: int = 128,
     sine_terms: Optional[int] = None,
     snapshots: Optional[Sequence[float]] = None,
+    separation: Optional[Literal["trailing_edge", "brillouin_villat"]] = None,
 ) -> Run: ...

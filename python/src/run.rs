@@ -140,7 +140,8 @@ impl Run {
     }
 
     /// The pressure along the wetted part at time `t` (units L/U, within the recorded run):
-    /// `(s, p_kpa)`, s in units L from the trailing edge (0 < s < c), gauge pressure in kPa.
+    /// `(s, p_kpa)`, s in units L from the trailing edge (0 < s < c; d < s < c, the wetted
+    /// patch, with `separation="brillouin_villat"`), gauge pressure in kPa.
     /// Between two recorded steps the state is interpolated linearly in time, as for the
     /// snapshots of the run JSON, which this reproduces exactly at their times.
     fn pressure<'py>(&self, py: Python<'py>, t: f64) -> PyResult<Bound<'py, PyTuple>> {
@@ -269,6 +270,9 @@ impl Run {
 ///   ceil(lambda_max) + 16).
 /// - `snapshots`: times (units L/U) of the pressure snapshots of the JSON (None: the time of
 ///   peak force and the end); a time after the end, or t = 0, is dropped with a warning.
+/// - `separation`: `"trailing_edge"` (default, [P]'s Kutta condition) or `"brillouin_villat"`
+///   (the free rear point d of issue 13, as the CLI's `--separation brillouin-villat`; its
+///   snapshots lie on the wetted patch d < s < c; tolerance at most 1e-4).
 ///
 /// Bad input raises `plate_impact.InputError` (a ValueError) naming the field, the value and
 /// the allowed range. A numerical failure is not an exception: the run ends with termination
@@ -299,6 +303,7 @@ impl Run {
     quadrature = 128,
     sine_terms = None,
     snapshots = None,
+    separation = None,
 ),
 text_signature = "(*, alpha_deg=8.6, v_m_s=6.0, plate='paper-steel', modes=7, u_m_s=24.0, \
     length_m=None, thickness_m=None, density_kg_m3=None, rigidity_n_m=None, \
@@ -306,7 +311,7 @@ text_signature = "(*, alpha_deg=8.6, v_m_s=6.0, plate='paper-steel', modes=7, u_
     ambient_pressure_kpa=101.325, vapour_pressure_kpa=2.34, \
     water_density_kg_m3=1000.0, gravity_m_s2=9.81, tolerance=2e-06, \
     dt=None, t_max=3.0, quadrature=128, \
-    sine_terms=None, snapshots=None)")]
+    sine_terms=None, snapshots=None, separation=None)")]
 #[allow(clippy::too_many_arguments)]
 pub fn run<'py>(
     py: Python<'py>,
@@ -333,6 +338,7 @@ pub fn run<'py>(
     quadrature: i64,
     sine_terms: Option<i64>,
     snapshots: Option<Vec<f64>>,
+    separation: Option<String>,
 ) -> PyResult<Run> {
     let plate = match plate {
         Some(p) => p,
@@ -379,6 +385,10 @@ pub fn run<'py>(
         vapour_pressure_kpa,
     };
     criteria.validate().map_err(|e| input_error(py, &e))?;
+    let case = plate_impact::Case {
+        separation: separation_of(py, separation.as_deref())?,
+        ..case
+    };
     let numerics = NumericsKw {
         tolerance,
         dt,
@@ -402,4 +412,21 @@ pub fn run<'py>(
         )?;
     }
     Run::new(py, solved)
+}
+
+/// The separation model from its JSON name (the sweep files' `"separation"`).
+fn separation_of(py: Python<'_>, name: Option<&str>) -> PyResult<plate_impact::Separation> {
+    use plate_impact::Separation;
+    match name {
+        None | Some("trailing_edge") => Ok(Separation::TrailingEdge),
+        Some("brillouin_villat") => Ok(Separation::BrillouinVillat),
+        Some(other) => Err(input_error(
+            py,
+            &plate_impact::error::InputError {
+                field: "separation".into(),
+                value: format!("{other:?}"),
+                allowed: "\"trailing_edge\" or \"brillouin_villat\"".into(),
+            },
+        )),
+    }
 }
