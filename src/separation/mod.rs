@@ -11,6 +11,7 @@
 //! |------|-------------|--------|
 //! | wake kernels K0..K9 with u-moments | BV2, BV4, BV10 | [`kernels`] |
 //! | wake with a moving rear point: (9'), (10'), (11'), Q, E, S0 | BV2 (12'), BV10 | [`panels`] |
+//! | multipole far field of the panel wake | - | [`far`] |
 //! | psi_k(d + x) as bases in x times coefficients in d, c | BV5 | [`shift`] |
 //! | P, P', P'', I, J, dI/dc, dI/dd, Z, m, n, r, q, w, C_n on (d, c): reference | BV2-BV5 | [`patch`] |
 //! | the same from one-dimensional Chebyshev tables | BV5 | [`table`] |
@@ -22,6 +23,7 @@
 
 pub mod brent;
 pub mod energy;
+pub mod far;
 pub mod kernels;
 pub mod panels;
 pub mod patch;

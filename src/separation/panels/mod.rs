@@ -19,7 +19,13 @@
 //!
 //! For d = 0 (every xi_j = t_j) beta = 1 and alpha = 0 exactly, and the sums are those of
 //! [`crate::fluid::wake::Wake::sums`].
+//!
+//! [`PanelWake::sums`] takes the old panels by parts from the multipole blocks of
+//! [`super::far`] (O(log n) blocks, truncation <= 5e-13 of each block's scale) and the newest
+//! (under one leaf of [`super::far::LEAF`] panels, and the leaves too near the rear point)
+//! exactly; [`PanelWake::sums_exact`] is the O(n) reference.
 
+use super::far::{self, SetSums, SETS};
 use super::kernels::{core_kernels, k, CORE_KERNELS};
 
 /// Wake integrals at (t, a, l) over the frozen panels, and the weights of the open panel.
@@ -56,6 +62,20 @@ impl PanelSums {
         self.s0 += g1 * (alpha * dk[k::K0] + beta * dk[k::K2]) + g2 * dk[k::K0];
     }
 
+    /// Adds the set sums of [`super::far`] (`acc[set][kernel]`, sets A = g1, C = g1 beta,
+    /// D = g1 gamma, G = g2 against K0..K4) at rear point offset d: g1 alpha = t (A - C) -
+    /// d C + D, K5 = K2 - l K4, K6 = K3 - l K2.
+    fn add_sets(&mut self, acc: &SetSums, t: f64, d: f64, l: f64) {
+        let [a, c, dd, g] = acc;
+        let alpha: [f64; far::KS] = std::array::from_fn(|i| t * (a[i] - c[i]) - d * c[i] + dd[i]);
+        self.kutta += a[1];
+        self.q += a[2];
+        self.wagner10 += alpha[1] + c[3] + g[1];
+        self.wagner11 += alpha[2] + (c[3] - l * c[2]) + g[2];
+        self.e += alpha[4] + (c[2] - l * c[4]) + g[4];
+        self.s0 += alpha[0] + c[2] + g[0];
+    }
+
     /// Includes the open panel with values g1, g2.
     pub fn close_open_panel(&mut self, g1: f64, g2: f64) {
         let (w, beta) = (self.open, self.open_beta);
@@ -82,6 +102,14 @@ pub struct PanelWake {
     pub g2: Vec<f64>,
     /// beta_j = (t_j - t_{j-1})/(xi_j - xi_{j-1}) = 1/(1 + d_dot_j), kept from `push`.
     beta: Vec<f64>,
+    /// Left end X_j = xi_{j-1} of each panel (X_0 = 0): the by-parts boundaries.
+    xb: Vec<f64>,
+    /// The fixed coefficients (g1, g1 beta, g1 gamma, g2) of each panel, gamma_j =
+    /// xi_{j-1} beta_j - t_{j-1} ([`super::far`]), and their by-parts weights c_j - c_{j-1}.
+    coef: Vec<[f64; SETS]>,
+    dc: Vec<[f64; SETS]>,
+    /// Multipole blocks of the boundaries.
+    tree: far::Tree,
 }
 
 impl PanelWake {
@@ -92,6 +120,10 @@ impl PanelWake {
             g1: Vec::with_capacity(n),
             g2: Vec::with_capacity(n),
             beta: Vec::with_capacity(n),
+            xb: Vec::with_capacity(n),
+            coef: Vec::with_capacity(n),
+            dc: Vec::with_capacity(n),
+            tree: far::Tree::with_capacity(n),
         }
     }
 
@@ -116,11 +148,18 @@ impl PanelWake {
     pub fn push(&mut self, xi: f64, t: f64, g1: f64, g2: f64) {
         let (xi0, t0) = self.end();
         debug_assert!(xi > xi0 && t > t0);
-        self.beta.push((t - t0) / (xi - xi0));
+        let beta = (t - t0) / (xi - xi0);
+        self.beta.push(beta);
         self.xi.push(xi);
         self.t.push(t);
         self.g1.push(g1);
         self.g2.push(g2);
+        let c = [g1, g1 * beta, g1 * (xi0 * beta - t0), g2];
+        let prev = self.coef.last().copied().unwrap_or([0.0; SETS]);
+        self.xb.push(xi0);
+        self.coef.push(c);
+        self.dc.push(std::array::from_fn(|s| c[s] - prev[s]));
+        self.tree.extend(self.xb.len(), &self.xb, &self.dc);
     }
 
     /// Drops the panels beyond the first `n`.
@@ -130,6 +169,10 @@ impl PanelWake {
         self.g1.truncate(n);
         self.g2.truncate(n);
         self.beta.truncate(n);
+        self.xb.truncate(n);
+        self.coef.truncate(n);
+        self.dc.truncate(n);
+        self.tree.truncate(n);
     }
 
     /// beta_j = 1/(1 + d_dot_j) of each panel.
@@ -138,12 +181,51 @@ impl PanelWake {
     }
 
     /// The wake integrals at time t with the rear point at a = t + d (beyond the frozen wake's
-    /// end) and wetted width l > 0: one pass, no allocation.
+    /// end) and wetted width l > 0, no allocation: the panels of the tree's complete leaves by
+    /// parts from [`super::far`], the rest exactly; O(log n) blocks per evaluation.
     pub fn sums(&self, t: f64, a: f64, l: f64) -> PanelSums {
+        let mut acc: SetSums = [[0.0; far::KS]; SETS];
+        let mut exact = |lo: usize, hi: usize, acc: &mut SetSums| self.by_parts(lo, hi, a, l, acc);
+        self.tree.visit(a, l, &mut acc, &mut exact);
+        self.finish(acc, self.tree.leaves() * far::LEAF, t, a, l)
+    }
+
+    /// The same sums panel by panel, O(n) logarithms (the reference for [`PanelWake::sums`]).
+    pub fn sums_exact(&self, t: f64, a: f64, l: f64) -> PanelSums {
+        self.finish([[0.0; far::KS]; SETS], 0, t, a, l)
+    }
+
+    /// Adds sum_i dc_i K(a - X_i) over the boundaries lo..hi to `acc`.
+    fn by_parts(&self, lo: usize, hi: usize, a: f64, l: f64, acc: &mut SetSums) {
+        for (x, dc) in self.xb[lo..hi].iter().zip(&self.dc[lo..hi]) {
+            let kx = core_kernels(a - x, l);
+            for (row, c) in acc.iter_mut().zip(dc) {
+                for (v, kk) in row.iter_mut().zip(&kx) {
+                    *v += c * kk;
+                }
+            }
+        }
+    }
+
+    /// The sums from `acc`, the by-parts sums over the boundaries 0..m (panels 0..m-1 plus
+    /// c_{m-1} K(a - X_m)), and the panels m.. exactly.
+    fn finish(&self, mut acc: SetSums, m: usize, t: f64, a: f64, l: f64) -> PanelSums {
+        let (mut xi_prev, mut t_prev) = if m == 0 {
+            (0.0, 0.0)
+        } else {
+            (self.xi[m - 1], self.t[m - 1])
+        };
+        let mut k_prev = core_kernels(a - xi_prev, l);
         let mut s = PanelSums::default();
-        let (mut xi_prev, mut t_prev) = (0.0, 0.0);
-        let mut k_prev = core_kernels(a, l);
-        for j in 0..self.xi.len() {
+        if m > 0 {
+            for (row, c) in acc.iter_mut().zip(&self.coef[m - 1]) {
+                for (v, kk) in row.iter_mut().zip(&k_prev) {
+                    *v -= c * kk;
+                }
+            }
+            s.add_sets(&acc, t, a - t, l);
+        }
+        for j in m..self.xi.len() {
             let (xi, tj) = (self.xi[j], self.t[j]);
             let kj = core_kernels(a - xi, l);
             let mut dk = [0.0; CORE_KERNELS];
@@ -197,114 +279,4 @@ impl PanelWake {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::fluid::wake::Wake;
-
-    /// A wake whose rear point stayed at the trailing edge: xi_j = t_j.
-    fn attached(n: usize) -> (PanelWake, Wake) {
-        let (mut p, mut w) = (PanelWake::default(), Wake::default());
-        for j in 1..=n {
-            let t = 0.013 * j as f64 + 1e-4 * (j * j) as f64; // up to 0.68
-            let (g1, g2) = ((0.7 * t).sin() - 1.3, 0.4 * t - 0.1 * t * t);
-            p.push(t, t, g1, g2);
-            w.push(t, g1, g2);
-        }
-        (p, w)
-    }
-
-    #[test]
-    fn attached_wake_reproduces_the_base_sums() {
-        // d = 0: beta = 1 and alpha = 0 exactly, the same kernels in the same order; a
-        // relative 1e-14 leaves room for a reordered base sum (issue 9's by-parts sums).
-        let (p, w) = attached(40);
-        let (t, c) = (0.71, 0.47);
-        let (s, b) = (p.sums(t, t, c), w.sums(t, c));
-        let pairs = [
-            (s.kutta, b.kutta),
-            (s.wagner10, b.wagner10),
-            (s.wagner11, b.wagner11),
-            (s.q, b.q),
-            (s.e, b.e),
-        ];
-        for (i, (x, y)) in pairs.iter().enumerate() {
-            assert!((x - y).abs() <= 1e-14 * y.abs(), "sum {i}: {x} vs {y}");
-        }
-        // The base's open-cell weights use `ln_fast` (within 4 ulp of f64::ln, issue 9); the
-        // weights are differences K(delta) - K(0) of O(1) antiderivatives, so their round-off
-        // is absolute: 1.1e-16 measured on 0.0102 (K4), 1e-15 allowed.
-        for (i, j) in [(1, 0), (2, 1), (3, 2), (4, 3), (5, 4), (6, 5)] {
-            let (x, y) = (s.open[i], b.open[j]);
-            assert!(
-                (x - y).abs() <= 1e-14 * y.abs() + 1e-15,
-                "open {j}: {x} vs {y}"
-            );
-        }
-        assert!((s.open_beta - 1.0).abs() < 1e-15);
-    }
-
-    /// The sums equal direct quadrature of (12') over a wake whose rear point moved at
-    /// varying speed: each panel by Gauss-Legendre in sqrt(u - u_j) (smooth), 24 points.
-    #[test]
-    fn moving_rear_point_sums_equal_quadrature() {
-        use crate::fluid::quadrature::gauss_legendre;
-        let mut p = PanelWake::default();
-        let (mut xi, mut tt) = (0.0, 0.0);
-        for j in 0..30 {
-            tt += 0.01;
-            xi += 0.01 * (1.0 + 0.8 * (0.3 * j as f64).sin()); // 1 + d_dot in (0.2, 1.8)
-            p.push(xi, tt, (0.5 * xi).cos(), 0.2 - xi * xi);
-        }
-        let (t, d, c) = (tt + 0.004, xi - tt + 0.003, 0.9);
-        let (a, l) = (t + d, c - d);
-        let s = p.sums(t, a, l);
-        let (x, w) = gauss_legendre(24);
-        let mut q = [0.0; 6];
-        let (mut x0, mut t0) = (0.0, 0.0);
-        for j in 0..p.len() {
-            let (x1, t1) = (p.xi[j], p.t[j]);
-            // u from a - x1 to a - x0; substitute u = u1 + v^2.
-            let (u1, u0) = (a - x1, a - x0);
-            let vmax = (u0 - u1).sqrt();
-            for (xq, wq) in x.iter().zip(&w) {
-                let v = 0.5 * vmax * (xq + 1.0);
-                let u = u1 + v * v;
-                let dxi = 0.5 * vmax * wq * 2.0 * v;
-                let tau = t0 + (a - u - x0) * (t1 - t0) / (x1 - x0);
-                let phix = (t - tau) * p.g1[j] + p.g2[j];
-                let (wa, wb) = (((u + l) / u).sqrt(), (u / (u + l)).sqrt());
-                let (wc, w0) = (u.sqrt() * (u + l).powf(-1.5), 1.0 / (u * (u + l)).sqrt());
-                let g1 = p.g1[j];
-                for (qi, f) in
-                    q.iter_mut()
-                        .zip([wa * g1, wa * phix, wb * phix, wb * g1, wc * phix, w0 * phix])
-                {
-                    *qi += f * dxi;
-                }
-            }
-            (x0, t0) = (x1, t1);
-        }
-        let got = [s.kutta, s.wagner10, s.wagner11, s.q, s.e, s.s0];
-        for i in 0..6 {
-            // Quadrature of a smooth integrand on 30 panels: round-off ~1e-14.
-            assert!(
-                (got[i] - q[i]).abs() < 1e-12 * q[i].abs().max(1.0),
-                "{i}: {} vs {}",
-                got[i],
-                q[i]
-            );
-        }
-        assert!((s.open_beta - 0.004 / (a - xi)).abs() < 1e-15);
-    }
-
-    #[test]
-    fn potential_is_running_integral_in_xi() {
-        let mut p = PanelWake::default();
-        p.push(0.1, 0.05, 2.0, 0.0);
-        p.push(0.3, 0.1, -1.0, 0.0);
-        let tab = p.potential_table();
-        assert!((p.potential_from(&tab, 0.05, 0.0) - 0.1).abs() < 1e-15);
-        assert!((p.potential_from(&tab, 0.2, 0.0) - 0.1).abs() < 1e-15);
-        assert!((p.potential_from(&tab, 0.4, 3.0) - 0.3).abs() < 1e-15);
-    }
-}
+mod tests;
