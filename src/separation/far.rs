@@ -31,7 +31,7 @@
 use super::kernels::core_kernels;
 
 /// Boundaries per leaf block.
-pub const LEAF: usize = 32;
+pub const LEAF: usize = 16;
 /// Taylor order of the block expansions.
 pub const ORDER: usize = 18;
 /// A block is used when its half-width is at most THETA times its distance a - xc.
@@ -60,12 +60,13 @@ const fn factors(shift: f64) -> [f64; ORDER] {
     r
 }
 
-/// One block: centre, half-width and the moments of each set (M_m / m for m >= 1).
+/// One block: centre, half-width and the moments of each set, `m[order][set]` (M_m / m for
+/// m >= 1; the sets contiguous, so that one order is one 4-lane vector).
 #[derive(Debug, Clone, Copy)]
 struct Block {
     xc: f64,
     w: f64,
-    m: [[f64; ORDER + 1]; SETS],
+    m: [[f64; SETS]; ORDER + 1],
 }
 
 impl Block {
@@ -76,20 +77,20 @@ impl Block {
         let mut b = Block {
             xc,
             w,
-            m: [[0.0; ORDER + 1]; SETS],
+            m: [[0.0; SETS]; ORDER + 1],
         };
         for (x, c) in xb.iter().zip(dc) {
             let z = ((x - xc) / w).clamp(-1.0, 1.0);
             let mut p = 1.0;
-            for m in 0..=ORDER {
-                for (row, cs) in b.m.iter_mut().zip(c) {
-                    row[m] += cs * p;
+            for row in b.m.iter_mut() {
+                for (v, cs) in row.iter_mut().zip(c) {
+                    *v += cs * p;
                 }
                 p *= z;
             }
         }
-        for row in b.m.iter_mut() {
-            for (m, v) in row.iter_mut().enumerate().skip(1) {
+        for (m, row) in b.m.iter_mut().enumerate().skip(1) {
+            for v in row.iter_mut() {
                 *v /= m as f64;
             }
         }
@@ -101,39 +102,90 @@ impl Block {
         self.w <= THETA * (a - self.xc)
     }
 
-    /// Adds the block's share of every (set, kernel) sum at the rear point a, width l.
+    /// Adds the block's share of every (set, kernel) sum at the rear point a, width l, on
+    /// AVX2 and FMA where the CPU has them (one order's four sets are one vector).
     fn add(&self, a: f64, l: f64, out: &mut SetSums) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
+            // SAFETY: the CPU has AVX2 and FMA (checked above).
+            return unsafe { self.add_avx2(a, l, out) };
+        }
+        self.add_base(a, l, out)
+    }
+
+    /// [`Block::add_base`] with the four sets of each kernel in one register.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn add_avx2(&self, a: f64, l: f64, out: &mut SetSums) {
+        use std::arch::x86_64::*;
         let u0 = a - self.xc;
         let (al, be) = (self.w / u0, self.w / (u0 + l));
         let (ab, apb) = (al * be, al + be);
         let (mut h_prev, mut h) = (0.0, 1.0);
         let (mut e0, mut e1, mut e2, mut e4) = (0.0, 0.0, 0.0, 0.0);
-        let mut acc = [[0.0f64; KS]; SETS];
-        for m in 1..=ORDER {
+        let mut acc = [_mm256_setzero_pd(); KS];
+        for (m, mom) in self.m.iter().enumerate().skip(1) {
+            e1 = h + al * e1;
+            e0 = e1 + be * e0;
+            e2 = h + be * e2;
+            e4 = e2 + be * e4;
+            // SAFETY: `mom` is four contiguous f64.
+            let mv = unsafe { _mm256_loadu_pd(mom.as_ptr()) };
+            for (acc_k, ek) in acc.iter_mut().zip([e0, e1, e2, h, e4]) {
+                *acc_k = _mm256_fmadd_pd(_mm256_set1_pd(ek), mv, *acc_k);
+            }
+            let h_next = apb * RA[m - 1] * h - ab * RB[m - 1] * h_prev;
+            h_prev = h;
+            h = h_next;
+        }
+        let mut sums = [[0.0f64; SETS]; KS];
+        for (dst, v) in sums.iter_mut().zip(acc) {
+            // SAFETY: `dst` is four contiguous f64.
+            unsafe { _mm256_storeu_pd(dst.as_mut_ptr(), v) };
+        }
+        self.finish(u0, l, &sums, out);
+    }
+
+    /// Adds K(u0) M_0 - pref w (series sums) for every (set, kernel).
+    #[inline(always)]
+    fn finish(&self, u0: f64, l: f64, acc: &[[f64; SETS]; KS], out: &mut SetSums) {
+        let k = core_kernels(u0, l);
+        let root = (u0 * (u0 + l)).sqrt();
+        let r = (u0 / (u0 + l)).sqrt();
+        let w = self.w;
+        let pref = [w / root, w / r, w * r, w * root, w * r / (u0 + l)];
+        for (s, o) in out.iter_mut().enumerate() {
+            for i in 0..KS {
+                o[i] += k[i] * self.m[0][s] - pref[i] * acc[i][s];
+            }
+        }
+    }
+
+    fn add_base(&self, a: f64, l: f64, out: &mut SetSums) {
+        let u0 = a - self.xc;
+        let (al, be) = (self.w / u0, self.w / (u0 + l));
+        let (ab, apb) = (al * be, al + be);
+        let (mut h_prev, mut h) = (0.0, 1.0);
+        let (mut e0, mut e1, mut e2, mut e4) = (0.0, 0.0, 0.0, 0.0);
+        // acc[kernel][set].
+        let mut acc = [[0.0f64; SETS]; KS];
+        for (m, mom) in self.m.iter().enumerate().skip(1) {
             e1 = h + al * e1;
             e0 = e1 + be * e0;
             e2 = h + be * e2;
             e4 = e2 + be * e4;
             let e = [e0, e1, e2, h, e4];
-            for (acc_s, mom) in acc.iter_mut().zip(&self.m) {
-                for (a, ek) in acc_s.iter_mut().zip(e) {
-                    *a += ek * mom[m];
+            for (acc_k, ek) in acc.iter_mut().zip(e) {
+                for (v, ms) in acc_k.iter_mut().zip(mom) {
+                    *v += ek * ms;
                 }
             }
             let h_next = apb * RA[m - 1] * h - ab * RB[m - 1] * h_prev;
             h_prev = h;
             h = h_next;
         }
-        let k = core_kernels(u0, l);
-        let root = (u0 * (u0 + l)).sqrt();
-        let r = (u0 / (u0 + l)).sqrt();
-        let w = self.w;
-        let pref = [w / root, w / r, w * r, w * root, w * r / (u0 + l)];
-        for ((o, mom), a) in out.iter_mut().zip(&self.m).zip(&acc) {
-            for i in 0..KS {
-                o[i] += k[i] * mom[0] - pref[i] * a[i];
-            }
-        }
+        self.finish(u0, l, &acc, out);
     }
 }
 
@@ -234,6 +286,42 @@ impl Tree {
         } else {
             self.descend(lv - 1, 2 * j, (a, l), s, pending, exact);
             self.descend(lv - 1, 2 * j + 1, (a, l), s, pending, exact);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The AVX2 path (where the CPU has it) equals the portable one: the same series, summed
+    /// with fused multiply-adds, so within a few ulp of the block's scale (1e-14 of it allowed).
+    #[test]
+    fn vector_and_portable_block_sums_agree() {
+        let n = LEAF;
+        let xb: Vec<f64> = (0..n).map(|i| 0.1 + 0.003 * i as f64).collect();
+        let dc: Vec<[f64; SETS]> = (0..n)
+            .map(|i| {
+                let x = i as f64;
+                [
+                    (0.3 * x).sin(),
+                    0.2 - 0.01 * x,
+                    (0.7 * x).cos(),
+                    1.0 / (1.0 + x),
+                ]
+            })
+            .collect();
+        let b = Block::new(&xb, &dc);
+        for (a, l) in [(0.5, 0.3), (0.4, 1e-3), (2.0, 1.5)] {
+            assert!(b.accepts(a));
+            let (mut p, mut q) = ([[0.0; KS]; SETS], [[0.0; KS]; SETS]);
+            b.add(a, l, &mut p);
+            b.add_base(a, l, &mut q);
+            for (rp, rq) in p.iter().zip(&q) {
+                for (x, y) in rp.iter().zip(rq) {
+                    assert!((x - y).abs() <= 1e-14 * (1.0 + y.abs()), "{x} vs {y}");
+                }
+            }
         }
     }
 }
