@@ -107,3 +107,38 @@ fn potential_is_running_integral_in_xi() {
     assert!((p.potential_from(&tab, 0.2, 0.0) - 0.1).abs() < 1e-15);
     assert!((p.potential_from(&tab, 0.4, 3.0) - 0.3).abs() < 1e-15);
 }
+
+/// The far field stays consistent when the solver drops panels (a rejected step, a restart):
+/// after a truncation inside a leaf and new panels, the sums equal the exact ones. The bound of
+/// src/separation/far.rs is 5e-13 of each block's scale; the scale here (sum |c| max|K| over
+/// 400 panels of |g| <= 2) is O(1), and 1e-12 leaves room for the exact sum's round-off.
+#[test]
+fn far_field_survives_truncation() {
+    fn lay(p: &mut PanelWake, n: usize, phase: f64) {
+        let (mut xi, mut tt) = p.end();
+        for j in 0..n {
+            tt += 1e-3;
+            xi += 1e-3 * (1.0 + 0.9 * (0.05 * j as f64 + phase).sin());
+            p.push(xi, tt, (3.0 * xi).cos() + phase, 0.3 - xi);
+        }
+    }
+    let mut p = PanelWake::default();
+    lay(&mut p, 300, 0.0);
+    p.truncate(77);
+    lay(&mut p, 330, 1.0);
+    let (xe, te) = p.end();
+    for (dt, speed, l) in [(1e-4, 1.0, 0.4), (1e-6, 5.0, 0.05), (1e-3, 0.3, 1.2)] {
+        let (t, a) = (te + dt, xe + speed * dt);
+        let (f, e) = (p.sums(t, a, l), p.sums_exact(t, a, l));
+        for (x, y) in [
+            (f.kutta, e.kutta),
+            (f.wagner10, e.wagner10),
+            (f.wagner11, e.wagner11),
+            (f.q, e.q),
+            (f.e, e.e),
+            (f.s0, e.s0),
+        ] {
+            assert!((x - y).abs() <= 1e-12 * (1.0 + y.abs()), "{x} vs {y}");
+        }
+    }
+}
