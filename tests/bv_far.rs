@@ -4,7 +4,7 @@
 //! Brillouin-Villat runs of the rigid and the elastic paper case at the default tolerance, and at
 //! a fixed step of 2e-5 (~20 000 panels, a deep block tree). The solver keeps no panel values, so
 //! g1, g2 on each panel are the base run's (same case, trailing edge) at the panel's time: the
-//! real magnitudes and variation. The bound in far.rs is ~5e-13 of each block's scale (pref w
+//! real magnitudes and variation. The bound in far.rs is ~1.4e-13 of each block's scale (pref w
 //! sum |dc|); the test's scale, 4 max|K(a, l)| (max|g1| (t + a max beta) + max|g2|), bounds every
 //! block's, and 1e-11 of it leaves room for the exact sum's own round-off over 1e4 terms.
 

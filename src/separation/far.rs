@@ -24,8 +24,8 @@
 //! 2 alpha^k (beta <= alpha; for w_0 the product (1 - alpha z)^(-1/2) (1 - beta z)^(-1/2) has
 //! coefficients <= alpha^k sum_i c_i c_(k-i) = alpha^k, c_i = binom(2i, i)/4^i), so the
 //! remainder after [`ORDER`] terms is <= 2 pref w sum |dc| alpha^(P+1) / ((P + 1)(1 - alpha)).
-//! A block is used only when alpha <= [`THETA`] = 1/4: with P = 18 that is ~5e-13 of the
-//! block's scale pref w sum |dc| (tests: against the exact panel sums over the solver's own
+//! A block is used only when alpha <= [`THETA`] = 1/3: with P = 24 that is
+//! 2 * 3^-25 / (25 * 2/3) ~ 1.4e-13 of the block's scale pref w sum |dc| (tests: against the exact panel sums over the solver's own
 //! rigid and elastic wakes, `tests/bv_far.rs`).
 
 use super::kernels::core_kernels;
@@ -33,9 +33,9 @@ use super::kernels::core_kernels;
 /// Boundaries per leaf block.
 pub const LEAF: usize = 16;
 /// Taylor order of the block expansions.
-pub const ORDER: usize = 18;
+pub const ORDER: usize = 24;
 /// A block is used when its half-width is at most THETA times its distance a - xc.
-pub const THETA: f64 = 0.25;
+pub const THETA: f64 = 1.0 / 3.0;
 /// Coefficient sets A = g1, C = g1 beta, D = g1 gamma, G = g2.
 pub const SETS: usize = 4;
 /// Kernels K0..K4 against each set.

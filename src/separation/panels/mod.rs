@@ -21,7 +21,7 @@
 //! [`crate::fluid::wake::Wake::sums`].
 //!
 //! [`PanelWake::sums`] takes the old panels by parts from the multipole blocks of
-//! [`super::far`] (O(log n) blocks, truncation <= 5e-13 of each block's scale) and the newest
+//! [`super::far`] (O(log n) blocks, truncation <= 1.4e-13 of each block's scale) and the newest
 //! (under one leaf of [`super::far::LEAF`] panels, and the leaves too near the rear point)
 //! exactly; [`PanelWake::sums_exact`] is the O(n) reference.
 

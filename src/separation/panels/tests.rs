@@ -110,7 +110,7 @@ fn potential_is_running_integral_in_xi() {
 
 /// The far field stays consistent when the solver drops panels (a rejected step, a restart):
 /// after a truncation inside a leaf and new panels, the sums equal the exact ones. The bound of
-/// src/separation/far.rs is 5e-13 of each block's scale; the scale here (sum |c| max|K| over
+/// src/separation/far.rs is 1.4e-13 of each block's scale; the scale here (sum |c| max|K| over
 /// 400 panels of |g| <= 2) is O(1), and 1e-12 leaves room for the exact sum's round-off.
 #[test]
 fn far_field_survives_truncation() {
