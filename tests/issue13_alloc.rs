@@ -3,28 +3,10 @@
 //! the separation at t = 0.1008, so the root search runs in both), the patch table built before.
 
 use plate_impact::{solve_with, Case, Model, Numerics, Record, Separation};
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+mod counting;
 
-struct Counting;
-static ALLOCS: AtomicUsize = AtomicUsize::new(0);
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::Relaxed);
-        unsafe { System.alloc(l) }
-    }
-    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
-        unsafe { System.dealloc(p, l) }
-    }
-    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::Relaxed);
-        unsafe { System.realloc(p, l, n) }
-    }
-}
-
-#[global_allocator]
-static A: Counting = Counting;
+use counting::ALLOCS;
+use std::sync::atomic::Ordering;
 
 fn allocations(model: &Model, t_max: f64, record: Record) -> (usize, usize) {
     let case = Case {
@@ -55,6 +37,8 @@ fn separation_loop_allocations_do_not_grow_with_steps() {
         let (a2, s2) = allocations(&model, 0.45, record);
         assert!(s2 > s1 + 100, "{s1} vs {s2} steps");
         // Exactly equal: the same buffers are reserved up front whatever the run's length.
+        // The counter sees the set-up's buffers (it is the global allocator of this binary).
+        assert!(a1 > 0, "no allocation counted");
         assert_eq!(
             a1, a2,
             "{record:?}: {a1} allocations for {s1} steps, {a2} for {s2}"

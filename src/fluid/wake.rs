@@ -340,17 +340,7 @@ impl Wake {
 
     /// phi~ at the cell ends: the running integral of g1 (for post-processing).
     pub fn potential_table(&self) -> Vec<f64> {
-        let mut acc = 0.0;
-        let mut left = 0.0;
-        self.xi
-            .iter()
-            .zip(&self.g1)
-            .map(|(x, g)| {
-                acc += g * (x - left);
-                left = *x;
-                acc
-            })
-            .collect()
+        running_integral(&self.xi, &self.g1)
     }
 
     /// phi~(x) from the table of [`Wake::potential_table`], by binary search.
@@ -384,6 +374,21 @@ impl Wake {
 }
 
 mod far;
+
+/// The running integral of a piecewise-constant g over cells ending at `ends` (the first cell
+/// starts at 0): phi~ at the cell ends, for post-processing.
+pub fn running_integral(ends: &[f64], g: &[f64]) -> Vec<f64> {
+    let mut acc = 0.0;
+    let mut left = 0.0;
+    ends.iter()
+        .zip(g)
+        .map(|(x, g)| {
+            acc += g * (x - left);
+            left = *x;
+            acc
+        })
+        .collect()
+}
 
 #[cfg(test)]
 mod tests;

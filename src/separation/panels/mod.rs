@@ -248,17 +248,7 @@ impl PanelWake {
 
     /// phi~ at the panel ends: the running integral of g1 in xi.
     pub fn potential_table(&self) -> Vec<f64> {
-        let mut acc = 0.0;
-        let mut left = 0.0;
-        self.xi
-            .iter()
-            .zip(&self.g1)
-            .map(|(x, g)| {
-                acc += g * (x - left);
-                left = *x;
-                acc
-            })
-            .collect()
+        crate::fluid::wake::running_integral(&self.xi, &self.g1)
     }
 
     /// phi~(x) from the table of [`PanelWake::potential_table`]; beyond the wake's end the
