@@ -253,13 +253,14 @@ impl<'m> System<'m> {
         let v = &ws.vals;
         let (a_s, ad_s) = (a.as_slice(), a_dot.as_slice());
         let mut sums = wake.sums(t, c);
-        // Kutta (9) and Wagner (10) for the open cell: its weights are sums.open.
+        // Kutta (9) and Wagner (10) for the open cell's new node values: their weights are
+        // sums.open (g1) and sums.open2 (g2).
         let (g1, g2) = if t > wake.end() {
             let kutta_rhs = dot(v.p(), ad_s) - dot(v.p_prime(), a_s);
             let w10_rhs = dot(v.p(), a_s);
-            let w = sums.open;
+            let (w, w2) = (sums.open, sums.open2);
             let g1 = (kutta_rhs - sums.kutta) / w[0];
-            let g2 = (w10_rhs - sums.wagner10 - g1 * w[2]) / w[0];
+            let g2 = (w10_rhs - sums.wagner10 - g1 * w[2]) / w2[0];
             sums.close_open_cell(g1, g2);
             (g1, g2)
         } else {

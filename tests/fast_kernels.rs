@@ -106,7 +106,9 @@ fn piecewise_table_is_accurate_at_small_c() {
 #[test]
 fn wake_sums_on_a_graded_wake_match_the_direct_sums() {
     // ~1100 cells from 1e-5 to 3e-3 long; the by-parts sums against the cell differences with
-    // f64::ln, relative 1e-12 of the largest term (round-off of ~1000 terms).
+    // f64::ln. The reference is the less exact one: each cell's KK(t - a) - KK(t - b) is a
+    // difference of values ~ u^3/6 ~ 4 over a cell of 1e-5 (eps 4 / 1e-5 ~ 1e-10 of the cell's
+    // share), so 1e-10 relative (8e-12 measured).
     let w = graded_wake(2.9);
     assert!(w.len() > 900);
     for (dt, c) in [(1e-6, 0.01), (1e-3, 0.6), (3e-3, 1.09)] {
@@ -119,7 +121,7 @@ fn wake_sums_on_a_graded_wake_match_the_direct_sums() {
             (a.q, b.q),
             (a.e, b.e),
         ] {
-            assert!((x - y).abs() <= 1e-12 * (1.0 + y.abs()), "{x} vs {y}");
+            assert!((x - y).abs() <= 1e-10 * (1.0 + y.abs()), "{x} vs {y}");
         }
     }
 }

@@ -232,11 +232,11 @@ fn a_contour_level_is_labelled_as_written() {
 
 #[test]
 fn a_failed_cell_is_drawn_without_a_value_on_a_field_map() {
-    // With numerics.max_steps 200 every run stops at t = 0.2 `failed`, with the peak force of
-    // its first 200 steps: the field map coloured those on viridis (setting the colour scale)
+    // With numerics.max_steps 100 (the least allowed) every run stops `failed` (they take
+    // ~125-160 attempts), with the peak force of its first 100 attempts: the field map coloured those on viridis (setting the colour scale)
     // beside a legend saying "failed: no value".
     let dir = tempfile::tempdir().unwrap();
-    let text = sweep_text(r#", "numerics": {"max_steps": 200}, "maps": ["peak_force_kn_per_m"]"#);
+    let text = sweep_text(r#", "numerics": {"max_steps": 100}, "maps": ["peak_force_kn_per_m"]"#);
     let src = write(dir.path(), "s.json", &text);
     let res = dir.path().join("r");
     let out = sweep(&src, &res, &[]);

@@ -1,18 +1,11 @@
 //! Issue 13 phase B through the binary: `--separation trailing-edge` (the default) writes
-//! exactly what main wrote before the variant landed (7283616, issue 9's speed work), and `--separation brillouin-villat` adds the separation
-//! point to the summary, the JSON and the CSV.
+//! exactly what no flag writes, and `--separation brillouin-villat` adds the separation point
+//! to the summary, the JSON and the CSV.
 
 mod common;
 
 use common::{bin, stderr, stdout, validate_output};
 use std::path::Path;
-
-/// FNV-1a, 64 bits: a fingerprint of the bytes main's binary wrote.
-fn fnv(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, b| {
-        (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3)
-    })
-}
 
 fn run_in(dir: &Path, extra: &[&str], name: &str) -> String {
     let (json, csv) = (format!("{name}.json"), format!("{name}.csv"));
@@ -26,40 +19,29 @@ fn run_in(dir: &Path, extra: &[&str], name: &str) -> String {
     stdout(&out)
 }
 
-/// The paper case, rigid and elastic, with and without the flag: length and FNV-1a of the JSON,
-/// the CSV and standard output as main's binary before the variant (commit 7283616; the
-/// speed work moved the JSON's and CSV's last digits from 60ee5fb's, the summary's not) wrote
-/// them on this machine (`run --modes 2 --json rigid.json --csv rigid.csv`, and the same with
-/// 7 modes).
+/// The paper case, rigid and elastic: `--separation trailing-edge` writes the same bytes as
+/// no flag (JSON, CSV, standard output). When the variant landed (main abcad67) these were
+/// also byte-identical to main before it (7283616); issue 9's piecewise-linear wake has
+/// changed the base model's numbers since, deliberately, so the pin is to the default run.
 #[test]
-fn trailing_edge_output_is_byte_identical_to_main() {
-    let expected = [
-        ("rigid", "json", 129_108, 0x046c_76ed_c705_65bau64),
-        ("rigid", "csv", 52_399, 0xedb1_6f55_edc0_05b7),
-        ("rigid", "txt", 755, 0xc8bc_f598_93b2_9041),
-        ("elastic", "json", 260_085, 0xde8f_828b_5ff7_a40d),
-        ("elastic", "csv", 120_804, 0x641f_f421_5726_1aae),
-        ("elastic", "txt", 806, 0xf3cf_4ea6_76ea_7174),
-    ];
-    for flag in [&[][..], &["--separation", "trailing-edge"][..]] {
+fn trailing_edge_output_is_the_default_output() {
+    let outputs = |flag: &[&str]| {
         let dir = tempfile::tempdir().unwrap();
-        let mut text = std::collections::HashMap::new();
-        text.insert(
-            "rigid",
-            run_in(dir.path(), &[&["--modes", "2"], flag].concat(), "rigid"),
-        );
-        text.insert("elastic", run_in(dir.path(), flag, "elastic"));
-        for (name, ext, len, hash) in expected {
-            let bytes = match ext {
-                "txt" => text[name].clone().into_bytes(),
-                _ => std::fs::read(dir.path().join(format!("{name}.{ext}"))).unwrap(),
-            };
-            assert_eq!(
-                (bytes.len(), fnv(&bytes)),
-                (len, hash),
-                "{name}.{ext} with {flag:?} differs from main's"
-            );
+        let mut bytes = Vec::new();
+        for (name, modes) in [("rigid", "2"), ("elastic", "7")] {
+            let text = run_in(dir.path(), &[&["--modes", modes], flag].concat(), name);
+            bytes.push(text.into_bytes());
+            for ext in ["json", "csv"] {
+                bytes.push(std::fs::read(dir.path().join(format!("{name}.{ext}"))).unwrap());
+            }
         }
+        bytes
+    };
+    let (default, flagged) = (outputs(&[]), outputs(&["--separation", "trailing-edge"]));
+    assert_eq!(default.len(), 6);
+    for (i, (a, b)) in default.iter().zip(&flagged).enumerate() {
+        assert!(a.len() > 500, "output {i} is {} bytes", a.len());
+        assert!(a == b, "output {i} differs with --separation trailing-edge");
     }
 }
 
@@ -192,30 +174,36 @@ fn sweeps_carry_the_separation_model() {
     assert!(stderr(&r).contains("separation"), "{}", stderr(&r));
 }
 
-/// The figures: trailing-edge ones as main wrote them (`run --modes 2 --plot DIR`); a
-/// Brillouin-Villat run marks its rear points and wetted patch, and `--compare-separation`
-/// overlays the other model's force, named in the title and legend.
+/// The figures: trailing-edge ones as the default writes them (`run --modes 2 --plot DIR`
+/// with and without `--separation trailing-edge`); a Brillouin-Villat run marks its rear
+/// points and wetted patch, and `--compare-separation` overlays the other model's force, named
+/// in the title and legend.
 #[test]
 fn figures_mark_the_patch_and_compare_the_models() {
     let dir = tempfile::tempdir().unwrap();
-    let te = dir.path().join("te");
-    let out = bin()
-        .args(["run", "--modes", "2", "--plot"])
-        .arg(&te)
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
-    for (f, len, hash) in [
-        ("motion.svg", 40_700, 0xb000_d5ac_6a81_b668u64),
-        ("force.svg", 25_318, 0x932c_dd72_53b2_8ffb),
-        ("pressure.svg", 34_763, 0xc9fc_45b3_08c6_b99a),
-        ("energy.svg", 50_500, 0x2c1f_28d1_fed9_d569),
-    ] {
-        let bytes = std::fs::read(te.join(f)).unwrap();
-        assert_eq!(
-            (bytes.len(), fnv(&bytes)),
-            (len, hash),
-            "{f} differs from main's"
+    let plot = |name: &str, flag: &[&str]| {
+        let te = dir.path().join(name);
+        let out = bin()
+            .args(["run", "--modes", "2", "--plot"])
+            .arg(&te)
+            .args(flag)
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+        te
+    };
+    let (te, flagged) = (
+        plot("te", &[]),
+        plot("te2", &["--separation", "trailing-edge"]),
+    );
+    for f in ["motion.svg", "force.svg", "pressure.svg", "energy.svg"] {
+        let (a, b) = (
+            std::fs::read(te.join(f)).unwrap(),
+            std::fs::read(flagged.join(f)).unwrap(),
+        );
+        assert!(
+            a.len() > 10_000 && a == b,
+            "{f} differs with --separation trailing-edge"
         );
     }
     let bv = dir.path().join("bv");

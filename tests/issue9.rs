@@ -159,7 +159,9 @@ fn the_paper_run_at_a_fixed_step_of_1e_5_is_the_converged_one() {
 fn a_fixed_small_step_does_not_end_the_run() {
     // `run --dt 1e-5` ended `exit` after one step at t = 2e-5: the self-similar start put
     // c(dt) below the absolute exit threshold. Up to t = 0.05 (5000 steps) the run is now the
-    // error-controlled one: no event, c within 1e-6 of it (second order at dt = 1e-5).
+    // error-controlled one: no event; c within 5e-6 of the default run (51 steps held to a
+    // local tolerance of 2e-6 each: 1.6e-6 measured) and within 1e-7 of a run 100 times
+    // tighter (second order at dt = 1e-5: 4.5e-8 measured).
     let fixed = run_json(&["--dt", "1e-5", "--t-max", "0.05"]);
     let controlled = run_json(&["--t-max", "0.05"]);
     assert_eq!(class_and_end(&fixed).0, "time_limit");
@@ -172,23 +174,33 @@ fn a_fixed_small_step_does_not_end_the_run() {
             .unwrap()
             .as_f64()
     };
+    let tight = run_json(&["--t-max", "0.05", "--tolerance", "2e-8"]);
     let (a, b) = (c_end(&fixed).unwrap(), c_end(&controlled).unwrap());
-    assert!((a - b).abs() < 1e-6, "c(0.05): {a} vs {b}");
+    assert!((a - b).abs() < 5e-6, "c(0.05): {a} vs {b}");
+    let b = c_end(&tight).unwrap();
+    assert!((a - b).abs() < 1e-7, "c(0.05): {a} vs {b} (tight)");
     assert_eq!(fixed["dt"].as_f64(), Some(1e-5));
     assert!(controlled["dt"].is_null());
 }
 
 #[test]
-fn a_run_that_fails_near_the_start_says_so_at_that_time() {
-    // `run --u-m-s 1e-6 --modes 2` reported t_end = t_max = 3. Now it fails where it fails
-    // (v0 = V / (alpha U) ~ 4e7: the step bound at t ~ 4e-12), exit 1, and its loads are
-    // flagged as no answer.
+fn a_near_vertical_impact_is_solved_and_does_not_depend_on_u() {
+    // `run --u-m-s 1e-6 --modes 2` reported t_end = t_max = 3; later it failed at a step bound
+    // (v0 = V / (alpha U) ~ 4e7, c_dot ~ 5e7: every wake node lies at t - x << c, where the
+    // wake sums' constant and linear parts swamped their information). With the sums
+    // normalised at u = 0 (src/fluid/wake/normalized.rs) it is solved, and as U -> 0 the
+    // impact in seconds is the vertical one, whatever U: t_end in s and the peak force agree
+    // with U = 1e-3 m/s to 5e-4, the runs' own convergence at the default tolerance (the
+    // convergence study's peak forces: within 0.05 %; 3e-6 and 1.3e-5 measured).
     let (status, v) = run_json_status(&["--u-m-s", "1e-6", "--modes", "2"]);
-    assert_eq!(status, Some(1));
-    assert_eq!(v["termination"], "failed");
-    assert!(v["t_end"].as_f64().unwrap() < 1e-6, "{}", v["t_end"]);
-    assert_eq!(v["peak_force_converged"], false);
-    assert_eq!(v["min_pressure_converged"], false);
+    assert_eq!(status, Some(0));
+    assert_eq!(v["termination"], "fully_wetted");
+    let w = run_json(&["--u-m-s", "1e-3", "--modes", "2"]);
+    assert_eq!(w["termination"], "fully_wetted");
+    for key in ["t_end_s", "peak_force_kn_per_m"] {
+        let (a, b) = (v[key].as_f64().unwrap(), w[key].as_f64().unwrap());
+        assert!((a - b).abs() <= 5e-4 * b.abs(), "{key}: {a} vs {b}");
+    }
 }
 
 #[test]

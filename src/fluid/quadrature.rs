@@ -10,6 +10,13 @@ use std::f64::consts::PI;
 pub fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
     let mut x = vec![0.0; n];
     let mut w = vec![0.0; n];
+    gauss_legendre_into(&mut x, &mut w);
+    (x, w)
+}
+
+/// [`gauss_legendre`] into x and w (of equal length n), without allocating.
+pub fn gauss_legendre_into(x: &mut [f64], w: &mut [f64]) {
+    let n = x.len();
     for i in 0..n.div_ceil(2) {
         let mut z = (PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
         let mut dp = 1.0;
@@ -34,7 +41,6 @@ pub fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
         w[i] = 2.0 / ((1.0 - z * z) * dp * dp);
         w[n - 1 - i] = w[i];
     }
-    (x, w)
 }
 
 /// Gauss-Legendre rule in theta on (0, pi): nodes theta_q with weights, and their cosines.

@@ -280,11 +280,17 @@ fn attached_stage_is_the_base_evaluation() {
             System::new(&model, groups),
             BvSystem::new(&table, &model.modes, groups),
         );
+        // g1 constant and g2 = 0: the wake that the base's piecewise-linear cells and the
+        // panels' piecewise-constant ones both represent exactly (the base's first cell has
+        // g2 linear from g2(0) = 0). The open cells differ in shape (linear from the last node
+        // against constant), so they are compared where the open cell's share vanishes: an
+        // open cell of 1e-12, whose weights in (11), (13) and E are O(delta) of those in (9),
+        // (10). Its new node values then differ by the shapes' ratio and are not compared.
         let (mut w, mut pw) = (Wake::default(), PanelWake::default());
         for j in 1..=50 {
             let x = 0.005 * j as f64;
-            w.push(x, -3.0 + x, 0.1 - x);
-            pw.push(x, x, -3.0 + x, 0.1 - x);
+            w.push(x, -3.0, 0.0);
+            pw.push(x, x, -3.0, 0.0);
         }
         let mut a = DVector::zeros(n);
         let mut ad = DVector::zeros(n);
@@ -292,7 +298,7 @@ fn attached_stage_is_the_base_evaluation() {
             a[k] = [0.2, 0.18, -0.004, 0.001][k.min(3)] / (1 + k / 3) as f64;
             ad[k] = [-1.1, -0.3, 0.05, -0.02][k.min(3)];
         }
-        let (t, c) = (0.2535, 0.41);
+        let (t, c) = (0.25 + 1e-12, 0.41);
         let (mut ws, mut r) = (Workspace::new(&model), Rates::zeros(n));
         sys.evaluate(t, c, &a, &ad, &w, &mut ws, &mut r).unwrap();
         let (mut bws, mut br) = (bv.workspace(), BvRates::zeros(n));
@@ -302,13 +308,14 @@ fn attached_stage_is_the_base_evaluation() {
             (br.c_dot, r.c_dot),
             (br.h, r.h),
             (br.force, r.force),
-            (br.g1_open, r.g1_open),
-            (br.g2_open, r.g2_open),
             (br.wagner_residual, r.wagner_residual),
         ];
+        // 1e-10: the panels' open weight K1(delta) - K1(0) is a difference of O(1) values
+        // (absolute round-off ~1e-16 on 1.3e-6 at delta = 1e-12, so 1e-10 relative) where the
+        // base's is a quadrature; the rest agrees to the tables' ~1e-13 (2.3e-11 measured).
         for (i, (x, y)) in pairs.iter().enumerate() {
             assert!(
-                (x - y).abs() < 1e-11 * y.abs().max(1.0),
+                (x - y).abs() < 1e-10 * y.abs().max(1.0),
                 "n={n} quantity {i}: {x} vs {y}"
             );
         }

@@ -144,11 +144,12 @@ mod tests {
         let rule = ThetaRule::new(128);
         let (t, c) = (0.3, 0.45);
         let (mut pw, mut w) = (PanelWake::default(), Wake::default());
+        // g1 constant, g2 = 0: both wakes represent it exactly (the base's cells are
+        // piecewise linear, the panels piecewise constant).
         for j in 1..=30 {
             let x = 0.01 * j as f64;
-            let g1 = -2.0 + 3.0 * x;
-            pw.push(x, x, g1, 0.0);
-            w.push(x, g1, 0.0);
+            pw.push(x, x, -2.0, 0.0);
+            w.push(x, -2.0, 0.0);
         }
         let (a, ad) = ([0.2, 0.18, 0.004], [-1.1, -0.3, 0.05]);
         let res = EnergyResolution::default();

@@ -4,6 +4,7 @@
 //! state or to the run itself (its largest force, curvature and c so far), never an absolute
 //! constant that a small step could cross.
 
+use super::flow::LastCell;
 use super::point::Point;
 use super::step::Integrator;
 use crate::params::Groups;
@@ -17,8 +18,14 @@ const FORCE_FACTOR: f64 = 3.0;
 /// case's rear reversal is at 0.17799 at tolerance 1e-4 (0.2208 without the indicator) and
 /// 0.17743 at the default, for 3 % more steps; with 1 the default's steps double.
 const REAR_FACTOR: f64 = 50.0;
-/// Tolerance factor of the wake-resolution indicator.
+/// Tolerance factor of the wake-resolution indicator of a piecewise-constant wake (the
+/// variant's panels).
 const WAKE_FACTOR: f64 = 5.0;
+/// Tolerance factor of the wake-resolution indicator of the piecewise-linear wake: with 10 the
+/// indicator rarely binds (the paper case takes 147 rigid / 337 elastic steps, against 144 /
+/// 329 without it), yet every case of the convergence study keeps t_end within 2.5e-5 of the
+/// tight run, contact reversal within 7e-6 (first-order wake without its indicator: 5.6e-4).
+const LINEAR_WAKE_FACTOR: f64 = 10.0;
 /// The spray-root speed 1 + c_dot above which a fixed step is held in the spray-root position
 /// instead of in t (the paper's runs stay below 9 until the last 1 % of c).
 pub const FIXED_SPEED: f64 = 10.0;
@@ -151,7 +158,7 @@ impl Control {
         milne: f64,
         st: &Point,
         out: &Point,
-        last: Option<(f64, f64)>,
+        last: Option<LastCell>,
         cell: f64,
     ) -> f64 {
         let tol = self.tol;
@@ -173,17 +180,32 @@ impl Control {
         }
     }
 
-    /// The wake cells are the steps: the jump of g1, g2 from the last frozen cell times the
-    /// new cell's length (~ g' dt^2, the piecewise-constant error of phi~ on the cell),
-    /// relative to max(1, |phi~|); second order in the step, raised to 3/2 so that one
-    /// controller exponent serves.
-    fn wake_error(&self, out: &Point, last: Option<(f64, f64)>, cell: f64) -> f64 {
-        let Some((g1, g2)) = last else {
+    /// The wake cells are the steps. Piecewise linear (the base model): the jump of the
+    /// slopes of g1, g2 from the last frozen cell to the new one times the new cell's length
+    /// squared (~ g'' dt^3, the interpolation error of phi~ on the cell), relative to
+    /// max(1, |phi~|), third order in the step like the state's estimate. Piecewise constant
+    /// (the variant's panels): the jump of g1, g2 times the cell's length (~ g' dt^2), raised
+    /// to 3/2 so that one controller exponent serves.
+    fn wake_error(&self, out: &Point, last: Option<LastCell>, cell: f64) -> f64 {
+        let Some(last) = last else {
             return 0.0;
         };
-        let jump = (out.sp.g1_open - g1).abs().max((out.sp.g2_open - g2).abs());
-        let e = jump * cell / (self.tol * WAKE_FACTOR * self.phi_ref);
-        e.powf(1.5)
+        let (g1, g2) = last.g;
+        let (o1, o2) = (out.sp.g1_open, out.sp.g2_open);
+        match last.slope {
+            Some((s1, s2)) if cell > 0.0 => {
+                let jump = ((o1 - g1) / cell - s1)
+                    .abs()
+                    .max(((o2 - g2) / cell - s2).abs());
+                jump * cell * cell / (self.tol * LINEAR_WAKE_FACTOR * self.phi_ref)
+            }
+            Some(_) => 0.0,
+            None => {
+                let jump = (o1 - g1).abs().max((o2 - g2).abs());
+                let e = jump * cell / (self.tol * WAKE_FACTOR * self.phi_ref);
+                e.powf(1.5)
+            }
+        }
     }
 
     /// The step after an accepted one of length sigma with error `err`, ending at the point
@@ -228,10 +250,10 @@ impl Control {
 
     /// Updates the run's scales with the accepted point p (its wake cell frozen, of length
     /// `cell`).
-    pub fn observe(&mut self, p: &Point, last: Option<(f64, f64)>, cell: f64) {
+    pub fn observe(&mut self, p: &Point, last: Option<LastCell>, cell: f64) {
         self.force_ref = self.force_ref.max(p.dv[0].abs());
         self.c_max = self.c_max.max(p.width());
-        self.phi_end += last.map_or(0.0, |(g1, _)| g1) * cell;
+        self.phi_end += last.map_or(0.0, |l| l.g.0) * cell;
         self.phi_ref = self.phi_end.abs().max(1.0);
         let a = &p.y.a;
         if a.len() > 2 {

@@ -34,8 +34,8 @@ pub trait Flow {
     fn freeze(&mut self, p: &Point);
     /// Drops every frozen cell (the start tries several first points).
     fn clear(&mut self);
-    /// g1, g2 of the newest frozen cell (the wake-resolution indicator), None if none.
-    fn last_cell(&self) -> Option<(f64, f64)>;
+    /// The newest frozen cell (the wake-resolution indicator), None if none.
+    fn last_cell(&self) -> Option<LastCell>;
     /// Number of frozen cells.
     fn cells(&self) -> usize;
     /// The frozen wake of the base model, handed over at the end of the run (None where the
@@ -63,6 +63,16 @@ pub trait Flow {
     /// The bulk kinetic energy of the flow at the state y (model.md 2.11), the wake frozen up
     /// to y.t.
     fn bulk_energy(&mut self, y: &State) -> f64;
+}
+
+/// The newest frozen wake cell as the wake-resolution indicator sees it.
+#[derive(Debug, Clone, Copy)]
+pub struct LastCell {
+    /// g1, g2 at its end (the newest node, or the cell's constant value).
+    pub g: (f64, f64),
+    /// The slopes of g1, g2 on it for a piecewise-linear wake; None for a piecewise-constant
+    /// one (the variant's panels).
+    pub slope: Option<(f64, f64)>,
 }
 
 /// The flow leaves the trailing edge: [P] eqs. (9)-(13), model.md 2.
@@ -109,8 +119,12 @@ impl Flow for TrailingEdge<'_> {
         self.wake.truncate(0);
     }
 
-    fn last_cell(&self) -> Option<(f64, f64)> {
-        Some((*self.wake.g1.last()?, *self.wake.g2.last()?))
+    fn last_cell(&self) -> Option<LastCell> {
+        let (g, slope) = self.wake.last_node()?;
+        Some(LastCell {
+            g,
+            slope: Some(slope),
+        })
     }
 
     fn cells(&self) -> usize {

@@ -1,16 +1,18 @@
 //! Far-field (multipole) sums of the frozen wake: O(log n) work per evaluation instead of O(n).
 //!
-//! The by-parts sums of [`super::Wake`] are sum_b dg_b K(t - x_b, c) over the cell boundaries
-//! x_b. Group the frozen boundaries into aligned blocks (leaves of [`LEAF`] boundaries, and
-//! binary unions of them); a block with centre xc and half-width w has, with z_b = (x_b - xc)/w
-//! in [-1, 1] and u0 = t - xc,
+//! The by-parts sums of [`super::Wake`] are sum_b ds_b KK(t - x_b, c) over the wake's nodes
+//! x_b, KK the second antiderivatives of the kernels. Group the frozen nodes into aligned
+//! blocks (leaves of [`LEAF`] nodes, and binary unions of them); a block with centre xc and
+//! half-width w has, with z_b = (x_b - xc)/w in [-1, 1] and u0 = t - xc,
 //!
-//!   sum_b dg_b K(u0 - w z_b) = K(u0) M_0 - pref w sum_{m>=1} e_{m-1} M_m / m,
+//!   sum_b ds_b KK(u0 - w z_b) = KK(u0) M_0 - w K(u0) M_1
+//!                               + pref w^2 sum_{m>=2} e_{m-2} M_m / (m (m - 1)),
 //!
-//! where M_m = sum_b dg_b z_b^m are the block's moments (fixed once its boundaries are frozen,
+//! where M_m = sum_b ds_b z_b^m are the block's moments (fixed once its nodes are frozen,
 //! independent of t and c) and pref sum_k e_k z^k is the Taylor series of the integrand
-//! dK/du = u^a (u + c)^b at u0 - w z. Every integrand is sqrt(u (u + c)) divided by u, u + c or
-//! (u + c)^2, so with alpha = w/u0, beta = w/(u0 + c) and h(z) = sqrt((1 - alpha z)(1 - beta z)):
+//! k = dK/du = u^a (u + c)^b at u0 - w z (KK^(m) = k^(m-2)). Every integrand is
+//! sqrt(u (u + c)) divided by u, u + c or (u + c)^2, so with alpha = w/u0, beta = w/(u0 + c) and
+//! h(z) = sqrt((1 - alpha z)(1 - beta z)):
 //!   (k + 1) h_{k+1} = (alpha + beta)(k - 1/2) h_k - alpha beta (k - 2) h_{k-1},  h_0 = 1,
 //! (from 2 Q h' = Q' h, Q = h^2) and the divisions by (1 - alpha z), (1 - beta z) are one-term
 //! recurrences. The recurrence for h is forward-stable: the wanted solution (~alpha^k) is the
@@ -18,14 +20,14 @@
 //!
 //! **Error bound.** The nearest singularity of the integrands in z is at z = 1/alpha (u = 0),
 //! and (1 - alpha z)^(-1/2) is the worst factor, whose coefficients are <= alpha^k; so the
-//! remainder after [`ORDER`] terms is at most pref w sum_b |dg_b| alpha^(P+1)/((P+1)(1 - alpha))
-//! (times a factor <= 2 from the other factor (1 - beta z)^(1/2) or its inverse powers, beta <=
-//! alpha). A block is used only when alpha <= [`THETA`]: with THETA = 1/4 and P = 18 the
-//! relative truncation is <= 2 * 4^-19 / (19 * 0.75) ~ 5e-13 of the block's scale pref w
-//! sum |dg| (tests: against the exact sums over solver wakes, `tests.rs`). Blocks closer to t
-//! are split into their halves, and leaves closer than that are summed exactly.
+//! remainder after [`ORDER`] terms of e is at most pref w^2 sum_b |ds_b| alpha^P/((P+2)(P+1)(1 -
+//! alpha)) (times a factor <= 2 from the other factor (1 - beta z)^(1/2) or its inverse powers,
+//! beta <= alpha). A block is used only when alpha <= [`THETA`]: with THETA = 1/4 and P = 18
+//! the relative truncation is <= 2 * 4^-18 / (380 * 0.75) ~ 1e-13 of the block's scale
+//! pref w^2 sum |ds| (tests: against the exact sums over solver wakes, `tests.rs`). Blocks
+//! closer to t are split into their halves, and leaves closer than that are summed exactly.
 
-use super::kernels_fast;
+use super::normalized::{first_normalized, origin, second_normalized};
 
 /// Boundaries per leaf block.
 pub const LEAF: usize = 32;
@@ -51,39 +53,46 @@ const fn factors(shift: f64) -> [f64; ORDER] {
 /// Levels kept: blocks of up to LEAF * 2^(LEVELS - 1) boundaries.
 const LEVELS: usize = 24;
 
-/// One block: centre, half-width and the moments of dg1, dg2 (M_m / m for m >= 1).
+/// One block: centre, half-width and the moments of ds1, ds2: M_0 at index 0, M_{m+1} / ((m +
+/// 1) m) at m >= 1, and M_1 apart.
 #[derive(Debug, Clone, Copy)]
 pub struct Block {
     xc: f64,
     w: f64,
     m1: [f64; ORDER + 1],
     m2: [f64; ORDER + 1],
+    first: [f64; 2],
 }
 
 impl Block {
-    fn new(xb: &[f64], dg1: &[f64], dg2: &[f64]) -> Self {
+    fn new(xb: &[f64], ds1: &[f64], ds2: &[f64]) -> Self {
         let (lo, hi) = (xb[0], xb[xb.len() - 1]);
         let xc = 0.5 * (lo + hi);
         let w = (0.5 * (hi - lo)).max(f64::MIN_POSITIVE);
+        let (mut r1, mut r2) = ([0.0; ORDER + 2], [0.0; ORDER + 2]);
+        let iw = 1.0 / w;
+        for ((x, g1), g2) in xb.iter().zip(ds1).zip(ds2) {
+            let z = ((x - xc) * iw).clamp(-1.0, 1.0);
+            let mut p = 1.0;
+            for m in 0..ORDER + 2 {
+                r1[m] += g1 * p;
+                r2[m] += g2 * p;
+                p *= z;
+            }
+        }
         let mut b = Block {
             xc,
             w,
             m1: [0.0; ORDER + 1],
             m2: [0.0; ORDER + 1],
+            first: [r1[1], r2[1]],
         };
-        let iw = 1.0 / w;
-        for ((x, g1), g2) in xb.iter().zip(dg1).zip(dg2) {
-            let z = ((x - xc) * iw).clamp(-1.0, 1.0);
-            let mut p = 1.0;
-            for m in 0..=ORDER {
-                b.m1[m] += g1 * p;
-                b.m2[m] += g2 * p;
-                p *= z;
-            }
-        }
+        b.m1[0] = r1[0];
+        b.m2[0] = r2[0];
         for m in 1..=ORDER {
-            b.m1[m] /= m as f64;
-            b.m2[m] /= m as f64;
+            let f = ((m + 1) * m) as f64;
+            b.m1[m] = r1[m + 1] / f;
+            b.m2[m] = r2[m + 1] / f;
         }
         b
     }
@@ -165,6 +174,7 @@ fn add_lanes_base(b: &[&Block; LANES], weight: &[f64; LANES], t: f64, c: f64, ou
         ab[l] = alpha[l] * beta[l];
         apb[l] = alpha[l] + beta[l];
     }
+    let (k0, kk0) = origin(c);
     // h_k and the series of h/(1 - alpha z), h/(1 - beta z), h/(1 - beta z)^2, lane by lane.
     let (mut h_prev, mut h) = ([0.0; L], [1.0; L]);
     let (mut e1, mut e2, mut e4) = ([0.0; L], [0.0; L], [0.0; L]);
@@ -190,20 +200,23 @@ fn add_lanes_base(b: &[&Block; LANES], weight: &[f64; LANES], t: f64, c: f64, ou
     }
     for l in 0..L {
         let (u0, w) = (u0[l], b[l].w);
-        let k = kernels_fast(u0, c);
+        // K~, KK~ (normalised at u = 0 like the exact sums, `normalized`).
+        let k = first_normalized(u0, c, &k0);
+        let kk = second_normalized(u0, c, &k0, &kk0);
         let root = (u0 * (u0 + c)).sqrt();
         let r = (u0 / (u0 + c)).sqrt();
         // Prefactors times w: f1 = sqrt((u0+c)/u0), f2 = sqrt(u0/(u0+c)), f3 = root,
         // f4 = f2/(u0+c).
         let pref = [w / r, w * r, w * root, w * r / (u0 + c)];
-        // s[2 (i - 1) + j - 1] = sum_b dg_j K_i for i = 1..4, j = 1, 2.
+        // s[2 (i - 1) + j - 1] = sum_b ds_j KK_i for i = 1..4, j = 1, 2.
         let mut s = [0.0f64; 8];
+        let bl = b[l];
         for i in 0..4 {
             let j = 2 * i;
-            s[j] = k[i] * b[l].m1[0] - pref[i] * acc[j][l];
-            s[j + 1] = k[i] * b[l].m2[0] - pref[i] * acc[j + 1][l];
+            s[j] = kk[i] * bl.m1[0] - w * k[i] * bl.first[0] + w * pref[i] * acc[j][l];
+            s[j + 1] = kk[i] * bl.m2[0] - w * k[i] * bl.first[1] + w * pref[i] * acc[j + 1][l];
         }
-        // K5 = K2 - c K4, K6 = K3 - c K2 (module docs of `wake`).
+        // KK5 = KK2 - c KK4, KK6 = KK3 - c KK2 (module docs of `wake`).
         let g = weight[l];
         out[0] += g * s[0];
         out[1] += g * (s[4] + s[1]);
@@ -235,7 +248,7 @@ impl Tree {
     }
 
     /// Builds the blocks that `final_len` frozen (final) boundaries complete.
-    pub fn extend(&mut self, final_len: usize, xb: &[f64], dg1: &[f64], dg2: &[f64]) {
+    pub fn extend(&mut self, final_len: usize, xb: &[f64], ds1: &[f64], ds2: &[f64]) {
         if self.levels.is_empty() {
             self.levels = (0..LEVELS).map(|_| Vec::new()).collect();
         }
@@ -248,7 +261,7 @@ impl Tree {
                 }
                 let hi = (j + 1) * LEAF;
                 let lo = hi - span;
-                let b = Block::new(&xb[lo..hi], &dg1[lo..hi], &dg2[lo..hi]);
+                let b = Block::new(&xb[lo..hi], &ds1[lo..hi], &ds2[lo..hi]);
                 self.levels[l].push(b);
             }
         }

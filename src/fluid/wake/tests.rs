@@ -58,12 +58,14 @@ fn sums_by_parts_match_direct_sums() {
 
 #[test]
 fn potential_is_running_integral() {
+    // The first cell is constant (g1 = 2 on [0, 0.1]), the second linear from 2 to -1 (slope
+    // -15): phi~(0.2) = 0.2 + 0.1 * 2 - 15 * 0.1^2 / 2, phi~(0.3) = 0.2 + 0.2 * (2 - 1) / 2.
     let mut w = Wake::default();
     w.push(0.1, 2.0, 0.0);
     w.push(0.3, -1.0, 0.0);
     assert!((w.potential(0.05) - 0.1).abs() < 1e-15);
-    assert!((w.potential(0.2) - (0.2 - 0.1)).abs() < 1e-15);
-    assert!((w.potential(0.3) - (0.2 - 0.2)).abs() < 1e-15);
+    assert!((w.potential(0.2) - 0.325).abs() < 1e-15);
+    assert!((w.potential(0.3) - 0.3).abs() < 1e-15);
 }
 
 /// A wake like the solver's: n cells of growing width ending at t_end, g1 and g2 smooth with a
@@ -128,4 +130,155 @@ fn far_field_survives_truncation() {
         (a.q - b.q).abs() < 1e-11 && (a.e - b.e).abs() < 1e-11,
         "{a:?} {b:?}"
     );
+}
+
+/// The integrands k_j = dK_j/du at u > 0 (module docs of `antiderivatives`).
+fn integrands(u: f64, d: f64) -> [f64; 6] {
+    let (su, sd) = (u.sqrt(), (u + d).sqrt());
+    let k2 = su / sd;
+    let k4 = k2 / (sd * sd);
+    [sd / su, k2, su * sd, k4, u * k4, u * k2]
+}
+
+/// The five wake integrals of g1, g2 over (0, t) by Gauss-Legendre in w, u = t - xi = t w^2
+/// (smooth integrands), 8 panels of 24 points: the reference for smooth g.
+fn sums_by_quadrature(
+    g1: impl Fn(f64) -> f64,
+    g2: impl Fn(f64) -> f64,
+    t: f64,
+    c: f64,
+) -> [f64; 5] {
+    let (x, wq) = crate::fluid::quadrature::gauss_legendre(24);
+    let mut s = [0.0; 5];
+    let panels = 8;
+    for p in 0..panels {
+        for (xq, wq) in x.iter().zip(&wq) {
+            let w = (p as f64 + 0.5 * (1.0 + xq)) / panels as f64;
+            let jac = 0.5 / panels as f64 * wq * 2.0 * t * w;
+            let u = t * w * w;
+            let k = integrands(u, c);
+            let (a, b) = (g1(t - u), g2(t - u));
+            s[0] += jac * a * k[0];
+            s[1] += jac * (a * k[2] + b * k[0]);
+            s[2] += jac * (a * k[5] + b * k[1]);
+            s[3] += jac * a * k[1];
+            s[4] += jac * (a * k[4] + b * k[3]);
+        }
+    }
+    s
+}
+
+#[test]
+fn open_weights_match_a_fine_quadrature() {
+    // B_j = int_0^delta ((delta - u)/delta) k_j du against 64 panels of 16 points in v
+    // (u = delta v^2), on both sides of the 8- and 16-point thresholds and of the closed form
+    // (delta >= d): relative 1e-13.
+    let (x, wq) = crate::fluid::quadrature::gauss_legendre(16);
+    for d in [1e-4, 0.3, 1.1] {
+        for r in [1e-10, 1e-4, 0.0199, 0.0201, 0.5, 0.999, 1.0, 3.0, 40.0] {
+            let delta = r * d;
+            let mut refw = [0.0; 6];
+            for p in 0..64 {
+                for (xq, w) in x.iter().zip(&wq) {
+                    let v = (p as f64 + 0.5 * (1.0 + xq)) / 64.0;
+                    let weight = 0.5 / 64.0 * w * 2.0 * delta * v * (1.0 - v * v);
+                    for (b, k) in refw.iter_mut().zip(integrands(delta * v * v, d)) {
+                        *b += weight * k;
+                    }
+                }
+            }
+            let b = open_weights(delta, d);
+            for j in 0..6 {
+                assert!(
+                    (b[j] - refw[j]).abs() <= 1e-13 * refw[j].abs(),
+                    "d {d} delta/d {r} B{}: {} vs {}",
+                    j + 1,
+                    b[j],
+                    refw[j]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn second_kernels_integrate_the_first() {
+    // KK(b) - KK(a) = int_a^b K du (Gauss-Legendre, 64 points on a smooth K away from 0).
+    let (x, wq) = crate::fluid::quadrature::gauss_legendre(64);
+    for d in [1e-3, 0.4, 1.1] {
+        for (a, b) in [(0.01, 0.02), (0.1, 0.9), (1.0, 3.0)] {
+            let mut i = [0.0; 6];
+            for (xq, w) in x.iter().zip(&wq) {
+                let u = a + 0.5 * (b - a) * (1.0 + xq);
+                for (i, k) in i.iter_mut().zip(kernels(u, d)) {
+                    *i += 0.5 * (b - a) * w * k;
+                }
+            }
+            let (kb, ka) = (second_kernels(b, d), second_kernels(a, d));
+            let (fb, fa) = (second_kernels_fast(b, d), second_kernels_fast(a, d));
+            for j in 0..6 {
+                let scale = i[j].abs().max(ka[j].abs()).max(1e-300);
+                assert!(
+                    (kb[j] - ka[j] - i[j]).abs() <= 1e-12 * scale,
+                    "KK{} d {d}",
+                    j + 1
+                );
+                assert!(
+                    (fb[j] - fa[j] - i[j]).abs() <= 1e-12 * scale,
+                    "fast KK{} d {d}",
+                    j + 1
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn linear_wake_is_exact_for_linear_g_and_second_order_otherwise() {
+    // The self-similar form g1 = const, g2 linear from g2(0) = 0 (model.md 2.10; the first cell
+    // has g1 constant, so a g1 with a slope there is not representable exactly): the sums are
+    // exact to round-off, by the far-field, exact and cell-by-cell paths, for wakes of 50 and
+    // 3000 uneven cells (relative 1e-11: the reference quadrature's own accuracy is ~1e-14).
+    for n in [50usize, 3000] {
+        let mut w = Wake::with_capacity(n);
+        let mut x = 0.0;
+        for i in 0..n {
+            x += 0.4 / n as f64 * (1.0 + 0.5 * (i as f64 * 0.7).sin());
+            w.push(x, -2.0, 0.7 * x);
+        }
+        for (dt, c) in [(1e-3, 0.5), (1e-7, 0.9), (0.05, 0.01)] {
+            let t = w.end() + dt;
+            let q = sums_by_quadrature(|_| -2.0, |x| 0.7 * x, t, c);
+            for mut s in [w.sums(t, c), w.sums_exact(t, c), w.sums_direct(t, c)] {
+                s.close_open_cell(-2.0, 0.7 * t);
+                for (p, r) in s.values().into_iter().zip(q) {
+                    assert!(
+                        (p - r).abs() <= 1e-11 * (1.0 + r.abs()),
+                        "n {n} dt {dt} c {c}: {p} vs {r}"
+                    );
+                }
+            }
+        }
+    }
+    // Smooth g: the error falls like h^2 (ratio ~4 per halving; > 3.5 asserted).
+    let g1 = |x: f64| -2.0 + (3.0 * x).sin();
+    let g2 = |x: f64| 0.7 * x + x * x;
+    let (t, c) = (0.5, 0.6);
+    let err = |n: usize| {
+        let mut w = Wake::default();
+        w.push(0.5 / n as f64, g1(0.0), g2(0.5 / n as f64));
+        for i in 2..=n {
+            let x = 0.5 * i as f64 / n as f64;
+            w.push(x, g1(x), g2(x));
+        }
+        let q = sums_by_quadrature(g1, g2, t, c);
+        let s = w.sums(t, c);
+        s.values()
+            .iter()
+            .zip(q)
+            .map(|(p, r)| (p - r).abs())
+            .fold(0.0f64, f64::max)
+    };
+    let (e1, e2) = (err(200), err(400));
+    assert!(e1 / e2 > 3.5 && e1 < 1e-4, "errors {e1:e}, {e2:e}");
 }

@@ -1,14 +1,15 @@
 use super::*;
 use crate::fluid::wake::Wake;
 
-/// A wake whose rear point stayed at the trailing edge: xi_j = t_j.
+/// A wake whose rear point stayed at the trailing edge: xi_j = t_j, g1 constant and g2 = 0,
+/// which the base's piecewise-linear cells (whose first cell has g2 linear from g2(0) = 0)
+/// and the panels' piecewise-constant ones both represent exactly.
 fn attached(n: usize) -> (PanelWake, Wake) {
     let (mut p, mut w) = (PanelWake::default(), Wake::default());
     for j in 1..=n {
         let t = 0.013 * j as f64 + 1e-4 * (j * j) as f64; // up to 0.68
-        let (g1, g2) = ((0.7 * t).sin() - 1.3, 0.4 * t - 0.1 * t * t);
-        p.push(t, t, g1, g2);
-        w.push(t, g1, g2);
+        p.push(t, t, -1.3, 0.0);
+        w.push(t, -1.3, 0.0);
     }
     (p, w)
 }
@@ -17,9 +18,24 @@ fn attached(n: usize) -> (PanelWake, Wake) {
 fn attached_wake_reproduces_the_base_sums() {
     // d = 0: beta = 1 and alpha = 0 exactly, the same kernels in the same order; a
     // relative 1e-14 leaves room for a reordered base sum (issue 9's by-parts sums).
+    // The base's sums include the open cell's share of the last node (its open cell is
+    // linear from it): closed at the frozen value (-1.3, 0) they are the frozen integrals
+    // plus -1.3 (K(delta) - K(0)), which is taken off again.
     let (p, w) = attached(40);
     let (t, c) = (0.71, 0.47);
-    let (s, b) = (p.sums(t, t, c), w.sums(t, c));
+    let (s, mut b) = (p.sums(t, t, c), w.sums(t, c));
+    let open = s.open;
+    b.close_open_cell(-1.3, 0.0);
+    let (kd, k00) = (
+        crate::fluid::wake::kernels(t - w.end(), c),
+        crate::fluid::wake::kernels(0.0, c),
+    );
+    let share = |j: usize| -1.3 * (kd[j] - k00[j]);
+    b.kutta -= share(0);
+    b.wagner10 -= share(2);
+    b.wagner11 -= share(5);
+    b.q -= share(1);
+    b.e -= share(4);
     let pairs = [
         (s.kutta, b.kutta),
         (s.wagner10, b.wagner10),
@@ -30,11 +46,13 @@ fn attached_wake_reproduces_the_base_sums() {
     for (i, (x, y)) in pairs.iter().enumerate() {
         assert!((x - y).abs() <= 1e-14 * y.abs(), "sum {i}: {x} vs {y}");
     }
-    // The base's open-cell weights use `ln_fast` (within 4 ulp of f64::ln, issue 9); the
-    // weights are differences K(delta) - K(0) of O(1) antiderivatives, so their round-off
-    // is absolute: 1.1e-16 measured on 0.0102 (K4), 1e-15 allowed.
-    for (i, j) in [(1, 0), (2, 1), (3, 2), (4, 3), (5, 4), (6, 5)] {
-        let (x, y) = (s.open[i], b.open[j]);
+    // The panels' open-cell weights are the constant cell's K(delta) - K(0) (with `ln_fast`,
+    // within 4 ulp of f64::ln; differences of O(1) antiderivatives, so absolute round-off:
+    // 1e-15 allowed).
+    let k = crate::fluid::wake::kernels(t - w.end(), c);
+    let k0 = crate::fluid::wake::kernels(0.0, c);
+    for j in 0..6 {
+        let (x, y) = (open[j + 1], k[j] - k0[j]);
         assert!(
             (x - y).abs() <= 1e-14 * y.abs() + 1e-15,
             "open {j}: {x} vs {y}"

@@ -16,7 +16,7 @@
 //! search); a rear reversal (P1 >= 0 at the lowest admissible d, 1 + d_dot -> 0) is the error
 //! [`EvalError::RearReversal`], which the loop turns into the class `rear_reversal`.
 
-use super::Flow;
+use super::{Flow, LastCell};
 use crate::dynamics::{EvalError, Split};
 use crate::fluid::energy::EnergyResolution;
 use crate::fluid::wake::Wake;
@@ -264,8 +264,11 @@ impl Flow for BrillouinVillat<'_> {
         self.refined = None;
     }
 
-    fn last_cell(&self) -> Option<(f64, f64)> {
-        Some((*self.wake.g1.last()?, *self.wake.g2.last()?))
+    fn last_cell(&self) -> Option<LastCell> {
+        Some(LastCell {
+            g: (*self.wake.g1.last()?, *self.wake.g2.last()?),
+            slope: None,
+        })
     }
 
     fn cells(&self) -> usize {
