@@ -44,14 +44,29 @@ fn main() {
             (14, 0.6, 9),
             (16, 0.75, 16),
         ] {
-            let pieces = ((1.1 * 2.0 * lmax / (4.0 * rho)).ceil() as usize).max(1);
+            let pieces = ((1.1 * 2.0 * lmax / (4.0 * rho)).ceil() as usize)
+                .max(plate_impact::model::TABLE_MIN_PIECES);
             let t0 = std::time::Instant::now();
             let t =
                 ModalTable::build_piecewise(&modes, nc, 1.1, pieces, deg).with_spectral_terms(spec);
             let ms = t0.elapsed().as_secs_f64() * 1e3;
+            // Every term of every nonzero block (the table before the tail was dropped).
+            let full = t.clone().with_tail_tolerance(0.0);
             println!(
-                "n={n} pieces={pieces} deg={deg} spectral terms {spec} (rho {rho}) worst rel err {:.2e}  build {ms:.1} ms",
-                worst(&t, &modes, &rule, nc)
+                "n={n} pieces={pieces} deg={deg} spectral terms {spec} (rho {rho}) worst rel err {:.2e} (all terms {:.2e})  build {ms:.1} ms",
+                worst(&t, &modes, &rule, nc),
+                worst(&full, &modes, &rule, nc),
+            );
+            println!(
+                "    terms per entry (tail <= {:.0e} of the group scale): dynamics {:.2}, towing {:.2}, spectral {:.2} (all terms: {:.2}, {:.2}, {:.2}); sine terms {} of {nc}",
+                plate_impact::fluid::modal::TAIL_TOL,
+                t.mean_terms(Part::Dynamics),
+                t.mean_terms(Part::Towing),
+                t.mean_terms(Part::Spectral),
+                full.mean_terms(Part::Dynamics),
+                full.mean_terms(Part::Towing),
+                full.mean_terms(Part::Spectral),
+                t.sine_extent(),
             );
         }
     }

@@ -29,11 +29,19 @@ pub const TABLE_SPECTRAL_TERMS: usize = 10;
 /// width w the interpolation error of degree d is ~ rho^d / d! with rho = 2 lambda_max w / 4,
 /// so rho = 0.6 and d = 14 give ~1e-14 relative to the largest entry for every allowed mode
 /// count (16 pieces for 7 modes, 31 for 12; examples/table_accuracy.rs, tests/properties.rs).
+/// At least [`TABLE_MIN_PIECES`].
 pub fn table_pieces(lambda_max: f64) -> (usize, usize) {
     let rho = 0.6;
-    let pieces = ((C_HI * 2.0 * lambda_max / (4.0 * rho)).ceil() as usize).max(1);
-    (pieces, TABLE_DEGREE)
+    let pieces = (C_HI * 2.0 * lambda_max / (4.0 * rho)).ceil() as usize;
+    (pieces.max(TABLE_MIN_PIECES), TABLE_DEGREE)
 }
+
+/// Fewest pieces of the modal table. The table drops the Chebyshev terms that are round-off
+/// of their piece's scale (`fluid::modal::TAIL_TOL`), except on the first piece, where the
+/// entries vanish like c or c^2 and only an absolute 1e-16 may be dropped: a rigid plate's
+/// entries, polynomials of degree <= 4 in c, then need ~4.4 of 14 terms on average over 16
+/// pieces (every one of the 14 on a single piece). Memory: 16 x 14 x 126 entries (rigid).
+pub const TABLE_MIN_PIECES: usize = 16;
 
 #[derive(Debug, Clone)]
 pub struct Model {

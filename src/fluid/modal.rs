@@ -59,6 +59,9 @@ pub struct ModalValues {
     flat: Vec<f64>,
     /// Chebyshev polynomials T_k at the current c (scratch for the table).
     cheb: Vec<f64>,
+    /// C_n of every mode is zero to round-off for n > sine_extent (N_c unless the values
+    /// come from a [`ModalTable`], which knows its coefficients on the piece of c).
+    sine_extent: usize,
 }
 
 impl ModalValues {
@@ -68,7 +71,15 @@ impl ModalValues {
             c: 0.0,
             flat: vec![0.0; layout.len()],
             cheb: Vec::new(),
+            sine_extent: layout.nc,
         }
+    }
+
+    /// The number of sine terms that can be above round-off at this c: C_n[psi_k^(d)] is zero
+    /// to round-off of its group's scale for every mode k and n > `sine_extent()` (for a
+    /// rigid plate 2: psi_0 and psi_1 are polynomials of degree 0 and 1 in cos theta).
+    pub fn sine_extent(&self) -> usize {
+        self.sine_extent
     }
 
     /// All entries, in layout order.
@@ -197,9 +208,11 @@ impl ModalValues {
 
 mod sampler;
 mod table;
+mod terms;
 
 pub use sampler::Sampler;
 pub use table::{ModalTable, Part};
+pub use terms::TAIL_TOL;
 
 #[cfg(test)]
 mod tests;

@@ -114,7 +114,8 @@ impl PressureGrid {
         out: &mut [f64],
     ) {
         let c = vals.c;
-        let nc = self.nc;
+        // Past the table's sine extent every C_n is zero to round-off, so are the A_n.
+        let nc = self.nc.min(vals.sine_extent());
         let (c0, c1, c2) = (vals.spectral(0), vals.spectral(1), vals.spectral(2));
         // A_n = sum_k (a_ddot_k C_n[psi_k] - 2 a_dot_k C_n[psi_k'] + a_k C_n[psi_k'']), mode by
         // mode over contiguous columns; then divided by n.

@@ -1,6 +1,7 @@
 //! The piecewise Chebyshev table of every modal entry in c ([`ModalTable`]) and its partial
 //! evaluation ([`Part`]).
 
+use super::terms::{Block, Coefs, Scales, Terms, B, TAIL_TOL};
 use super::Sampler;
 use super::{Layout, ModalValues};
 use crate::fluid::quadrature::ThetaRule;
@@ -12,7 +13,9 @@ use std::f64::consts::PI;
 ///
 /// The interval is cut into `pieces` equal pieces with a low-degree interpolant on each, so an
 /// evaluation costs `degree` multiply-adds per entry (a global interpolant needs 30 + 1.05
-/// lambda_max terms for the same accuracy).
+/// lambda_max terms for the same accuracy). Each piece evaluates per block of entries only the
+/// terms above round-off of the entry's group ([`Terms`]; a rigid plate's entries are
+/// polynomials of degree <= 4 in c, and a low mode's converge faster than the top mode's).
 #[derive(Debug, Clone)]
 pub struct ModalTable {
     pub layout: Layout,
@@ -27,6 +30,13 @@ pub struct ModalTable {
     /// Coefficients, piece- then degree-major: coef[(p * degree + k) * len + e], so that
     /// evaluation is a sequence of vectorisable axpy over the entries.
     coef: Vec<f64>,
+    /// The scale of each entry's group on each piece (the largest |sample| in it) and the
+    /// tail bound relative to it, from which `terms` is computed.
+    scales: Scales,
+    tail_tol: f64,
+    terms: Terms,
+    /// The blocks of each [`Part`] (by discriminant) and whether it has spectral entries.
+    part_blocks: [(std::ops::Range<usize>, bool); 5],
 }
 
 impl ModalTable {
@@ -72,11 +82,14 @@ impl ModalTable {
             }
         }
         let mut samples = vec![0.0; degree * len];
+        let mut scales = Scales::new(&layout, pieces);
         for p in 0..pieces {
             for m in 0..degree {
                 let x = (PI * (m as f64 + 0.5) / degree as f64).cos();
                 let c = width * (p as f64 + 0.5 * (1.0 + x));
-                sample(c, &mut samples[m * len..(m + 1) * len]);
+                let row = &mut samples[m * len..(m + 1) * len];
+                sample(c, row);
+                scales.observe(p, row);
             }
             for k in 0..degree {
                 let norm = if k == 0 { 1.0 } else { 2.0 } / degree as f64;
@@ -89,38 +102,86 @@ impl ModalTable {
                 }
             }
         }
-        Self {
+        let mut table = Self {
             layout,
             c_hi,
             pieces,
             degree,
             spec_terms: degree,
             coef,
-        }
+            scales,
+            tail_tol: TAIL_TOL,
+            part_blocks: Part::ALL.map(|_| (0..0, false)),
+            terms: Terms {
+                blocks: Vec::new(),
+                count: Vec::new(),
+                packed: Vec::new(),
+                offset: Vec::new(),
+                sine_extent: Vec::new(),
+            },
+        };
+        table.set_terms();
+        table
     }
 
-    /// Evaluates the spectral entries with only the first `terms` Chebyshev terms per piece
+    fn set_terms(&mut self) {
+        let c = Coefs {
+            layout: self.layout,
+            pieces: self.pieces,
+            degree: self.degree,
+            coef: &self.coef,
+        };
+        self.terms = Terms::new(&c, &self.scales, self.spec_terms, self.tail_tol);
+        self.part_blocks = Part::ALL.map(|part| {
+            let r = part.range(&self.layout);
+            (self.terms.blocks_in(&r), r.end > self.layout.core_len())
+        });
+    }
+
+    /// Evaluates the spectral entries with at most the first `terms` Chebyshev terms per piece
     /// (the rest of their series is below round-off; see [`crate::model::table_pieces`]).
     pub fn with_spectral_terms(mut self, terms: usize) -> Self {
         self.spec_terms = terms.clamp(1, self.degree);
+        self.set_terms();
         self
+    }
+
+    /// Drops the trailing terms whose |coefficients| sum to at most `tol` times the scale of
+    /// the entry's group (default [`TAIL_TOL`]; 0 keeps every term of a nonzero block).
+    pub fn with_tail_tolerance(mut self, tol: f64) -> Self {
+        self.tail_tol = tol.max(0.0);
+        self.set_terms();
+        self
+    }
+
+    /// The mean number of Chebyshev terms evaluated per entry of `part`, over the pieces.
+    pub fn mean_terms(&self, part: Part) -> f64 {
+        self.terms.mean_terms(&part.range(&self.layout))
+    }
+
+    /// Past this many sine terms every C_n[psi_k^(d)] of the table is zero to round-off at
+    /// every c (the largest [`ModalValues::sine_extent`] over the pieces).
+    pub fn sine_extent(&self) -> usize {
+        self.terms.sine_extent.iter().copied().max().unwrap_or(0)
     }
 
     /// A value holder sized for this table.
     pub fn values(&self) -> ModalValues {
         let mut v = ModalValues::zeros(self.layout);
         v.cheb = vec![0.0; self.degree];
+        v.sine_extent = self.sine_extent();
         v
     }
 
-    /// dst = sum_k t_k coef[p, k, range] over the given terms, on AVX2 where the CPU has it.
-    fn accumulate(&self, p: usize, t: &[f64], range: std::ops::Range<usize>, dst: &mut [f64]) {
+    /// flat[block] = sum_k t_k coef[p, k, block] over each block's terms, on AVX2 where the
+    /// CPU has it.
+    fn accumulate(&self, p: usize, t: &[f64], blocks: std::ops::Range<usize>, flat: &mut [f64]) {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU has AVX2 (checked above).
-            return unsafe { self.accumulate_avx2(p, t, range, dst) };
+            return unsafe { self.accumulate_avx2(p, t, blocks, flat) };
         }
-        self.accumulate_base(p, t, range, dst)
+        self.accumulate_base(p, t, blocks, flat)
     }
 
     /// [`ModalTable::accumulate_base`] compiled for AVX2: no FMA, the same operations in the
@@ -131,40 +192,46 @@ impl ModalTable {
         &self,
         p: usize,
         t: &[f64],
-        range: std::ops::Range<usize>,
-        dst: &mut [f64],
+        blocks: std::ops::Range<usize>,
+        flat: &mut [f64],
     ) {
-        self.accumulate_base(p, t, range, dst)
+        self.accumulate_base(p, t, blocks, flat)
     }
 
     #[inline(always)]
-    fn accumulate_base(&self, p: usize, t: &[f64], range: std::ops::Range<usize>, dst: &mut [f64]) {
-        let len = self.layout.len();
-        let base = p * self.degree * len + range.start;
-        // Blocks of B entries accumulated over all terms in registers, stored once; the
-        // summation order per entry is k = 0, 1, ... as in a plain loop.
-        const B: usize = 8;
-        let coef = &self.coef;
-        let mut blocks = dst.chunks_exact_mut(B);
-        let mut off = base;
-        for chunk in &mut blocks {
-            let mut acc = [0.0f64; B];
-            for (k, tk) in t.iter().enumerate() {
-                let row = &coef[off + k * len..off + k * len + B];
-                for j in 0..B {
-                    acc[j] += row[j] * tk;
+    fn accumulate_base(
+        &self,
+        p: usize,
+        t: &[f64],
+        blocks: std::ops::Range<usize>,
+        flat: &mut [f64],
+    ) {
+        let terms = &self.terms;
+        let nb = terms.blocks.len();
+        // Each block of B entries is accumulated over its terms in registers and stored once;
+        // the summation order per entry is k = 0, 1, ... as in a plain loop.
+        for b in blocks {
+            let Block { start, width } = terms.blocks[b];
+            let (kb, off) = (terms.count[p * nb + b] as usize, terms.offset[p * nb + b]);
+            let coef = &terms.packed[off..off + kb * width];
+            let dst = &mut flat[start..start + width];
+            if width == B {
+                let mut acc = [0.0f64; B];
+                for (row, tk) in coef.chunks_exact(B).zip(t) {
+                    for j in 0..B {
+                        acc[j] += row[j] * tk;
+                    }
+                }
+                dst.copy_from_slice(&acc);
+            } else {
+                for (j, d) in dst.iter_mut().enumerate() {
+                    let mut acc = 0.0;
+                    for (row, tk) in coef.chunks_exact(width).zip(t) {
+                        acc += row[j] * tk;
+                    }
+                    *d = acc;
                 }
             }
-            chunk.copy_from_slice(&acc);
-            off += B;
-        }
-        let rest = blocks.into_remainder();
-        for (j, d) in rest.iter_mut().enumerate() {
-            let mut acc = 0.0;
-            for (k, tk) in t.iter().enumerate() {
-                acc += coef[off + k * len + j] * tk;
-            }
-            *d = acc;
         }
     }
 
@@ -182,16 +249,10 @@ impl ModalTable {
         for k in 2..self.degree {
             t[k] = 2.0 * x * t[k - 1] - t[k - 2];
         }
-        let range = part.range(&self.layout);
-        let core_end = self.layout.core_len();
-        // Core entries with all terms, spectral entries with spec_terms.
-        if range.start < core_end {
-            let r = range.start..range.end.min(core_end);
-            self.accumulate(p, &out.cheb[..self.degree], r.clone(), &mut out.flat[r]);
-        }
-        if range.end > core_end {
-            let r = range.start.max(core_end)..range.end;
-            self.accumulate(p, &out.cheb[..self.spec_terms], r.clone(), &mut out.flat[r]);
+        let (blocks, range_has_spectral) = self.part_blocks[part as usize].clone();
+        self.accumulate(p, &out.cheb, blocks, &mut out.flat);
+        if range_has_spectral {
+            out.sine_extent = self.terms.sine_extent[p];
         }
         out.c = c;
     }
@@ -212,6 +273,15 @@ pub enum Part {
 }
 
 impl Part {
+    /// Every part, in the order of their discriminants.
+    const ALL: [Part; 5] = [
+        Part::Core,
+        Part::Dynamics,
+        Part::Towing,
+        Part::Spectral,
+        Part::All,
+    ];
+
     /// The entries of this part, a contiguous range of the layout.
     pub fn range(&self, l: &Layout) -> std::ops::Range<usize> {
         match self {
