@@ -33,6 +33,16 @@ pub use sums::WakeSums;
 /// Lanes of the exact sums.
 const LANES: usize = 4;
 
+/// Adds node weights g1, g2 against the normalised second antiderivatives k into lane l.
+#[inline(always)]
+fn add_lane(acc: &mut [[f64; LANES]; 5], l: usize, k: &[f64; 6], g1: f64, g2: f64) {
+    acc[0][l] += k[0] * g1;
+    acc[1][l] += k[2] * g1 + k[0] * g2;
+    acc[2][l] += k[5] * g1 + k[1] * g2;
+    acc[3][l] += k[1] * g1;
+    acc[4][l] += k[4] * g1 + k[3] * g2;
+}
+
 /// Piecewise-linear wake: node values g1, g2 at x_0 = 0 (`start`) and at the cell ends xi_i.
 ///
 /// The sums over the frozen part are evaluated by parts (module docs): sum_b KK(t - x_b) ds_b
@@ -242,8 +252,32 @@ impl Wake {
         let (k0, kk0) = origin(c);
         let split = lo + self.xb[lo..hi].partition_point(|&x| t - x >= SERIES_X * c);
         let mut acc = [[0.0f64; LANES]; 5];
-        self.accumulate(lo..split, t, &mut acc, |u| second_closed(u, c, &k0, &kk0));
-        self.accumulate(split..hi, t, &mut acc, |u| second_series(u, c));
+        let (xb, d1, d2) = (
+            &self.xb[lo..split],
+            &self.ds1[lo..split],
+            &self.ds2[lo..split],
+        );
+        let (cx, c1, c2) = (
+            xb.chunks_exact(LANES),
+            d1.chunks_exact(LANES),
+            d2.chunks_exact(LANES),
+        );
+        let (rx, r1, r2) = (cx.remainder(), c1.remainder(), c2.remainder());
+        for ((x, g1), g2) in cx.zip(c1).zip(c2) {
+            for l in 0..LANES {
+                let k = second_closed(t - x[l], c, &k0, &kk0);
+                add_lane(&mut acc, l, &k, g1[l], g2[l]);
+            }
+        }
+        for l in 0..rx.len() {
+            let k = second_closed(t - rx[l], c, &k0, &kk0);
+            add_lane(&mut acc, l, &k, r1[l], r2[l]);
+        }
+        // The newest nodes (u < SERIES_X c; none to a few in most runs), lane by index.
+        for b in split..hi {
+            let k = second_series(t - self.xb[b], c);
+            add_lane(&mut acc, b % LANES, &k, self.ds1[b], self.ds2[b]);
+        }
         let total = |a: &[f64; LANES]| (a[0] + a[1]) + (a[2] + a[3]);
         [
             total(&acc[0]),
@@ -252,36 +286,6 @@ impl Wake {
             total(&acc[3]),
             total(&acc[4]),
         ]
-    }
-
-    /// Adds the nodes `range` with the normalised second antiderivatives `kk` into the lanes.
-    #[inline(always)]
-    fn accumulate(
-        &self,
-        range: std::ops::Range<usize>,
-        t: f64,
-        acc: &mut [[f64; LANES]; 5],
-        kk: impl Fn(f64) -> [f64; 6],
-    ) {
-        let mut lane = |l: usize, k: [f64; 6], g1: f64, g2: f64| {
-            acc[0][l] += k[0] * g1;
-            acc[1][l] += k[2] * g1 + k[0] * g2;
-            acc[2][l] += k[5] * g1 + k[1] * g2;
-            acc[3][l] += k[1] * g1;
-            acc[4][l] += k[4] * g1 + k[3] * g2;
-        };
-        let xb = self.xb[range.clone()].chunks_exact(LANES);
-        let d1 = self.ds1[range.clone()].chunks_exact(LANES);
-        let d2 = self.ds2[range].chunks_exact(LANES);
-        let (rx, r1, r2) = (xb.remainder(), d1.remainder(), d2.remainder());
-        for ((x, g1), g2) in xb.zip(d1).zip(d2) {
-            for l in 0..LANES {
-                lane(l, kk(t - x[l]), g1[l], g2[l]);
-            }
-        }
-        for l in 0..rx.len() {
-            lane(l, kk(t - rx[l]), r1[l], r2[l]);
-        }
     }
 
     /// The wake integrals cell by cell with `f64::ln` (the reference that [`Wake::sums`] is

@@ -11,16 +11,17 @@
 //!
 //! Evaluation: where u < [`SERIES_X`] d by the binomial series of the integrand
 //! k_j = d^p x^a (1 + x)^b, x = u/d (K~ = d^(p+1) sum_k C(b, k) x^(k+a+1)/(k+a+1), KK~ likewise
-//! with (k+a+1)(k+a+2)); [`TERMS`] terms leave |C(b, k)| x^K <= 2 * 0.05^15 < 1e-19. Elsewhere
-//! by the closed forms minus K(0), KK(0) + u K(0), whose cancellation there is at most
-//! (1/x)^(5/2) ~ 1800 ulp of KK(0) ~ 4e-13 of the terms.
+//! with (k+a+1)(k+a+2)); [`TERMS`] terms leave |C(b, k)| x^K <= 2 (2e-3)^8 < 1e-21. Elsewhere
+//! by the closed forms minus K(0), KK(0) + u K(0): their round-off is that of the unnormalised
+//! sums (~eps |KK(0)| per node, relative eps x^(-3/2) <= 1e-12 of KK~ at the switch), which is
+//! harmless unless every node lies at u << d; those are the ones the series takes.
 
 use super::antiderivatives::{kernels_fast, second_kernels_fast};
 
 /// Below this u/d the series is used.
-pub const SERIES_X: f64 = 0.05;
+pub const SERIES_X: f64 = 2e-3;
 /// Terms of the series.
-pub const TERMS: usize = 15;
+pub const TERMS: usize = 8;
 
 /// (p, a, b) of each integrand k_j = d^p x^a (1 + x)^b.
 const SHAPE: [(i32, f64, f64); 6] = [
@@ -142,10 +143,12 @@ mod tests {
     #[test]
     fn series_and_closed_forms_agree_at_the_switch() {
         // Both sides of u = SERIES_X d: the series against the closed form with f64::ln, to
-        // the closed form's cancellation there (~4e-13 of K(0), KK(0)).
+        // the closed form's cancellation there (~eps of K(0), KK(0)); and the series at its
+        // largest x against the closed form where that is accurate (x = 2e-3 with 1e-13 of the
+        // scales).
         for d in [1e-4, 0.3, 1.1] {
             let (k0, kk0) = (kernels(0.0, d), second_kernels(0.0, d));
-            for x in [0.01, 0.049, 0.0501] {
+            for x in [1e-3, 0.00199, 0.00201] {
                 let u = x * d;
                 let (k, kk) = (kernels(u, d), second_kernels(u, d));
                 let (s1, s2) = (series(u, d, &FIRST, 1), second_series(u, d));
