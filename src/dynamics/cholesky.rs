@@ -1,28 +1,66 @@
-//! Allocation-free Cholesky factorisation and solve of the small mass matrices of (13).
+//! Allocation-free Cholesky factorisation and solve of the small mass matrices of (13), at
+//! fixed sizes.
+//!
+//! The mode count is 2..=12 ([`crate::params::MODES_MAX`]); [`with_modes!`](crate::with_modes)
+//! turns it into a compile-time constant once per call, so that the loops over modes of the
+//! kernels here and in `solver::oscillator` unroll, lose their bounds checks and vectorise.
+
+/// Calls `f::<N>(args)` with the run-time mode count `n` as the constant `N` (0..=12, that is
+/// up to [`crate::params::MODES_MAX`]; larger counts are rejected at input and panic here).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! with_modes {
+    ($n:expr, $($f:ident)::+ ( $($arg:expr),* $(,)? )) => {
+        match $n {
+            0 => $($f)::+::<0>($($arg),*),
+            1 => $($f)::+::<1>($($arg),*),
+            2 => $($f)::+::<2>($($arg),*),
+            3 => $($f)::+::<3>($($arg),*),
+            4 => $($f)::+::<4>($($arg),*),
+            5 => $($f)::+::<5>($($arg),*),
+            6 => $($f)::+::<6>($($arg),*),
+            7 => $($f)::+::<7>($($arg),*),
+            8 => $($f)::+::<8>($($arg),*),
+            9 => $($f)::+::<9>($($arg),*),
+            10 => $($f)::+::<10>($($arg),*),
+            11 => $($f)::+::<11>($($arg),*),
+            12 => $($f)::+::<12>($($arg),*),
+            n => panic!("{n} modes: at most 12"),
+        }
+    };
+}
+
+// `with_modes!` lists the sizes up to MODES_MAX.
+const _: () = assert!(crate::params::MODES_MAX == 12);
 
 /// Cholesky factorisation in place of the symmetric positive definite n x n matrix `a`
 /// (column-major; the lower triangle is read and overwritten by L, the upper one is left).
 /// False if a pivot is not positive. For the small mass matrices of (13) (n <= 12) this is a
 /// few hundred flops and allocates nothing.
 pub fn cholesky_in_place(n: usize, a: &mut [f64]) -> bool {
-    debug_assert!(a.len() >= n * n);
-    for j in 0..n {
-        let mut d = a[j + n * j];
+    crate::with_modes!(n, cholesky_fixed(a))
+}
+
+/// [`cholesky_in_place`] for N x N.
+fn cholesky_fixed<const N: usize>(a: &mut [f64]) -> bool {
+    let a = &mut a[..N * N];
+    for j in 0..N {
+        let mut d = a[j + N * j];
         for k in 0..j {
-            d -= a[j + n * k] * a[j + n * k];
+            d -= a[j + N * k] * a[j + N * k];
         }
         // Not positive, or NaN.
         if d.is_nan() || d <= 0.0 {
             return false;
         }
         let d = d.sqrt();
-        a[j + n * j] = d;
-        for i in j + 1..n {
-            let mut s = a[i + n * j];
+        a[j + N * j] = d;
+        for i in j + 1..N {
+            let mut s = a[i + N * j];
             for k in 0..j {
-                s -= a[i + n * k] * a[j + n * k];
+                s -= a[i + N * k] * a[j + N * k];
             }
-            a[i + n * j] = s / d;
+            a[i + N * j] = s / d;
         }
     }
     true
@@ -30,18 +68,24 @@ pub fn cholesky_in_place(n: usize, a: &mut [f64]) -> bool {
 
 /// Solves L L^T x = b in place, L from [`cholesky_in_place`].
 pub fn cholesky_solve(n: usize, l: &[f64], b: &mut [f64]) {
-    for i in 0..n {
+    crate::with_modes!(n, solve_fixed(l, b))
+}
+
+/// [`cholesky_solve`] for N x N.
+fn solve_fixed<const N: usize>(l: &[f64], b: &mut [f64]) {
+    let (l, b) = (&l[..N * N], &mut b[..N]);
+    for i in 0..N {
         let mut s = b[i];
         for k in 0..i {
-            s -= l[i + n * k] * b[k];
+            s -= l[i + N * k] * b[k];
         }
-        b[i] = s / l[i + n * i];
+        b[i] = s / l[i + N * i];
     }
-    for i in (0..n).rev() {
+    for i in (0..N).rev() {
         let mut s = b[i];
-        for k in i + 1..n {
-            s -= l[k + n * i] * b[k];
+        for k in i + 1..N {
+            s -= l[k + N * i] * b[k];
         }
-        b[i] = s / l[i + n * i];
+        b[i] = s / l[i + N * i];
     }
 }

@@ -60,40 +60,50 @@ impl Oscillator {
     /// diagonal stiffness `k`, with Jacobi started from the eigenvectors `warm` (the last
     /// step's; `None`: from the identity). False if `m` is not positive definite.
     pub fn build(&mut self, m: &[f64], k: &[f64], warm: Option<&Oscillator>) -> bool {
-        let n = self.n;
+        crate::with_modes!(self.n, Self::build_fixed(self, m, k, warm))
+    }
+
+    /// [`Oscillator::build`] for N = n modes.
+    pub fn build_fixed<const N: usize>(
+        &mut self,
+        m: &[f64],
+        k: &[f64],
+        warm: Option<&Oscillator>,
+    ) -> bool {
+        debug_assert_eq!(self.n, N);
         match warm {
             Some(w) => {
                 // S' = W^T S W = X^T K X with X = L^-T W, nearly diagonal; then U = W V.
-                if !self.factor(m) {
+                if !self.factor::<N>(m) {
                     return false;
                 }
-                self.warm_s(k, &w.u);
-                jacobi_eigen(n, &mut self.s, &mut self.v);
-                mat_mul(n, &w.u, &self.v, &mut self.u);
+                self.warm_s::<N>(k, &w.u);
+                jacobi_eigen::<N>(&mut self.s, &mut self.v);
+                mat_mul::<N>(&w.u, &self.v, &mut self.u);
             }
             None => {
-                if !self.build_s(m, k) {
+                if !self.build_s::<N>(m, k) {
                     return false;
                 }
-                jacobi_eigen(n, &mut self.s, &mut self.u);
+                jacobi_eigen::<N>(&mut self.s, &mut self.u);
             }
         }
-        for i in 0..n {
-            self.omega[i] = self.s[i + n * i].max(0.0).sqrt();
+        for i in 0..N {
+            self.omega[i] = self.s[i + N * i].max(0.0).sqrt();
         }
         true
     }
 
     /// L = chol(M), its upper triangle zeroed; false if M is not positive definite.
-    fn factor(&mut self, m: &[f64]) -> bool {
-        let n = self.n;
-        self.l.copy_from_slice(&m[..n * n]);
-        if !cholesky_in_place(n, &mut self.l) {
+    fn factor<const N: usize>(&mut self, m: &[f64]) -> bool {
+        let l = &mut self.l[..N * N];
+        l.copy_from_slice(&m[..N * N]);
+        if !cholesky_in_place(N, l) {
             return false;
         }
-        for j in 0..n {
+        for j in 0..N {
             for i in 0..j {
-                self.l[i + n * j] = 0.0;
+                l[i + N * j] = 0.0;
             }
         }
         true
@@ -102,146 +112,156 @@ impl Oscillator {
     /// s = X^T diag(k) X (symmetric by construction) with X = L^-T W, X in `tmp`: one
     /// triangular solve per column and half a product, instead of forming S = L^-1 K L^-T
     /// and two products W^T S W.
-    fn warm_s(&mut self, k: &[f64], w: &[f64]) {
-        let n = self.n;
+    fn warm_s<const N: usize>(&mut self, k: &[f64], w: &[f64]) {
+        let (k, w) = (&k[..N], &w[..N * N]);
         let mut col = [0.0; MODES_MAX];
-        for j in 0..n {
-            col[..n].copy_from_slice(&w[n * j..n * j + n]);
-            self.lt_solve(&mut col[..n]);
-            self.tmp[n * j..n * j + n].copy_from_slice(&col[..n]);
+        for j in 0..N {
+            col[..N].copy_from_slice(&w[N * j..N * j + N]);
+            self.lt_solve::<N>(&mut col[..N]);
+            self.tmp[N * j..N * j + N].copy_from_slice(&col[..N]);
         }
-        let x = &self.tmp;
-        for j in 0..n {
-            let xj = &x[n * j..n * j + n];
+        let (x, s) = (&self.tmp[..N * N], &mut self.s[..N * N]);
+        for j in 0..N {
+            let xj = &x[N * j..N * j + N];
             for i in 0..=j {
-                let xi = &x[n * i..n * i + n];
-                let v: f64 = (0..n).map(|r| xi[r] * k[r] * xj[r]).sum();
-                self.s[i + n * j] = v;
-                self.s[j + n * i] = v;
+                let xi = &x[N * i..N * i + N];
+                let v: f64 = (0..N).map(|r| xi[r] * k[r] * xj[r]).sum();
+                s[i + N * j] = v;
+                s[j + N * i] = v;
             }
         }
     }
 
     /// L from M and S = L^-1 K L^-T (symmetrised).
-    fn build_s(&mut self, m: &[f64], k: &[f64]) -> bool {
-        let n = self.n;
-        if !self.factor(m) {
+    fn build_s<const N: usize>(&mut self, m: &[f64], k: &[f64]) -> bool {
+        if !self.factor::<N>(m) {
             return false;
         }
         // Column j of S: L^-1 K L^-T e_j.
         let mut col = [0.0; MODES_MAX];
-        for j in 0..n {
-            col[..n].fill(0.0);
+        for j in 0..N {
+            col[..N].fill(0.0);
             col[j] = 1.0;
-            self.lt_solve(&mut col[..n]);
-            for i in 0..n {
+            self.lt_solve::<N>(&mut col[..N]);
+            for i in 0..N {
                 col[i] *= k[i];
             }
-            self.l_solve(&mut col[..n]);
-            self.s[n * j..n * j + n].copy_from_slice(&col[..n]);
+            self.l_solve::<N>(&mut col[..N]);
+            self.s[N * j..N * j + N].copy_from_slice(&col[..N]);
         }
-        for j in 0..n {
+        let s = &mut self.s[..N * N];
+        for j in 0..N {
             for i in 0..j {
-                let x = 0.5 * (self.s[i + n * j] + self.s[j + n * i]);
-                self.s[i + n * j] = x;
-                self.s[j + n * i] = x;
+                let x = 0.5 * (s[i + N * j] + s[j + N * i]);
+                s[i + N * j] = x;
+                s[j + N * i] = x;
             }
         }
         true
     }
 
-    fn l_solve(&self, x: &mut [f64]) {
-        let n = self.n;
-        for i in 0..n {
+    fn l_solve<const N: usize>(&self, x: &mut [f64]) {
+        let (l, x) = (&self.l[..N * N], &mut x[..N]);
+        for i in 0..N {
             let mut s = x[i];
             for k in 0..i {
-                s -= self.l[i + n * k] * x[k];
+                s -= l[i + N * k] * x[k];
             }
-            x[i] = s / self.l[i + n * i];
+            x[i] = s / l[i + N * i];
         }
     }
 
-    fn lt_solve(&self, x: &mut [f64]) {
-        let n = self.n;
-        for i in (0..n).rev() {
+    fn lt_solve<const N: usize>(&self, x: &mut [f64]) {
+        let (l, x) = (&self.l[..N * N], &mut x[..N]);
+        for i in (0..N).rev() {
             let mut s = x[i];
-            for k in i + 1..n {
-                s -= self.l[k + n * i] * x[k];
+            for k in i + 1..N {
+                s -= l[k + N * i] * x[k];
             }
-            x[i] = s / self.l[i + n * i];
+            x[i] = s / l[i + N * i];
         }
     }
 
-    /// q = U^T L^T x.
-    pub fn to_modal(&self, x: &[f64], q: &mut Modal) {
-        let n = self.n;
+    /// q = U^T L^T x (N = n).
+    pub fn to_modal<const N: usize>(&self, x: &[f64], q: &mut Modal) {
+        let (l, x) = (&self.l[..N * N], &x[..N]);
         let mut y = [0.0; MODES_MAX];
-        for i in 0..n {
-            y[i] = (i..n).map(|k| self.l[k + n * i] * x[k]).sum();
+        for i in 0..N {
+            y[i] = (i..N).map(|k| l[k + N * i] * x[k]).sum();
         }
-        self.ut_mul(&y, q);
+        self.ut_mul::<N>(&y, q);
     }
 
-    /// x = L^-T U q.
-    pub fn to_physical(&self, q: &Modal, x: &mut [f64]) {
-        let n = self.n;
-        for i in 0..n {
-            x[i] = (0..n).map(|j| self.u[i + n * j] * q[j]).sum();
+    /// x = L^-T U q (N = n).
+    pub fn to_physical<const N: usize>(&self, q: &Modal, x: &mut [f64]) {
+        let u = &self.u[..N * N];
+        for i in 0..N {
+            x[i] = (0..N).map(|j| u[i + N * j] * q[j]).sum();
         }
-        self.lt_solve(&mut x[..n]);
+        self.lt_solve::<N>(&mut x[..N]);
     }
 
-    /// The forcing of the modal velocity equation: U^T (L^T dv + tau L^-1 K a).
-    pub fn forcing(&self, dv: &[f64], a: &[f64], k: &[f64], tau: f64, out: &mut Modal) {
-        let n = self.n;
+    /// The forcing of the modal velocity equation: U^T (L^T dv + tau L^-1 K a) (N = n).
+    pub fn forcing<const N: usize>(
+        &self,
+        dv: &[f64],
+        a: &[f64],
+        k: &[f64],
+        tau: f64,
+        out: &mut Modal,
+    ) {
+        let (l, dv, a, k) = (&self.l[..N * N], &dv[..N], &a[..N], &k[..N]);
         let mut z = [0.0; MODES_MAX];
-        for i in 0..n {
+        for i in 0..N {
             z[i] = k[i] * a[i];
         }
-        self.l_solve(&mut z[..n]);
+        self.l_solve::<N>(&mut z[..N]);
         let mut y = [0.0; MODES_MAX];
-        for i in 0..n {
-            let s: f64 = (i..n).map(|kk| self.l[kk + n * i] * dv[kk]).sum();
+        for i in 0..N {
+            let s: f64 = (i..N).map(|kk| l[kk + N * i] * dv[kk]).sum();
             y[i] = s + tau * z[i];
         }
-        self.ut_mul(&y, out);
+        self.ut_mul::<N>(&y, out);
     }
 
-    fn ut_mul(&self, y: &Modal, out: &mut Modal) {
-        let n = self.n;
-        for j in 0..n {
-            out[j] = (0..n).map(|i| self.u[i + n * j] * y[i]).sum();
+    fn ut_mul<const N: usize>(&self, y: &Modal, out: &mut Modal) {
+        let u = &self.u[..N * N];
+        for j in 0..N {
+            out[j] = (0..N).map(|i| u[i + N * j] * y[i]).sum();
         }
     }
 }
 
-/// c = a b for n x n column-major matrices.
-fn mat_mul(n: usize, a: &[f64], b: &[f64], c: &mut [f64]) {
-    for j in 0..n {
-        let cj = &mut c[n * j..n * j + n];
+/// c = a b for N x N column-major matrices.
+fn mat_mul<const N: usize>(a: &[f64], b: &[f64], c: &mut [f64]) {
+    let (a, b, c) = (&a[..N * N], &b[..N * N], &mut c[..N * N]);
+    for j in 0..N {
+        let cj = &mut c[N * j..N * j + N];
         cj.fill(0.0);
-        for l in 0..n {
-            let blj = b[l + n * j];
-            for (ci, ai) in cj.iter_mut().zip(&a[n * l..n * l + n]) {
+        for l in 0..N {
+            let blj = b[l + N * j];
+            for (ci, ai) in cj.iter_mut().zip(&a[N * l..N * l + N]) {
                 *ci += ai * blj;
             }
         }
     }
 }
 
-/// Eigen-decomposition of the symmetric n x n matrix `a` (column-major) by cyclic Jacobi:
+/// Eigen-decomposition of the symmetric N x N matrix `a` (column-major) by cyclic Jacobi:
 /// eigenvalues left on the diagonal of `a`, eigenvectors in the columns of `v`.
-fn jacobi_eigen(n: usize, a: &mut [f64], v: &mut [f64]) {
+fn jacobi_eigen<const N: usize>(a: &mut [f64], v: &mut [f64]) {
+    let (a, v) = (&mut a[..N * N], &mut v[..N * N]);
     v.fill(0.0);
-    for i in 0..n {
-        v[i + n * i] = 1.0;
+    for i in 0..N {
+        v[i + N * i] = 1.0;
     }
+    let pairs = (N * N.saturating_sub(1) / 2).max(1) as f64;
     for _ in 0..JACOBI_SWEEPS {
         let (mut off, mut diag) = (0.0, 0.0);
-        for j in 0..n {
-            diag += a[j + n * j] * a[j + n * j];
+        for j in 0..N {
+            diag += a[j + N * j] * a[j + N * j];
             for i in 0..j {
-                off += a[i + n * j] * a[i + n * j];
+                off += a[i + N * j] * a[i + N * j];
             }
         }
         if off <= JACOBI_OFF * diag {
@@ -250,25 +270,25 @@ fn jacobi_eigen(n: usize, a: &mut [f64], v: &mut [f64]) {
         // Entries whose square is below the stopping bound shared over all n (n - 1)/2 of them
         // are left (they cannot keep the sum above the bound): in a warm start most couplings
         // of the low modes are that small after one sweep.
-        let skip = JACOBI_OFF * diag / (n * (n - 1) / 2) as f64;
-        for p in 0..n {
-            for q in p + 1..n {
-                let apq = a[p + n * q];
+        let skip = JACOBI_OFF * diag / pairs;
+        for p in 0..N {
+            for q in p + 1..N {
+                let apq = a[p + N * q];
                 if apq * apq > skip {
-                    rotate(n, a, v, p, q);
+                    rotate::<N>(a, v, p, q);
                 }
             }
         }
     }
 }
 
-/// One Jacobi rotation annihilating a[p, q].
-fn rotate(n: usize, a: &mut [f64], v: &mut [f64], p: usize, q: usize) {
-    let apq = a[p + n * q];
+/// One Jacobi rotation annihilating a[p, q] (p < q).
+fn rotate<const N: usize>(a: &mut [f64], v: &mut [f64], p: usize, q: usize) {
+    let apq = a[p + N * q];
     if apq.abs() <= 1e-300 {
         return;
     }
-    let (app, aqq) = (a[p + n * p], a[q + n * q]);
+    let (app, aqq) = (a[p + N * p], a[q + N * q]);
     let theta = (aqq - app) / (2.0 * apq);
     let t = if theta.abs() > 0.0 {
         theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt())
@@ -277,27 +297,29 @@ fn rotate(n: usize, a: &mut [f64], v: &mut [f64], p: usize, q: usize) {
     };
     let c = 1.0 / (t * t + 1.0).sqrt();
     let s = t * c;
-    // a stays symmetric: rows and columns p, q off the 2 x 2 block together, then the block
-    // in closed form (t is the root of t^2 + 2 theta t = 1, so a[p, q] becomes 0).
-    for k in 0..n {
-        if k == p || k == q {
-            continue;
-        }
-        let (akp, akq) = (a[k + n * p], a[k + n * q]);
-        let (xp, xq) = (c * akp - s * akq, s * akp + c * akq);
-        a[k + n * p] = xp;
-        a[p + n * k] = xp;
-        a[k + n * q] = xq;
-        a[q + n * k] = xq;
+    // a stays symmetric: columns p and q rotated whole (contiguous, so the loop vectorises),
+    // rows p and q copied from them, then the 2 x 2 block in closed form (t is the root of
+    // t^2 + 2 theta t = 1, so a[p, q] becomes 0).
+    rotate_columns::<N>(a, p, q, c, s);
+    for k in 0..N {
+        a[p + N * k] = a[k + N * p];
+        a[q + N * k] = a[k + N * q];
     }
-    a[p + n * p] = app - t * apq;
-    a[q + n * q] = aqq + t * apq;
-    a[p + n * q] = 0.0;
-    a[q + n * p] = 0.0;
-    for k in 0..n {
-        let (vkp, vkq) = (v[k + n * p], v[k + n * q]);
-        v[k + n * p] = c * vkp - s * vkq;
-        v[k + n * q] = s * vkp + c * vkq;
+    a[p + N * p] = app - t * apq;
+    a[q + N * q] = aqq + t * apq;
+    a[p + N * q] = 0.0;
+    a[q + N * p] = 0.0;
+    rotate_columns::<N>(v, p, q, c, s);
+}
+
+/// Columns (p, q) of the N x N `x` (p < q) become (c x_p - s x_q, s x_p + c x_q).
+fn rotate_columns<const N: usize>(x: &mut [f64], p: usize, q: usize, c: f64, s: f64) {
+    let (lo, hi) = x[..N * N].split_at_mut(N * q);
+    let (xp, xq) = (&mut lo[N * p..N * p + N], &mut hi[..N]);
+    for (xp, xq) in xp.iter_mut().zip(xq.iter_mut()) {
+        let (kp, kq) = (*xp, *xq);
+        *xp = c * kp - s * kq;
+        *xq = s * kp + c * kq;
     }
 }
 
@@ -356,7 +378,7 @@ mod tests {
                 let mut q = [0.0; MODES_MAX];
                 q[j] = 1.0;
                 let mut phi = vec![0.0; n];
-                osc.to_physical(&q, &mut phi);
+                osc.to_physical::<7>(&q, &mut phi);
                 let w2 = osc.omega[j] * osc.omega[j];
                 for i in 0..n {
                     let mphi: f64 = (0..n).map(|l| m[i + n * l] * phi[l]).sum();
@@ -368,9 +390,9 @@ mod tests {
         // to_modal inverts to_physical.
         let x: Vec<f64> = (0..n).map(|i| (i as f64).sin() + 0.3).collect();
         let mut q = [0.0; MODES_MAX];
-        o.to_modal(&x, &mut q);
+        o.to_modal::<7>(&x, &mut q);
         let mut back = vec![0.0; n];
-        o.to_physical(&q, &mut back);
+        o.to_physical::<7>(&q, &mut back);
         for i in 0..n {
             assert!((back[i] - x[i]).abs() < 1e-13, "{i}");
         }

@@ -103,25 +103,39 @@ impl Integrator {
         sigma_prev: f64,
         st: &mut Point,
     ) -> Result<(), AttemptError> {
-        let n = self.n;
+        crate::with_modes!(
+            self.n,
+            Self::predict_fixed(self, p0, pm, sigma, sigma_prev, st)
+        )
+    }
+
+    /// [`Integrator::predict`] for N = n modes.
+    fn predict_fixed<const N: usize>(
+        &mut self,
+        p0: &Point,
+        pm: &Point,
+        sigma: f64,
+        sigma_prev: f64,
+        st: &mut Point,
+    ) -> Result<(), AttemptError> {
         let r = sigma / sigma_prev;
         self.milne = r / (3.0 * (1.0 + r));
         let hr = 0.5 * r;
         let taup = p0.tau + hr * (p0.tau - pm.tau);
         self.tau_bar = taup;
-        self.build_operator(p0, pm, hr)?;
+        self.build_operator::<N>(p0, pm, hr)?;
         st.y.t = p0.y.t + sigma * taup;
         st.y.c = p0.y.c + sigma * (p0.dc + hr * (p0.dc - pm.dc));
         let o = &self.osc;
         let k = &self.stiffness;
         let (mut vm, mut gpm) = ([0.0; MODES_MAX], [0.0; MODES_MAX]);
-        o.to_modal(p0.y.a.as_slice(), &mut self.q0);
-        o.to_modal(p0.y.a_dot.as_slice(), &mut self.v0);
-        o.to_modal(pm.y.a_dot.as_slice(), &mut vm);
-        o.forcing(p0.dv.as_slice(), p0.y.a.as_slice(), k, taup, &mut self.gp0);
-        o.forcing(pm.dv.as_slice(), pm.y.a.as_slice(), k, taup, &mut gpm);
+        o.to_modal::<N>(p0.y.a.as_slice(), &mut self.q0);
+        o.to_modal::<N>(p0.y.a_dot.as_slice(), &mut self.v0);
+        o.to_modal::<N>(pm.y.a_dot.as_slice(), &mut vm);
+        o.forcing::<N>(p0.dv.as_slice(), p0.y.a.as_slice(), k, taup, &mut self.gp0);
+        o.forcing::<N>(pm.dv.as_slice(), pm.y.a.as_slice(), k, taup, &mut gpm);
         let (mut q1, mut p1) = ([0.0; MODES_MAX], [0.0; MODES_MAX]);
-        for j in 0..n {
+        for j in 0..N {
             let w = o.omega[j];
             self.fns[j] = phi_functions(taup * w * sigma);
             let gq0 = (p0.tau - taup) * self.v0[j];
@@ -130,8 +144,8 @@ impl Integrator {
             let dgp = r * (self.gp0[j] - gpm[j]);
             (q1[j], p1[j]) = self.propagate(j, sigma, gq0, dgq, dgp);
         }
-        o.to_physical(&q1, st.y.a.as_mut_slice());
-        o.to_physical(&p1, st.y.a_dot.as_mut_slice());
+        o.to_physical::<N>(&q1, st.y.a.as_mut_slice());
+        o.to_physical::<N>(&p1, st.y.a_dot.as_mut_slice());
         if st.y.c > 0.0 {
             Ok(())
         } else {
@@ -141,18 +155,27 @@ impl Integrator {
 
     /// M_bar = M_n + (r/2)(M_n - M_{n-1}) decomposed, warm from the last step; if the
     /// extrapolation is not positive definite, M_n itself, cold.
-    fn build_operator(&mut self, p0: &Point, pm: &Point, hr: f64) -> Result<(), AttemptError> {
+    fn build_operator<const N: usize>(
+        &mut self,
+        p0: &Point,
+        pm: &Point,
+        hr: f64,
+    ) -> Result<(), AttemptError> {
         if self.rigid {
             return Ok(());
         }
-        let n = self.n;
         let mut mbar = [0.0; MODES_MAX * MODES_MAX];
-        let (m0, m1) = (p0.sp.mass.as_slice(), pm.sp.mass.as_slice());
-        for i in 0..n * n {
+        let (m0, m1) = (
+            &p0.sp.mass.as_slice()[..N * N],
+            &pm.sp.mass.as_slice()[..N * N],
+        );
+        for i in 0..N * N {
             mbar[i] = m0[i] + hr * (m0[i] - m1[i]);
         }
-        let k = &self.stiffness;
-        if self.osc.build(&mbar[..n * n], k, Some(&self.osc_prev)) || self.osc.build(m0, k, None) {
+        let (k, osc) = (&self.stiffness, &mut self.osc);
+        if osc.build_fixed::<N>(&mbar[..N * N], k, Some(&self.osc_prev))
+            || osc.build_fixed::<N>(m0, k, None)
+        {
             Ok(())
         } else {
             Err(AttemptError::Operator)
@@ -183,14 +206,24 @@ impl Integrator {
     /// The corrector from p0 with the evaluated predictor st: writes t, c, a, a_dot of `out`
     /// (not evaluated) and the differences `ea`, `ev` to the predictor.
     pub fn correct(&mut self, p0: &Point, st: &Point, sigma: f64, out: &mut Point) {
-        let n = self.n;
+        crate::with_modes!(self.n, Self::correct_fixed(self, p0, st, sigma, out))
+    }
+
+    /// [`Integrator::correct`] for N = n modes.
+    fn correct_fixed<const N: usize>(
+        &mut self,
+        p0: &Point,
+        st: &Point,
+        sigma: f64,
+        out: &mut Point,
+    ) {
         let tb = self.tau_bar;
         out.y.t = p0.y.t + 0.5 * sigma * (p0.tau + st.tau);
         out.y.c = p0.y.c + 0.5 * sigma * (p0.dc + st.dc);
         let o = &self.osc;
         let (mut vs, mut gps) = ([0.0; MODES_MAX], [0.0; MODES_MAX]);
-        o.to_modal(st.y.a_dot.as_slice(), &mut vs);
-        o.forcing(
+        o.to_modal::<N>(st.y.a_dot.as_slice(), &mut vs);
+        o.forcing::<N>(
             st.dv.as_slice(),
             st.y.a.as_slice(),
             &self.stiffness,
@@ -198,15 +231,15 @@ impl Integrator {
             &mut gps,
         );
         let (mut q1, mut p1) = ([0.0; MODES_MAX], [0.0; MODES_MAX]);
-        for j in 0..n {
+        for j in 0..N {
             let gq0 = (p0.tau - tb) * self.v0[j];
             let dgq = (st.tau - tb) * vs[j] - gq0;
             let dgp = gps[j] - self.gp0[j];
             (q1[j], p1[j]) = self.propagate(j, sigma, gq0, dgq, dgp);
         }
-        o.to_physical(&q1, out.y.a.as_mut_slice());
-        o.to_physical(&p1, out.y.a_dot.as_mut_slice());
-        for i in 0..n {
+        o.to_physical::<N>(&q1, out.y.a.as_mut_slice());
+        o.to_physical::<N>(&p1, out.y.a_dot.as_mut_slice());
+        for i in 0..N {
             self.ea[i] = out.y.a[i] - st.y.a[i];
             self.ev[i] = out.y.a_dot[i] - st.y.a_dot[i];
         }
