@@ -41,26 +41,29 @@ pub fn cholesky_in_place(n: usize, a: &mut [f64]) -> bool {
     crate::with_modes!(n, cholesky_fixed(a))
 }
 
-/// [`cholesky_in_place`] for N x N.
+/// [`cholesky_in_place`] for N x N, by columns: column j from row j down loses
+/// a[j, k] a[i, k] for each k < j in turn (an axpy on contiguous columns, which vectorises), the
+/// same operations in the same order as the textbook dot products, so the same rounding.
 fn cholesky_fixed<const N: usize>(a: &mut [f64]) -> bool {
     let a = &mut a[..N * N];
     for j in 0..N {
-        let mut d = a[j + N * j];
+        let (done, rest) = a.split_at_mut(N * j);
+        let cj = &mut rest[j..N];
         for k in 0..j {
-            d -= a[j + N * k] * a[j + N * k];
+            let ljk = done[j + N * k];
+            for (x, y) in cj.iter_mut().zip(&done[N * k + j..N * k + N]) {
+                *x -= ljk * y;
+            }
         }
+        let d = cj[0];
         // Not positive, or NaN.
         if d.is_nan() || d <= 0.0 {
             return false;
         }
         let d = d.sqrt();
-        a[j + N * j] = d;
-        for i in j + 1..N {
-            let mut s = a[i + N * j];
-            for k in 0..j {
-                s -= a[i + N * k] * a[j + N * k];
-            }
-            a[i + N * j] = s / d;
+        cj[0] = d;
+        for x in &mut cj[1..] {
+            *x /= d;
         }
     }
     true
@@ -71,21 +74,29 @@ pub fn cholesky_solve(n: usize, l: &[f64], b: &mut [f64]) {
     crate::with_modes!(n, solve_fixed(l, b))
 }
 
-/// [`cholesky_solve`] for N x N.
+/// [`cholesky_solve`] for N x N: L y = b by columns (each b_i, once final, taken from the
+/// rows below it in turn: the textbook order, so the same rounding), then L^T x = y by rows.
 fn solve_fixed<const N: usize>(l: &[f64], b: &mut [f64]) {
     let (l, b) = (&l[..N * N], &mut b[..N]);
-    for i in 0..N {
-        let mut s = b[i];
-        for k in 0..i {
-            s -= l[i + N * k] * b[k];
-        }
-        b[i] = s / l[i + N * i];
-    }
+    forward_fixed::<N>(l, b);
     for i in (0..N).rev() {
         let mut s = b[i];
         for k in i + 1..N {
             s -= l[k + N * i] * b[k];
         }
         b[i] = s / l[i + N * i];
+    }
+}
+
+/// L y = b in place for the N x N lower triangle L (column-major), by columns.
+fn forward_fixed<const N: usize>(l: &[f64], b: &mut [f64]) {
+    let (l, b) = (&l[..N * N], &mut b[..N]);
+    for i in 0..N {
+        let (head, tail) = b.split_at_mut(i + 1);
+        let bi = head[i] / l[i + N * i];
+        head[i] = bi;
+        for (x, y) in tail.iter_mut().zip(&l[N * i + i + 1..N * i + N]) {
+            *x -= y * bi;
+        }
     }
 }

@@ -160,14 +160,17 @@ impl Oscillator {
         true
     }
 
+    /// x = L^-1 x by columns: each x_i, once final, taken from the rows below it in turn (the
+    /// textbook dot products' order, so the same rounding, but contiguous and vectorised).
     fn l_solve<const N: usize>(&self, x: &mut [f64]) {
         let (l, x) = (&self.l[..N * N], &mut x[..N]);
         for i in 0..N {
-            let mut s = x[i];
-            for k in 0..i {
-                s -= l[i + N * k] * x[k];
+            let (head, tail) = x.split_at_mut(i + 1);
+            let xi = head[i] / l[i + N * i];
+            head[i] = xi;
+            for (y, lr) in tail.iter_mut().zip(&l[N * i + i + 1..N * i + N]) {
+                *y -= lr * xi;
             }
-            x[i] = s / l[i + N * i];
         }
     }
 
