@@ -53,6 +53,9 @@ pub struct Integrator {
     q0: Modal,
     v0: Modal,
     gp0: Modal,
+    /// The predictor's modal velocity, the corrector's at the predicted point (it is not
+    /// taken back from a_dot: that round trip only adds rounding).
+    vs: Modal,
     /// Milne factor r / (3 (1 + r)) of the attempt.
     pub milne: f64,
     /// Corrector minus predictor of a and a_dot (not yet times `milne`).
@@ -74,6 +77,7 @@ impl Integrator {
             q0: [0.0; MODES_MAX],
             v0: [0.0; MODES_MAX],
             gp0: [0.0; MODES_MAX],
+            vs: [0.0; MODES_MAX],
             milne: 1.0,
             ea: DVector::zeros(n),
             ev: DVector::zeros(n),
@@ -126,17 +130,17 @@ impl Integrator {
         self.build_operator::<N>(p0, pm, hr)?;
         st.y.t = p0.y.t + sigma * taup;
         st.y.c = p0.y.c + sigma * (p0.dc + hr * (p0.dc - pm.dc));
-        let o = &self.osc;
-        let k = &self.stiffness;
-        let (mut vm, mut gpm) = ([0.0; MODES_MAX], [0.0; MODES_MAX]);
-        o.to_modal::<N>(p0.y.a.as_slice(), &mut self.q0);
-        o.to_modal::<N>(p0.y.a_dot.as_slice(), &mut self.v0);
-        o.to_modal::<N>(pm.y.a_dot.as_slice(), &mut vm);
-        o.forcing::<N>(p0.dv.as_slice(), p0.y.a.as_slice(), k, taup, &mut self.gp0);
-        o.forcing::<N>(pm.dv.as_slice(), pm.y.a.as_slice(), k, taup, &mut gpm);
+        let mut m = [[0.0; MODES_MAX]; 5];
+        self.modal::<N>(p0.y.a.as_slice(), &mut m[0]);
+        self.modal::<N>(p0.y.a_dot.as_slice(), &mut m[1]);
+        self.modal::<N>(pm.y.a_dot.as_slice(), &mut m[2]);
+        self.modal_forcing::<N>(p0, taup, &mut m[3]);
+        self.modal_forcing::<N>(pm, taup, &mut m[4]);
+        let [q0, v0, vm, gp0, gpm] = m;
+        (self.q0, self.v0, self.gp0) = (q0, v0, gp0);
         let (mut q1, mut p1) = ([0.0; MODES_MAX], [0.0; MODES_MAX]);
         for j in 0..N {
-            let w = o.omega[j];
+            let w = self.osc.omega[j];
             self.fns[j] = phi_functions(taup * w * sigma);
             let gq0 = (p0.tau - taup) * self.v0[j];
             let gqm = (pm.tau - taup) * vm[j];
@@ -144,8 +148,9 @@ impl Integrator {
             let dgp = r * (self.gp0[j] - gpm[j]);
             (q1[j], p1[j]) = self.propagate(j, sigma, gq0, dgq, dgp);
         }
-        o.to_physical::<N>(&q1, st.y.a.as_mut_slice());
-        o.to_physical::<N>(&p1, st.y.a_dot.as_mut_slice());
+        self.vs = p1;
+        self.physical::<N>(&q1, st.y.a.as_mut_slice());
+        self.physical::<N>(&p1, st.y.a_dot.as_mut_slice());
         if st.y.c > 0.0 {
             Ok(())
         } else {
@@ -203,6 +208,35 @@ impl Integrator {
         (q1, p1)
     }
 
+    /// q = U^T L^T x; for a rigid plate (L = U = 1) a copy.
+    fn modal<const N: usize>(&self, x: &[f64], q: &mut Modal) {
+        if self.rigid {
+            q[..N].copy_from_slice(&x[..N]);
+        } else {
+            self.osc.to_modal::<N>(x, q);
+        }
+    }
+
+    /// x = L^-T U q; for a rigid plate a copy.
+    fn physical<const N: usize>(&self, q: &Modal, x: &mut [f64]) {
+        if self.rigid {
+            x[..N].copy_from_slice(&q[..N]);
+        } else {
+            self.osc.to_physical::<N>(q, x);
+        }
+    }
+
+    /// The modal forcing at point p for the operator's tau: U^T (L^T dv + tau L^-1 K a); for a
+    /// rigid plate (K = 0) dv itself.
+    fn modal_forcing<const N: usize>(&self, p: &Point, tau: f64, out: &mut Modal) {
+        let (dv, a) = (p.dv.as_slice(), p.y.a.as_slice());
+        if self.rigid {
+            out[..N].copy_from_slice(&dv[..N]);
+        } else {
+            self.osc.forcing::<N>(dv, a, &self.stiffness, tau, out);
+        }
+    }
+
     /// The corrector from p0 with the evaluated predictor st: writes t, c, a, a_dot of `out`
     /// (not evaluated) and the differences `ea`, `ev` to the predictor.
     pub fn correct(&mut self, p0: &Point, st: &Point, sigma: f64, out: &mut Point) {
@@ -220,25 +254,17 @@ impl Integrator {
         let tb = self.tau_bar;
         out.y.t = p0.y.t + 0.5 * sigma * (p0.tau + st.tau);
         out.y.c = p0.y.c + 0.5 * sigma * (p0.dc + st.dc);
-        let o = &self.osc;
-        let (mut vs, mut gps) = ([0.0; MODES_MAX], [0.0; MODES_MAX]);
-        o.to_modal::<N>(st.y.a_dot.as_slice(), &mut vs);
-        o.forcing::<N>(
-            st.dv.as_slice(),
-            st.y.a.as_slice(),
-            &self.stiffness,
-            tb,
-            &mut gps,
-        );
+        let mut gps = [0.0; MODES_MAX];
+        self.modal_forcing::<N>(st, tb, &mut gps);
         let (mut q1, mut p1) = ([0.0; MODES_MAX], [0.0; MODES_MAX]);
         for j in 0..N {
             let gq0 = (p0.tau - tb) * self.v0[j];
-            let dgq = (st.tau - tb) * vs[j] - gq0;
+            let dgq = (st.tau - tb) * self.vs[j] - gq0;
             let dgp = gps[j] - self.gp0[j];
             (q1[j], p1[j]) = self.propagate(j, sigma, gq0, dgq, dgp);
         }
-        o.to_physical::<N>(&q1, out.y.a.as_mut_slice());
-        o.to_physical::<N>(&p1, out.y.a_dot.as_mut_slice());
+        self.physical::<N>(&q1, out.y.a.as_mut_slice());
+        self.physical::<N>(&p1, out.y.a_dot.as_mut_slice());
         for i in 0..N {
             self.ea[i] = out.y.a[i] - st.y.a[i];
             self.ev[i] = out.y.a_dot[i] - st.y.a_dot[i];
