@@ -122,10 +122,13 @@ impl Oscillator {
         }
         let (x, s) = (&self.tmp[..N * N], &mut self.s[..N * N]);
         for j in 0..N {
-            let xj = &x[N * j..N * j + N];
+            let mut kxj = [0.0; MODES_MAX];
+            for r in 0..N {
+                kxj[r] = k[r] * x[r + N * j];
+            }
             for i in 0..=j {
                 let xi = &x[N * i..N * i + N];
-                let v: f64 = (0..N).map(|r| xi[r] * k[r] * xj[r]).sum();
+                let v: f64 = (0..N).map(|r| xi[r] * kxj[r]).sum();
                 s[i + N * j] = v;
                 s[j + N * i] = v;
             }
