@@ -100,3 +100,100 @@ fn forward_fixed<const N: usize>(l: &[f64], b: &mut [f64]) {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The textbook forms at run-time size (dot products by rows), the reference of the
+    /// fixed-size column forms.
+    fn textbook(n: usize, a: &mut [f64], b: &mut [f64]) -> bool {
+        for j in 0..n {
+            let mut d = a[j + n * j];
+            for k in 0..j {
+                d -= a[j + n * k] * a[j + n * k];
+            }
+            if d.is_nan() || d <= 0.0 {
+                return false;
+            }
+            let d = d.sqrt();
+            a[j + n * j] = d;
+            for i in j + 1..n {
+                let mut s = a[i + n * j];
+                for k in 0..j {
+                    s -= a[i + n * k] * a[j + n * k];
+                }
+                a[i + n * j] = s / d;
+            }
+        }
+        for i in 0..n {
+            let mut s = b[i];
+            for k in 0..i {
+                s -= a[i + n * k] * b[k];
+            }
+            b[i] = s / a[i + n * i];
+        }
+        for i in (0..n).rev() {
+            let mut s = b[i];
+            for k in i + 1..n {
+                s -= a[k + n * i] * b[k];
+            }
+            b[i] = s / a[i + n * i];
+        }
+        true
+    }
+
+    /// A coupled symmetric positive definite n x n matrix (diagonally dominant) and a
+    /// right-hand side.
+    fn system(n: usize) -> (Vec<f64>, Vec<f64>) {
+        let mut m = vec![0.0; n * n];
+        for j in 0..n {
+            for i in 0..n {
+                m[i + n * j] = 0.3 / (1.0 + (i as f64 - j as f64).abs()) + 0.01 * (i + j) as f64;
+            }
+            m[j + n * j] += 1.0 + 0.1 * j as f64;
+        }
+        let b = (0..n).map(|i| (1.7 * i as f64).sin() - 0.2).collect();
+        (m, b)
+    }
+
+    #[test]
+    fn fixed_sizes_round_as_the_textbook_forms() {
+        // Bit for bit (the same operations in the same order), at every size the mode count
+        // can take, so that a run does not depend on which kernel factored its mass matrix.
+        for n in 1..=crate::params::MODES_MAX {
+            let (m, b) = system(n);
+            let (mut l, mut x) = (m.clone(), b.clone());
+            let (mut lr, mut xr) = (m.clone(), b.clone());
+            assert!(cholesky_in_place(n, &mut l) && textbook(n, &mut lr, &mut xr));
+            cholesky_solve(n, &l, &mut x);
+            for j in 0..n {
+                for i in j..n {
+                    assert_eq!(l[i + n * j].to_bits(), lr[i + n * j].to_bits(), "n {n} L");
+                }
+            }
+            assert!(
+                x.iter().zip(&xr).all(|(a, b)| a.to_bits() == b.to_bits()),
+                "n {n}"
+            );
+            // And it solves M x = b: residual to round-off (1e-14 of |b| ~ 1, M well
+            // conditioned by its dominant diagonal).
+            for i in 0..n {
+                let r: f64 = (0..n).map(|k| m[i + n * k] * x[k]).sum::<f64>() - b[i];
+                assert!(r.abs() < 1e-14, "n {n} row {i}: {r}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_nan_or_indefinite_pivot_is_refused() {
+        for n in 2..=crate::params::MODES_MAX {
+            let (mut m, _) = system(n);
+            m[(n - 1) + n * (n - 1)] = -5.0;
+            assert!(!cholesky_in_place(n, &mut m), "indefinite, n {n}");
+            let (mut m, _) = system(n);
+            m[1] = f64::NAN;
+            assert!(!cholesky_in_place(n, &mut m), "NaN, n {n}");
+        }
+    }
+}

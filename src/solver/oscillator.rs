@@ -371,10 +371,18 @@ mod tests {
 
     #[test]
     fn modes_diagonalise_the_pencil() {
-        // K phi = omega^2 M phi for phi = L^-T u_j: checked to round-off (1e-10 relative to the
-        // largest stiffness), cold and warm started.
-        let n = 7;
+        // At the paper's 7 modes and at both ends of the range of mode counts.
+        check_pencil::<2>();
+        check_pencil::<7>();
+        check_pencil::<12>();
+    }
+
+    /// K phi = omega^2 M phi for phi = L^-T u_j: checked to round-off (1e-10 relative to the
+    /// largest stiffness), cold and warm started; to_modal inverts to_physical.
+    fn check_pencil<const N: usize>() {
+        let n = N;
         let (m, k) = pencil(n);
+        let k_max = k.iter().fold(0.0f64, |a, &b| a.max(b));
         let mut o = Oscillator::identity(n);
         assert!(o.build(&m, &k, None));
         let cold = o.clone();
@@ -384,23 +392,22 @@ mod tests {
                 let mut q = [0.0; MODES_MAX];
                 q[j] = 1.0;
                 let mut phi = vec![0.0; n];
-                osc.to_physical::<7>(&q, &mut phi);
+                osc.to_physical::<N>(&q, &mut phi);
                 let w2 = osc.omega[j] * osc.omega[j];
                 for i in 0..n {
                     let mphi: f64 = (0..n).map(|l| m[i + n * l] * phi[l]).sum();
                     let r = k[i] * phi[i] - w2 * mphi;
-                    assert!(r.abs() < 1e-10 * 3430.0, "mode {j} row {i}: {r}");
+                    assert!(r.abs() < 1e-10 * k_max, "n {n} mode {j} row {i}: {r}");
                 }
             }
         }
-        // to_modal inverts to_physical.
         let x: Vec<f64> = (0..n).map(|i| (i as f64).sin() + 0.3).collect();
         let mut q = [0.0; MODES_MAX];
-        o.to_modal::<7>(&x, &mut q);
+        o.to_modal::<N>(&x, &mut q);
         let mut back = vec![0.0; n];
-        o.to_physical::<7>(&q, &mut back);
+        o.to_physical::<N>(&q, &mut back);
         for i in 0..n {
-            assert!((back[i] - x[i]).abs() < 1e-13, "{i}");
+            assert!((back[i] - x[i]).abs() < 1e-13, "n {n} {i}");
         }
     }
 

@@ -320,4 +320,32 @@ mod tests {
         assert!((out.y.a_dot[2] - exact.y.a_dot[2]).abs() < 1e-9 * w);
         assert!(int.ea.amax() < 1e-12 && (int.milne - 1.0 / 6.0).abs() < 1e-15);
     }
+
+    #[test]
+    fn a_rigid_plate_needs_no_decomposition_and_falls_freely() {
+        // K = 0: the transforms are copies. Free flight under the constant acceleration -1 of
+        // mode 0 is quadratic in t, which AB2 and the trapezoid integrate exactly (round-off,
+        // 1e-15), predictor and corrector alike, with a step twice the last (r = 2).
+        let k = [0.0, 0.0, 0.0];
+        let mut int = Integrator::new(&k);
+        let rest = |t: f64| {
+            let mut p = point(t, &k, 0.2, 1.0);
+            p.y.a[2] = 0.0;
+            p.y.a_dot[2] = 0.0;
+            p.dv[2] = 0.0;
+            p
+        };
+        let (pm, p0) = (rest(0.0), rest(0.1));
+        assert!(int.start(&p0));
+        let mut st = Point::new(3);
+        int.predict(&p0, &pm, 0.2, 0.1, &mut st).expect("attempt");
+        let exact = rest(0.3);
+        assert!((st.y.a[0] - exact.y.a[0]).abs() < 1e-15);
+        assert!((st.y.a_dot[0] - exact.y.a_dot[0]).abs() < 1e-15);
+        let mut out = Point::new(3);
+        int.correct(&p0, &exact, 0.2, &mut out);
+        assert!((out.y.a[0] - exact.y.a[0]).abs() < 1e-15);
+        assert!((out.y.a_dot[0] - exact.y.a_dot[0]).abs() < 1e-15);
+        assert!(out.y.a[2].abs() <= 0.0 && int.ea.amax() < 1e-15);
+    }
 }
