@@ -25,7 +25,7 @@ pub type Modal = [f64; MODES_MAX];
 #[derive(Debug, Clone)]
 pub struct Oscillator {
     n: usize,
-    /// Cholesky factor L of M_bar (lower triangle, column-major, upper triangle zero).
+    /// Cholesky factor L of M_bar (lower triangle, column-major; the upper triangle is not read).
     l: Vec<f64>,
     /// Eigenvectors U of S in columns.
     u: Vec<f64>,
@@ -94,19 +94,12 @@ impl Oscillator {
         true
     }
 
-    /// L = chol(M), its upper triangle zeroed; false if M is not positive definite.
+    /// L = chol(M) (its upper triangle is left as M's: nothing reads it); false if M is not
+    /// positive definite.
     fn factor<const N: usize>(&mut self, m: &[f64]) -> bool {
         let l = &mut self.l[..N * N];
         l.copy_from_slice(&m[..N * N]);
-        if !cholesky_in_place(N, l) {
-            return false;
-        }
-        for j in 0..N {
-            for i in 0..j {
-                l[i + N * j] = 0.0;
-            }
-        }
-        true
+        cholesky_in_place(N, l)
     }
 
     /// s = X^T diag(k) X (symmetric by construction) with X = L^-T W, X in `tmp`: one
@@ -198,13 +191,18 @@ impl Oscillator {
         self.ut_mul::<N>(&y, q);
     }
 
-    /// x = L^-T U q (N = n).
+    /// x = L^-T U q (N = n); U q by columns (contiguous), each x_i summed in the order of j
+    /// from -0 as the iterator sum would.
     pub fn to_physical<const N: usize>(&self, q: &Modal, x: &mut [f64]) {
-        let u = &self.u[..N * N];
-        for i in 0..N {
-            x[i] = (0..N).map(|j| u[i + N * j] * q[j]).sum();
+        let (u, x) = (&self.u[..N * N], &mut x[..N]);
+        x.fill(-0.0);
+        for j in 0..N {
+            let qj = q[j];
+            for (xi, uij) in x.iter_mut().zip(&u[N * j..N * j + N]) {
+                *xi += uij * qj;
+            }
         }
-        self.lt_solve::<N>(&mut x[..N]);
+        self.lt_solve::<N>(x);
     }
 
     /// The forcing of the modal velocity equation: U^T (L^T dv + tau L^-1 K a) (N = n).
@@ -253,8 +251,8 @@ fn mat_mul<const N: usize>(a: &[f64], b: &[f64], c: &mut [f64]) {
     }
 }
 
-/// Eigen-decomposition of the symmetric N x N matrix `a` (column-major) by cyclic Jacobi:
-/// eigenvalues left on the diagonal of `a`, eigenvectors in the columns of `v`.
+/// Eigen-decomposition of the symmetric N x N matrix `a` (column-major; its upper triangle is
+/// read, the lower one is left stale) by cyclic Jacobi: eigenvalues left on the diagonal of `a`, eigenvectors in the columns of `v`.
 fn jacobi_eigen<const N: usize>(a: &mut [f64], v: &mut [f64]) {
     let (a, v) = (&mut a[..N * N], &mut v[..N * N]);
     v.fill(0.0);
@@ -288,7 +286,8 @@ fn jacobi_eigen<const N: usize>(a: &mut [f64], v: &mut [f64]) {
     }
 }
 
-/// One Jacobi rotation annihilating a[p, q] (p < q).
+/// One Jacobi rotation annihilating a[p, q] (p < q) of the upper triangle of `a`, applied to
+/// the columns of `v`.
 fn rotate<const N: usize>(a: &mut [f64], v: &mut [f64], p: usize, q: usize) {
     let apq = a[p + N * q];
     if apq.abs() <= 1e-300 {
