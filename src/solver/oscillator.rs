@@ -63,8 +63,36 @@ impl Oscillator {
         crate::with_modes!(self.n, Self::build_fixed(self, m, k, warm))
     }
 
-    /// [`Oscillator::build`] for N = n modes.
+    /// [`Oscillator::build`] for N = n modes, on AVX2 where the CPU has it.
     pub fn build_fixed<const N: usize>(
+        &mut self,
+        m: &[f64],
+        k: &[f64],
+        warm: Option<&Oscillator>,
+    ) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (checked above).
+            return unsafe { self.build_avx2::<N>(m, k, warm) };
+        }
+        self.build_base::<N>(m, k, warm)
+    }
+
+    /// [`Oscillator::build_base`] compiled for AVX2 (its kernels inlined): no FMA, the same
+    /// operations in the same order, so bit-identical to the baseline build.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn build_avx2<const N: usize>(
+        &mut self,
+        m: &[f64],
+        k: &[f64],
+        warm: Option<&Oscillator>,
+    ) -> bool {
+        self.build_base::<N>(m, k, warm)
+    }
+
+    #[inline(always)]
+    fn build_base<const N: usize>(
         &mut self,
         m: &[f64],
         k: &[f64],
@@ -96,6 +124,7 @@ impl Oscillator {
 
     /// L = chol(M) (its upper triangle is left as M's: nothing reads it); false if M is not
     /// positive definite.
+    #[inline(always)]
     fn factor<const N: usize>(&mut self, m: &[f64]) -> bool {
         let l = &mut self.l[..N * N];
         l.copy_from_slice(&m[..N * N]);
@@ -105,6 +134,7 @@ impl Oscillator {
     /// s = X^T diag(k) X (symmetric by construction) with X = L^-T W, X in `tmp`: one
     /// triangular solve per column and half a product, instead of forming S = L^-1 K L^-T
     /// and two products W^T S W.
+    #[inline(always)]
     fn warm_s<const N: usize>(&mut self, k: &[f64], w: &[f64]) {
         let (k, w) = (&k[..N], &w[..N * N]);
         let mut col = [0.0; MODES_MAX];
@@ -129,6 +159,7 @@ impl Oscillator {
     }
 
     /// L from M and S = L^-1 K L^-T (symmetrised).
+    #[inline(always)]
     fn build_s<const N: usize>(&mut self, m: &[f64], k: &[f64]) -> bool {
         if !self.factor::<N>(m) {
             return false;
@@ -158,6 +189,7 @@ impl Oscillator {
 
     /// x = L^-1 x by columns: each x_i, once final, taken from the rows below it in turn (the
     /// textbook dot products' order, so the same rounding, but contiguous and vectorised).
+    #[inline(always)]
     fn l_solve<const N: usize>(&self, x: &mut [f64]) {
         let (l, x) = (&self.l[..N * N], &mut x[..N]);
         for i in 0..N {
@@ -170,6 +202,7 @@ impl Oscillator {
         }
     }
 
+    #[inline(always)]
     fn lt_solve<const N: usize>(&self, x: &mut [f64]) {
         let (l, x) = (&self.l[..N * N], &mut x[..N]);
         for i in (0..N).rev() {
@@ -237,6 +270,7 @@ impl Oscillator {
 }
 
 /// c = a b for N x N column-major matrices.
+#[inline(always)]
 fn mat_mul<const N: usize>(a: &[f64], b: &[f64], c: &mut [f64]) {
     let (a, b, c) = (&a[..N * N], &b[..N * N], &mut c[..N * N]);
     for j in 0..N {
@@ -253,6 +287,7 @@ fn mat_mul<const N: usize>(a: &[f64], b: &[f64], c: &mut [f64]) {
 
 /// Eigen-decomposition of the symmetric N x N matrix `a` (column-major; its upper triangle is
 /// read, the lower one is left stale) by cyclic Jacobi: eigenvalues left on the diagonal of `a`, eigenvectors in the columns of `v`.
+#[inline(always)]
 fn jacobi_eigen<const N: usize>(a: &mut [f64], v: &mut [f64]) {
     let (a, v) = (&mut a[..N * N], &mut v[..N * N]);
     v.fill(0.0);
@@ -288,6 +323,7 @@ fn jacobi_eigen<const N: usize>(a: &mut [f64], v: &mut [f64]) {
 
 /// One Jacobi rotation annihilating a[p, q] (p < q) of the upper triangle of `a`, applied to
 /// the columns of `v`.
+#[inline(always)]
 fn rotate<const N: usize>(a: &mut [f64], v: &mut [f64], p: usize, q: usize) {
     let apq = a[p + N * q];
     if apq.abs() <= 1e-300 {
@@ -318,6 +354,7 @@ fn rotate<const N: usize>(a: &mut [f64], v: &mut [f64], p: usize, q: usize) {
 }
 
 /// Columns (p, q) of the N x N `x` (p < q) become (c x_p - s x_q, s x_p + c x_q).
+#[inline(always)]
 fn rotate_columns<const N: usize>(x: &mut [f64], p: usize, q: usize, c: f64, s: f64) {
     let (lo, hi) = x[..N * N].split_at_mut(N * q);
     let (xp, xq) = (&mut lo[N * p..N * p + N], &mut hi[..N]);
