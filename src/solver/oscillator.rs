@@ -215,6 +215,7 @@ impl Oscillator {
     }
 
     /// q = U^T L^T x (N = n).
+    #[inline(always)]
     pub fn to_modal<const N: usize>(&self, x: &[f64], q: &mut Modal) {
         let (l, x) = (&self.l[..N * N], &x[..N]);
         let mut y = [0.0; MODES_MAX];
@@ -226,6 +227,7 @@ impl Oscillator {
 
     /// x = L^-T U q (N = n); U q by columns (contiguous), each x_i summed in the order of j
     /// from -0 as the iterator sum would.
+    #[inline(always)]
     pub fn to_physical<const N: usize>(&self, q: &Modal, x: &mut [f64]) {
         let (u, x) = (&self.u[..N * N], &mut x[..N]);
         x.fill(-0.0);
@@ -239,6 +241,7 @@ impl Oscillator {
     }
 
     /// The forcing of the modal velocity equation: U^T (L^T dv + tau L^-1 K a) (N = n).
+    #[inline(always)]
     pub fn forcing<const N: usize>(
         &self,
         dv: &[f64],
@@ -261,6 +264,7 @@ impl Oscillator {
         self.ut_mul::<N>(&y, out);
     }
 
+    #[inline(always)]
     fn ut_mul<const N: usize>(&self, y: &Modal, out: &mut Modal) {
         let u = &self.u[..N * N];
         for j in 0..N {
@@ -368,6 +372,7 @@ fn rotate_columns<const N: usize>(x: &mut [f64], p: usize, q: usize, c: f64, s: 
 /// The phi-functions of the oscillator over one step at theta = tau omega sigma: (cos theta,
 /// sin theta / theta, (1 - cos theta) / theta^2, (theta - sin theta) / theta^3), by their
 /// series below theta = 1e-2 (truncation < 1e-17 there).
+#[inline(always)]
 pub fn phi_functions(theta: f64) -> [f64; 4] {
     if theta.abs() < 1e-2 {
         let t2 = theta * theta;

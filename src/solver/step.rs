@@ -107,6 +107,28 @@ impl Integrator {
         sigma_prev: f64,
         st: &mut Point,
     ) -> Result<(), AttemptError> {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (checked above).
+            return unsafe { self.predict_avx2(p0, pm, sigma, sigma_prev, st) };
+        }
+        crate::with_modes!(
+            self.n,
+            Self::predict_fixed(self, p0, pm, sigma, sigma_prev, st)
+        )
+    }
+
+    /// [`Integrator::predict`] compiled for AVX2 (no FMA: bit-identical).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn predict_avx2(
+        &mut self,
+        p0: &Point,
+        pm: &Point,
+        sigma: f64,
+        sigma_prev: f64,
+        st: &mut Point,
+    ) -> Result<(), AttemptError> {
         crate::with_modes!(
             self.n,
             Self::predict_fixed(self, p0, pm, sigma, sigma_prev, st)
@@ -114,6 +136,7 @@ impl Integrator {
     }
 
     /// [`Integrator::predict`] for N = n modes.
+    #[inline(always)]
     fn predict_fixed<const N: usize>(
         &mut self,
         p0: &Point,
@@ -160,6 +183,7 @@ impl Integrator {
 
     /// M_bar = M_n + (r/2)(M_n - M_{n-1}) decomposed, warm from the last step; if the
     /// extrapolation is not positive definite, M_n itself, cold.
+    #[inline(always)]
     fn build_operator<const N: usize>(
         &mut self,
         p0: &Point,
@@ -189,6 +213,7 @@ impl Integrator {
 
     /// The exact solution over sigma of q' = tau_bar p + Gq, p' = -tau_bar omega^2 q + Gp for
     /// mode j, with G linear in s from (Gq0, Gp0) by (dGq, dGp), from (q0, v0).
+    #[inline(always)]
     fn propagate(&self, j: usize, sigma: f64, gq0: f64, dgq: f64, dgp: f64) -> (f64, f64) {
         let [cth, f1, f2, f3] = self.fns[j];
         let tb = self.tau_bar;
@@ -209,6 +234,7 @@ impl Integrator {
     }
 
     /// q = U^T L^T x; for a rigid plate (L = U = 1) a copy.
+    #[inline(always)]
     fn modal<const N: usize>(&self, x: &[f64], q: &mut Modal) {
         if self.rigid {
             q[..N].copy_from_slice(&x[..N]);
@@ -218,6 +244,7 @@ impl Integrator {
     }
 
     /// x = L^-T U q; for a rigid plate a copy.
+    #[inline(always)]
     fn physical<const N: usize>(&self, q: &Modal, x: &mut [f64]) {
         if self.rigid {
             x[..N].copy_from_slice(&q[..N]);
@@ -228,6 +255,7 @@ impl Integrator {
 
     /// The modal forcing at point p for the operator's tau: U^T (L^T dv + tau L^-1 K a); for a
     /// rigid plate (K = 0) dv itself.
+    #[inline(always)]
     fn modal_forcing<const N: usize>(&self, p: &Point, tau: f64, out: &mut Modal) {
         let (dv, a) = (p.dv.as_slice(), p.y.a.as_slice());
         if self.rigid {
@@ -240,10 +268,23 @@ impl Integrator {
     /// The corrector from p0 with the evaluated predictor st: writes t, c, a, a_dot of `out`
     /// (not evaluated) and the differences `ea`, `ev` to the predictor.
     pub fn correct(&mut self, p0: &Point, st: &Point, sigma: f64, out: &mut Point) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (checked above).
+            return unsafe { self.correct_avx2(p0, st, sigma, out) };
+        }
+        crate::with_modes!(self.n, Self::correct_fixed(self, p0, st, sigma, out))
+    }
+
+    /// [`Integrator::correct`] compiled for AVX2 (no FMA: bit-identical).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn correct_avx2(&mut self, p0: &Point, st: &Point, sigma: f64, out: &mut Point) {
         crate::with_modes!(self.n, Self::correct_fixed(self, p0, st, sigma, out))
     }
 
     /// [`Integrator::correct`] for N = n modes.
+    #[inline(always)]
     fn correct_fixed<const N: usize>(
         &mut self,
         p0: &Point,
