@@ -9,14 +9,11 @@
 
 #![allow(clippy::needless_range_loop)] // small dense kernels indexed in lockstep
 
+mod jacobi;
+
 use crate::dynamics::cholesky_in_place;
 use crate::params::MODES_MAX;
-
-/// Off-diagonal mass of S left by Jacobi, relative to its diagonal: 1e-12 (squared below), far
-/// under the step's own error; the remainder is part of the forcing anyway.
-const JACOBI_OFF: f64 = 1e-24;
-/// Sweeps allowed (a cold start of a 12 x 12 takes ~8).
-const JACOBI_SWEEPS: usize = 50;
+use jacobi::{jacobi_eigen, mat_mul};
 
 /// Fixed-size scratch for one modal vector.
 pub type Modal = [f64; MODES_MAX];
@@ -25,7 +22,7 @@ pub type Modal = [f64; MODES_MAX];
 #[derive(Debug, Clone)]
 pub struct Oscillator {
     n: usize,
-    /// Cholesky factor L of M_bar (lower triangle, column-major, upper triangle zero).
+    /// Cholesky factor L of M_bar (lower triangle, column-major; the upper triangle is not read).
     l: Vec<f64>,
     /// Eigenvectors U of S in columns.
     u: Vec<f64>,
@@ -60,250 +57,223 @@ impl Oscillator {
     /// diagonal stiffness `k`, with Jacobi started from the eigenvectors `warm` (the last
     /// step's; `None`: from the identity). False if `m` is not positive definite.
     pub fn build(&mut self, m: &[f64], k: &[f64], warm: Option<&Oscillator>) -> bool {
-        let n = self.n;
+        crate::with_modes!(self.n, Self::build_fixed(self, m, k, warm))
+    }
+
+    /// [`Oscillator::build`] for N = n modes, on AVX2 where the CPU has it.
+    pub fn build_fixed<const N: usize>(
+        &mut self,
+        m: &[f64],
+        k: &[f64],
+        warm: Option<&Oscillator>,
+    ) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2 (checked above).
+            return unsafe { self.build_avx2::<N>(m, k, warm) };
+        }
+        self.build_base::<N>(m, k, warm)
+    }
+
+    /// [`Oscillator::build_base`] compiled for AVX2 (its kernels inlined): no FMA, the same
+    /// operations in the same order, so bit-identical to the baseline build.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn build_avx2<const N: usize>(
+        &mut self,
+        m: &[f64],
+        k: &[f64],
+        warm: Option<&Oscillator>,
+    ) -> bool {
+        self.build_base::<N>(m, k, warm)
+    }
+
+    #[inline(always)]
+    fn build_base<const N: usize>(
+        &mut self,
+        m: &[f64],
+        k: &[f64],
+        warm: Option<&Oscillator>,
+    ) -> bool {
+        debug_assert_eq!(self.n, N);
         match warm {
             Some(w) => {
                 // S' = W^T S W = X^T K X with X = L^-T W, nearly diagonal; then U = W V.
-                if !self.factor(m) {
+                if !self.factor::<N>(m) {
                     return false;
                 }
-                self.warm_s(k, &w.u);
-                jacobi_eigen(n, &mut self.s, &mut self.v);
-                mat_mul(n, &w.u, &self.v, &mut self.u);
+                self.warm_s::<N>(k, &w.u);
+                jacobi_eigen::<N>(&mut self.s, &mut self.v);
+                mat_mul::<N>(&w.u, &self.v, &mut self.u);
             }
             None => {
-                if !self.build_s(m, k) {
+                if !self.build_s::<N>(m, k) {
                     return false;
                 }
-                jacobi_eigen(n, &mut self.s, &mut self.u);
+                jacobi_eigen::<N>(&mut self.s, &mut self.u);
             }
         }
-        for i in 0..n {
-            self.omega[i] = self.s[i + n * i].max(0.0).sqrt();
+        for i in 0..N {
+            self.omega[i] = self.s[i + N * i].max(0.0).sqrt();
         }
         true
     }
 
-    /// L = chol(M), its upper triangle zeroed; false if M is not positive definite.
-    fn factor(&mut self, m: &[f64]) -> bool {
-        let n = self.n;
-        self.l.copy_from_slice(&m[..n * n]);
-        if !cholesky_in_place(n, &mut self.l) {
-            return false;
-        }
-        for j in 0..n {
-            for i in 0..j {
-                self.l[i + n * j] = 0.0;
-            }
-        }
-        true
+    /// L = chol(M) (its upper triangle is left as M's: nothing reads it); false if M is not
+    /// positive definite.
+    #[inline(always)]
+    fn factor<const N: usize>(&mut self, m: &[f64]) -> bool {
+        let l = &mut self.l[..N * N];
+        l.copy_from_slice(&m[..N * N]);
+        cholesky_in_place(N, l)
     }
 
     /// s = X^T diag(k) X (symmetric by construction) with X = L^-T W, X in `tmp`: one
     /// triangular solve per column and half a product, instead of forming S = L^-1 K L^-T
     /// and two products W^T S W.
-    fn warm_s(&mut self, k: &[f64], w: &[f64]) {
-        let n = self.n;
+    #[inline(always)]
+    fn warm_s<const N: usize>(&mut self, k: &[f64], w: &[f64]) {
+        let (k, w) = (&k[..N], &w[..N * N]);
         let mut col = [0.0; MODES_MAX];
-        for j in 0..n {
-            col[..n].copy_from_slice(&w[n * j..n * j + n]);
-            self.lt_solve(&mut col[..n]);
-            self.tmp[n * j..n * j + n].copy_from_slice(&col[..n]);
+        for j in 0..N {
+            col[..N].copy_from_slice(&w[N * j..N * j + N]);
+            self.lt_solve::<N>(&mut col[..N]);
+            self.tmp[N * j..N * j + N].copy_from_slice(&col[..N]);
         }
-        let x = &self.tmp;
-        for j in 0..n {
-            let xj = &x[n * j..n * j + n];
+        let (x, s) = (&self.tmp[..N * N], &mut self.s[..N * N]);
+        for j in 0..N {
+            let mut kxj = [0.0; MODES_MAX];
+            for r in 0..N {
+                kxj[r] = k[r] * x[r + N * j];
+            }
             for i in 0..=j {
-                let xi = &x[n * i..n * i + n];
-                let v: f64 = (0..n).map(|r| xi[r] * k[r] * xj[r]).sum();
-                self.s[i + n * j] = v;
-                self.s[j + n * i] = v;
+                let xi = &x[N * i..N * i + N];
+                let v: f64 = (0..N).map(|r| xi[r] * kxj[r]).sum();
+                s[i + N * j] = v;
+                s[j + N * i] = v;
             }
         }
     }
 
     /// L from M and S = L^-1 K L^-T (symmetrised).
-    fn build_s(&mut self, m: &[f64], k: &[f64]) -> bool {
-        let n = self.n;
-        if !self.factor(m) {
+    #[inline(always)]
+    fn build_s<const N: usize>(&mut self, m: &[f64], k: &[f64]) -> bool {
+        if !self.factor::<N>(m) {
             return false;
         }
         // Column j of S: L^-1 K L^-T e_j.
         let mut col = [0.0; MODES_MAX];
-        for j in 0..n {
-            col[..n].fill(0.0);
+        for j in 0..N {
+            col[..N].fill(0.0);
             col[j] = 1.0;
-            self.lt_solve(&mut col[..n]);
-            for i in 0..n {
+            self.lt_solve::<N>(&mut col[..N]);
+            for i in 0..N {
                 col[i] *= k[i];
             }
-            self.l_solve(&mut col[..n]);
-            self.s[n * j..n * j + n].copy_from_slice(&col[..n]);
+            self.l_solve::<N>(&mut col[..N]);
+            self.s[N * j..N * j + N].copy_from_slice(&col[..N]);
         }
-        for j in 0..n {
+        let s = &mut self.s[..N * N];
+        for j in 0..N {
             for i in 0..j {
-                let x = 0.5 * (self.s[i + n * j] + self.s[j + n * i]);
-                self.s[i + n * j] = x;
-                self.s[j + n * i] = x;
+                let x = 0.5 * (s[i + N * j] + s[j + N * i]);
+                s[i + N * j] = x;
+                s[j + N * i] = x;
             }
         }
         true
     }
 
-    fn l_solve(&self, x: &mut [f64]) {
-        let n = self.n;
-        for i in 0..n {
-            let mut s = x[i];
-            for k in 0..i {
-                s -= self.l[i + n * k] * x[k];
+    /// x = L^-1 x by columns: each x_i, once final, taken from the rows below it in turn (the
+    /// textbook dot products' order, so the same rounding, but contiguous and vectorised).
+    #[inline(always)]
+    fn l_solve<const N: usize>(&self, x: &mut [f64]) {
+        let (l, x) = (&self.l[..N * N], &mut x[..N]);
+        for i in 0..N {
+            let (head, tail) = x.split_at_mut(i + 1);
+            let xi = head[i] / l[i + N * i];
+            head[i] = xi;
+            for (y, lr) in tail.iter_mut().zip(&l[N * i + i + 1..N * i + N]) {
+                *y -= lr * xi;
             }
-            x[i] = s / self.l[i + n * i];
         }
     }
 
-    fn lt_solve(&self, x: &mut [f64]) {
-        let n = self.n;
-        for i in (0..n).rev() {
+    #[inline(always)]
+    fn lt_solve<const N: usize>(&self, x: &mut [f64]) {
+        let (l, x) = (&self.l[..N * N], &mut x[..N]);
+        for i in (0..N).rev() {
             let mut s = x[i];
-            for k in i + 1..n {
-                s -= self.l[k + n * i] * x[k];
+            for k in i + 1..N {
+                s -= l[k + N * i] * x[k];
             }
-            x[i] = s / self.l[i + n * i];
+            x[i] = s / l[i + N * i];
         }
     }
 
-    /// q = U^T L^T x.
-    pub fn to_modal(&self, x: &[f64], q: &mut Modal) {
-        let n = self.n;
+    /// q = U^T L^T x (N = n).
+    #[inline(always)]
+    pub fn to_modal<const N: usize>(&self, x: &[f64], q: &mut Modal) {
+        let (l, x) = (&self.l[..N * N], &x[..N]);
         let mut y = [0.0; MODES_MAX];
-        for i in 0..n {
-            y[i] = (i..n).map(|k| self.l[k + n * i] * x[k]).sum();
+        for i in 0..N {
+            y[i] = (i..N).map(|k| l[k + N * i] * x[k]).sum();
         }
-        self.ut_mul(&y, q);
+        self.ut_mul::<N>(&y, q);
     }
 
-    /// x = L^-T U q.
-    pub fn to_physical(&self, q: &Modal, x: &mut [f64]) {
-        let n = self.n;
-        for i in 0..n {
-            x[i] = (0..n).map(|j| self.u[i + n * j] * q[j]).sum();
+    /// x = L^-T U q (N = n); U q by columns (contiguous), each x_i summed in the order of j
+    /// from -0 as the iterator sum would.
+    #[inline(always)]
+    pub fn to_physical<const N: usize>(&self, q: &Modal, x: &mut [f64]) {
+        let (u, x) = (&self.u[..N * N], &mut x[..N]);
+        x.fill(-0.0);
+        for j in 0..N {
+            let qj = q[j];
+            for (xi, uij) in x.iter_mut().zip(&u[N * j..N * j + N]) {
+                *xi += uij * qj;
+            }
         }
-        self.lt_solve(&mut x[..n]);
+        self.lt_solve::<N>(x);
     }
 
-    /// The forcing of the modal velocity equation: U^T (L^T dv + tau L^-1 K a).
-    pub fn forcing(&self, dv: &[f64], a: &[f64], k: &[f64], tau: f64, out: &mut Modal) {
-        let n = self.n;
+    /// The forcing of the modal velocity equation: U^T (L^T dv + tau L^-1 K a) (N = n).
+    #[inline(always)]
+    pub fn forcing<const N: usize>(
+        &self,
+        dv: &[f64],
+        a: &[f64],
+        k: &[f64],
+        tau: f64,
+        out: &mut Modal,
+    ) {
+        let (l, dv, a, k) = (&self.l[..N * N], &dv[..N], &a[..N], &k[..N]);
         let mut z = [0.0; MODES_MAX];
-        for i in 0..n {
+        for i in 0..N {
             z[i] = k[i] * a[i];
         }
-        self.l_solve(&mut z[..n]);
+        self.l_solve::<N>(&mut z[..N]);
         let mut y = [0.0; MODES_MAX];
-        for i in 0..n {
-            let s: f64 = (i..n).map(|kk| self.l[kk + n * i] * dv[kk]).sum();
+        for i in 0..N {
+            let s: f64 = (i..N).map(|kk| l[kk + N * i] * dv[kk]).sum();
             y[i] = s + tau * z[i];
         }
-        self.ut_mul(&y, out);
+        self.ut_mul::<N>(&y, out);
     }
 
-    fn ut_mul(&self, y: &Modal, out: &mut Modal) {
-        let n = self.n;
-        for j in 0..n {
-            out[j] = (0..n).map(|i| self.u[i + n * j] * y[i]).sum();
+    #[inline(always)]
+    fn ut_mul<const N: usize>(&self, y: &Modal, out: &mut Modal) {
+        let u = &self.u[..N * N];
+        for j in 0..N {
+            out[j] = (0..N).map(|i| u[i + N * j] * y[i]).sum();
         }
-    }
-}
-
-/// c = a b for n x n column-major matrices.
-fn mat_mul(n: usize, a: &[f64], b: &[f64], c: &mut [f64]) {
-    for j in 0..n {
-        let cj = &mut c[n * j..n * j + n];
-        cj.fill(0.0);
-        for l in 0..n {
-            let blj = b[l + n * j];
-            for (ci, ai) in cj.iter_mut().zip(&a[n * l..n * l + n]) {
-                *ci += ai * blj;
-            }
-        }
-    }
-}
-
-/// Eigen-decomposition of the symmetric n x n matrix `a` (column-major) by cyclic Jacobi:
-/// eigenvalues left on the diagonal of `a`, eigenvectors in the columns of `v`.
-fn jacobi_eigen(n: usize, a: &mut [f64], v: &mut [f64]) {
-    v.fill(0.0);
-    for i in 0..n {
-        v[i + n * i] = 1.0;
-    }
-    for _ in 0..JACOBI_SWEEPS {
-        let (mut off, mut diag) = (0.0, 0.0);
-        for j in 0..n {
-            diag += a[j + n * j] * a[j + n * j];
-            for i in 0..j {
-                off += a[i + n * j] * a[i + n * j];
-            }
-        }
-        if off <= JACOBI_OFF * diag {
-            break;
-        }
-        // Entries whose square is below the stopping bound shared over all n (n - 1)/2 of them
-        // are left (they cannot keep the sum above the bound): in a warm start most couplings
-        // of the low modes are that small after one sweep.
-        let skip = JACOBI_OFF * diag / (n * (n - 1) / 2) as f64;
-        for p in 0..n {
-            for q in p + 1..n {
-                let apq = a[p + n * q];
-                if apq * apq > skip {
-                    rotate(n, a, v, p, q);
-                }
-            }
-        }
-    }
-}
-
-/// One Jacobi rotation annihilating a[p, q].
-fn rotate(n: usize, a: &mut [f64], v: &mut [f64], p: usize, q: usize) {
-    let apq = a[p + n * q];
-    if apq.abs() <= 1e-300 {
-        return;
-    }
-    let (app, aqq) = (a[p + n * p], a[q + n * q]);
-    let theta = (aqq - app) / (2.0 * apq);
-    let t = if theta.abs() > 0.0 {
-        theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt())
-    } else {
-        1.0
-    };
-    let c = 1.0 / (t * t + 1.0).sqrt();
-    let s = t * c;
-    // a stays symmetric: rows and columns p, q off the 2 x 2 block together, then the block
-    // in closed form (t is the root of t^2 + 2 theta t = 1, so a[p, q] becomes 0).
-    for k in 0..n {
-        if k == p || k == q {
-            continue;
-        }
-        let (akp, akq) = (a[k + n * p], a[k + n * q]);
-        let (xp, xq) = (c * akp - s * akq, s * akp + c * akq);
-        a[k + n * p] = xp;
-        a[p + n * k] = xp;
-        a[k + n * q] = xq;
-        a[q + n * k] = xq;
-    }
-    a[p + n * p] = app - t * apq;
-    a[q + n * q] = aqq + t * apq;
-    a[p + n * q] = 0.0;
-    a[q + n * p] = 0.0;
-    for k in 0..n {
-        let (vkp, vkq) = (v[k + n * p], v[k + n * q]);
-        v[k + n * p] = c * vkp - s * vkq;
-        v[k + n * q] = s * vkp + c * vkq;
     }
 }
 
 /// The phi-functions of the oscillator over one step at theta = tau omega sigma: (cos theta,
 /// sin theta / theta, (1 - cos theta) / theta^2, (theta - sin theta) / theta^3), by their
 /// series below theta = 1e-2 (truncation < 1e-17 there).
+#[inline(always)]
 pub fn phi_functions(theta: f64) -> [f64; 4] {
     if theta.abs() < 1e-2 {
         let t2 = theta * theta;
@@ -343,10 +313,18 @@ mod tests {
 
     #[test]
     fn modes_diagonalise_the_pencil() {
-        // K phi = omega^2 M phi for phi = L^-T u_j: checked to round-off (1e-10 relative to the
-        // largest stiffness), cold and warm started.
-        let n = 7;
+        // At the paper's 7 modes and at both ends of the range of mode counts.
+        check_pencil::<2>();
+        check_pencil::<7>();
+        check_pencil::<12>();
+    }
+
+    /// K phi = omega^2 M phi for phi = L^-T u_j: checked to round-off (1e-10 relative to the
+    /// largest stiffness), cold and warm started; to_modal inverts to_physical.
+    fn check_pencil<const N: usize>() {
+        let n = N;
         let (m, k) = pencil(n);
+        let k_max = k.iter().fold(0.0f64, |a, &b| a.max(b));
         let mut o = Oscillator::identity(n);
         assert!(o.build(&m, &k, None));
         let cold = o.clone();
@@ -356,23 +334,22 @@ mod tests {
                 let mut q = [0.0; MODES_MAX];
                 q[j] = 1.0;
                 let mut phi = vec![0.0; n];
-                osc.to_physical(&q, &mut phi);
+                osc.to_physical::<N>(&q, &mut phi);
                 let w2 = osc.omega[j] * osc.omega[j];
                 for i in 0..n {
                     let mphi: f64 = (0..n).map(|l| m[i + n * l] * phi[l]).sum();
                     let r = k[i] * phi[i] - w2 * mphi;
-                    assert!(r.abs() < 1e-10 * 3430.0, "mode {j} row {i}: {r}");
+                    assert!(r.abs() < 1e-10 * k_max, "n {n} mode {j} row {i}: {r}");
                 }
             }
         }
-        // to_modal inverts to_physical.
         let x: Vec<f64> = (0..n).map(|i| (i as f64).sin() + 0.3).collect();
         let mut q = [0.0; MODES_MAX];
-        o.to_modal(&x, &mut q);
+        o.to_modal::<N>(&x, &mut q);
         let mut back = vec![0.0; n];
-        o.to_physical(&q, &mut back);
+        o.to_physical::<N>(&q, &mut back);
         for i in 0..n {
-            assert!((back[i] - x[i]).abs() < 1e-13, "{i}");
+            assert!((back[i] - x[i]).abs() < 1e-13, "n {n} {i}");
         }
     }
 
