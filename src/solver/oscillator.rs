@@ -32,9 +32,24 @@ pub struct Oscillator {
     s: Vec<f64>,
     tmp: Vec<f64>,
     v: Vec<f64>,
+    /// Jacobi stops when the off-diagonal mass of U^T S U is at most sqrt(off_bound) of its
+    /// diagonal ([`Oscillator::to_accuracy`]); the remainder is dropped, an operator error of
+    /// that relative size.
+    off_bound: f64,
 }
 
+/// The tightest decomposition: off-diagonal mass 1e-12 of the diagonal (fixed steps, whose
+/// error falls like dt^2 far below any tolerance).
+pub const OFF_TIGHT: f64 = 1e-12;
+
 impl Oscillator {
+    /// Decomposes to a relative off-diagonal residual `rel` (at least [`OFF_TIGHT`]).
+    pub fn to_accuracy(mut self, rel: f64) -> Self {
+        let r = rel.max(OFF_TIGHT);
+        self.off_bound = r * r;
+        self
+    }
+
     /// The identity decomposition (L = U = 1, omega = 0).
     pub fn identity(n: usize) -> Self {
         let mut o = Self {
@@ -45,6 +60,7 @@ impl Oscillator {
             s: vec![0.0; n * n],
             tmp: vec![0.0; n * n],
             v: vec![0.0; n * n],
+            off_bound: OFF_TIGHT * OFF_TIGHT,
         };
         for i in 0..n {
             o.l[i + n * i] = 1.0;
@@ -103,14 +119,14 @@ impl Oscillator {
                     return false;
                 }
                 self.warm_s::<N>(k, &w.u);
-                jacobi_eigen::<N>(&mut self.s, &mut self.v);
+                jacobi_eigen::<N>(&mut self.s, &mut self.v, self.off_bound);
                 mat_mul::<N>(&w.u, &self.v, &mut self.u);
             }
             None => {
                 if !self.build_s::<N>(m, k) {
                     return false;
                 }
-                jacobi_eigen::<N>(&mut self.s, &mut self.u);
+                jacobi_eigen::<N>(&mut self.s, &mut self.u, self.off_bound);
             }
         }
         for i in 0..N {

@@ -84,6 +84,14 @@ impl Integrator {
         }
     }
 
+    /// Decompositions to a relative residual `rel` ([`Oscillator::to_accuracy`]).
+    pub fn decomposed_to(mut self, rel: f64) -> Self {
+        let n = self.n;
+        self.osc = Oscillator::identity(n).to_accuracy(rel);
+        self.osc_prev = Oscillator::identity(n).to_accuracy(rel);
+        self
+    }
+
     /// Decomposes the first point's mass matrix (cold), the warm start of the first step.
     pub fn start(&mut self, p: &Point) -> bool {
         self.rigid

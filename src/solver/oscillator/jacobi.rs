@@ -3,9 +3,6 @@
 
 #![allow(clippy::needless_range_loop)] // small dense kernels indexed in lockstep
 
-/// Off-diagonal mass of S left by Jacobi, relative to its diagonal: 1e-12 (squared below), far
-/// under the step's own error; the remainder is part of the forcing anyway.
-const JACOBI_OFF: f64 = 1e-24;
 /// Sweeps allowed (a cold start of a 12 x 12 takes ~8).
 const JACOBI_SWEEPS: usize = 50;
 
@@ -26,9 +23,11 @@ pub(super) fn mat_mul<const N: usize>(a: &[f64], b: &[f64], c: &mut [f64]) {
 }
 
 /// Eigen-decomposition of the symmetric N x N matrix `a` (column-major; its upper triangle is
-/// read, the lower one is left stale) by cyclic Jacobi: eigenvalues left on the diagonal of `a`, eigenvectors in the columns of `v`.
+/// read, the lower one is left stale) by cyclic Jacobi: eigenvalues left on the diagonal of `a`,
+/// eigenvectors in the columns of `v`; it stops when the squared off-diagonal mass is at most
+/// `off_bound` times the squared diagonal (the [`super::Oscillator`]'s bound).
 #[inline(always)]
-pub(super) fn jacobi_eigen<const N: usize>(a: &mut [f64], v: &mut [f64]) {
+pub(super) fn jacobi_eigen<const N: usize>(a: &mut [f64], v: &mut [f64], off_bound: f64) {
     let (a, v) = (&mut a[..N * N], &mut v[..N * N]);
     v.fill(0.0);
     for i in 0..N {
@@ -43,13 +42,13 @@ pub(super) fn jacobi_eigen<const N: usize>(a: &mut [f64], v: &mut [f64]) {
                 off += a[i + N * j] * a[i + N * j];
             }
         }
-        if off <= JACOBI_OFF * diag {
+        if off <= off_bound * diag {
             break;
         }
         // Entries whose square is below the stopping bound shared over all n (n - 1)/2 of them
         // are left (they cannot keep the sum above the bound): in a warm start most couplings
         // of the low modes are that small after one sweep.
-        let skip = JACOBI_OFF * diag / pairs;
+        let skip = off_bound * diag / pairs;
         for p in 0..N {
             for q in p + 1..N {
                 let apq = a[p + N * q];
