@@ -27,11 +27,14 @@ pub const TABLE_SPECTRAL_TERMS: usize = 10;
 /// Pieces and degree of the modal table for the highest wavenumber lambda_max. The entries
 /// oscillate in c at up to 2 lambda_max (the bilinear forms multiply two modes); on a piece of
 /// width w the interpolation error of degree d is ~ rho^d / d! with rho = 2 lambda_max w / 4,
-/// so rho = 0.6 and d = 14 give ~1e-14 relative to the largest entry for every allowed mode
-/// count (16 pieces for 7 modes, 31 for 12; examples/table_accuracy.rs, tests/properties.rs).
-/// At least [`TABLE_MIN_PIECES`].
+/// so rho = 0.6 and d = 14 would give ~1e-14 relative to the largest entry for every allowed
+/// mode count (16 pieces for 7 modes, 31 for 12; examples/table_accuracy.rs,
+/// tests/properties.rs). rho = 0.3 (32 pieces for 7 modes, 62 for 12) halves each piece, so the
+/// table's term dropping keeps fewer terms per entry (~2 fewer of 14 for 7 modes): 5 % of an
+/// elastic run's time for twice the table's memory (4 MB for 7 modes). At least
+/// [`TABLE_MIN_PIECES`].
 pub fn table_pieces(lambda_max: f64) -> (usize, usize) {
-    let rho = 0.6;
+    let rho = 0.3;
     let pieces = (C_HI * 2.0 * lambda_max / (4.0 * rho)).ceil() as usize;
     (pieces.max(TABLE_MIN_PIECES), TABLE_DEGREE)
 }

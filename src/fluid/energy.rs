@@ -100,6 +100,17 @@ fn wetted_potential(s: f64, t: f64, c: f64, cw: &[f64], wt: &WakeTerm) -> f64 {
 }
 
 /// E_f at time t for wetted length c, with `vals` holding the spectral entries at c and the
+/// The Gauss-Legendre rule of the wake remainder: the default resolution's is built once (its
+/// Newton iterations cost as much as the rest of an end-of-run energy budget).
+fn wake_rule(n: usize) -> std::borrow::Cow<'static, (Vec<f64>, Vec<f64>)> {
+    static DEFAULT: std::sync::OnceLock<(Vec<f64>, Vec<f64>)> = std::sync::OnceLock::new();
+    if n == EnergyResolution::default().wake_points {
+        std::borrow::Cow::Borrowed(DEFAULT.get_or_init(|| gauss_legendre(n)))
+    } else {
+        std::borrow::Cow::Owned(gauss_legendre(n))
+    }
+}
+
 /// wake frozen up to t. Units rho alpha^2 U^2 L^2.
 pub fn bulk_energy(
     vals: &ModalValues,
@@ -120,7 +131,7 @@ pub fn bulk_energy(
                 .sum()
         })
         .collect();
-    let gl = gauss_legendre(res.wake_points);
+    let gl = wake_rule(res.wake_points);
     let table = wake.potential_table();
     let wt = WakeTerm::new(t, c, wake, &table, &gl);
     let b = t + c;

@@ -66,7 +66,7 @@ const REJECTIONS: usize = 20;
 /// fixed step (whose error falls like dt^2 below any tolerance).
 fn decomposition_accuracy(numerics: &Numerics) -> f64 {
     if numerics.dt.is_some() {
-        0.01 * numerics.tolerance
+        oscillator::OFF_TIGHT
     } else {
         0.01 * numerics.tolerance
     }

@@ -86,9 +86,7 @@ impl Integrator {
 
     /// Decompositions to a relative residual `rel` ([`Oscillator::to_accuracy`]).
     pub fn decomposed_to(mut self, rel: f64) -> Self {
-        let n = self.n;
-        self.osc = Oscillator::identity(n).to_accuracy(rel);
-        self.osc_prev = Oscillator::identity(n).to_accuracy(rel);
+        (self.osc, self.osc_prev) = (self.osc.to_accuracy(rel), self.osc_prev.to_accuracy(rel));
         self
     }
 
