@@ -16,7 +16,7 @@
 //! real check of the pressure, the jet flux and the time stepping.
 
 use super::modal::ModalValues;
-use super::quadrature::gauss_legendre;
+use super::quadrature::{gauss_legendre, gauss_legendre_into};
 use super::wake::Wake;
 use std::f64::consts::PI;
 
@@ -36,7 +36,7 @@ impl Default for EnergyResolution {
     fn default() -> Self {
         Self {
             points: 512,
-            wake_points: 64,
+            wake_points: DEFAULT_WAKE_POINTS,
         }
     }
 }
@@ -54,12 +54,12 @@ struct WakeTerm {
 }
 
 impl WakeTerm {
-    fn new(t: f64, c: f64, wake: &Wake, table: &[f64], gl: &(Vec<f64>, Vec<f64>)) -> Self {
+    fn new(t: f64, c: f64, wake: &Wake, table: &[f64], gl: (&[f64], &[f64])) -> Self {
         let pa = wake.potential_from(table, t);
         let half = 0.5 * t.sqrt();
         let mut w2 = Vec::with_capacity(gl.0.len());
         let mut amp = Vec::with_capacity(gl.0.len());
-        for (x, w) in gl.0.iter().zip(&gl.1) {
+        for (x, w) in gl.0.iter().zip(gl.1) {
             let ww = half * (x + 1.0);
             let xi = t - ww * ww;
             w2.push(ww * ww);
@@ -100,15 +100,25 @@ fn wetted_potential(s: f64, t: f64, c: f64, cw: &[f64], wt: &WakeTerm) -> f64 {
 }
 
 /// E_f at time t for wetted length c, with `vals` holding the spectral entries at c and the
-/// The Gauss-Legendre rule of the wake remainder: the default resolution's is built once (its
-/// Newton iterations cost as much as the rest of an end-of-run energy budget).
-fn wake_rule(n: usize) -> std::borrow::Cow<'static, (Vec<f64>, Vec<f64>)> {
-    static DEFAULT: std::sync::OnceLock<(Vec<f64>, Vec<f64>)> = std::sync::OnceLock::new();
-    if n == EnergyResolution::default().wake_points {
-        std::borrow::Cow::Borrowed(DEFAULT.get_or_init(|| gauss_legendre(n)))
-    } else {
-        std::borrow::Cow::Owned(gauss_legendre(n))
+/// Points of the default wake rule ([`EnergyResolution::default`]).
+const DEFAULT_WAKE_POINTS: usize = 64;
+
+/// The Gauss-Legendre rule of the wake remainder into `scratch` (its Newton iterations cost as
+/// much as the rest of an end-of-run energy budget): the default resolution's is built once,
+/// without allocating, and borrowed.
+fn wake_rule(n: usize, scratch: &mut (Vec<f64>, Vec<f64>)) -> (&[f64], &[f64]) {
+    type Rule = ([f64; DEFAULT_WAKE_POINTS], [f64; DEFAULT_WAKE_POINTS]);
+    static DEFAULT: std::sync::OnceLock<Rule> = std::sync::OnceLock::new();
+    if n == DEFAULT_WAKE_POINTS {
+        let r = DEFAULT.get_or_init(|| {
+            let mut r = ([0.0; DEFAULT_WAKE_POINTS], [0.0; DEFAULT_WAKE_POINTS]);
+            gauss_legendre_into(&mut r.0, &mut r.1);
+            r
+        });
+        return (&r.0, &r.1);
     }
+    *scratch = gauss_legendre(n);
+    (&scratch.0, &scratch.1)
 }
 
 /// wake frozen up to t. Units rho alpha^2 U^2 L^2.
@@ -131,9 +141,10 @@ pub fn bulk_energy(
                 .sum()
         })
         .collect();
-    let gl = wake_rule(res.wake_points);
+    let mut scratch = (Vec::new(), Vec::new());
+    let gl = wake_rule(res.wake_points, &mut scratch);
     let table = wake.potential_table();
-    let wt = WakeTerm::new(t, c, wake, &table, &gl);
+    let wt = WakeTerm::new(t, c, wake, &table, gl);
     let b = t + c;
     let m = res.points;
     let phi: Vec<f64> = (0..m)
