@@ -1,8 +1,8 @@
 """Ctrl-C stops a long sweep: KeyboardInterrupt within a moment, nothing half-written.
 
-Each test runs a sweep in a child Python (1600 elastic cells, 5-10 s on two cores; or 900
-rigid ones at a tolerance 10 times tighter than the default, 4-5 s), sends it SIGINT a second
-after it starts, and times its exit.
+Each test runs a sweep in a child Python (1600 elastic cells at a tolerance 100 times tighter
+than the default, ~15 s on two cores; or 900 rigid ones at the tightest tolerance allowed, ~4 s),
+sends it SIGINT a second after it starts, and times its exit.
 """
 
 import json
@@ -13,11 +13,11 @@ import time
 
 import pytest
 
-# 900 rigid cells at tolerance 2e-7: 4-5 s on two threads (2026-12-15, after issue 9's speed
-# work; at the default tolerance they took 0.8 s and the sweep finished before the signal), so
-# a resume after a second's work has most to do.
+# 900 rigid cells at tolerance 1e-9: ~4 s on two threads (2026-12-15, after the piecewise-linear
+# wake; at 2e-7 they now take under a second and the sweep finished before the signal), so a
+# resume after a second's work has most to do.
 RIGID = {"name": "big", "plate": "paper-steel", "u_m_s": 24.0, "modes": 2,
-         "numerics": {"tolerance": 2e-7},
+         "numerics": {"tolerance": 1e-9},
          "alpha_deg": {"from": 0.5, "to": 20.0, "count": 30},
          "v_m_s": {"from": 0.5, "to": 10.0, "count": 30}}
 
@@ -28,6 +28,7 @@ import plate_impact
 # and an interactive Python have Python's own handler, which raises KeyboardInterrupt.
 signal.signal(signal.SIGINT, signal.default_int_handler)
 spec = {"name": "big", "plate": "paper-steel", "u_m_s": 24.0, "modes": 7,
+        "numerics": {"tolerance": 2e-8},
         "alpha_deg": {"from": 4.0, "to": 12.0, "count": 40},
         "v_m_s": {"from": 1.0, "to": 9.0, "count": 40}}
 if sys.argv[2] == "rigid":
