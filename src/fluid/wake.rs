@@ -20,7 +20,7 @@
 //! by (12); (11) is int (g1 k6 + g2 k2); the wake integral Q of (13) is int g1 k2; and E of
 //! model.md 2.6 is int (g1 k5 + g2 k4).
 
-mod antiderivatives;
+pub(crate) mod antiderivatives;
 mod normalized;
 mod sums;
 

@@ -61,14 +61,8 @@ pub const CORE_KERNELS: usize = 7;
 pub fn core_kernels(u: f64, l: f64) -> [f64; CORE_KERNELS] {
     let su = u.sqrt();
     let sd = (u + l).sqrt();
-    let root = su * sd;
     let log = (su + sd).ln();
-    let k1 = root + l * log;
-    let k2 = root - l * log;
-    let k3 = 0.25 * (2.0 * u + l) * root - 0.25 * l * l * log;
-    let k4 = -2.0 * su / sd + 2.0 * log;
-    let k5 = k2 - l * k4;
-    let k6 = k3 - l * k2;
+    let [k1, k2, k3, k4, k5, k6] = crate::fluid::wake::antiderivatives::first(u, l, su, sd, log);
     [2.0 * log, k1, k2, k3, k4, k5, k6]
 }
 

@@ -38,8 +38,10 @@ pub fn second_kernels(u: f64, d: f64) -> [f64; 6] {
     second(u, d, su, sd, l)
 }
 
+/// K1..K6 from su = sqrt(u), sd = sqrt(u + d) and l = ln(su + sd) (shared with the separation
+/// variant's kernels, which need l itself too).
 #[inline(always)]
-fn first(u: f64, d: f64, su: f64, sd: f64, l: f64) -> [f64; 6] {
+pub(crate) fn first(u: f64, d: f64, su: f64, sd: f64, l: f64) -> [f64; 6] {
     let root = su * sd;
     let k1 = root + d * l;
     let k2 = root - d * l;
