@@ -57,8 +57,11 @@ pub struct ModalValues {
     pub layout: Layout,
     pub c: f64,
     flat: Vec<f64>,
-    /// Chebyshev polynomials T_k at the current c (scratch for the table).
+    /// Chebyshev polynomials T_k at the current c (scratch for the table), and the piece's
+    /// coordinate x they were formed at (NaN: none yet): an evaluation of another part at the
+    /// same point (the towing power and the pressure after the dynamics) reuses them.
     cheb: Vec<f64>,
+    cheb_x: f64,
     /// C_n of every mode is zero to round-off for n > sine_extent (N_c unless the values
     /// come from a [`ModalTable`], which knows its coefficients on the piece of c).
     sine_extent: usize,
@@ -71,6 +74,7 @@ impl ModalValues {
             c: 0.0,
             flat: vec![0.0; layout.len()],
             cheb: Vec::new(),
+            cheb_x: f64::NAN,
             sine_extent: layout.nc,
         }
     }

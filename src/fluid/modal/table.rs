@@ -39,6 +39,10 @@ pub struct ModalTable {
     part_blocks: [(std::ops::Range<usize>, bool); 5],
 }
 
+/// Largest Chebyshev degree whose polynomials are formed on the stack (the time loop's tables
+/// have 14; the reference global interpolant of the benches may have more).
+const MAX_DEGREE: usize = 64;
+
 impl ModalTable {
     /// One global interpolant of `degree` terms, sampling `ModalValues::direct` (the reference
     /// construction; `Model` uses [`ModalTable::build_piecewise`]).
@@ -169,6 +173,7 @@ impl ModalTable {
     pub fn values(&self) -> ModalValues {
         let mut v = ModalValues::zeros(self.layout);
         v.cheb = vec![0.0; self.degree];
+        v.cheb_x = f64::NAN;
         v.sine_extent = self.sine_extent();
         v
     }
@@ -241,13 +246,18 @@ impl ModalTable {
         let width = self.c_hi / self.pieces as f64;
         let p = ((c / width) as usize).min(self.pieces - 1);
         let x = 2.0 * (c - p as f64 * width) / width - 1.0;
-        let t = &mut out.cheb;
-        t[0] = 1.0;
-        if self.degree > 1 {
-            t[1] = x;
-        }
-        for k in 2..self.degree {
-            t[k] = 2.0 * x * t[k - 1] - t[k - 2];
+        // T_k(x) by the recurrence in registers (through `out.cheb` in memory, each term
+        // waited for the store of the last two: 3 % of an elastic run), then stored once; kept
+        // when `out` last held this x (another part at the same point).
+        if out.cheb_x.to_bits() != x.to_bits() {
+            if self.degree <= MAX_DEGREE {
+                let mut t = [0.0f64; MAX_DEGREE];
+                chebyshev_into(x, &mut t[..self.degree]);
+                out.cheb.copy_from_slice(&t[..self.degree]);
+            } else {
+                chebyshev_into(x, &mut out.cheb);
+            }
+            out.cheb_x = x;
         }
         let (blocks, range_has_spectral) = self.part_blocks[part as usize].clone();
         self.accumulate(p, &out.cheb, blocks, &mut out.flat);
@@ -255,6 +265,23 @@ impl ModalTable {
             out.sine_extent = self.terms.sine_extent[p];
         }
         out.c = c;
+    }
+}
+
+/// T_k(x), k < t.len(), by the three-term recurrence (the last two values in registers).
+#[inline(always)]
+fn chebyshev_into(x: f64, t: &mut [f64]) {
+    let (mut t0, mut t1) = (1.0, x);
+    for (k, tk) in t.iter_mut().enumerate() {
+        *tk = match k {
+            0 => 1.0,
+            1 => x,
+            _ => {
+                let t2 = 2.0 * x * t1 - t0;
+                (t0, t1) = (t1, t2);
+                t2
+            }
+        };
     }
 }
 

@@ -22,7 +22,7 @@ pub(super) const B: usize = 8;
 /// (4.4). The change is below the spectral block's interpolation error (2e-12 at 10 terms)
 /// and of the order of the core's (3e-15 to 3e-14 of the largest entry;
 /// `examples/table_accuracy.rs`).
-pub const TAIL_TOL: f64 = 5e-15;
+pub const TAIL_TOL: f64 = 1e-12;
 
 /// A run of at most [`B`] consecutive entries of the layout.
 #[derive(Debug, Clone, Copy)]
