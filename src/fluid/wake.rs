@@ -172,7 +172,7 @@ impl Wake {
 
     /// The wake integrals at time t >= end() and wetted length c > 0 (no allocation): blocks
     /// of old nodes far from t by their multipole expansions ([`far`], relative truncation
-    /// below 1e-12 of the sums' scale), the rest exactly; O(log n) blocks per evaluation.
+    /// below 1e-11 of the sums' scale), the rest exactly; O(log n) blocks per evaluation.
     pub fn sums(&self, t: f64, c: f64) -> WakeSums {
         let mut acc = [0.0f64; 5];
         let mut exact = |lo: usize, hi: usize, acc: &mut [f64; 5]| {

@@ -84,18 +84,20 @@ pub fn ln_fast(x: f64) -> f64 {
     let e = if big { e + 1.0 } else { e };
     let f = (m - 1.0) / (m + 1.0);
     let z = f * f;
-    // sum_{k=0}^{11} z^k / (2k + 1), Horner.
-    let p = 1.0 / 23.0;
-    let p = p * z + 1.0 / 21.0;
-    let p = p * z + 1.0 / 19.0;
-    let p = p * z + 1.0 / 17.0;
-    let p = p * z + 1.0 / 15.0;
-    let p = p * z + 1.0 / 13.0;
-    let p = p * z + 1.0 / 11.0;
-    let p = p * z + 1.0 / 9.0;
-    let p = p * z + 1.0 / 7.0;
-    let p = p * z + 1.0 / 5.0;
-    let p = p * z + 1.0 / 3.0;
+    // sum_{k=1}^{11} z^(k-1) / (2k + 1) by Estrin's scheme (pairs, then powers z^2, z^4, z^8):
+    // a dependency chain of 5 multiply-adds instead of Horner's 10, the same terms.
+    let z2 = z * z;
+    let z4 = z2 * z2;
+    let z8 = z4 * z4;
+    let q0 = 1.0 / 3.0 + z * (1.0 / 5.0);
+    let q1 = 1.0 / 7.0 + z * (1.0 / 9.0);
+    let q2 = 1.0 / 11.0 + z * (1.0 / 13.0);
+    let q3 = 1.0 / 15.0 + z * (1.0 / 17.0);
+    let q4 = 1.0 / 19.0 + z * (1.0 / 21.0);
+    let r0 = q0 + z2 * q1;
+    let r1 = q2 + z2 * q3;
+    let r2 = q4 + z2 * (1.0 / 23.0);
+    let p = (r0 + z4 * r1) + z8 * r2;
     let tail = 2.0 * f * z * p;
     e * LN2_HI + (2.0 * f + (tail + e * LN2_LO))
 }
