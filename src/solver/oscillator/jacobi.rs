@@ -69,13 +69,20 @@ fn rotate<const N: usize>(a: &mut [f64], v: &mut [f64], p: usize, q: usize) {
         return;
     }
     let (app, aqq) = (a[p + N * p], a[q + N * q]);
-    let theta = (aqq - app) / (2.0 * apq);
-    let t = if theta.abs() > 0.0 {
-        theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt())
+    // t = tan of the angle, the smaller root of t^2 + 2 theta t = 1 with theta = d / (2 a_pq):
+    // t = 2 a_pq / (d + sign(d) sqrt(d^2 + 4 a_pq^2)), one division instead of two (the
+    // rotations are a chain of square roots and divisions: ~half of the oscillator's build).
+    let d = aqq - app;
+    let r = (d * d + 4.0 * apq * apq).sqrt();
+    let t = 2.0 * apq / (d + r.copysign(d));
+    // cos = 1 / sqrt(1 + t^2); in a warm start t is tiny, where the series is exact to
+    // 5 t^6 / 16 < 1e-25 (no square root or division).
+    let t2 = t * t;
+    let c = if t2 < 1e-8 {
+        1.0 - t2 * (0.5 - 0.375 * t2)
     } else {
-        1.0
+        1.0 / (t2 + 1.0).sqrt()
     };
-    let c = 1.0 / (t * t + 1.0).sqrt();
     let s = t * c;
     // a stays symmetric: columns p and q rotated whole (contiguous, so the loop vectorises),
     // rows p and q copied from them, then the 2 x 2 block in closed form (t is the root of
