@@ -76,13 +76,25 @@ pub fn parabola_vertex(x0: f64, f0: f64, x1: f64, f1: f64, x2: f64, f2: f64) -> 
 
 /// The largest of samples y_j at x_j, refined by the parabola through it and its neighbours.
 pub fn refine_max(x: &[f64], y: &[f64]) -> (f64, f64) {
-    let (mut j, mut best) = (0, f64::NEG_INFINITY);
-    for (i, v) in y.iter().enumerate() {
-        if *v > best {
-            best = *v;
-            j = i;
+    // The largest value in four lanes (no branch per sample; a NaN sample never wins), then
+    // its first index: the sample a loop "first strictly larger" would pick.
+    // (`if v > m` rather than f64::max: the same for NaN samples, and it maps onto maxpd.)
+    let larger = |m: f64, v: f64| if v > m { v } else { m };
+    let mut lanes = [f64::NEG_INFINITY; 4];
+    let chunks = y.chunks_exact(4);
+    for v in chunks.remainder() {
+        lanes[0] = larger(lanes[0], *v);
+    }
+    for v in chunks {
+        for (m, v) in lanes.iter_mut().zip(v) {
+            *m = larger(*m, *v);
         }
     }
+    let best = larger(larger(lanes[0], lanes[1]), larger(lanes[2], lanes[3]));
+    let j = y
+        .iter()
+        .position(|v| v.to_bits() == best.to_bits())
+        .unwrap_or(0);
     if j == 0 || j + 1 >= y.len() {
         return (x[j], y[j]);
     }
