@@ -1,7 +1,7 @@
 //! The building blocks of one evaluation and one run, old against new (issue 9):
 //! modal table evaluation (global degree 30 + 1.05 lambda_max against piecewise degree 14),
 //! wake sums (cell differences with f64::ln against by-parts with ln_fast), bulk energy
-//! (2048 x 96 against the default 512 x 64), and the model build.
+//! (2048 x 96 against the default 256 x 64), and the model build.
 //! `cargo bench --bench kernels`
 
 use criterion::{criterion_group, criterion_main, Criterion};

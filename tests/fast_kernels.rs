@@ -128,9 +128,10 @@ fn wake_sums_on_a_graded_wake_match_the_direct_sums() {
 
 #[test]
 fn bulk_energy_default_resolution_is_converged() {
-    // At the end of the paper's elastic run (c = 1) the default (512 x 64) agrees with
-    // 4096 x 256 to 1.2e-6 relative (3e-6 allowed); examples/energy_accuracy.rs measures ~2e-7
-    // just before the end. The energy residual it enters is held to 1e-4.
+    // At the end of the paper's elastic run (c = 1) the default (256 x 64) agrees with
+    // 4096 x 256 to 6.7e-7 relative (512 x 64: 1.2e-6; 3e-6 allowed); examples/energy_accuracy.rs
+    // measures 5e-8 against 16384 x 384 just before the end. The energy residual it enters is
+    // held to 1e-4.
     let (case, model) = paper_model(7);
     let s = solve(case.groups(), &model, &Numerics::default(), Record::Full);
     let h = s.history.unwrap();

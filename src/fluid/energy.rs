@@ -30,12 +30,12 @@ pub struct EnergyResolution {
 }
 
 impl Default for EnergyResolution {
-    /// 512 and 64: within 1e-7 of E_f (relative) against 16384 and 384 at the end of the
-    /// paper's runs, elastic and rigid (examples/energy_accuracy.rs); the energy residual needs
-    /// ~1e-5.
+    /// 256 and 64: within 5e-8 of E_f (relative) against 16384 and 384 at the end of the
+    /// paper's runs, elastic and rigid (examples/energy_accuracy.rs; 512 points: 9e-8 and 6e-9,
+    /// at twice the cost, 3 % of an elastic run); the energy residual needs ~1e-5.
     fn default() -> Self {
         Self {
-            points: 512,
+            points: 256,
             wake_points: DEFAULT_WAKE_POINTS,
         }
     }
