@@ -30,8 +30,9 @@ pub const TABLE_SPECTRAL_TERMS: usize = 10;
 /// so rho = 0.6 and d = 14 would give ~1e-14 relative to the largest entry for every allowed
 /// mode count (16 pieces for 7 modes, 31 for 12; examples/table_accuracy.rs,
 /// tests/properties.rs). rho = 0.3 (32 pieces for 7 modes, 62 for 12) halves each piece, so the
-/// table's term dropping keeps fewer terms per entry (~2 fewer of 14 for 7 modes): 5 % of an
-/// elastic run's time for twice the table's memory (4 MB for 7 modes). At least
+/// table's term dropping keeps fewer terms per entry (~2 fewer of 14 for 7 modes at a tail
+/// bound of 5e-15): 5 % of an elastic run's time for twice the table's memory (4 MB for 7
+/// modes). At least
 /// [`TABLE_MIN_PIECES`].
 pub fn table_pieces(lambda_max: f64) -> (usize, usize) {
     let rho = 0.3;
@@ -39,8 +40,8 @@ pub fn table_pieces(lambda_max: f64) -> (usize, usize) {
     (pieces.max(TABLE_MIN_PIECES), TABLE_DEGREE)
 }
 
-/// Fewest pieces of the modal table. The table drops the Chebyshev terms that are round-off
-/// of their piece's scale (`fluid::modal::TAIL_TOL`), except on the first piece, where the
+/// Fewest pieces of the modal table. The table drops the Chebyshev terms below its tail bound
+/// relative to their piece's scale (`fluid::modal::TAIL_TOL`), except on the first piece, where the
 /// entries vanish like c or c^2 and only an absolute 1e-16 may be dropped: a rigid plate's
 /// entries, polynomials of degree <= 4 in c, then need ~4.4 of 14 terms on average over 16
 /// pieces (every one of the 14 on a single piece). Memory: 16 x 14 x 126 entries (rigid).

@@ -12,16 +12,13 @@ pub(super) const B: usize = 8;
 ///
 /// |T_k(x)| <= 1 on a piece, so dropping the terms k >= K of an entry changes its value
 /// anywhere on the piece by at most sum_{k >= K} |coef_k|; K is the least count with that sum
-/// <= `TAIL_TOL` x scale, so no value moves by more than 5e-15 of its group's scale on the
-/// piece (~20 ulp of the group's largest value there). Why not 1e-16: the coefficients carry
-/// round-off of 2e-16 to 6e-16 of the piece's scale each (measured; the same pattern in every
-/// entry, from the rounding of the transform's cosines and sample points), so past the degree
-/// of a polynomial entry (a rigid plate's entries are polynomials of degree <= 4 in c) the 10
-/// to 12 remaining coefficients are that noise and sum to 3e-15 to 4e-15: a bound at 2e-15
-/// keeps most of them (rigid: 9.3 of 14 terms per dynamics entry), one at 5e-15 drops them
-/// (4.4). The change is below the spectral block's interpolation error (2e-12 at 10 terms)
-/// and of the order of the core's (3e-15 to 3e-14 of the largest entry;
-/// `examples/table_accuracy.rs`).
+/// <= `TAIL_TOL` x scale, so no value moves by more than 1e-12 of its group's scale on the
+/// piece. That is the spectral block's own interpolation error (2e-12 at 10 terms,
+/// `model::TABLE_SPECTRAL_TERMS`) and six orders below the tightest tolerance (1e-9) the
+/// entries feed. Until 2026-12-15 the bound was 5e-15 (~20 ulp: the coefficients carry 2e-16
+/// to 6e-16 of round-off each, from the transform's cosines and sample points, so a bound at
+/// 2e-15 kept that noise); 1e-12 takes the elastic paper run's dynamics entries from 9.9 to 8.6
+/// terms (`examples/table_accuracy.rs` measures the whole table).
 pub const TAIL_TOL: f64 = 1e-12;
 
 /// A run of at most [`B`] consecutive entries of the layout.
