@@ -350,7 +350,29 @@ impl RunReport {
             "Wagner (11) residual max {:.1e}\n",
             self.wagner_residual_max
         ));
+        s.push_str(&self.convergence_note());
         s
+    }
+
+    /// A note under the summary when its digits come from settings looser than the default,
+    /// the only ones whose figures the convergence study checks (README, "Convergence"): a
+    /// fixed step, or a tolerance above the default.
+    fn convergence_note(&self) -> String {
+        let default = Numerics::TOLERANCE;
+        match self.dt {
+            Some(dt) => format!(
+                "note: fixed dt = {dt:.1e} is for convergence studies; its figures are converged \
+                 only where dt resolves the run (compare with dt / 10, or drop --dt: the default \
+                 tolerance {default:.0e} is checked to converge)\n"
+            ),
+            None if self.numerics.tolerance > default => format!(
+                "note: tolerance {:.1e} is looser than the default {default:.0e}, the one whose \
+                 figures are checked to converge (README, \"Convergence\"); compare with a tighter \
+                 run before trusting these digits\n",
+                self.numerics.tolerance
+            ),
+            None => String::new(),
+        }
     }
 
     /// The design criteria in words: cavitation, and the stress against yield when known.

@@ -178,3 +178,33 @@ fn a_material_plate_gives_d_from_e_nu_and_h_and_a_stress_ratio() {
     assert!(v["stress_to_yield"].is_null());
     assert!(String::from_utf8_lossy(&out.stdout).contains("a rigid plate does not bend"));
 }
+
+/// Digits from settings looser than the default carry a note under the summary (the
+/// convergence study checks the default only, README "Convergence"): a tolerance above 2e-6
+/// (at 1e-3 the elastic paper case's peak force is 1.8 % low and its pressure minimum 13 %), or
+/// a fixed step; the default and a tighter tolerance print none.
+#[test]
+fn loose_settings_are_flagged_under_the_summary() {
+    let text = |extra: &[&str]| {
+        let out = bin()
+            .args(["run", "--modes", "2"])
+            .args(extra)
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(0), "{extra:?}");
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let loose = text(&["--tolerance", "1e-3"]);
+    assert!(
+        loose.contains("note: tolerance 1.0e-3 is looser than the default 2e-6"),
+        "{loose}"
+    );
+    let fixed = text(&["--dt", "1e-3"]);
+    assert!(
+        fixed.contains("note: fixed dt = 1.0e-3 is for convergence studies"),
+        "{fixed}"
+    );
+    for quiet in [text(&[]), text(&["--tolerance", "1e-7"])] {
+        assert!(!quiet.contains("note:"), "{quiet}");
+    }
+}
