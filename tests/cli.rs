@@ -208,3 +208,40 @@ fn loose_settings_are_flagged_under_the_summary() {
         assert!(!quiet.contains("note:"), "{quiet}");
     }
 }
+
+/// The same for a sweep file's numerics: its note comes before the map (stdout), and a sweep
+/// at the default says nothing of the kind.
+#[test]
+fn a_sweep_with_loose_numerics_says_so() {
+    let dir = tempfile::tempdir().unwrap();
+    let sweep = |numerics: &str| {
+        let file = dir.path().join("loose.json");
+        std::fs::write(
+            &file,
+            format!(
+                r#"{{"name": "loose", "plate": "paper-steel", "u_m_s": 24.0, "modes": 2,
+                "alpha_deg": {{"from": 6, "to": 8, "count": 2}},
+                "v_m_s": {{"from": 2, "to": 3, "count": 2}}{numerics}}}"#
+            ),
+        )
+        .unwrap();
+        let out = bin()
+            .current_dir(dir.path())
+            .args(["sweep", "loose.json", "--quiet", "--fresh"])
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(0), "{numerics}");
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let loose = sweep(r#", "numerics": {"tolerance": 1e-4}"#);
+    assert!(
+        loose.contains("numerics.tolerance 1.0e-4 is looser than the default 2e-6"),
+        "{loose}"
+    );
+    let fixed = sweep(r#", "numerics": {"dt": 1e-3}"#);
+    assert!(
+        fixed.contains("numerics.dt = 1.0e-3 is a fixed step"),
+        "{fixed}"
+    );
+    assert!(!sweep("").contains("note:"));
+}

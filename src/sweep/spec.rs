@@ -341,6 +341,21 @@ pub fn parse(text: &str, file: &str) -> Result<SweepPlan, SpecError> {
         )
     })?;
     let mut plan = super::validate::validate(raw, file)?;
+    // The convergence study checks the default settings only (README, "Convergence").
+    let (tol, default) = (plan.numerics.tolerance, Numerics::TOLERANCE);
+    if let Some(dt) = plan.numerics.dt {
+        plan.notes.push(format!(
+            "{file}: numerics.dt = {dt:.1e} is a fixed step for convergence studies: the map's \
+             loads and boundaries are converged only where dt resolves each run (the default \
+             tolerance {default:.0e} is checked to converge)"
+        ));
+    } else if tol > default {
+        plan.notes.push(format!(
+            "{file}: numerics.tolerance {tol:.1e} is looser than the default {default:.0e}, the \
+             one whose figures are checked to converge (README, \"Convergence\"): compare with \
+             a tighter map before trusting the loads and the boundaries"
+        ));
+    }
     if bom {
         plan.notes.push(format!(
             "{file}: skipped the UTF-8 byte-order mark (U+FEFF) at its start"
