@@ -245,3 +245,29 @@ fn a_sweep_with_loose_numerics_says_so() {
     );
     assert!(!sweep("").contains("note:"));
 }
+
+/// `--resume` with no checkpoint says so (it used to say "resuming DIR/<name>.partial.jsonl: 0
+/// of 4 cells already done" of a file that did not exist) and solves every cell.
+#[test]
+fn resume_without_a_checkpoint_says_there_is_none() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("small.json"),
+        r#"{"name": "small", "plate": "paper-steel", "u_m_s": 24.0, "modes": 2,
+            "alpha_deg": {"from": 6, "to": 8, "count": 2}, "v_m_s": {"from": 2, "to": 3, "count": 2}}"#,
+    )
+    .unwrap();
+    let out = bin()
+        .current_dir(dir.path())
+        .args(["sweep", "small.json", "--resume", "--quiet"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let said = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        said.contains("no checkpoint output/small.partial.jsonl to resume: solving every cell"),
+        "{said}"
+    );
+    assert!(!said.contains("resuming"), "{said}");
+    assert!(said.contains("small: 4 cells"), "{said}");
+}

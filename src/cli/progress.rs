@@ -150,6 +150,13 @@ impl Observer for Progress {
         );
     }
 
+    fn nothing_to_resume(&self, checkpoint: &Path) {
+        say!(
+            "no checkpoint {} to resume: solving every cell",
+            checkpoint.display()
+        );
+    }
+
     fn solving(&self, cells: usize) {
         self.start("grid", "cells", cells);
     }

@@ -56,6 +56,8 @@ pub struct Options {
 pub trait Observer: Sync {
     /// Resuming from `checkpoint`, which holds `done` of this run's `mine` cells.
     fn resumed(&self, _checkpoint: &Path, _done: usize, _mine: usize) {}
+    /// Asked to resume, but there is no `checkpoint`: every cell is solved.
+    fn nothing_to_resume(&self, _checkpoint: &Path) {}
     /// `cells` solves are about to start.
     fn solving(&self, _cells: usize) {}
     /// One cell is solved.
@@ -156,7 +158,8 @@ pub fn execute(
     }
     let points = plan.grid.points();
     let mine = owned(&points, options.shard);
-    let prior = if options.resume && ckpt.exists() {
+    let found = options.resume && ckpt.exists();
+    let prior = if found {
         read_checkpoint(&ckpt, &plan.file, &points)?
     } else {
         Checkpoint::default()
@@ -164,8 +167,10 @@ pub fn execute(
     let mut have = prior.cells;
     have.retain(|i, _| options.shard.is_none_or(|s| s.owns(*i)));
     let todo = missing(&mine, &have);
-    if options.resume {
+    if found {
         observer.resumed(&ckpt, have.len(), mine.len());
+    } else if options.resume {
+        observer.nothing_to_resume(&ckpt);
     }
     let writer = CheckpointWriter::open(&ckpt, &stem, &plan.file, prior.valid_len)?;
     let guard = (&options.cancel, lock.probe());
