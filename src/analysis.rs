@@ -9,12 +9,13 @@ use crate::params::Case;
 use crate::report::RunReport;
 use crate::snapshots::{self, Skipped};
 use crate::solver::{solve_with, Record, Solution};
+use std::sync::Arc;
 
 /// A solved impact with its report and the model it was solved with (for post-processing:
 /// pressure profiles, plate shapes, figures).
 #[derive(Debug, Clone)]
 pub struct Analysis {
-    pub model: Model,
+    pub model: Arc<Model>,
     pub solution: Solution,
     /// The run JSON; with `Record::Full` it holds the pressure snapshots.
     pub report: RunReport,
@@ -40,11 +41,11 @@ impl Analysis {
 }
 
 /// Validates the case and the numerics (the ranges of [`Case::validate`] and
-/// [`Numerics::validate`]) and builds the model.
-pub fn prepare(case: &Case, numerics: &Numerics) -> Result<Model, InputError> {
+/// [`Numerics::validate`]) and gives the model, built or shared ([`Model::shared`]).
+pub fn prepare(case: &Case, numerics: &Numerics) -> Result<Arc<Model>, InputError> {
     case.validate()?;
     numerics.validate_for(case.separation)?;
-    Model::new(case.modes, numerics)
+    Model::shared(case.modes, numerics)
 }
 
 /// Solves `case` and reports it. With `Record::Full` the report gains pressure snapshots at

@@ -9,7 +9,7 @@ use crate::fluid::quadrature::ThetaRule;
 use crate::numerics::Numerics;
 use crate::plate::Modes;
 use crate::separation::table::PatchTable;
-use std::sync::OnceLock;
+use std::sync::{Arc, Mutex, OnceLock};
 
 /// Upper end of the c range of the table: a little beyond 1 so that predictor stages and the
 /// step that crosses c = 1 are evaluated on the same interpolant. Not much more: beyond s = 1
@@ -47,6 +47,32 @@ pub fn table_pieces(lambda_max: f64) -> (usize, usize) {
 /// pieces (every one of the 14 on a single piece). Memory: 16 x 14 x 126 entries (rigid).
 pub const TABLE_MIN_PIECES: usize = 16;
 
+/// Models kept by [`Model::shared`], the least recently used dropped first: a 12-mode model
+/// holds ~35 MB, a 7-mode one ~8 MB.
+pub const SHARED_MODELS: usize = 3;
+
+/// What a model is built from (the mode count and the numerics it reads).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct ModelKey {
+    n_modes: usize,
+    quadrature: usize,
+    sine_terms: Option<usize>,
+    pressure_points: usize,
+    stress_points: usize,
+}
+
+impl ModelKey {
+    fn of(n_modes: usize, n: &Numerics) -> Self {
+        Self {
+            n_modes,
+            quadrature: n.quadrature,
+            sine_terms: n.sine_terms,
+            pressure_points: n.pressure_points,
+            stress_points: n.stress_points,
+        }
+    }
+}
+
 #[derive(Debug, Clone)]
 pub struct Model {
     pub modes: Modes,
@@ -76,6 +102,34 @@ impl Model {
         check_count("modes", n_modes, 2, crate::params::MODES_MAX)?;
         numerics.validate()?;
         Ok(Self::build(n_modes, numerics))
+    }
+
+    /// The model for `n_modes` and `numerics` as [`Model::new`] builds it, shared with every
+    /// other call in the process that asks for the same (the last [`SHARED_MODELS`] kept).
+    ///
+    /// A model depends on no physical parameter, only on the mode count and the numerics'
+    /// quadrature, sine terms and sampling grids, and building one is most of a single run's
+    /// cost (its table ~18 ms for 7 modes, the separation variant's patch table 0.1-1 s on
+    /// first use): a loop of `simulate` calls, or of Python's `run()`, builds it once.
+    pub fn shared(n_modes: usize, numerics: &Numerics) -> Result<Arc<Self>, InputError> {
+        check_count("modes", n_modes, 2, crate::params::MODES_MAX)?;
+        numerics.validate()?;
+        let key = ModelKey::of(n_modes, numerics);
+        static CACHE: Mutex<Vec<(ModelKey, Arc<Model>)>> = Mutex::new(Vec::new());
+        // A panic while the lock was held leaves nothing half-written in the list.
+        let mut cache = CACHE.lock().unwrap_or_else(|p| p.into_inner());
+        if let Some(i) = cache.iter().position(|(k, _)| *k == key) {
+            let hit = cache.remove(i);
+            let model = Arc::clone(&hit.1);
+            cache.push(hit);
+            return Ok(model);
+        }
+        let model = Arc::new(Self::build(n_modes, numerics));
+        if cache.len() >= SHARED_MODELS {
+            cache.remove(0);
+        }
+        cache.push((key, Arc::clone(&model)));
+        Ok(model)
     }
 
     fn build(n_modes: usize, numerics: &Numerics) -> Self {

@@ -38,7 +38,7 @@ pub struct Run {
     summary: Vec<(String, Json)>,
     /// The report's `series`, each as a read-only array, in the JSON's order.
     series: Vec<(String, Py<PyAny>)>,
-    model: Model,
+    model: std::sync::Arc<Model>,
     solution: Solution,
     scales: Scales,
 }
