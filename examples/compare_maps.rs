@@ -1,6 +1,8 @@
 //! Compares two regime maps of the same grid (sweep result JSON files) cell by cell: the share
 //! of cells of the same class, and each differing cell with both classes and whether it touches
 //! a boundary (one of its eight neighbours has another class, in the old map or in the new).
+//! The two axes are the map's own (`axes`: alpha and V, or a design map's thickness, stiffness,
+//! speed; alpha_deg x v_m_s for a file without `axes`).
 //!
 //! `cargo run --release --example compare_maps -- OLD.json NEW.json [MIN_AGREEMENT]`
 //!
@@ -10,8 +12,10 @@
 use serde_json::Value;
 use std::process::ExitCode;
 
-/// One map: its axes and the class of each cell, alpha-major as the sweep writes them.
+/// One map: its axes (names and values) and the class of each cell, first-axis-major as the
+/// sweep writes them.
 struct Map {
+    names: [String; 2],
     alpha: Vec<f64>,
     v: Vec<f64>,
     class: Vec<String>,
@@ -32,21 +36,35 @@ impl Map {
                 })
                 .collect()
         };
-        let (alpha, v) = (axis("alpha_deg")?, axis("v_m_s")?);
+        let names: [String; 2] = match doc["axes"].as_array().map(|a| a.as_slice()) {
+            Some([a, b]) => match (a.as_str(), b.as_str()) {
+                (Some(a), Some(b)) => [a.to_string(), b.to_string()],
+                _ => return Err(format!("{path}: `axes` not two names")),
+            },
+            Some(_) => return Err(format!("{path}: `axes` not two names")),
+            None => ["alpha_deg".to_string(), "v_m_s".to_string()],
+        };
+        let (alpha, v) = (axis(&names[0])?, axis(&names[1])?);
         let cells = doc["cells"]
             .as_array()
             .ok_or_else(|| format!("{path}: no `cells`"))?;
         let mut class = vec![String::new(); alpha.len() * v.len()];
         for c in cells {
-            let (a, w) = (c["alpha_deg"].as_f64(), c["v_m_s"].as_f64());
+            let (a, w) = (c[&names[0]].as_f64(), c[&names[1]].as_f64());
             let (Some(a), Some(w)) = (a, w) else {
-                return Err(format!("{path}: a cell without alpha_deg, v_m_s"));
+                return Err(format!("{path}: a cell without {}, {}", names[0], names[1]));
             };
-            let i = nearest(&alpha, a).ok_or_else(|| format!("{path}: alpha {a} off the grid"))?;
-            let j = nearest(&v, w).ok_or_else(|| format!("{path}: V {w} off the grid"))?;
+            let off = |n: &str, x: f64| format!("{path}: {n} {x} off the grid");
+            let i = nearest(&alpha, a).ok_or_else(|| off(&names[0], a))?;
+            let j = nearest(&v, w).ok_or_else(|| off(&names[1], w))?;
             class[i * v.len() + j] = c["termination"].as_str().unwrap_or("?").to_string();
         }
-        Ok(Self { alpha, v, class })
+        Ok(Self {
+            names,
+            alpha,
+            v,
+            class,
+        })
     }
 
     fn at(&self, i: usize, j: usize) -> &str {
@@ -88,12 +106,15 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    if old.alpha.len() != new.alpha.len() || old.v.len() != new.v.len() {
+    if old.names != new.names || old.alpha.len() != new.alpha.len() || old.v.len() != new.v.len() {
         eprintln!("error: the grids differ");
         return ExitCode::from(2);
     }
     let (mut differ, mut inland) = (0usize, 0usize);
-    println!("alpha_deg  v_m_s  old -> new  (at a boundary?)");
+    println!(
+        "{}  {}  old -> new  (at a boundary?)",
+        old.names[0], old.names[1]
+    );
     for i in 0..old.alpha.len() {
         for j in 0..old.v.len() {
             if old.at(i, j) == new.at(i, j) {
@@ -103,7 +124,7 @@ fn main() -> ExitCode {
             let edge = old.touches_boundary(i, j) || new.touches_boundary(i, j);
             inland += usize::from(!edge);
             println!(
-                "{:6.2} {:6.2}  {} -> {}  ({})",
+                "{:8.4} {:8.4}  {} -> {}  ({})",
                 old.alpha[i],
                 old.v[j],
                 old.at(i, j),
