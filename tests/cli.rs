@@ -214,25 +214,7 @@ fn loose_settings_are_flagged_under_the_summary() {
 #[test]
 fn a_sweep_with_loose_numerics_says_so() {
     let dir = tempfile::tempdir().unwrap();
-    let sweep = |numerics: &str| {
-        let file = dir.path().join("loose.json");
-        std::fs::write(
-            &file,
-            format!(
-                r#"{{"name": "loose", "plate": "paper-steel", "u_m_s": 24.0, "modes": 2,
-                "alpha_deg": {{"from": 6, "to": 8, "count": 2}},
-                "v_m_s": {{"from": 2, "to": 3, "count": 2}}{numerics}}}"#
-            ),
-        )
-        .unwrap();
-        let out = bin()
-            .current_dir(dir.path())
-            .args(["sweep", "loose.json", "--quiet", "--fresh"])
-            .output()
-            .unwrap();
-        assert_eq!(out.status.code(), Some(0), "{numerics}");
-        String::from_utf8(out.stdout).unwrap()
-    };
+    let sweep = |numerics: &str| small_sweep(dir.path(), numerics, &["--fresh"]);
     let loose = sweep(r#", "numerics": {"tolerance": 1e-4}"#);
     assert!(
         loose.contains("numerics.tolerance 1.0e-4 is looser than the default 2e-6"),
@@ -251,23 +233,34 @@ fn a_sweep_with_loose_numerics_says_so() {
 #[test]
 fn resume_without_a_checkpoint_says_there_is_none() {
     let dir = tempfile::tempdir().unwrap();
-    std::fs::write(
-        dir.path().join("small.json"),
-        r#"{"name": "small", "plate": "paper-steel", "u_m_s": 24.0, "modes": 2,
-            "alpha_deg": {"from": 6, "to": 8, "count": 2}, "v_m_s": {"from": 2, "to": 3, "count": 2}}"#,
-    )
-    .unwrap();
-    let out = bin()
-        .current_dir(dir.path())
-        .args(["sweep", "small.json", "--resume", "--quiet"])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(0));
-    let said = String::from_utf8(out.stdout).unwrap();
+    let said = small_sweep(dir.path(), "", &["--resume"]);
     assert!(
         said.contains("no checkpoint output/small.partial.jsonl to resume: solving every cell"),
         "{said}"
     );
     assert!(!said.contains("resuming"), "{said}");
     assert!(said.contains("small: 4 cells"), "{said}");
+}
+
+/// Writes a 2 x 2 rigid sweep `small.json` into `dir` (its JSON ending in `extra`, e.g. a
+/// `numerics` field), runs `sweep small.json --quiet` there with `flags`, and returns stdout
+/// (the run must exit 0).
+fn small_sweep(dir: &std::path::Path, extra: &str, flags: &[&str]) -> String {
+    std::fs::write(
+        dir.join("small.json"),
+        format!(
+            r#"{{"name": "small", "plate": "paper-steel", "u_m_s": 24.0, "modes": 2,
+            "alpha_deg": {{"from": 6, "to": 8, "count": 2}},
+            "v_m_s": {{"from": 2, "to": 3, "count": 2}}{extra}}}"#
+        ),
+    )
+    .unwrap();
+    let out = bin()
+        .current_dir(dir)
+        .args(["sweep", "small.json", "--quiet"])
+        .args(flags)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{extra} {flags:?}");
+    String::from_utf8(out.stdout).unwrap()
 }

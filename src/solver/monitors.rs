@@ -304,6 +304,37 @@ mod tests {
     }
 
     #[test]
+    fn refine_max_takes_the_first_largest_sample_and_skips_nan() {
+        // Samples of 1 - (x - 0.37)^2 on 0, 0.1, .., 1 (11: two full lanes and a remainder of 3)
+        // with NaN at 0.5: the largest sample is at 0.4, its parabola's vertex the exact
+        // maximum (a parabola through three samples of a parabola).
+        let x: Vec<f64> = (0..11).map(|i| 0.1 * i as f64).collect();
+        let mut y: Vec<f64> = x.iter().map(|x| 1.0 - (x - 0.37) * (x - 0.37)).collect();
+        y[5] = f64::NAN;
+        let (xv, v) = refine_max(&x, &y[..]);
+        // y[5] is NaN, so the parabola through 0.3, 0.4 and NaN is not concave-finite: the
+        // middle sample stands.
+        assert_eq!((xv, v), (x[4], y[4]));
+        y[5] = 1.0 - (0.5f64 - 0.37).powi(2);
+        let (xv, v) = refine_max(&x, &y);
+        assert!(
+            (xv - 0.37).abs() < 1e-12 && (v - 1.0).abs() < 1e-12,
+            "{xv} {v}"
+        );
+        // Two equal largest samples: the first is the one refined (the parabola through
+        // (0, 0), (1, 2), (2, 1) peaks at 7/6; the second's would at 17/6); at either end, no
+        // refinement.
+        let flat = [0.0, 2.0, 1.0, 2.0, 0.0];
+        let (xv, _) = refine_max(&[0.0, 1.0, 2.0, 3.0, 4.0], &flat);
+        assert!((xv - 7.0 / 6.0).abs() < 1e-12, "{xv}");
+        assert_eq!(refine_max(&[0.0, 1.0, 2.0], &[3.0, 1.0, 0.0]), (0.0, 3.0));
+        assert_eq!(refine_max(&[0.0, 1.0, 2.0], &[0.0, 1.0, 3.0]), (2.0, 3.0));
+        // All NaN: the first sample, as before the lanes.
+        let (_, v) = refine_max(&[0.0, 1.0], &[f64::NAN, f64::NAN]);
+        assert!(v.is_nan());
+    }
+
+    #[test]
     fn a_maximum_at_the_last_sample_is_not_extrapolated() {
         // Still rising at the end (a wetting-jump spike): the last sample is the maximum.
         let mut p = Track::default();

@@ -23,19 +23,24 @@ use std::sync::OnceLock;
 /// The six antiderivatives K at u >= 0 for d = c > 0.
 #[inline]
 pub fn kernels(u: f64, d: f64) -> [f64; 6] {
-    let su = u.sqrt();
-    let sd = (u + d).sqrt();
-    let l = (su + sd).ln();
+    let (su, sd, l) = roots(u, d, f64::ln);
     first(u, d, su, sd, l)
 }
 
 /// The six second antiderivatives KK at u >= 0 for d > 0 (the reference, with `f64::ln`).
 #[inline]
 pub fn second_kernels(u: f64, d: f64) -> [f64; 6] {
+    let (su, sd, l) = roots(u, d, f64::ln);
+    second(u, d, su, sd, l)
+}
+
+/// sqrt(u), sqrt(u + d) and ln(sqrt(u) + sqrt(u + d)) with the logarithm `ln`: what every
+/// antiderivative is built from.
+#[inline(always)]
+fn roots(u: f64, d: f64, ln: impl Fn(f64) -> f64) -> (f64, f64, f64) {
     let su = u.sqrt();
     let sd = (u + d).sqrt();
-    let l = (su + sd).ln();
-    second(u, d, su, sd, l)
+    (su, sd, ln(su + sd))
 }
 
 /// K1..K6 from su = sqrt(u), sd = sqrt(u + d) and l = ln(su + sd) (shared with the separation
@@ -105,17 +110,15 @@ pub fn ln_fast(x: f64) -> f64 {
 /// The six antiderivatives of [`kernels`] at u >= 0, d > 0, with [`ln_fast`].
 #[inline(always)]
 pub fn kernels_fast(u: f64, d: f64) -> [f64; 6] {
-    let su = u.sqrt();
-    let sd = (u + d).sqrt();
-    first(u, d, su, sd, ln_fast(su + sd))
+    let (su, sd, l) = roots(u, d, ln_fast);
+    first(u, d, su, sd, l)
 }
 
 /// The six second antiderivatives of [`second_kernels`] with [`ln_fast`].
 #[inline(always)]
 pub fn second_kernels_fast(u: f64, d: f64) -> [f64; 6] {
-    let su = u.sqrt();
-    let sd = (u + d).sqrt();
-    second(u, d, su, sd, ln_fast(su + sd))
+    let (su, sd, l) = roots(u, d, ln_fast);
+    second(u, d, su, sd, l)
 }
 
 /// Gauss-Legendre points of the open-cell weights on (0, 1) in v = sqrt(u / delta): 16 for

@@ -110,3 +110,36 @@ fn rotate_columns<const N: usize>(x: &mut [f64], p: usize, q: usize, c: f64, s: 
         *xq = s * kp + c * kq;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A = V diag(a_jj) V^T with V orthogonal, to round-off of the largest eigenvalue.
+    fn check<const N: usize>(a0: &[f64]) {
+        let (mut a, mut v) = (a0.to_vec(), vec![0.0; N * N]);
+        jacobi_eigen::<N>(&mut a, &mut v, 1e-30);
+        let scale = (0..N).map(|j| a[j + N * j].abs()).fold(0.0, f64::max);
+        for i in 0..N {
+            for j in 0..N {
+                let vtv: f64 = (0..N).map(|k| v[k + N * i] * v[k + N * j]).sum();
+                let want = if i == j { 1.0 } else { 0.0 };
+                assert!((vtv - want).abs() < 1e-14, "V^T V [{i}, {j}] = {vtv}");
+                let r: f64 = (0..N)
+                    .map(|k| v[i + N * k] * a[k + N * k] * v[j + N * k])
+                    .sum();
+                assert!((r - a0[i + N * j]).abs() < 1e-14 * scale, "A [{i}, {j}]");
+            }
+        }
+    }
+
+    #[test]
+    fn rotations_diagonalise_equal_diagonals_and_tiny_couplings() {
+        // Equal diagonal entries (d = 0, a 45-degree rotation) with couplings of both signs, and
+        // a nearly diagonal matrix whose rotations take the cosine's series (t^2 < 1e-8), as in
+        // a warm start.
+        check::<3>(&[2.0, 0.5, -0.3, 0.5, 2.0, 0.7, -0.3, 0.7, 2.0]);
+        check::<3>(&[1.0, 3e-6, -2e-6, 3e-6, 4.0, 1e-7, -2e-6, 1e-7, 9.0]);
+        check::<2>(&[5.0, -1e-9, -1e-9, 5.0]);
+    }
+}
