@@ -62,8 +62,10 @@ fn cholesky_fixed<const N: usize>(a: &mut [f64]) -> bool {
         }
         let d = d.sqrt();
         cj[0] = d;
+        // One division and N - j - 1 products instead of N - j - 1 divisions.
+        let r = 1.0 / d;
         for x in &mut cj[1..] {
-            *x /= d;
+            *x *= r;
         }
     }
     true
@@ -74,26 +76,39 @@ pub fn cholesky_solve(n: usize, l: &[f64], b: &mut [f64]) {
     crate::with_modes!(n, solve_fixed(l, b))
 }
 
+/// The reciprocals 1 / L_ii of the pivots: N independent divisions, so that the two
+/// substitutions, chains of dependent steps, multiply instead of dividing (a division's
+/// latency is ~3 products').
+#[inline(always)]
+pub fn reciprocal_pivots<const N: usize>(l: &[f64], inv: &mut [f64]) {
+    for i in 0..N {
+        inv[i] = 1.0 / l[i + N * i];
+    }
+}
+
 /// [`cholesky_solve`] for N x N: L y = b by columns (each b_i, once final, taken from the
-/// rows below it in turn: the textbook order, so the same rounding), then L^T x = y by rows.
+/// rows below it in turn), then L^T x = y by rows, both times the reciprocal pivots.
 fn solve_fixed<const N: usize>(l: &[f64], b: &mut [f64]) {
     let (l, b) = (&l[..N * N], &mut b[..N]);
-    forward_fixed::<N>(l, b);
+    let mut inv = [0.0; crate::params::MODES_MAX];
+    reciprocal_pivots::<N>(l, &mut inv);
+    forward_fixed::<N>(l, &inv, b);
     for i in (0..N).rev() {
         let mut s = b[i];
         for k in i + 1..N {
             s -= l[k + N * i] * b[k];
         }
-        b[i] = s / l[i + N * i];
+        b[i] = s * inv[i];
     }
 }
 
-/// L y = b in place for the N x N lower triangle L (column-major), by columns.
-fn forward_fixed<const N: usize>(l: &[f64], b: &mut [f64]) {
+/// L y = b in place for the N x N lower triangle L (column-major), by columns; `inv` the
+/// reciprocal pivots.
+fn forward_fixed<const N: usize>(l: &[f64], inv: &[f64], b: &mut [f64]) {
     let (l, b) = (&l[..N * N], &mut b[..N]);
     for i in 0..N {
         let (head, tail) = b.split_at_mut(i + 1);
-        let bi = head[i] / l[i + N * i];
+        let bi = head[i] * inv[i];
         head[i] = bi;
         for (x, y) in tail.iter_mut().zip(&l[N * i + i + 1..N * i + N]) {
             *x -= y * bi;
@@ -105,7 +120,8 @@ fn forward_fixed<const N: usize>(l: &[f64], b: &mut [f64]) {
 mod tests {
     use super::*;
 
-    /// The textbook forms at run-time size (dot products by rows), the reference of the
+    /// The textbook forms at run-time size (dot products by rows; each division by a pivot
+    /// a product with its reciprocal, as the kernels do), the reference of the
     /// fixed-size column forms.
     fn textbook(n: usize, a: &mut [f64], b: &mut [f64]) -> bool {
         for j in 0..n {
@@ -123,7 +139,7 @@ mod tests {
                 for k in 0..j {
                     s -= a[i + n * k] * a[j + n * k];
                 }
-                a[i + n * j] = s / d;
+                a[i + n * j] = s * (1.0 / d);
             }
         }
         for i in 0..n {
@@ -131,14 +147,14 @@ mod tests {
             for k in 0..i {
                 s -= a[i + n * k] * b[k];
             }
-            b[i] = s / a[i + n * i];
+            b[i] = s * (1.0 / a[i + n * i]);
         }
         for i in (0..n).rev() {
             let mut s = b[i];
             for k in i + 1..n {
                 s -= a[k + n * i] * b[k];
             }
-            b[i] = s / a[i + n * i];
+            b[i] = s * (1.0 / a[i + n * i]);
         }
         true
     }

@@ -11,7 +11,7 @@
 
 mod jacobi;
 
-use crate::dynamics::cholesky_in_place;
+use crate::dynamics::{cholesky_in_place, reciprocal_pivots};
 use crate::params::MODES_MAX;
 use jacobi::{jacobi_eigen, mat_mul};
 
@@ -24,6 +24,8 @@ pub struct Oscillator {
     n: usize,
     /// Cholesky factor L of M_bar (lower triangle, column-major; the upper triangle is not read).
     l: Vec<f64>,
+    /// 1 / L_ii: the triangular solves, chains of dependent steps, multiply by them.
+    inv: Modal,
     /// Eigenvectors U of S in columns.
     u: Vec<f64>,
     /// omega_j.
@@ -55,6 +57,7 @@ impl Oscillator {
         let mut o = Self {
             n,
             l: vec![0.0; n * n],
+            inv: [1.0; MODES_MAX],
             u: vec![0.0; n * n],
             omega: [0.0; MODES_MAX],
             s: vec![0.0; n * n],
@@ -141,7 +144,11 @@ impl Oscillator {
     fn factor<const N: usize>(&mut self, m: &[f64]) -> bool {
         let l = &mut self.l[..N * N];
         l.copy_from_slice(&m[..N * N]);
-        cholesky_in_place(N, l)
+        if !cholesky_in_place(N, l) {
+            return false;
+        }
+        reciprocal_pivots::<N>(l, &mut self.inv);
+        true
     }
 
     /// s = X^T diag(k) X (symmetric by construction) with X = L^-T W, X in `tmp`: one
@@ -207,7 +214,7 @@ impl Oscillator {
         let (l, x) = (&self.l[..N * N], &mut x[..N]);
         for i in 0..N {
             let (head, tail) = x.split_at_mut(i + 1);
-            let xi = head[i] / l[i + N * i];
+            let xi = head[i] * self.inv[i];
             head[i] = xi;
             for (y, lr) in tail.iter_mut().zip(&l[N * i + i + 1..N * i + N]) {
                 *y -= lr * xi;
@@ -223,7 +230,7 @@ impl Oscillator {
             for k in i + 1..N {
                 s -= l[k + N * i] * x[k];
             }
-            x[i] = s / l[i + N * i];
+            x[i] = s * self.inv[i];
         }
     }
 
