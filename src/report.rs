@@ -4,7 +4,6 @@
 #![deny(clippy::float_cmp)]
 
 use crate::criteria::Criteria;
-use crate::error::show;
 use crate::material::Material;
 use crate::numerics::Numerics;
 use crate::params::{Case, Groups, Scales};
@@ -13,8 +12,11 @@ use crate::solver::Solution;
 use crate::termination::Termination;
 use serde::Serialize;
 
+pub mod digits;
 mod separation;
+mod summary;
 pub use separation::SeparationReport;
+pub use summary::Printed;
 
 /// The plate model in words, from its number of modes: 2 is the rigid plate (heave and pitch),
 /// more is elastic. The one source of the label of the run summary, the figures and the map.
@@ -271,139 +273,5 @@ impl RunReport {
             out.push('\n');
         }
         out
-    }
-
-    /// What the summary says after a load that is not converged (`peak_force_converged`,
-    /// `min_pressure_converged`), and why.
-    fn unconverged_note(&self, converged: bool) -> &'static str {
-        match (converged, self.termination) {
-            (true, _) => "",
-            (false, Termination::WettingJump) => " (not converged: wetting-jump spike)",
-            (false, _) => " (not converged: the run failed)",
-        }
-    }
-
-    /// A human summary for the terminal.
-    pub fn summary(&self) -> String {
-        let c = &self.case;
-        let kind = ModelLabel(c.modes).short();
-        let (e, unit) = (&self.energy.budget, self.energy.unit_kj_per_m);
-        let mut s = format!(
-            "plate L = {} m, h = {} m, rho_S = {} kg/m3, D = {} N m ({kind})\n\
-             U = {} m/s, alpha = {} deg, V = {} m/s; mu = {:.6}, gamma = {:.6}, kappa = {:.6}, v0 = {:.6}\n\
-             termination: {}{}\n\
-             t_end = {:.5} L/U ({:.5} s), {} steps ({} rejected), {}\n\
-             peak force {:.1} kN/m{} at t = {:.4} (c = {:.3}); impulse {:.2} kN s/m; c_dot(0) = {:.5}\n\
-             min pressure {:.1} kPa{} at t = {:.4}, s = {:.3}; max bending stress {:.1} MPa at t = {:.4}, s = {:.3}\n\
-             energy at t = {:.4} (units {:.2} kJ/m): plate {:.4} + towing {:.4} -> jet {:.4} + fluid {:.4} + plate {:.4}; residual {:.1e}\n",
-            show(c.plate.length_m),
-            show(c.plate.thickness_m),
-            show(c.plate.density_kg_m3),
-            show(c.plate.rigidity_n_m),
-            show(c.u_m_s),
-            show(c.alpha_deg),
-            show(c.v_m_s),
-            self.nondimensional.mu,
-            self.nondimensional.gamma,
-            self.nondimensional.kappa,
-            self.nondimensional.v0,
-            self.termination.words(),
-            self.failure
-                .as_ref()
-                .map(|f| format!(" ({f})"))
-                .unwrap_or_default(),
-            self.t_end,
-            self.t_end_s,
-            self.steps,
-            self.rejected_steps,
-            match self.dt {
-                Some(dt) => format!("fixed dt = {dt:.3e}"),
-                None => format!("tolerance {:.1e}", self.numerics.tolerance),
-            },
-            self.peak_force_kn_per_m,
-            self.unconverged_note(self.peak_force_converged),
-            self.t_peak,
-            self.c_at_peak,
-            self.impulse_kn_s_per_m,
-            self.c_dot_initial,
-            self.min_pressure_kpa,
-            self.unconverged_note(self.min_pressure_converged),
-            self.min_pressure_t,
-            self.min_pressure_s,
-            self.max_bending_stress_mpa,
-            self.max_bending_stress_t,
-            self.max_bending_stress_s,
-            e.t,
-            unit,
-            e.plate_initial,
-            e.towing,
-            e.jet,
-            e.fluid,
-            e.plate_final,
-            e.residual_rel
-        );
-        s.push_str(&self.design_summary());
-        if let Some(sep) = &self.separation {
-            s.push_str(&sep.summary());
-        }
-        s.push_str(&format!(
-            "Wagner (11) residual max {:.1e}\n",
-            self.wagner_residual_max
-        ));
-        s.push_str(&self.convergence_note());
-        s
-    }
-
-    /// A note under the summary when its digits come from settings looser than the default,
-    /// the only ones whose figures the convergence study checks (README, "Convergence"): a
-    /// fixed step, or a tolerance above the default.
-    fn convergence_note(&self) -> String {
-        let default = Numerics::TOLERANCE;
-        match self.dt {
-            Some(dt) => format!(
-                "note: fixed dt = {dt:.1e} is for convergence studies; its figures are converged \
-                 only where dt resolves the run (compare with dt / 10, or drop --dt: the default \
-                 tolerance {default:.0e} is checked to converge)\n"
-            ),
-            None if self.numerics.tolerance > default => format!(
-                "note: tolerance {:.1e} is looser than the default {default:.0e}, the one whose \
-                 figures are checked to converge (README, \"Convergence\"); compare with a tighter \
-                 run before trusting these digits\n",
-                self.numerics.tolerance
-            ),
-            None => String::new(),
-        }
-    }
-
-    /// The design criteria in words: cavitation, and the stress against yield when known.
-    fn design_summary(&self) -> String {
-        let c = &self.criteria;
-        let absolute = c.ambient_pressure_kpa + self.min_pressure_kpa;
-        let mut s = match self.cavitation {
-            Some(cav) => format!(
-                "cavitation: {} (ambient {} kPa + min {:.1} kPa = {:.1} kPa absolute, vapour {} kPa)\n",
-                if cav { "yes, the suction is not physical" } else { "no" },
-                c.ambient_pressure_kpa,
-                self.min_pressure_kpa,
-                absolute,
-                c.vapour_pressure_kpa
-            ),
-            None => format!(
-                "cavitation: unknown (min {:.1} kPa of a run ending {}: not a converged minimum)\n",
-                self.min_pressure_kpa,
-                self.termination.words()
-            ),
-        };
-        match (self.stress_to_yield, c.yield_stress_pa) {
-            (Some(r), Some(y)) if r.is_finite() => s.push_str(&format!(
-                "bending stress / yield stress: {r:.3} (yield {:.0} MPa)\n",
-                y / 1e6
-            )),
-            (Some(_), Some(_)) if self.case.modes == 2 => {
-                s.push_str("bending stress / yield stress: none (a rigid plate does not bend)\n")
-            }
-            _ => {}
-        }
-        s
     }
 }

@@ -179,6 +179,126 @@ fn a_material_plate_gives_d_from_e_nu_and_h_and_a_stress_ratio() {
     assert!(String::from_utf8_lossy(&out.stdout).contains("a rigid plate does not bend"));
 }
 
+/// The numbers of a summary line, each with the unit of its last printed digit ("0.4818":
+/// 1e-4, "433": 1, "1.216e6": 1e3), and the words between them; the diagnostics that a tighter
+/// tolerance is meant to change (steps, rejected attempts, the tolerance, the residuals, |P1|)
+/// are left out.
+fn figures(line: &str) -> (Vec<(f64, f64)>, Vec<String>) {
+    let tokens: Vec<&str> = line.split_whitespace().collect();
+    let (mut numbers, mut words) = (Vec::new(), Vec::new());
+    for (i, token) in tokens.iter().enumerate() {
+        let t = token
+            .trim_start_matches('(')
+            .trim_end_matches([')', ',', ';']);
+        let Ok(x) = t.parse::<f64>() else {
+            words.push(token.to_string());
+            continue;
+        };
+        let prev = |k: usize| i.checked_sub(k).map_or("", |j| tokens[j]);
+        let next = tokens.get(i + 1).copied().unwrap_or("");
+        let diagnostic = matches!(prev(1), "tolerance" | "residual" | "<=")
+            || (prev(1), prev(2)) == ("max", "residual")
+            || matches!(next, "steps" | "rejected),");
+        if diagnostic {
+            continue;
+        }
+        let (mantissa, exponent) = t.split_once('e').unwrap_or((t, "0"));
+        let decimals = mantissa.split_once('.').map_or(0, |(_, d)| d.len()) as i32;
+        let unit = 10f64.powi(exponent.parse::<i32>().unwrap() - decimals);
+        numbers.push((x, unit));
+    }
+    (numbers, words)
+}
+
+/// Issue 9's rule for the printed figures: a digit is earned when the default run and a run
+/// 100 times tighter (2e-8) print the same digits or differ by at most one unit in the last
+/// place (src/report/digits.rs). The paper's case, rigid and elastic, with either separation
+/// condition (the elastic Brillouin-Villat run ends in a rear reversal, whose digits are
+/// fewer): every figure of the two summaries within one unit of the coarser last digit.
+#[test]
+fn the_summary_prints_only_digits_a_100x_tighter_run_confirms() {
+    let summary = |args: &[&str], tolerance: &str| {
+        let out = bin()
+            .arg("run")
+            .args(args)
+            .args(["--tolerance", tolerance])
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(0), "{args:?}");
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let bv = ["--separation", "brillouin-villat"];
+    for args in [
+        &[][..],
+        &["--modes", "2"],
+        &bv,
+        &["--modes", "2", bv[0], bv[1]],
+    ] {
+        let (default, tight) = (summary(args, "2e-6"), summary(args, "2e-8"));
+        assert_eq!(
+            default.lines().count(),
+            tight.lines().count(),
+            "{default}\n{tight}"
+        );
+        let mut compared = 0;
+        for (a, b) in default.lines().zip(tight.lines()) {
+            let ((na, wa), (nb, wb)) = (figures(a), figures(b));
+            assert_eq!(wa, wb, "{args:?}:\n{a}\n{b}");
+            assert_eq!(na.len(), nb.len(), "{args:?}:\n{a}\n{b}");
+            for ((x, ux), (y, uy)) in na.into_iter().zip(nb) {
+                // One unit of the coarser digit, and round-off of the parse.
+                let unit = ux.max(uy);
+                assert!(
+                    (x - y).abs() <= unit * (1.0 + 1e-9),
+                    "{args:?}: {x} vs {y}\n{a}\n{b}"
+                );
+                compared += 1;
+            }
+        }
+        // The figures of the run's lines (inputs included): none was skipped by accident.
+        assert!(compared >= 30, "{args:?}: {compared} figures\n{default}");
+    }
+    // The issue's figures keep the digits they earn: fully wetted at 0.4818, 433 kN/m (432.6 at
+    // the default, 432.7 converged: the fourth figure is not earned over the study's cases).
+    let elastic = summary(&[], "2e-6");
+    assert!(
+        elastic.contains("t_end = 0.4818 L/U (0.04818 s)"),
+        "{elastic}"
+    );
+    assert!(
+        elastic.contains("peak force 433 kN/m at t = 0.456"),
+        "{elastic}"
+    );
+    assert!(
+        elastic.contains("min pressure -127 kPa at t = 0.482"),
+        "{elastic}"
+    );
+    assert!(
+        elastic.contains("energy at t = 0.4818 (units 74.75 kJ/m): plate 0.2690"),
+        "{elastic}"
+    );
+    let rigid = summary(&["--modes", "2"], "2e-6");
+    assert!(
+        rigid.contains("peak force 218 kN/m at t = 0.442"),
+        "{rigid}"
+    );
+}
+
+#[test]
+fn the_figure_parser_reads_the_unit_of_the_last_digit() {
+    let (n, w) = figures("peak force 1.216e6 kN/m at t = 0.4818 (c = 0.883); impulse 6 kN s/m");
+    assert_eq!(
+        n,
+        [(1.216e6, 1e3), (0.4818, 1e-4), (0.883, 1e-3), (6.0, 1.0)]
+    );
+    assert_eq!(w[..3], ["peak", "force", "kN/m"]);
+    let (n, _) =
+        figures("t_end = 0.4818 L/U (0.04818 s), 337 steps (59 rejected), tolerance 2.0e-6");
+    assert_eq!(n, [(0.4818, 1e-4), (0.04818, 1e-5)]);
+    let (n, _) = figures("Wagner (11) residual max 5.6e-6");
+    assert_eq!(n, [(11.0, 1.0)]);
+}
+
 /// Digits from settings looser than the default carry a note under the summary (the
 /// convergence study checks the default only, README "Convergence"): a tolerance above 2e-6
 /// (at 1e-3 the elastic paper case's peak force is 1.8 % low and its pressure minimum 13 %), or

@@ -382,3 +382,26 @@ fn a_tiny_input_prints_in_exponent_form_in_the_summary() {
         "{text}"
     );
 }
+
+/// `run --u-m-s 1e-6` printed gamma = 206886574074074.093750 (21 digits, the last five beyond a
+/// double's), c_dot(0) = 53309786.64718, the energy terms as 154967405802880.8750 and t_end as 0.00000 L/U: the groups
+/// now print in exponent form outside [1e-4, 1e6), and every figure to its earned digits
+/// relative to itself or the run's duration (src/report/digits.rs), so none is a long string
+/// of digits or a zero standing for a time.
+#[test]
+fn a_huge_group_and_a_tiny_duration_print_their_digits_in_the_summary() {
+    let out = bin()
+        .args(["run", "--modes", "2", "--u-m-s", "1e-6"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("gamma = 2.06887e14"), "{text}");
+    assert!(text.contains("c_dot(0) = 5.33098e7"), "{text}");
+    // The impact takes 0.054 s, 2.25e-8 of L/U = 2.4e6 s.
+    assert!(text.contains("t_end = 2.251e-8 L/U (0.05402 s)"), "{text}");
+    for word in text.split_whitespace() {
+        let digits = word.chars().filter(char::is_ascii_digit).count();
+        assert!(digits <= 12, "{word} in\n{text}");
+    }
+}

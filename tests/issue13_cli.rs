@@ -51,8 +51,10 @@ fn brillouin_villat_run_reports_its_separation_point() {
     let args = ["--modes", "2", "--separation", "brillouin-villat"];
     let summary = run_in(dir.path(), &args, "bv");
     assert!(summary.contains("termination: fully wetted"), "{summary}");
+    // To the digits the default earns (src/report/digits.rs: 2e-5 of t_end = 0.46, the fifth
+    // decimal); model-bv.md BV13: 0.1005.
     assert!(
-        summary.contains("separation (Brillouin-Villat): leaves the trailing edge at t = 0.1008"),
+        summary.contains("separation (Brillouin-Villat): leaves the trailing edge at t = 0.10079"),
         "{summary}"
     );
     let path = dir.path().join("bv.json");
@@ -215,7 +217,8 @@ fn figures_mark_the_patch_and_compare_the_models() {
         .unwrap();
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     assert!(
-        stdout(&out).contains("separation comparison (trailing_edge): peak force 217.7 kN/m"),
+        // 217.7 kN/m to the three figures a force earns (src/report/digits.rs).
+        stdout(&out).contains("separation comparison (trailing_edge): peak force 218 kN/m"),
         "{}",
         stdout(&out)
     );

@@ -210,16 +210,14 @@ impl Run {
         self.report.summary()
     }
 
+    /// t_end and the peak force to the digits the summary prints (the attributes keep every
+    /// digit).
     fn __repr__(&self) -> String {
         let c = &self.report.case;
+        let f = self.report.printed();
         format!(
-            "<plate_impact.Run alpha_deg={} v_m_s={} modes={}: {} at t_end={:.5}, peak {:.1} kN/m>",
-            c.alpha_deg,
-            c.v_m_s,
-            c.modes,
-            self.report.termination,
-            self.report.t_end,
-            self.report.peak_force_kn_per_m
+            "<plate_impact.Run alpha_deg={} v_m_s={} modes={}: {} at t_end={}, peak {} kN/m>",
+            c.alpha_deg, c.v_m_s, c.modes, self.report.termination, f.t_end, f.peak_force
         )
     }
 

@@ -138,13 +138,14 @@ fn compare_rigid(
         Some(false) => "no cavitation",
         None => "cavitation unknown",
     };
+    let f = r.report.printed();
     say!(
-        "rigid comparison (2 modes): peak force {:.1} kN/m at t = {:.4}; {} at t = {:.4}; min pressure {:.1} kPa ({cav})",
-        r.report.peak_force_kn_per_m,
-        r.report.t_peak,
+        "rigid comparison (2 modes): peak force {} kN/m at t = {}; {} at t = {}; min pressure {} kPa ({cav})",
+        f.peak_force,
+        f.t_peak,
         r.report.termination.words(),
-        r.report.t_end,
-        r.report.min_pressure_kpa
+        f.t_end,
+        f.min_pressure
     );
     for n in &r.notes {
         say!("{n}");
@@ -159,13 +160,14 @@ fn compare_separation(req: &RunRequest, plot_times: Option<&[f64]>) -> Result<So
         ..req.case
     };
     let r = solve_case(req, &case, None, plot_times)?;
+    let f = r.report.printed();
     say!(
-        "separation comparison ({}): peak force {:.1} kN/m at t = {:.4}; {} at t = {:.4}",
+        "separation comparison ({}): peak force {} kN/m at t = {}; {} at t = {}",
         case.separation.name(),
-        r.report.peak_force_kn_per_m,
-        r.report.t_peak,
+        f.peak_force,
+        f.t_peak,
         r.report.termination.words(),
-        r.report.t_end
+        f.t_end
     );
     Ok(r)
 }

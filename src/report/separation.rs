@@ -2,6 +2,7 @@
 //! model-bv.md): when it first leaves the trailing edge, how far it moves, and the wetted width
 //! at the peak force. Lengths in units of L from the trailing edge, times in L/U (and s).
 
+use super::digits::SeparationEarned;
 use crate::params::{Case, Separation};
 use crate::solver::SeparationSummary;
 use serde::Serialize;
@@ -41,15 +42,20 @@ impl SeparationReport {
         }
     }
 
-    /// The summary line: "separation (Brillouin-Villat): leaves the trailing edge at t = ...".
-    pub fn summary(&self) -> String {
+    /// The summary line: "separation (Brillouin-Villat): leaves the trailing edge at t = ...",
+    /// to the digits of `e` (its times of the run's `t_end`).
+    pub fn summary(&self, e: &SeparationEarned, t_end: f64) -> String {
         let Some(t) = self.t_leave else {
             return "separation (Brillouin-Villat): stays at the trailing edge throughout\n".into();
         };
-        let leave = format!("leaves the trailing edge at t = {t:.4}");
         format!(
-            "separation (Brillouin-Villat): {leave}; d max {:.3} at t = {:.4}; wetted width {:.3} (d = {:.3}) at peak force; |P1| <= {:.0e}\n",
-            self.d_max, self.t_d_max, self.wetted_width_at_peak, self.d_at_peak, self.p1_max
+            "separation (Brillouin-Villat): leaves the trailing edge at t = {}; d max {} at t = {}; wetted width {} (d = {}) at peak force; |P1| <= {:.0e}\n",
+            e.t_leave.show(t, t_end),
+            e.d_max.show(self.d_max, 1.0),
+            e.t_d_max.show(self.t_d_max, t_end),
+            e.width.show(self.wetted_width_at_peak, 1.0),
+            e.d_at_peak.show(self.d_at_peak, 1.0),
+            self.p1_max
         )
     }
 }
