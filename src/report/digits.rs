@@ -171,8 +171,9 @@ pub const TRAILING_EDGE: Earned = Earned {
 /// pressure, zero (no suction), 6.6e-6 of the scale (rigid 12 deg 2 m/s: -8e-4 vs -2e-5 kPa) and
 /// its time 3.97e-3 of t_end (the same: the time of a zero minimum is round-off); the time
 /// the flow leaves the trailing edge 1.24e-5 of t_end, d max 6.2e-6, its time 2.26e-3 of t_end
-/// (rigid 12 deg 3.5 m/s, a flat maximum), the wetted width at the peak 2.8e-4 (rigid 10 deg 3
-/// m/s), d there 2.6e-4 (paper rigid).
+/// (rigid 12 deg 3.5 m/s, a flat maximum), the wetted width at the peak 3.2e-4 (rigid 8.6 deg
+/// 4 m/s, after the reciprocal pivots of 2026-12-15; 2.8e-4 before, rigid 10 deg 3 m/s), d
+/// there 2.6e-4 (paper rigid).
 pub const BRILLOUIN_VILLAT: Earned = Earned {
     t_end: Bound::of_scale(2e-4),
     impulse: Bound::relative(2e-4),
@@ -190,7 +191,7 @@ const SEPARATION: SeparationEarned = SeparationEarned {
     t_leave: Bound::of_scale(2e-5),
     d_max: Bound::of_scale(7e-6),
     t_d_max: Bound::of_scale(3e-3),
-    width: Bound::of_scale(3e-4),
+    width: Bound::of_scale(4e-4),
     d_at_peak: Bound::of_scale(3e-4),
 };
 
