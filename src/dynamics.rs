@@ -14,8 +14,7 @@ use crate::params::Groups;
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
 
-mod cholesky;
-pub(crate) use cholesky::reciprocal_pivots;
+pub(crate) mod cholesky;
 pub use cholesky::{cholesky_in_place, cholesky_solve};
 
 /// The rates and by-products of one evaluation.

@@ -11,7 +11,8 @@
 
 mod jacobi;
 
-use crate::dynamics::{cholesky_in_place, reciprocal_pivots};
+use crate::dynamics::cholesky::reciprocal_pivots;
+use crate::dynamics::cholesky_in_place;
 use crate::params::MODES_MAX;
 use jacobi::{jacobi_eigen, mat_mul};
 
