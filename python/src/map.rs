@@ -173,7 +173,7 @@ impl Sweep {
             .cells
             .iter()
             .map(|c| {
-                let no_result = c.termination == Termination::Failed || !f.converged(c.termination);
+                let no_result = c.termination == Termination::Failed || !f.converged(c);
                 if converged_only && no_result {
                     f64::NAN
                 } else {

@@ -144,7 +144,7 @@ pub fn field_map_svg(r: &SweepResult, spec: &MapSpec) -> Result<String, PlotErro
         let v = value(field, c);
         match scale.t(v) {
             Some(t) => hex(viridis(t)),
-            None if !field.converged(c.termination) => hex(UNCONVERGED),
+            None if !field.converged(c) && !is_failed(c) => hex(UNCONVERGED),
             None if v.is_finite() => hex(OFF_SCALE),
             None => hex(NO_VALUE),
         }
@@ -161,12 +161,15 @@ pub fn field_map_svg(r: &SweepResult, spec: &MapSpec) -> Result<String, PlotErro
 /// (whose numbers, where it has them, are those of a run stopped part way: drawn in colour they
 /// once set the scale and the contours, beside a legend saying "failed: no value").
 fn value(field: Field, c: &crate::sweep::cell::Cell) -> f64 {
-    let failed = c.termination == crate::termination::Termination::Failed;
-    if field.converged(c.termination) && !failed {
+    if field.converged(c) && !is_failed(c) {
         field.of(c)
     } else {
         f64::NAN
     }
+}
+
+fn is_failed(c: &crate::sweep::cell::Cell) -> bool {
+    c.termination == crate::termination::Termination::Failed
 }
 
 /// The hatch of cavitating cells: white and black diagonals, visible on any colour.
@@ -313,14 +316,15 @@ fn legend(r: &SweepResult, f: &Frame, spec: &MapSpec, values: &[f64]) -> String 
     let unconverged = r
         .cells
         .iter()
-        .filter(|c| !spec.field.converged(c.termination))
+        .filter(|c| !spec.field.converged(c) && !is_failed(c))
         .count();
     if unconverged > 0 {
         row(
             &swatch(UNCONVERGED),
-            format!("wetting jump ({unconverged}): its end"),
+            format!("end spike ({unconverged}) of or"),
         );
-        row("", "spike is not converged".into());
+        row("", "near a wetting jump".into());
+        row("", "is not converged".into());
     }
     if spec.log && values.iter().any(|v| v.is_finite() && *v <= 0.0) {
         row(&swatch(OFF_SCALE), "<= 0: off the log scale".into());

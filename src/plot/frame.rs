@@ -208,9 +208,10 @@ pub(super) fn hover(r: &SweepResult, c: &Cell) -> String {
         sig(c.t_end, 4),
         sig(c.t_end_s, 4)
     ));
-    let spike = match c.termination {
-        Termination::WettingJump => " (end spike, not converged)",
-        _ => "",
+    let spike = match (c.peak_force_converged, c.termination) {
+        (false, Termination::WettingJump) => " (end spike, not converged)",
+        (false, Termination::Failed) | (true, _) => "",
+        (false, _) => " (end spike near a jump, not converged)",
     };
     lines.push(format!(
         "peak force {} kN/m{spike}",

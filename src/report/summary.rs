@@ -7,6 +7,12 @@ use crate::error::show;
 use crate::numerics::Numerics;
 use crate::termination::Termination;
 
+/// The energy residual (of the energy put in) above which the summary says the budget does
+/// not close: twenty times the convergence study's worst (5.2e-5), ten times issue 9's
+/// acceptance (1e-4). A plate of rho_S = 1e-6 kg/m3 ends at 5.7e-2, no smaller at a tighter
+/// tolerance.
+pub const ENERGY_RESIDUAL_NOTE: f64 = 1e-3;
+
 /// The figures of a run as the summary prints them, each to its earned digits: the one place
 /// the text of a figure is made (the summary, the cavitation line, the comparison lines of
 /// `run`, the Python repr).
@@ -95,7 +101,9 @@ impl RunReport {
         match (converged, self.termination) {
             (true, _) => "",
             (false, Termination::WettingJump) => " (not converged: wetting-jump spike)",
-            (false, _) => " (not converged: the run failed)",
+            (false, Termination::Failed) => " (not converged: the run failed)",
+            // solver::solution::NEAR_JUMP_SPEED: a load still growing at a runaway spray root.
+            (false, _) => " (not converged: the end spike of an approaching wetting jump)",
         }
     }
 
@@ -129,7 +137,7 @@ impl RunReport {
             "termination: {}{}\n\
              t_end = {} L/U ({} s), {} steps ({} rejected), {}\n\
              peak force {} kN/m{} at t = {} (c = {}); impulse {} kN s/m; c_dot(0) = {}\n\
-             min pressure {} kPa{} at t = {}, s = {}; max bending stress {} MPa at t = {}, s = {}\n",
+             min pressure {} kPa{} at t = {}, s = {}; {}\n",
             self.termination.words(),
             self.failure
                 .as_ref()
@@ -153,9 +161,15 @@ impl RunReport {
             self.unconverged_note(self.min_pressure_converged),
             f.min_pressure_t,
             f.min_pressure_s,
-            f.stress,
-            f.stress_t,
-            f.stress_s,
+            // The rigid plate's stress is not computed (the JSON's 0): no bending to report.
+            if self.case.modes == 2 {
+                "max bending stress: none (a rigid plate does not bend)".to_string()
+            } else {
+                format!(
+                    "max bending stress {} MPa at t = {}, s = {}",
+                    f.stress, f.stress_t, f.stress_s
+                )
+            },
         ));
         s.push_str(&self.energy_line());
         s.push_str(&self.design_summary(&f));
@@ -167,7 +181,23 @@ impl RunReport {
             self.wagner_residual_max
         ));
         s.push_str(&self.convergence_note());
+        s.push_str(&self.energy_note());
         s
+    }
+
+    /// A note when the energy budget does not close: above [`ENERGY_RESIDUAL_NOTE`] the run is
+    /// outside what the convergence study covers (its 18 cases close to 5.2e-5 or better).
+    fn energy_note(&self) -> String {
+        let r = self.energy.budget.residual_rel;
+        if r.abs() > ENERGY_RESIDUAL_NOTE {
+            format!(
+                "note: the energy budget does not close (residual {r:.1e} of the energy put in, \
+                 above {ENERGY_RESIDUAL_NOTE:.0e}): this plate or impact is outside what the \
+                 convergence study covers; do not trust these figures without a check\n"
+            )
+        } else {
+            String::new()
+        }
     }
 
     /// A note under the summary when its digits come from settings looser than the default,

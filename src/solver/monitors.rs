@@ -209,18 +209,25 @@ impl Monitors {
         }
     }
 
-    /// The peak force; not converged in a run that ends in a wetting jump (`jump`): the force
+    /// The peak force; not converged where it is `singular`, as in a run that ends in a wetting
+    /// jump: the force
     /// is singular at the jump (model.md 2.6), so the largest force over the run grows without
     /// bound as the last step nears the jump, whether or not the largest sample is the last
     /// (alpha 2 deg, V 8.7 m/s: 30 725 kN/m at tolerance 2e-6, 2.6e6 at 2e-7).
-    pub fn peak(&self, jump: bool) -> Peak {
+    pub fn peak(&self, singular: bool) -> Peak {
         let (t, force, c) = self.force.value();
         Peak {
             force,
             t,
             c,
-            converged: !jump,
+            converged: !singular,
         }
+    }
+
+    /// Whether the largest force and the lowest pressure are the last samples (still
+    /// growing at the end).
+    pub fn extrema_at_end(&self) -> (bool, bool) {
+        (self.force.at_end(), self.suction.at_end())
     }
 
     /// The lowest pressure (NaN if no point was observed).

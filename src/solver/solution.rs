@@ -29,7 +29,7 @@ pub struct Solution {
     /// False in a run that ends in a wetting jump: the pressure is singular there (model.md
     /// 2.6), and at the default tolerance the lowest sample may even come before the jump
     /// (alpha 2 deg, V 8.7 m/s: -362 kPa at t = 0.0723 at 2e-6, -28 801 kPa at the jump at
-    /// 2e-7).
+    /// 2e-7); and where it is the end spike of an approaching jump ([`NEAR_JUMP_SPEED`]).
     pub min_pressure_converged: bool,
     /// Largest |zeta_ss| along the plate over the run (bending).
     pub max_curvature: Extremum,
@@ -49,11 +49,26 @@ pub struct Solution {
     pub separation: Option<SeparationSummary>,
 }
 
+/// The spray-root speed 1 + c_dot at the end of a run above which a load still growing there
+/// (its extremum the last sample) is the spike of an approaching wetting jump, not converged:
+/// the run reached its end (c = 1, fully wetted) just before the bracket of model.md 2.6
+/// vanished, and the load grows like 1/B towards the jump, so its value is set by how close
+/// to the singularity the end falls. In `sweeps/fig2a-elastic.json` the 46 fully wetted cells
+/// whose peak force is the last sample all end at 1 + c_dot >= 71 (up to 2e5), and their peaks
+/// are 0.24 % to 3.4 % below the run 100 times tighter (15 of them by more than the 0.5 % the
+/// convergence study allows; one is a wetting jump at every tighter tolerance); the paper's
+/// case ends at 2.45, its peak well before the end. 10 is [`super::control::FIXED_SPEED`], the
+/// speed the paper's runs stay below until the last 1 % of c.
+pub const NEAR_JUMP_SPEED: f64 = super::control::FIXED_SPEED;
+
 impl<F: Flow> Run<'_, F> {
     /// The solution: the energy budget at the end point, the monitors' values.
     pub(super) fn finish(mut self, ending: Ending) -> Solution {
         // A wetting jump's loads are singular; a failed run's are no answer at all.
         let singular = matches!(ending.class, Termination::WettingJump | Termination::Failed);
+        // The end spike of an approaching jump: a load still growing at a fast spray root.
+        let spike = self.p.one_plus_c_dot() > NEAR_JUMP_SPEED;
+        let (force_at_end, suction_at_end) = self.monitors.extrema_at_end();
         let p = &self.p.y;
         let plate_final = self.sys.plate_energy(&p.a, &p.a_dot);
         let wanted = self.record != Record::Regime && ending.class != Termination::Failed;
@@ -74,9 +89,9 @@ impl<F: Flow> Run<'_, F> {
             rejected: self.rejected,
             evaluations: self.evaluations,
             c_dot_initial: self.lambda,
-            peak: self.monitors.peak(singular),
+            peak: self.monitors.peak(singular || (spike && force_at_end)),
             min_pressure: self.monitors.min_pressure(),
-            min_pressure_converged: !singular,
+            min_pressure_converged: !(singular || (spike && suction_at_end)),
             max_curvature: self.monitors.max_curvature(),
             impulse,
             energy,

@@ -2,7 +2,6 @@
 //! the CSV and `maps`, words, units and values), and the validated list of maps of a sweep.
 
 use super::cell::Cell;
-use crate::termination::Termination;
 use serde::{Deserialize, Serialize};
 
 /// A continuous field of a cell.
@@ -110,13 +109,17 @@ impl Field {
         }
     }
 
-    /// Whether the cell's value of this field is converged for a run that ended in `class`:
-    /// a wetting jump ends in a force and pressure spike that is not (model.md 2.6; README,
-    /// the shipped maps), while its end time and bending stress are (0.3 % between dt = 5.9e-4
-    /// and 1.25e-4 for a 40 mm steel plate at V = 8 m/s).
-    pub fn converged(self, class: Termination) -> bool {
-        !(class == Termination::WettingJump
-            && matches!(self, Field::PeakForceKnPerM | Field::MinPressureKpa))
+    /// Whether the cell's value of this field is converged, as the cell says: the force and
+    /// pressure of a wetting jump's end spike (model.md 2.6; README, the shipped maps), and of
+    /// the end spike of a fully wetted run just before a jump (`solver::solution::
+    /// NEAR_JUMP_SPEED`), are not; the end time and bending stress are (0.3 % between dt =
+    /// 5.9e-4 and 1.25e-4 for a 40 mm steel plate at V = 8 m/s, a wetting jump).
+    pub fn converged(self, c: &Cell) -> bool {
+        match self {
+            Field::PeakForceKnPerM => c.peak_force_converged,
+            Field::MinPressureKpa => c.min_pressure_converged,
+            _ => true,
+        }
     }
 
     /// Why a map of this field cannot be drawn for a sweep with or without a yield stress,
