@@ -1,6 +1,6 @@
 //! Numerical settings, all in one place with their reasons (docs/numerics.md).
 
-use crate::error::{check_closed, check_count, check_open_closed, InputError};
+use crate::error::{check_closed, check_count, InputError};
 use crate::params::Separation;
 use serde::{Deserialize, Serialize};
 
@@ -23,7 +23,8 @@ pub struct Numerics {
     /// loosest tolerance (`solver::control::FIXED_GUARD`), where dt does not resolve the run at
     /// all, so that no class depends on dt.
     pub dt: Option<f64>,
-    /// Largest time simulated, L/U; a run with no event by then ends `time_limit`.
+    /// Largest time simulated, L/U, in [1e-4, 100]; a run with no event by then ends
+    /// `time_limit`.
     pub t_max: f64,
     /// Gauss-Legendre points in theta for the reference modal integrals (128 is ample,
     /// model.md 3.2); the table itself is sampled by its own rule (docs/numerics.md).
@@ -70,6 +71,11 @@ impl Numerics {
     /// Shortest and longest fixed step accepted: dt = 1e-7 already takes ~5e6 steps for the
     /// paper's case (hours); beyond 0.01 the start of the run is not resolved.
     pub const DT_RANGE: (f64, f64) = (1e-7, 0.01);
+    /// Shortest and longest t_max accepted: the first point of a run lies at t_max / 2 or
+    /// before (`solver::start`), and at least at c = 1e-6, t = 1e-6 / c_dot(0), at most 7.3e-6
+    /// (c_dot(0) is at least 0.1375, its value as V -> 0), so a time limit from 1e-4 falls
+    /// after it; before that the run is the self-similar start, whose end no event marks.
+    pub const T_MAX_RANGE: (f64, f64) = (1e-4, 100.0);
 
     /// The number of sine terms used: the given one, or the automatic choice for the highest
     /// wavenumber lambda_max.
@@ -96,7 +102,8 @@ impl Numerics {
             let (lo, hi) = Self::DT_RANGE;
             check_closed("dt", dt, lo, hi)?;
         }
-        check_open_closed("t_max", self.t_max, 0.0, 100.0)?;
+        let (lo, hi) = Self::T_MAX_RANGE;
+        check_closed("t_max", self.t_max, lo, hi)?;
         check_count("quadrature", self.quadrature, 16, 1024)?;
         if let Some(n) = self.sine_terms {
             check_count("sine_terms", n, 8, 256)?;

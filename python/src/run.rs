@@ -264,7 +264,7 @@ impl Run {
 /// - `tolerance`: local error tolerance of the error-controlled time stepping, in [1e-9, 1e-3]
 ///   (every reported number is converged at the default 2e-6). `dt`: a fixed time step, units
 ///   L/U, in [1e-7, 0.01], for convergence studies (None: error control). `t_max`: largest
-///   time, units L/U. `quadrature`: Gauss-Legendre points. `sine_terms`: sine terms (None:
+///   time, units L/U, in [1e-4, 100]. `quadrature`: Gauss-Legendre points. `sine_terms`: sine terms (None:
 ///   ceil(lambda_max) + 16).
 /// - `snapshots`: times (units L/U) of the pressure snapshots of the JSON (None: the time of
 ///   peak force and the end); a time after the end, or t = 0, is dropped with a warning.

@@ -230,7 +230,9 @@ impl<'m, F: Flow> Run<'m, F> {
         self.work = Work::start(t1, self.p.tau, powers, self.sigma_prev);
         self.steps = 1;
         self.observe();
-        None
+        // t_1 <= t_max / 2 unless c_1 = 1e-6 needs more (`Numerics::T_MAX_RANGE` keeps it
+        // below): a time limit the first point already passed ends the run there.
+        (t1 >= t_max).then(|| Ending::regime(crate::termination::Termination::TimeLimit, t1))
     }
 
     /// One step: an attempt of length sigma, rejected, accepted, or landed on an event;

@@ -52,7 +52,8 @@ pub fn self_similar_state(y0: &State, lambda: f64, kappa: f64, t1: f64, y: &mut 
     y.a_dot[0] -= kappa * t1;
 }
 
-/// The first point p, evaluated, with its wake cell [0, t_1] frozen: t_1 from 1e-3 (or t_max)
+/// The first point p, evaluated, with its wake cell [0, t_1] frozen: t_1 from 1e-3 (or t_max
+/// / 2, so that a time limit is an event of the first step, found and landed on like any other)
 /// down until |a_ddot(t_1) - a_ddot_self-similar| t_1 / 2 <= tolerance / 10 relative to
 /// max(1, |a_dot|) (weighted as in the error norm); an evaluation that fails shrinks t_1
 /// tenfold; t_1 is at least 1e-6 / lambda (c_1 >= 1e-6).
@@ -68,7 +69,7 @@ pub fn first_point<F: Flow>(
     var: Variable,
     p: &mut Point,
 ) -> Result<(), Ending> {
-    let mut t1 = T1_MAX.min(t_max);
+    let mut t1 = T1_MAX.min(0.5 * t_max);
     let t1_min = C1_MIN / ss.lambda;
     let mut last = Err(FailureKind::NoSelfSimilarRoot);
     for _ in 0..T1_TRIES {
