@@ -93,19 +93,34 @@ fn boundary(
         };
     }
     let k = classes.iter().position(|c| *c == upper).unwrap_or(1);
-    let (bd, _) = bisect(plan, model, x, (ys[k - 1], lower), (ys[k], upper), tol);
-    let ok = bd.upper == upper;
+    let (found, _) = bisect(plan, model, x, (ys[k - 1], lower), (ys[k], upper), tol);
+    if let [bd] = found.as_slice() {
+        let ok = bd.upper == upper;
+        return CheckLine {
+            ok,
+            text: format!(
+                "{} {head}; found {} -> {} at {} = {:.4}{unit} (bracket [{:.4}, {:.4}])",
+                mark(ok),
+                bd.lower,
+                bd.upper,
+                yi.symbol(),
+                bd.at.y.1,
+                bd.bracket[0],
+                bd.bracket[1]
+            ),
+        };
+    }
+    // A class between the samples: more than the one change the expectation allows.
+    let changes: Vec<String> = found
+        .iter()
+        .map(|b| format!("{} -> {} at {:.4}", b.lower, b.upper, b.at.y.1))
+        .collect();
     CheckLine {
-        ok,
+        ok: false,
         text: format!(
-            "{} {head}; found {} -> {} at {} = {:.4}{unit} (bracket [{:.4}, {:.4}])",
-            mark(ok),
-            bd.lower,
-            bd.upper,
-            yi.symbol(),
-            bd.at.y.1,
-            bd.bracket[0],
-            bd.bracket[1]
+            "FAIL {head}; found {} changes: {}",
+            found.len(),
+            changes.join(", ")
         ),
     }
 }

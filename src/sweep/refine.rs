@@ -16,20 +16,37 @@ use rayon::prelude::*;
 pub const MAX_BISECTIONS: usize = 64;
 
 /// Bisects, at x, the change of class between (y_lo, lower) and (y_hi, upper) along the
-/// second axis down to a bracket of width `tol`, or until the midpoint is no longer strictly
-/// inside the bracket (float resolution), or [`MAX_BISECTIONS`] steps. Returns the boundary
-/// and the number of solves. If a third class appears inside, the bisection follows the first
-/// change above y_lo.
+/// second axis down to brackets of width `tol`, or until a midpoint is no longer strictly
+/// inside its bracket (float resolution), or [`MAX_BISECTIONS`] halvings. Returns the
+/// boundaries in increasing y and the number of solves. A third class at a midpoint means two
+/// changes at least: each side is bisected in turn, so none is dropped (rigid, alpha 7.25 deg:
+/// exit at V = 1.9 and contact reversal at 2.0 have a zero-angle band between, 1.93 to 1.985).
+/// A failed midpoint is no region: the bisection follows it as the upper class.
 pub fn bisect(
     plan: &SweepPlan,
     model: &Model,
     x: f64,
-    (mut lo, lower): (f64, Termination),
-    (mut hi, mut upper): (f64, Termination),
+    lo: (f64, Termination),
+    hi: (f64, Termination),
     tol: f64,
-) -> (Boundary, usize) {
+) -> (Vec<Boundary>, usize) {
+    let mut out = Vec::new();
+    let solves = bisect_into(plan, model, x, (lo, hi), tol, MAX_BISECTIONS, &mut out);
+    (out, solves)
+}
+
+/// [`bisect`] with at most `halvings` halvings on each path, appending to `out`.
+fn bisect_into(
+    plan: &SweepPlan,
+    model: &Model,
+    x: f64,
+    ((mut lo, lower), (mut hi, mut upper)): ((f64, Termination), (f64, Termination)),
+    tol: f64,
+    halvings: usize,
+    out: &mut Vec<Boundary>,
+) -> usize {
     let mut solves = 0;
-    while hi - lo > tol && solves < MAX_BISECTIONS {
+    while hi - lo > tol && solves < halvings {
         let mid = 0.5 * (lo + hi);
         if mid <= lo || mid >= hi {
             break;
@@ -38,20 +55,23 @@ pub fn bisect(
         solves += 1;
         if c == lower {
             lo = mid;
-        } else {
+        } else if c == upper || c == Termination::Failed {
             hi = mid;
             upper = c;
+        } else {
+            let left = halvings - solves;
+            solves += bisect_into(plan, model, x, ((lo, lower), (mid, c)), tol, left, out);
+            solves += bisect_into(plan, model, x, ((mid, c), (hi, upper)), tol, left, out);
+            return solves;
         }
     }
-    (
-        Boundary {
-            at: At::new(plan.axes(), x, 0.5 * (lo + hi)),
-            lower,
-            upper,
-            bracket: [lo, hi],
-        },
-        solves,
-    )
+    out.push(Boundary {
+        at: At::new(plan.axes(), x, 0.5 * (lo + hi)),
+        lower,
+        upper,
+        bracket: [lo, hi],
+    });
+    solves
 }
 
 /// A change of class along the second axis at one x: (x, (y, class) below, (y, class) above).
@@ -95,7 +115,7 @@ pub fn refine_observed(
 ) -> Option<Refined> {
     let todo = brackets(plan, cells);
     observer.refining(todo.len());
-    let found: Vec<Option<(Boundary, usize)>> = todo
+    let found: Vec<Option<(Vec<Boundary>, usize)>> = todo
         .par_iter()
         .map(|(x, lo, hi)| {
             if cancel.is_cancelled() {
@@ -106,10 +126,10 @@ pub fn refine_observed(
             Some(found)
         })
         .collect();
-    let found: Vec<(Boundary, usize)> = found.into_iter().collect::<Option<_>>()?;
+    let found: Vec<(Vec<Boundary>, usize)> = found.into_iter().collect::<Option<_>>()?;
     Some(Refined {
         solves: found.iter().map(|(_, n)| n).sum(),
-        boundaries: found.into_iter().map(|(b, _)| b).collect(),
+        boundaries: found.into_iter().flat_map(|(b, _)| b).collect(),
         tolerance: tol,
     })
 }
@@ -133,12 +153,45 @@ mod tests {
         let model = plan.model();
         let lo = (4.9, Termination::ZeroAngle);
         let hi = (5.7, Termination::FullyWetted);
-        let (b, solves) = bisect(&plan, &model, 10.0, lo, hi, 0.0);
+        let (found, solves) = bisect(&plan, &model, 10.0, lo, hi, 0.0);
         assert!(solves <= MAX_BISECTIONS, "{solves}");
+        assert_eq!(found.len(), 1, "{found:?}");
+        let b = &found[0];
         let [a, z] = b.bracket;
         // Two neighbouring f64 near 5.3 are 8.9e-16 apart.
         assert!(z - a <= 2.0 * f64::EPSILON * z, "[{a}, {z}]");
         assert_eq!((b.lower, b.upper), (lo.1, hi.1));
+    }
+
+    #[test]
+    fn a_third_class_inside_a_bracket_gives_both_boundaries() {
+        // Rigid plate, alpha 7.25 deg: exit at V = 1.9, contact reversal at 2.0, and a band of
+        // zero angle between (1.93 to 1.985, single runs). The bisection once followed the
+        // first change only and reported exit -> zero_angle, dropping the second.
+        let plan = crate::sweep::spec::parse(
+            r#"{"name": "b", "plate": "paper-steel", "u_m_s": 24.0, "modes": 2,
+            "alpha_deg": {"from": 7.25, "to": 7.25, "count": 1},
+            "v_m_s": {"from": 1.9, "to": 2.0, "count": 2}}"#,
+            "b.json",
+        )
+        .unwrap();
+        let model = plan.model();
+        let lo = (1.9, Termination::Exit);
+        let hi = (2.0, Termination::ContactReversal);
+        let (found, _) = bisect(&plan, &model, 7.25, lo, hi, 1e-3);
+        let classes: Vec<_> = found.iter().map(|b| (b.lower, b.upper)).collect();
+        assert_eq!(
+            classes,
+            [
+                (Termination::Exit, Termination::ZeroAngle),
+                (Termination::ZeroAngle, Termination::ContactReversal)
+            ],
+            "{found:?}"
+        );
+        // Where the single runs put them, to the bisection's 1e-3.
+        assert!((found[0].at.y.1 - 1.93).abs() < 3e-3, "{found:?}");
+        assert!((found[1].at.y.1 - 1.985).abs() < 8e-3, "{found:?}");
+        assert!(found[0].bracket[1] <= found[1].bracket[0]);
     }
 
     #[test]
