@@ -199,7 +199,7 @@ pub struct NumericsArgs {
     /// is chosen by --tolerance.
     #[arg(long, allow_hyphen_values = true)]
     pub dt: Option<f64>,
-    /// Largest time, units L/U.
+    /// Largest time, units L/U, in [1e-4, 100].
     #[arg(long, default_value_t = 3.0, allow_hyphen_values = true)]
     pub t_max: f64,
     /// Gauss-Legendre points for the modal integrals.
@@ -370,19 +370,4 @@ impl RunArgs {
             record,
         })
     }
-}
-
-/// The worker pool of `--threads N` (default: all cores).
-pub fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool, CliError> {
-    let mut b = rayon::ThreadPoolBuilder::new();
-    if let Some(n) = threads {
-        if !(1..=1024).contains(&n) {
-            return Err(CliError::Input(format!(
-                "--threads = {n}: must be an integer in [1, 1024]"
-            )));
-        }
-        b = b.num_threads(n);
-    }
-    b.build()
-        .map_err(|e| CliError::Input(format!("--threads: cannot start the pool: {e}")))
 }

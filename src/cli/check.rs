@@ -1,9 +1,10 @@
 //! `plate-impact check` (a sweep file's expectations, exit 1 if any fails) and
 //! `plate-impact plot` (a map's SVGs redrawn from its JSON, once the JSON is found consistent).
 
-use super::args::{thread_pool, CheckArgs, PlotArgs};
+use super::args::{CheckArgs, PlotArgs};
 use super::design::parse_values;
 use super::error::CliError;
+use super::pool::thread_pool;
 use super::progress::Progress;
 use super::sweep::load_sweep;
 use crate::io::{check_not_input, read_regular_file, write_all_atomic};

@@ -25,6 +25,7 @@ mod design;
 mod docs;
 pub mod error;
 pub mod output;
+mod pool;
 mod progress;
 mod run;
 pub mod separation;

@@ -2,8 +2,9 @@
 //! driver ([`crate::sweep::driver`]), progress on stderr, signals turned into the driver's stop
 //! flag, and the summary lines.
 
-use super::args::{thread_pool, MergeArgs, SweepArgs};
+use super::args::{MergeArgs, SweepArgs};
 use super::error::CliError;
+use super::pool::thread_pool;
 use super::progress::Progress;
 use super::shard::parse_shard;
 use super::signals::Signals;
