@@ -79,7 +79,9 @@ def test_refine_bisects_each_change_of_class_as_the_cli(cli, tmp_path):
     assert m.to_json() == (cli.sweep(write(tmp_path, SMALL), "--refine") / "small.json").read_text()
     classes = m.classes
     changes = sum(a != b for row in classes for a, b in zip(row, row[1:]))
-    assert len(m.boundaries) == changes > 0
+    # At least one boundary per change of class on the grid: a third class inside a grid
+    # interval gives two (the bisection follows both sides; src/sweep/refine.rs).
+    assert len(m.boundaries) >= changes > 0
     for b in m.boundaries:
         lo, hi = b["bracket"]
         # The default tolerance along V: 0.005 m/s (SweepPlan::default_refine).

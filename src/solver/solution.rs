@@ -57,8 +57,9 @@ pub struct Solution {
 /// whose peak force is the last sample all end at 1 + c_dot >= 71 (up to 2e5), and their peaks
 /// are 0.24 % to 3.4 % below the run 100 times tighter (15 of them by more than the 0.5 % the
 /// convergence study allows; one is a wetting jump at every tighter tolerance); the paper's
-/// case ends at 2.45, its peak well before the end. 10 is [`super::control::FIXED_SPEED`], the
-/// speed the paper's runs stay below until the last 1 % of c.
+/// case ends at 2.45, its peak well before the end, and no fully wetted cell of the rigid map
+/// ends above 10 with its peak at the end. 10 is [`super::control::FIXED_SPEED`], the speed the
+/// paper's runs stay below until the last 1 % of c.
 pub const NEAR_JUMP_SPEED: f64 = super::control::FIXED_SPEED;
 
 impl<F: Flow> Run<'_, F> {
@@ -66,8 +67,11 @@ impl<F: Flow> Run<'_, F> {
     pub(super) fn finish(mut self, ending: Ending) -> Solution {
         // A wetting jump's loads are singular; a failed run's are no answer at all.
         let singular = matches!(ending.class, Termination::WettingJump | Termination::Failed);
-        // The end spike of an approaching jump: a load still growing at a fast spray root.
-        let spike = self.p.one_plus_c_dot() > NEAR_JUMP_SPEED;
+        // The end spike of an approaching jump: a load still growing as c reaches 1 at a fast
+        // spray root. Not at a zero-angle end, whose steep rise as a_1 -> 0 is located and
+        // converged (rigid 8 deg 4 m/s: 469.38 kN/m at 1 + c_dot = 15, 469.45 at 2e-8).
+        let spike =
+            ending.class == Termination::FullyWetted && self.p.one_plus_c_dot() > NEAR_JUMP_SPEED;
         let (force_at_end, suction_at_end) = self.monitors.extrema_at_end();
         let p = &self.p.y;
         let plate_final = self.sys.plate_energy(&p.a, &p.a_dot);
