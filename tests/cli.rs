@@ -384,3 +384,26 @@ fn small_sweep(dir: &std::path::Path, extra: &str, flags: &[&str]) -> String {
     assert_eq!(out.status.code(), Some(0), "{extra} {flags:?}");
     String::from_utf8(out.stdout).unwrap()
 }
+
+/// Settings a hostile pass found taken without a word (2026-12-15): --tolerance beside --dt
+/// (ignored by fixed steps) is refused; fewer sine terms than the checked ones are noted; the
+/// sweep summary counts in the singular too.
+#[test]
+fn odd_settings_are_refused_or_noted() {
+    let out = bin()
+        .args(["run", "--dt", "1e-4", "--tolerance", "1e-6"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("cannot be used with"));
+    let out = bin().args(["run", "--sine-terms", "8"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("note: 8 sine terms, fewer than the automatic 34"),
+        "{text}"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let text = small_sweep(dir.path(), "", &["--threads", "1"]);
+    assert!(text.contains(" s on 1 thread\n"), "{text}");
+}

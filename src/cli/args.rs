@@ -191,7 +191,13 @@ pub struct NumericsArgs {
     /// reported number is converged at the default (README, "Convergence").
     // The text of Numerics::TOLERANCE (tests/issue9.rs checks that they agree), as the default
     // would print as 0.000002.
-    #[arg(long, default_value = "2e-6", allow_hyphen_values = true)]
+    // With --dt it would be ignored (fixed steps): clap refuses the two together.
+    #[arg(
+        long,
+        default_value = "2e-6",
+        allow_hyphen_values = true,
+        conflicts_with = "dt"
+    )]
     pub tolerance: f64,
     /// Fixed time step, units L/U, in [1e-7, 0.01], for convergence studies in dt: the same
     /// integrator at steps of dt (any dt is stable; the error falls like dt^2), shortened only

@@ -109,11 +109,11 @@ fn shard_summary(file: &ShardFile, stem: &str, path: &Path, started: Instant, th
         .filter(|c| c.cell.termination == Termination::Failed)
         .count();
     say!(
-        "{stem}: {} of {} cells in {:.1} s on {} threads",
+        "{stem}: {} of {} cells in {:.1} s on {}",
         file.cells.len(),
         file.total,
         started.elapsed().as_secs_f64(),
-        threads
+        counted(threads, "thread")
     );
     if failed > 0 {
         say!("numerical failures: {failed} cells (reasons in the JSON's `failure`)");
@@ -129,17 +129,20 @@ fn map_summary(map: &MapWritten, started: Instant, threads: usize) {
         .map(|(t, n)| format!("{t} {n}"))
         .collect();
     say!(
-        "{}: {} cells ({}) in {:.1} s on {} threads",
+        "{}: {} cells ({}) in {:.1} s on {}",
         result.name,
         result.cells.len(),
         counts.join(", "),
         started.elapsed().as_secs_f64(),
-        threads
+        counted(threads, "thread")
     );
     if let Some(d) = result.solves.dense_equivalent {
         say!(
-            "refined {} boundaries with {} solves ({} in all; a dense grid at the tolerance needs {d})",
-            result.boundaries.as_ref().map_or(0, |b| b.len()),
+            "refined {} with {} solves ({} in all; a dense grid at the tolerance needs {d})",
+            counted(
+                result.boundaries.as_ref().map_or(0, |b| b.len()),
+                "boundary"
+            ),
             result.solves.refine,
             result.solves.grid + result.solves.refine
         );
@@ -178,4 +181,13 @@ pub fn merge(args: &MergeArgs) -> Result<i32, CliError> {
         }
     }
     Ok(0)
+}
+
+/// "1 thread", "2 threads", "1 boundary", "150 boundaries".
+fn counted(n: usize, word: &str) -> String {
+    match (n, word.strip_suffix('y')) {
+        (1, _) => format!("1 {word}"),
+        (_, Some(stem)) => format!("{n} {stem}ies"),
+        (_, None) => format!("{n} {word}s"),
+    }
 }

@@ -182,6 +182,27 @@ impl RunReport {
         ));
         s.push_str(&self.convergence_note());
         s.push_str(&self.energy_note());
+        s.push_str(&self.resolution_note());
+        s
+    }
+
+    /// A note when the sine terms are set below the automatic ceil(lambda_max) + 16, the ones
+    /// the convergence study checks: fewer move the figures (8 for the paper's case: the lowest
+    /// pressure by 4 %). (The quadrature only sets the reference integrals; the table has its
+    /// own rule, and 16 points give the paper's run bit for bit.)
+    fn resolution_note(&self) -> String {
+        let modes = crate::plate::Modes::new(self.case.modes);
+        let lmax = (0..modes.len())
+            .map(|k| modes.lambda(k))
+            .fold(0.0, f64::max);
+        let auto = Numerics::default().sine_terms_for(lmax);
+        let mut s = String::new();
+        if let Some(n) = self.numerics.sine_terms.filter(|n| *n < auto) {
+            s.push_str(&format!(
+                "note: {n} sine terms, fewer than the automatic {auto} the convergence study \
+                 checks; compare with the default before trusting these digits\n"
+            ));
+        }
         s
     }
 

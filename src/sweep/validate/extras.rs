@@ -50,7 +50,7 @@ pub(super) fn refine(plan: &SweepPlan) -> Result<Option<Refine>, InputError> {
         return Err(InputError::new(
             format!("refine.{k}"),
             *v,
-            format!("must be in [{RESOLUTION:e} x {}, {}] {} (from {RESOLUTION:e} of the axis' largest value, the resolution bisection can reach, to that value)", show(top), show(top), unit.text()),
+            format!("must be in [{}, {}] {} (from {RESOLUTION:e} of the axis' largest value, the resolution bisection can reach, to that value)", show(least), show(top), unit.text()),
         ));
     }
     Ok(Some(Refine {
