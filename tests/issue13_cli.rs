@@ -253,17 +253,11 @@ fn a_tolerance_that_does_not_resolve_the_rear_point_is_refused() {
     assert_eq!(out.status.code(), Some(2), "{}", stdout(&out));
     let e = stderr(&out);
     assert!(e.contains("--tolerance") && e.contains("0.0001"), "{e}");
-    // The base model keeps its range, and a fixed step is not bound by it.
+    // The base model keeps its range, and a fixed step is not bound by it (a tolerance
+    // beside --dt is refused in any model: fixed steps do not use it, tests/cli.rs).
     for args in [
         &["--tolerance", "3e-4"][..],
-        &[
-            "--separation",
-            "brillouin-villat",
-            "--dt",
-            "1e-3",
-            "--tolerance",
-            "1e-3",
-        ][..],
+        &["--separation", "brillouin-villat", "--dt", "1e-3"][..],
     ] {
         let out = bin().arg("run").args(args).output().unwrap();
         assert_eq!(out.status.code(), Some(0), "{args:?}: {}", stderr(&out));
