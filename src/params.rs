@@ -142,13 +142,17 @@ impl Case {
         let p = &self.plate;
         check_open_closed("length_m", p.length_m, 0.0, 1e3)?;
         check_open_closed("thickness_m", p.thickness_m, 0.0, 1e3)?;
-        if p.thickness_m > 0.2 * p.length_m {
+        // L / 5 rather than 0.2 L: the bound prints as the user would write it (2e-10 for
+        // L = 1e-9, not 2.0000000000000003e-10).
+        let h_max = p.length_m / 5.0;
+        if p.thickness_m > h_max {
             return Err(InputError::new(
                 "thickness_m",
                 p.thickness_m,
                 format!(
-                    "must be in (0, 0.2 length_m = {}] (thin plate, h/L << 1)",
-                    0.2 * p.length_m
+                    "must be in (0, 0.2 length_m = {}] (thin plate, h/L << 1; length_m = {})",
+                    crate::error::show(h_max),
+                    crate::error::show(p.length_m)
                 ),
             ));
         }
