@@ -406,4 +406,19 @@ fn odd_settings_are_refused_or_noted() {
     let dir = tempfile::tempdir().unwrap();
     let text = small_sweep(dir.path(), "", &["--threads", "1"]);
     assert!(text.contains(" s on 1 thread\n"), "{text}");
+    // Flags that change nothing say so.
+    let note = |args: &[&str], said: &str| {
+        let out = bin().arg("run").args(args).output().unwrap();
+        assert_eq!(out.status.code(), Some(0), "{args:?}");
+        let text = String::from_utf8(out.stdout).unwrap();
+        assert!(text.contains(said), "{args:?}: {text}");
+    };
+    note(
+        &["--modes", "2", "--snapshots", "0.3"],
+        "note: --snapshots has no effect",
+    );
+    note(
+        &["--modes", "2", "--compare-rigid"],
+        "note: --compare-rigid with 2 modes compares the rigid plate with itself",
+    );
 }

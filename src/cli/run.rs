@@ -100,6 +100,9 @@ pub fn run(args: &RunArgs) -> Result<i32, CliError> {
     for n in &main.notes {
         say!("{n}");
     }
+    for n in ignored_flags(args, req.case.modes) {
+        say!("note: {n}");
+    }
     let rigid = match args.compare_rigid {
         true => Some(compare_rigid(&req, &main.report, plot_times)?),
         false => None,
@@ -209,4 +212,19 @@ fn write_outputs(
         say!("wrote {}", p.display());
     }
     Ok(())
+}
+
+/// Flags given that change nothing here, which a user would otherwise take as applied (a
+/// hostile pass, 2026-12-15): snapshots with no output to hold them, a rigid comparison of a
+/// plate that is rigid already.
+fn ignored_flags(args: &RunArgs, modes: usize) -> Vec<&'static str> {
+    let mut out = Vec::new();
+    if args.snapshots.is_some() && args.json.is_none() && args.csv.is_none() && args.plot.is_none()
+    {
+        out.push("--snapshots has no effect without --json, --csv or --plot, which hold them");
+    }
+    if args.compare_rigid && modes == 2 {
+        out.push("--compare-rigid with 2 modes compares the rigid plate with itself");
+    }
+    out
 }
