@@ -139,18 +139,26 @@ mod tests {
     use super::*;
     use crate::sweep::result::dense_per_x;
 
-    #[test]
-    fn a_bisection_ends_at_the_float_resolution_whatever_the_tolerance() {
-        // A tolerance of 0 (which validation refuses) once bisected for ever: the midpoint of
-        // two neighbouring floats is one of them. Now the bracket stops at their spacing.
+    /// A rigid paper-plate sweep of one alpha and the two V ends of a bracket, and its model.
+    fn rigid_column(alpha: f64, v_lo: f64, v_hi: f64) -> (SweepPlan, Model) {
         let plan = crate::sweep::spec::parse(
-            r#"{"name": "b", "plate": "paper-steel", "u_m_s": 24.0, "modes": 2,
-            "alpha_deg": {"from": 10.0, "to": 10.0, "count": 1},
-            "v_m_s": {"from": 4.9, "to": 5.7, "count": 2}}"#,
+            &format!(
+                r#"{{"name": "b", "plate": "paper-steel", "u_m_s": 24.0, "modes": 2,
+                "alpha_deg": {{"from": {alpha}, "to": {alpha}, "count": 1}},
+                "v_m_s": {{"from": {v_lo}, "to": {v_hi}, "count": 2}}}}"#
+            ),
             "b.json",
         )
         .unwrap();
         let model = plan.model();
+        (plan, model)
+    }
+
+    #[test]
+    fn a_bisection_ends_at_the_float_resolution_whatever_the_tolerance() {
+        // A tolerance of 0 (which validation refuses) once bisected for ever: the midpoint of
+        // two neighbouring floats is one of them. Now the bracket stops at their spacing.
+        let (plan, model) = rigid_column(10.0, 4.9, 5.7);
         let lo = (4.9, Termination::ZeroAngle);
         let hi = (5.7, Termination::FullyWetted);
         let (found, solves) = bisect(&plan, &model, 10.0, lo, hi, 0.0);
@@ -168,14 +176,7 @@ mod tests {
         // Rigid plate, alpha 7.25 deg: exit at V = 1.9, contact reversal at 2.0, and a band of
         // zero angle between (1.93 to 1.985, single runs). The bisection once followed the
         // first change only and reported exit -> zero_angle, dropping the second.
-        let plan = crate::sweep::spec::parse(
-            r#"{"name": "b", "plate": "paper-steel", "u_m_s": 24.0, "modes": 2,
-            "alpha_deg": {"from": 7.25, "to": 7.25, "count": 1},
-            "v_m_s": {"from": 1.9, "to": 2.0, "count": 2}}"#,
-            "b.json",
-        )
-        .unwrap();
-        let model = plan.model();
+        let (plan, model) = rigid_column(7.25, 1.9, 2.0);
         let lo = (1.9, Termination::Exit);
         let hi = (2.0, Termination::ContactReversal);
         let (found, _) = bisect(&plan, &model, 7.25, lo, hi, 1e-3);
