@@ -259,18 +259,21 @@ fn the_summary_prints_only_digits_a_100x_tighter_run_confirms() {
         assert!(compared >= 30, "{args:?}: {compared} figures\n{default}");
     }
     // The figures keep the digits they earn: fully wetted at 0.4818, 433 kN/m (432.6 at
-    // the default, 432.7 converged: the fourth figure is not earned over the study's cases).
+    // the default, 432.7 converged: the fourth figure is not earned over the study's cases), at
+    // t = 0.455 (0.45550 at the default, 0.45556 converged: one unit of the last digit); the
+    // lowest pressure's time to 0.01 (its bound, 4e-3 of t_end, is set by a flat minimum of
+    // the study: src/report/digits.rs).
     let elastic = summary(&[], "2e-6");
     assert!(
         elastic.contains("t_end = 0.4818 L/U (0.04818 s)"),
         "{elastic}"
     );
     assert!(
-        elastic.contains("peak force 433 kN/m at t = 0.456"),
+        elastic.contains("peak force 433 kN/m at t = 0.455"),
         "{elastic}"
     );
     assert!(
-        elastic.contains("min pressure -127 kPa at t = 0.482"),
+        elastic.contains("min pressure -127 kPa at t = 0.48,"),
         "{elastic}"
     );
     assert!(

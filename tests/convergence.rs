@@ -24,10 +24,13 @@ fn distance(x: &(f64, Vec<f64>), y: &(f64, Vec<f64>)) -> f64 {
 }
 
 #[test]
-fn fixed_steps_are_second_order() {
+fn fixed_steps_converge_at_third_order_held_by_the_wake() {
     // State at t = 0.3 for dt = 2e-3, 1e-3, 5e-4, rigid and elastic: successive differences
-    // shrink by 2^p with p ~ 2 for the AB2/trapezoid pair; [1.7, 2.5] allows for the start
-    // (its t_1 is set by the tolerance, not by dt) and the piecewise-constant wake.
+    // shrink by 2^p. The integrator's pair is of third order; the piecewise-linear wake's
+    // interpolation error (g'' dt^3 per cell) adds up to a second-order one, which holds the
+    // rigid plate at p = 2.5 here, while the elastic modes' third-order error dominates the
+    // elastic plate's (p = 3.8; 4.3 at 1e-3, 5e-4, 2.5e-4: not yet asymptotic). A second-order
+    // pair gave p ~ 2 for both (docs/numerics.md, "Time stepping").
     for modes in [2usize, 7] {
         let s: Vec<_> = [2e-3, 1e-3, 5e-4]
             .iter()
@@ -43,7 +46,7 @@ fn fixed_steps_are_second_order() {
         let p = (distance(&s[0], &s[1]) / distance(&s[1], &s[2])).log2();
         eprintln!("{modes} modes: observed order {p}");
         assert!(
-            (1.7..=2.5).contains(&p),
+            (2.3..=4.8).contains(&p),
             "{modes} modes: observed order {p}"
         );
     }
@@ -52,8 +55,9 @@ fn fixed_steps_are_second_order() {
 #[test]
 fn error_control_converges_with_the_tolerance() {
     // Elastic state at t = 0.3 at tolerance 2e-5, 2e-6, 2e-7 against 2e-9: the error falls
-    // with the tolerance (for a second-order method, like tol^(2/3) per decade: 4.6x); each
-    // decade must gain at least 2x, and the default must be within 1e-4 of the reference.
+    // with the tolerance (for a method of order p, like tol^(p/(p+1)) per decade: 4.6x at
+    // second order, 5.6x at third); each decade must gain at least 2x, and the default must be
+    // within 1e-4 of the reference.
     let at = |tol: f64| {
         state_at(
             7,
@@ -78,7 +82,7 @@ fn error_control_converges_with_the_tolerance() {
 fn a_step_far_beyond_the_explicit_limit_is_stable() {
     // dt = 2e-3 puts the top mode at omega dt = 0.85, where the old explicit Heun blew up
     // (model.md 3.2); the stiff part is now integrated exactly: the paper's class, and the peak
-    // within 1 % of 432.7 kN/m (second order at dt = 2e-3).
+    // within 1 % of 432.7 kN/m (at dt = 2e-3, 240 steps).
     let case = Case::paper();
     let num = Numerics {
         dt: Some(2e-3),

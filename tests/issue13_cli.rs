@@ -51,10 +51,10 @@ fn brillouin_villat_run_reports_its_separation_point() {
     let args = ["--modes", "2", "--separation", "brillouin-villat"];
     let summary = run_in(dir.path(), &args, "bv");
     assert!(summary.contains("termination: fully wetted"), "{summary}");
-    // To the digits the default earns (src/report/digits.rs: 2e-5 of t_end = 0.46, the fifth
+    // To the digits the default earns (src/report/digits.rs: 3e-5 of t_end = 0.46, the fourth
     // decimal); model-bv.md BV13: 0.1005.
     assert!(
-        summary.contains("separation (Brillouin-Villat): leaves the trailing edge at t = 0.10079"),
+        summary.contains("separation (Brillouin-Villat): leaves the trailing edge at t = 0.1008;"),
         "{summary}"
     );
     let path = dir.path().join("bv.json");

@@ -53,7 +53,10 @@ fn pressure_snapshots_lie_on_the_patch_and_vanish_like_the_three_halves_power() 
             // four points ((s - d)/l = 1e-5 .. 1.2e-4) varies by the next term, O((s - d)/l)
             // relative (measured 3.8e-4 at recorded points), plus P1/(P3 (s - d)) where the
             // state is interpolated between two steps (the rigid peak time): P1 = O(h^2) there,
-            // ~1e-6, 1.4 % at the first point measured. 5 % bounds both.
+            // largest mid-step (~ w (1 - w) h^2 at the weight w): at the first point 1.4 % with
+            // the second-order pair's steps, 8 % with the third-order pair's (the variant's
+            // panels set both step sequences, 601 and 599 steps; the peak time falls elsewhere
+            // in its step). 12 % bounds both.
             // Attached (d = 0): p ~ P1 s^(1/2), P1 >= 0, the same test with the power 1/2.
             let power = if d > 0.0 { 1.5 } else { 0.5 };
             let ratio: Vec<f64> = (0..4)
@@ -61,7 +64,7 @@ fn pressure_snapshots_lie_on_the_patch_and_vanish_like_the_three_halves_power() 
                 .collect();
             for r in &ratio {
                 assert!(
-                    *r > 0.0 && (r / ratio[3] - 1.0).abs() < 5e-2,
+                    *r > 0.0 && (r / ratio[3] - 1.0).abs() < 0.12,
                     "{modes}: {ratio:?}"
                 );
             }

@@ -184,12 +184,12 @@ fn three_shards_merge_to_the_single_run_bytes() {
 fn numerical_failure_is_a_failed_cell_with_reason_and_the_sweep_goes_on() {
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("f.json");
-    // A step bound of 165 attempts stops the two runs that exit (alpha 8 and 12 deg at V = 1:
-    // ~176 and ~181 attempts, 39 of them rejected on the approach to c = 0): those cells fail,
-    // with the reason and time; the other seven take at most ~156 and keep their classes.
+    // A step bound of 120 attempts stops the run that exits at alpha 8 deg, V = 1 (124
+    // attempts, 35 of them rejected on the approach to c = 0): that cell fails, with the reason
+    // and time; the other eight take at most 114 and keep their classes.
     std::fs::write(
         &file,
-        sweep_text("f", 3, 3, r#", "numerics": {"max_steps": 165}"#),
+        sweep_text("f", 3, 3, r#", "numerics": {"max_steps": 120}"#),
     )
     .unwrap();
     let out = dir.path().join("out");
@@ -205,7 +205,7 @@ fn numerical_failure_is_a_failed_cell_with_reason_and_the_sweep_goes_on() {
     for c in &failed {
         let why = c["failure"].as_str().unwrap();
         assert!(
-            why.contains("step bound 165") && why.contains("at t ="),
+            why.contains("step bound 120") && why.contains("at t ="),
             "{why}"
         );
     }

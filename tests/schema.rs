@@ -65,15 +65,15 @@ fn every_kind_of_output_validates() {
         v["generator"],
         format!("plate-impact {}", env!("CARGO_PKG_VERSION"))
     );
-    // A sweep with refinement and failed cells (a step bound of 165 attempts stops the two runs
-    // that exit, ~176 and ~181 attempts; tests/robust.rs).
+    // A sweep with refinement and a failed cell (a step bound of 120 attempts stops the run that
+    // exits at 8 deg, V = 1, 124 attempts; tests/robust.rs).
     let file = d.join("s.json");
     std::fs::write(
         &file,
         r#"{"name": "s", "plate": "paper-steel", "u_m_s": 24.0, "modes": 2,
         "alpha_deg": {"from": 4.0, "to": 12.0, "count": 3},
         "v_m_s": {"from": 1.0, "to": 9.0, "count": 3},
-        "numerics": {"max_steps": 165}, "refine": {"tolerance_m_s": 0.5}}"#,
+        "numerics": {"max_steps": 120}, "refine": {"tolerance_m_s": 0.5}}"#,
     )
     .unwrap();
     let f = file.display().to_string();

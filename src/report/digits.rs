@@ -15,8 +15,8 @@
 //! variant, and prints each figure's worst difference against its bound in the table the run
 //! uses: [`TRAILING_EDGE`], [`BRILLOUIN_VILLAT`], or [`REAR_REVERSAL`] for a variant's run that
 //! ends in a rear reversal, whose end converges more slowly. It fails if a bound is exceeded.
-//! The figures below: 2026-12-15, main at 96833a9. When the solver changes, rerun it and
-//! update the bounds.
+//! The figures below: 2026-12-15, the third-order stepper (branch speed12); those of main at
+//! 96833a9 (second order) in brackets. When the solver changes, rerun it and update the bounds.
 //!
 //! What a bound is relative to follows what the error scales with: loads relative to
 //! themselves; times relative to the run's duration t_end (rho_S = 1 kg/m3 ends at t = 0.009
@@ -135,48 +135,52 @@ pub struct SeparationEarned {
     pub d_at_peak: Bound,
 }
 
-/// The trailing edge of [P], over the 18 cases. Worst default-vs-tight differences: t_end
-/// 4.81e-5 of t_end (paper elastic: 0.481840 vs 0.481816); t_peak 4.37e-4 of t_end (12 modes 16
-/// deg 0.5 m/s, a flat peak: 0.21743 vs 0.21767); c at the peak 3.3e-4 (D = 1e10 N m); force
-/// 4.39e-4 (rho_S = 1 kg/m3; 10 deg 6 m/s: 581.06 vs 581.30 kN/m, so four figures are not
-/// earned); impulse 9.8e-5 (rigid 8.6 deg 4 m/s); lowest pressure 2.64e-3 (aluminium U 40:
-/// -17.95 kPa; the paper's elastic -126.95 vs -127.21; a floor of 3e-6 of the scale for a
-/// minimum near zero, above the small minima's 2.9e-6: 12 modes 16 deg 0.5 m/s, 0.975 kPa), its
-/// time 2.9e-4 of t_end (the same case) and place 8.3e-4 (D = 1e10 N m); stress 4.6e-4 (2 deg 8.7 m/s: 412.59 vs 412.78 MPa), its time 3.95e-3 of t_end and place
-/// 1.6e-3 (12 modes 16 deg 0.5 m/s, a flat maximum: t = 0.1526 vs 0.1548); energy 1.06e-4 of
-/// the energy put in (rigid 8.6 deg 4 m/s).
+/// The trailing edge of [P], over the 18 cases (third-order stepper, 2026-12-15; the figures of
+/// the second-order one in brackets where they differ). Worst default-vs-tight differences:
+/// t_end 8.4e-6 of t_end (rigid 14 deg 1 m/s) [4.81e-5, paper elastic]; t_peak 7.5e-4 of t_end
+/// (12 modes 16 deg 0.5 m/s, a flat peak: 0.21726 vs 0.21766 [4.37e-4]); c at the peak 7.2e-4
+/// (D = 1e10 N m [3.3e-4]); force 4.0e-4 (D = 1e10 N m [4.39e-4, rho_S = 1 kg/m3]; four figures
+/// are not earned); impulse 3.9e-5 (rigid 8.6 deg 4 m/s [9.8e-5]); lowest pressure 2.9e-3 (12
+/// modes 16 deg 0.5 m/s, a positive minimum at the trailing edge, 0.975 kPa [2.64e-3,
+/// aluminium U 40]; the paper's elastic -126.92 vs -127.21; a floor of 3e-6 of the scale for a
+/// minimum near zero), its time 3.7e-3 of t_end (the same case: that flat minimum moves along
+/// the run [2.9e-4]) and place 7.5e-4 (D = 1e10 N m [8.3e-4]); stress 3.8e-4 (D = 1e10 N m
+/// [4.6e-4, 2 deg 8.7 m/s]), its time 9.7e-3 of t_end and place 4.0e-3 (12 modes 16 deg 0.5
+/// m/s, a flat maximum: t = 0.1494 vs 0.1546 [3.95e-3 and 1.6e-3]); energy 1.9e-5 of the
+/// energy put in (2 deg 6 m/s [1.06e-4]).
 pub const TRAILING_EDGE: Earned = Earned {
     t_end: Bound::of_scale(5e-5),
-    t_peak: Bound::of_scale(5e-4),
-    c_at_peak: Bound::of_scale(4e-4),
+    t_peak: Bound::of_scale(8e-4),
+    c_at_peak: Bound::of_scale(8e-4),
     force: Bound::relative(5e-4),
     impulse: Bound::relative(1e-4),
     pressure: Bound {
         rel: 3e-3,
         of_scale: 3e-6,
     },
-    pressure_t: Bound::of_scale(3e-4),
+    pressure_t: Bound::of_scale(4e-3),
     pressure_s: Bound::of_scale(9e-4),
     stress: Bound::relative(5e-4),
-    stress_t: Bound::of_scale(4e-3),
-    stress_s: Bound::of_scale(2e-3),
+    stress_t: Bound::of_scale(1e-2),
+    stress_s: Bound::of_scale(5e-3),
     energy: Bound::of_scale(2e-4),
     // No separation line: the variant's bounds, unused.
     separation: SEPARATION,
 };
 
 /// The Brillouin-Villat variant, over the 8 of the 18 cases that do not end in a rear
-/// reversal; each bound at least the trailing edge's. Its own worst differences: t_end 1.06e-4
-/// of t_end (aluminium U 40 6 deg 3 m/s); impulse 1.9e-4 (12 modes 16 deg 0.5 m/s); the lowest
-/// pressure, zero (no suction), 6.6e-6 of the scale (rigid 12 deg 2 m/s: -8e-4 vs -2e-5 kPa) and
-/// its time 3.97e-3 of t_end (the same: the time of a zero minimum is round-off); the time
-/// the flow leaves the trailing edge 1.24e-5 of t_end, d max 6.2e-6, its time 2.26e-3 of t_end
-/// (rigid 12 deg 3.5 m/s, a flat maximum), the wetted width at the peak 3.2e-4 (rigid 8.6 deg
-/// 4 m/s, after the reciprocal pivots of 2026-12-15; 2.8e-4 before, rigid 10 deg 3 m/s), d
-/// there 2.6e-4 (paper rigid).
+/// reversal; each bound at least the trailing edge's. Its own worst differences (2026-12-15,
+/// third-order stepper; second-order in brackets): t_end 1.2e-4 of t_end (aluminium U 40 6 deg
+/// 3 m/s [1.06e-4]); impulse 2.0e-4 (12 modes 16 deg 0.5 m/s [1.9e-4]); the lowest pressure,
+/// zero (no suction), 6.9e-6 of the scale (rigid 12 deg 2 m/s: -8e-4 vs -2e-5 kPa) and its
+/// time 3.7e-3 of t_end (the same: the time of a zero minimum is round-off); the time the flow
+/// leaves the trailing edge 2.9e-5 of t_end (rigid 12 deg 2 m/s [1.24e-5]), d max 1.0e-5
+/// (rigid 8.6 deg 4 m/s [6.2e-6]), its time 3.2e-3 of t_end (rigid 10 deg 3 m/s, a flat
+/// maximum [2.26e-3]), the wetted width at the peak 3.9e-4 (rigid 12 deg 3.5 m/s [3.2e-4]), d
+/// there 7.7e-4 (paper rigid [2.6e-4]: d interpolated to the peak's time within a step).
 pub const BRILLOUIN_VILLAT: Earned = Earned {
     t_end: Bound::of_scale(2e-4),
-    impulse: Bound::relative(2e-4),
+    impulse: Bound::relative(3e-4),
     pressure: Bound {
         rel: 3e-3,
         of_scale: 7e-6,
@@ -188,37 +192,39 @@ pub const BRILLOUIN_VILLAT: Earned = Earned {
 
 /// The separation line of the variant's runs that do not end in a rear reversal.
 const SEPARATION: SeparationEarned = SeparationEarned {
-    t_leave: Bound::of_scale(2e-5),
-    d_max: Bound::of_scale(7e-6),
-    t_d_max: Bound::of_scale(3e-3),
+    t_leave: Bound::of_scale(3e-5),
+    d_max: Bound::of_scale(2e-5),
+    t_d_max: Bound::of_scale(4e-3),
     width: Bound::of_scale(4e-4),
-    d_at_peak: Bound::of_scale(3e-4),
+    d_at_peak: Bound::of_scale(8e-4),
 };
 
 /// A Brillouin-Villat run that ends in a rear reversal (10 of the 18 cases) converges more
-/// slowly at its end; each bound at least the variant's. Worst differences: t_end 3.67e-3 of
-/// t_end (D = 1e10 N m, a reversal 3e-4 after the flow leaves the trailing edge: 0.10089 vs
-/// 0.10052; next 1.3e-3, 2 deg 8.7 m/s); t_peak 6.2e-4 of t_end (D = 1e10 N m); impulse 4.4e-3
-/// (D = 1e10 N m; 1.8e-3 at 2 deg 8.7 m/s); the lowest pressure 2.99e-5 of the scale (2 deg 8.7
-/// m/s); stress 2.41e-3 (2 deg 8.7 m/s: 172.95 vs 172.53 MPa); energy 1.03e-3 of the energy put
-/// in (D = 1e10 N m); the time the flow leaves the trailing edge 1.13e-3 of t_end (D = 1e10 N m:
-/// 0.10031 vs 0.10019, interpolated between accepted points), d max 1.5e-4 and its time 3.92e-3
-/// of t_end (the same), the wetted width at the peak 3.9e-4 (10 deg 6 m/s).
+/// slowly at its end; each bound at least the variant's. Worst differences (2026-12-15,
+/// third-order stepper; second-order in brackets): t_end 3.8e-3 of t_end (rho_S = 1 kg/m3
+/// [3.67e-3, D = 1e10 N m, a reversal 3e-4 after the flow leaves the trailing edge: 0.10089 vs
+/// 0.10052]); t_peak 5.5e-4 of t_end (paper elastic [6.2e-4]); impulse 4.4e-3 (D = 1e10 N m);
+/// the lowest pressure 1.2e-5 of the scale (2 deg 6 m/s [2.99e-5]) and its time 5.2e-3 of t_end
+/// (D = 1e10 N m); stress 4.1e-4 (D = 1e10 N m [2.41e-3, 2 deg 8.7 m/s]); energy 1.03e-3 of
+/// the energy put in (D = 1e10 N m); the time the flow leaves the trailing edge 3.5e-4 of t_end
+/// (D = 1e10 N m [1.13e-3]), d max 1.1e-4 and its time 2.2e-3 of t_end (the same [1.5e-4,
+/// 3.92e-3]), the wetted width at the peak 8.3e-4 (10 deg 6 m/s [3.9e-4]).
 pub const REAR_REVERSAL: Earned = Earned {
     t_end: Bound::of_scale(4e-3),
-    t_peak: Bound::of_scale(7e-4),
+    t_peak: Bound::of_scale(8e-4),
     impulse: Bound::relative(5e-3),
     pressure: Bound {
         rel: 3e-3,
         of_scale: 3e-5,
     },
+    pressure_t: Bound::of_scale(6e-3),
     stress: Bound::relative(3e-3),
     energy: Bound::of_scale(2e-3),
     separation: SeparationEarned {
         t_leave: Bound::of_scale(2e-3),
         d_max: Bound::of_scale(2e-4),
         t_d_max: Bound::of_scale(4e-3),
-        width: Bound::of_scale(4e-4),
+        width: Bound::of_scale(9e-4),
         ..SEPARATION
     },
     ..BRILLOUIN_VILLAT

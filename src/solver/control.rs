@@ -152,16 +152,19 @@ impl Control {
     /// After the end-point evaluation: the errors of the force (dv_0/ds) and of dc/ds,
     /// corrector minus predictor, Milne-scaled; and the wake-resolution indicator.
     /// `last` = g1, g2 of the newest frozen cell; `cell` the open cell's length in xi, (1 +
-    /// d_dot) dt (dt at the trailing edge).
+    /// d_dot) dt (dt at the trailing edge). The indicators of the wake and of the rear point,
+    /// which the step rule counts as third-order quantities, are raised to the power that
+    /// keeps the rule's response to them when the attempt is of third order (they still
+    /// accept at <= 1).
     pub fn end_error(
         &self,
-        milne: f64,
+        int: &Integrator,
         st: &Point,
         out: &Point,
         last: Option<LastCell>,
         cell: f64,
     ) -> f64 {
-        let tol = self.tol;
+        let (tol, milne) = (self.tol, int.milne);
         let f_ref = out.dv[0]
             .abs()
             .max(st.dv[0].abs())
@@ -169,15 +172,14 @@ impl Control {
             .max(1e-300);
         let ef = (milne * (out.dv[0] - st.dv[0]) / (tol * FORCE_FACTOR * f_ref)).abs();
         let ec = (milne * (out.dc - st.dc) / (tol * out.dc.abs().max(1.0))).abs();
-        let e = ef.max(ec).max(self.wake_error(out, last, cell));
+        let mut side = self.wake_error(out, last, cell);
         if out.rear.d > 0.0 || st.rear.d > 0.0 {
             // The separation variant (issue 13): its predictor takes the extrapolated rear point,
             // the end point the root, so their difference is the step's error in d, O(h^2);
             // the wetted width is O(1) like c, so the tolerance is on d itself.
-            e.max((out.rear.d - st.rear.d).abs() / (tol * REAR_FACTOR))
-        } else {
-            e
+            side = side.max((out.rear.d - st.rear.d).abs() / (tol * REAR_FACTOR));
         }
+        ef.max(ec).max(side.powf(1.0 / (3.0 * int.exponent())))
     }
 
     /// The wake cells are the steps. Piecewise linear (the base model): the jump of the
@@ -212,16 +214,18 @@ impl Control {
     /// p. With a fixed step `dt`: a step of dt in t, dt / tau in s, while the spray root moves
     /// slower than `FIXED_SPEED`; a step of `FIXED_SPEED` dt in the spray-root position where it
     /// runs faster (the approach to a wetting jump, where dt/ds -> 0); reached from the start's
-    /// t_1 by growth of at most 4 per step (the AB2 extrapolation needs bounded step ratios);
+    /// t_1 by growth of at most 4 per step (the extrapolation needs bounded step ratios);
     /// shorter only where the error against [`FIXED_GUARD`] asks for it.
-    pub fn grown(&self, sigma: f64, err: f64, dt: Option<f64>, p: &Point) -> f64 {
+    pub fn grown(&self, sigma: f64, err: f64, exponent: f64, dt: Option<f64>, p: &Point) -> f64 {
+        let factor = SAFETY * err.max(1e-10).powf(-exponent);
         match dt {
             Some(dt) => {
                 let tau_min = 1.0 / (1.0 + FIXED_SPEED * FIXED_SPEED).sqrt();
-                let guard = sigma * (SAFETY * err.max(1e-10).powf(-1.0 / 3.0));
-                (dt / p.tau.max(tau_min)).min(GROWTH * sigma).min(guard)
+                (dt / p.tau.max(tau_min))
+                    .min(GROWTH * sigma)
+                    .min(sigma * factor)
             }
-            None => sigma * (SAFETY * err.max(1e-10).powf(-1.0 / 3.0)).min(GROWTH),
+            None => sigma * factor.min(GROWTH),
         }
     }
 
@@ -236,9 +240,10 @@ impl Control {
         }
     }
 
-    /// The step after a rejected one with error `err` > 1.
-    pub fn shrunk(&self, sigma: f64, err: f64) -> f64 {
-        sigma * (SAFETY * err.powf(-1.0 / 3.0)).max(SHRINK_MIN)
+    /// The step after a rejected one with error `err` > 1, for the step rule's `exponent`
+    /// (1 / (order + 1), [`Integrator::exponent`]).
+    pub fn shrunk(&self, sigma: f64, err: f64, exponent: f64) -> f64 {
+        sigma * (SAFETY * err.powf(-exponent)).max(SHRINK_MIN)
     }
 
     /// The scales at the first point p (its wake cell [0, t_1] frozen).

@@ -19,6 +19,7 @@
 
 #![deny(clippy::float_cmp)]
 
+mod adams;
 pub mod control;
 pub mod events;
 pub mod flow;
@@ -105,9 +106,8 @@ pub fn solve(groups: Groups, model: &Model, numerics: &Numerics, record: Record)
     solve_with(groups, Separation::TrailingEdge, model, numerics, record)
 }
 
-/// A run in progress: the plate, the flow, the integrator and its control, the last two
-/// accepted points (p and the one before), the attempt's predictor and end point, the monitors
-/// and the record.
+/// A run in progress: the plate, the flow, the integrator and its control, the last three
+/// accepted points, the attempt's predictor and end point, the monitors and the record.
 struct Run<'m, F: Flow> {
     sys: System<'m>,
     flow: F,
@@ -121,13 +121,16 @@ struct Run<'m, F: Flow> {
     plate_initial: f64,
     p: Point,
     prev: Point,
+    /// The point before `prev`: third order from the third step (the first two reach t = 0).
+    prev2: Point,
     st: Point,
     nx: Point,
     /// Whether `nx` is evaluated.
     nx_ok: bool,
-    /// The next step and the last one, in s.
+    /// The next step and the last two, in s.
     sigma: f64,
     sigma_prev: f64,
+    sigma_prev2: f64,
     monitors: Monitors,
     work: Work,
     history: Option<History>,
@@ -167,11 +170,13 @@ impl<'m, F: Flow> Run<'m, F> {
             y0,
             p: Point::new(n),
             prev: Point::new(n),
+            prev2: Point::new(n),
             st: Point::new(n),
             nx: Point::new(n),
             nx_ok: false,
             sigma: 0.0,
             sigma_prev: 0.0,
+            sigma_prev2: 0.0,
             work: Work::default(),
             steps: 0,
             rejected: 0,
@@ -259,7 +264,9 @@ impl<'m, F: Flow> Run<'m, F> {
         if !self.nx_ok {
             return self.retry(0.25);
         }
-        let next = self.control.grown(sigma, err, self.numerics.dt, &self.nx);
+        let next = self
+            .control
+            .grown(sigma, err, self.int.exponent(), self.numerics.dt, &self.nx);
         self.accept(sigma, next)
     }
 
@@ -270,8 +277,9 @@ impl<'m, F: Flow> Run<'m, F> {
         self.nx_ok = false;
         self.last_error = None;
         let (p, prev) = (&self.p, &self.prev);
+        let pmm = (self.steps >= 3).then_some((&self.prev2, self.sigma_prev2));
         self.int
-            .predict(p, prev, sigma, self.sigma_prev, &mut self.st)
+            .predict(p, prev, pmm, sigma, self.sigma_prev, &mut self.st)
             .map_err(|_| ())?;
         self.evaluations += 1;
         let k = &self.sys.stiffness;
@@ -293,9 +301,7 @@ impl<'m, F: Flow> Run<'m, F> {
         }
         let (last, (nx, p)) = (self.flow.last_cell(), (&self.nx, &self.p));
         let cell = nx.y.t + nx.rear.d - (p.y.t + p.rear.d);
-        let e = self
-            .control
-            .end_error(self.int.milne, &self.st, nx, last, cell);
+        let e = self.control.end_error(&self.int, &self.st, nx, last, cell);
         err.max(self.control.guarded(e))
     }
 
@@ -336,8 +342,10 @@ impl<'m, F: Flow> Run<'m, F> {
             self.nx.jet_power_scaled(),
         );
         self.work.advance(sigma, powers);
+        std::mem::swap(&mut self.prev2, &mut self.prev);
         std::mem::swap(&mut self.prev, &mut self.p);
         std::mem::swap(&mut self.p, &mut self.nx);
+        self.sigma_prev2 = self.sigma_prev;
         self.sigma_prev = sigma;
     }
 

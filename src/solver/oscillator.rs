@@ -295,103 +295,38 @@ impl Oscillator {
 }
 
 /// The phi-functions of the oscillator over one step at theta = tau omega sigma: (cos theta,
-/// sin theta / theta, (1 - cos theta) / theta^2, (theta - sin theta) / theta^3), by their
-/// series below theta = 1e-2 (truncation < 1e-17 there).
+/// sin theta / theta, (1 - cos theta) / theta^2, (theta - sin theta) / theta^3,
+/// (theta^2 / 2 - 1 + cos theta) / theta^4), the first four by their series below
+/// theta = 1e-2 (truncation < 1e-17 there), the last below 0.5 (its closed form cancels like
+/// theta^4; 7 terms, truncation < 1e-17 at 0.5).
 #[inline(always)]
-pub fn phi_functions(theta: f64) -> [f64; 4] {
+pub fn phi_functions(theta: f64) -> [f64; 5] {
+    let t2 = theta * theta;
+    let f4 = if theta.abs() < 0.5 {
+        // sum_m (-theta^2)^m / (2m + 4)!
+        let mut term = 1.0 / 24.0;
+        let mut sum = term;
+        for m in 1..7 {
+            term *= -t2 / ((2 * m + 3) * (2 * m + 4)) as f64;
+            sum += term;
+        }
+        sum
+    } else {
+        (0.5 * t2 - 1.0 + theta.cos()) / (t2 * t2)
+    };
     if theta.abs() < 1e-2 {
-        let t2 = theta * theta;
         [
             1.0 - t2 / 2.0 + t2 * t2 / 24.0,
             1.0 - t2 / 6.0 + t2 * t2 / 120.0,
             0.5 - t2 / 24.0 + t2 * t2 / 720.0,
             1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0,
+            f4,
         ]
     } else {
         let (s, c) = theta.sin_cos();
-        [
-            c,
-            s / theta,
-            (1.0 - c) / (theta * theta),
-            (theta - s) / (theta * theta * theta),
-        ]
+        [c, s / theta, (1.0 - c) / t2, (theta - s) / (t2 * theta), f4]
     }
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn pencil(n: usize) -> (Vec<f64>, Vec<f64>) {
-        // A symmetric positive definite mass with coupling, and a spread of stiffnesses.
-        let mut m = vec![0.0; n * n];
-        for j in 0..n {
-            for i in 0..n {
-                m[i + n * j] = 0.1 / (1.0 + (i as f64 - j as f64).abs());
-            }
-            m[j + n * j] += 0.2 + 0.01 * j as f64;
-        }
-        let k = (0..n).map(|i| (i * i * i) as f64 * 10.0).collect();
-        (m, k)
-    }
-
-    #[test]
-    fn modes_diagonalise_the_pencil() {
-        // At the paper's 7 modes and at both ends of the range of mode counts.
-        check_pencil::<2>();
-        check_pencil::<7>();
-        check_pencil::<12>();
-    }
-
-    /// K phi = omega^2 M phi for phi = L^-T u_j: checked to round-off (1e-10 relative to the
-    /// largest stiffness), cold and warm started; to_modal inverts to_physical.
-    fn check_pencil<const N: usize>() {
-        let n = N;
-        let (m, k) = pencil(n);
-        let k_max = k.iter().fold(0.0f64, |a, &b| a.max(b));
-        let mut o = Oscillator::identity(n);
-        assert!(o.build(&m, &k, None));
-        let cold = o.clone();
-        assert!(o.build(&m, &k, Some(&cold)));
-        for osc in [&cold, &o] {
-            for j in 0..n {
-                let mut q = [0.0; MODES_MAX];
-                q[j] = 1.0;
-                let mut phi = vec![0.0; n];
-                osc.to_physical::<N>(&q, &mut phi);
-                let w2 = osc.omega[j] * osc.omega[j];
-                for i in 0..n {
-                    let mphi: f64 = (0..n).map(|l| m[i + n * l] * phi[l]).sum();
-                    let r = k[i] * phi[i] - w2 * mphi;
-                    assert!(r.abs() < 1e-10 * k_max, "n {n} mode {j} row {i}: {r}");
-                }
-            }
-        }
-        let x: Vec<f64> = (0..n).map(|i| (i as f64).sin() + 0.3).collect();
-        let mut q = [0.0; MODES_MAX];
-        o.to_modal::<N>(&x, &mut q);
-        let mut back = vec![0.0; n];
-        o.to_physical::<N>(&q, &mut back);
-        for i in 0..n {
-            assert!((back[i] - x[i]).abs() < 1e-13, "n {n} {i}");
-        }
-    }
-
-    #[test]
-    fn phi_functions_are_continuous_at_the_series_switch() {
-        for th in [0.0099999, 0.0100001] {
-            let a = phi_functions(th);
-            let (s, c) = th.sin_cos();
-            let exact = [c, s / th, (1.0 - c) / (th * th), (th - s) / (th * th * th)];
-            for i in 0..4 {
-                // The direct forms lose ~1e-12 to cancellation at theta = 1e-2.
-                assert!(
-                    (a[i] - exact[i]).abs() < 1e-9,
-                    "{i}: {} vs {}",
-                    a[i],
-                    exact[i]
-                );
-            }
-        }
-    }
-}
+mod tests;

@@ -35,7 +35,7 @@ impl<F: Flow> Run<'_, F> {
 
     /// A rejected attempt with error `err` > 1.
     pub(super) fn retry_after(&mut self, err: f64) -> Option<Ending> {
-        let factor = self.control.shrunk(1.0, err);
+        let factor = self.control.shrunk(1.0, err, self.int.exponent());
         self.retry(factor)
     }
 

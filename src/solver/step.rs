@@ -1,22 +1,30 @@
-//! One attempted step of the exponential predictor-corrector (docs/numerics.md, "Exponential
-//! integrator"): the structural oscillator M a'' + K a is propagated exactly for a mass matrix
+//! One attempted step of the exponential predictor-corrector (docs/numerics.md, "Time
+//! stepping"): the structural oscillator M a'' + K a is propagated exactly for a mass matrix
 //! frozen over the step, everything else (hydrodynamics, gravity, the rest of M(c)) enters as a
-//! forcing linear in s.
+//! forcing polynomial in s ([`adams`](super::adams)).
 //!
-//! From point n (previous point n-1, step ratio r = sigma / sigma_prev):
+//! From point n (previous points n-1, n-2, step ratio r = sigma / sigma_prev):
 //! - operator: M_bar and tau_bar extrapolated to the step's midpoint from n-1 and n;
-//! - predictor: the forcing extrapolated linearly (AB2), y* = E(sigma) y_n + ...;
-//! - corrector: the forcing linear between n and * (ETD2, the exponential trapezoid);
-//! - t and c by the same pair (AB2, trapezoid);
-//! - the difference corrector - predictor times r / (3 (1 + r)) estimates the corrector's local
-//!   error (Milne's device for the AB2/trapezoid pair with variable steps).
+//! - predictor: the forcing extrapolated by the quadratic through n-2, n-1, n (third order;
+//!   the line through n-1, n for the first steps), y* = E(sigma) y_n + ...;
+//! - corrector: the forcing by the quadratic through n-1, n and * (the line through n and *);
+//! - t and c by the same pair in their rates;
+//! - Milne's factor times corrector - predictor estimates the corrector's local error.
 
 #![allow(clippy::needless_range_loop)] // modal vectors indexed in lockstep
 
+use super::adams::Stencil;
 use super::oscillator::{phi_functions, Modal, Oscillator};
 use super::point::Point;
 use crate::params::MODES_MAX;
 use nalgebra::DVector;
+
+/// Modes that turn by more than this many radians over a step (theta = tau omega sigma) take the
+/// line, not the quadratic, for their forcing: sampled 1.6 periods apart or more it is aliased
+/// (the other modes' vibration through M(c)), and a quadratic through three aliased samples
+/// extrapolates with twice a line's gain. D = 1e10 N m: p_min 0.25 % from the tight run with the
+/// bound, 0.93 % without (docs/numerics.md, "Fifth speed session").
+pub const QUADRATIC_THETA: f64 = 10.0;
 
 /// The state y = (c, a, a_dot) at time t: wetted length, modal amplitudes and velocities.
 #[derive(Debug, Clone, PartialEq)]
@@ -48,15 +56,23 @@ pub struct Integrator {
     osc: Oscillator,
     /// The operator's tau_bar and the phi-functions of each mode for the attempt.
     tau_bar: f64,
-    fns: [[f64; 4]; MODES_MAX],
-    /// Modal a, a_dot and forcing at point n, in the attempt's basis.
+    fns: [[f64; 5]; MODES_MAX],
+    /// The attempt's stencil, and per mode whether its forcing is quadratic.
+    stencil: Stencil,
+    quadratic: [bool; MODES_MAX],
+    /// Modal a, a_dot and forcing at point n, a_dot and forcing at n-1, in the attempt's
+    /// basis; tau and dc/ds at n-1.
     q0: Modal,
     v0: Modal,
     gp0: Modal,
+    vm: Modal,
+    gpm: Modal,
+    taum: f64,
+    dcm: f64,
     /// The predictor's modal velocity, the corrector's at the predicted point (it is not
     /// taken back from a_dot: that round trip only adds rounding).
     vs: Modal,
-    /// Milne factor r / (3 (1 + r)) of the attempt.
+    /// Milne's factor of the attempt ([`Stencil::milne`]).
     pub milne: f64,
     /// Corrector minus predictor of a and a_dot (not yet times `milne`).
     pub ea: DVector<f64>,
@@ -73,10 +89,16 @@ impl Integrator {
             osc_prev: Oscillator::identity(n),
             osc: Oscillator::identity(n),
             tau_bar: 0.0,
-            fns: [[0.0; 4]; MODES_MAX],
+            fns: [[0.0; 5]; MODES_MAX],
+            stencil: Stencil::new(1.0, 1.0, None),
+            quadratic: [false; MODES_MAX],
             q0: [0.0; MODES_MAX],
             v0: [0.0; MODES_MAX],
             gp0: [0.0; MODES_MAX],
+            vm: [0.0; MODES_MAX],
+            gpm: [0.0; MODES_MAX],
+            taum: 0.0,
+            dcm: 0.0,
             vs: [0.0; MODES_MAX],
             milne: 1.0,
             ea: DVector::zeros(n),
@@ -98,29 +120,38 @@ impl Integrator {
                 .build(p.sp.mass.as_slice(), &self.stiffness, None)
     }
 
+    /// The exponent of the step rule for the attempt's order ([`Stencil::exponent`]).
+    pub fn exponent(&self) -> f64 {
+        self.stencil.exponent()
+    }
+
     /// The attempt's decomposition becomes the next warm start (the step was accepted).
     pub fn accept(&mut self) {
         std::mem::swap(&mut self.osc_prev, &mut self.osc);
     }
 
     /// The predictor of a step of length sigma from p0 (previous point pm, previous step
-    /// sigma_prev): writes t, c, a, a_dot of `st` (not evaluated).
+    /// sigma_prev; for third order the point before, pmm, and the step from it): writes t, c,
+    /// a, a_dot of `st` (not evaluated).
     pub fn predict(
         &mut self,
         p0: &Point,
         pm: &Point,
+        pmm: Option<(&Point, f64)>,
         sigma: f64,
         sigma_prev: f64,
         st: &mut Point,
     ) -> Result<(), AttemptError> {
+        self.stencil = Stencil::new(sigma, sigma_prev, pmm.map(|b| b.1));
+        self.milne = self.stencil.milne();
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU has AVX2 (checked above).
-            return unsafe { self.predict_avx2(p0, pm, sigma, sigma_prev, st) };
+            return unsafe { self.predict_avx2(p0, pm, pmm, sigma, sigma_prev, st) };
         }
         crate::with_modes!(
             self.n,
-            Self::predict_fixed(self, p0, pm, sigma, sigma_prev, st)
+            Self::predict_fixed(self, p0, pm, pmm, sigma, sigma_prev, st)
         )
     }
 
@@ -131,13 +162,14 @@ impl Integrator {
         &mut self,
         p0: &Point,
         pm: &Point,
+        pmm: Option<(&Point, f64)>,
         sigma: f64,
         sigma_prev: f64,
         st: &mut Point,
     ) -> Result<(), AttemptError> {
         crate::with_modes!(
             self.n,
-            Self::predict_fixed(self, p0, pm, sigma, sigma_prev, st)
+            Self::predict_fixed(self, p0, pm, pmm, sigma, sigma_prev, st)
         )
     }
 
@@ -147,35 +179,54 @@ impl Integrator {
         &mut self,
         p0: &Point,
         pm: &Point,
+        pmm: Option<(&Point, f64)>,
         sigma: f64,
         sigma_prev: f64,
         st: &mut Point,
     ) -> Result<(), AttemptError> {
         let r = sigma / sigma_prev;
-        self.milne = r / (3.0 * (1.0 + r));
         let hr = 0.5 * r;
         let taup = p0.tau + hr * (p0.tau - pm.tau);
         self.tau_bar = taup;
         self.build_operator::<N>(p0, pm, hr)?;
-        st.y.t = p0.y.t + sigma * taup;
-        st.y.c = p0.y.c + sigma * (p0.dc + hr * (p0.dc - pm.dc));
-        let mut m = [[0.0; MODES_MAX]; 5];
+        let fit = self.stencil;
+        // At second order pmm is absent and its entries (zero here) are not read.
+        let (tmm, dcmm) = pmm.map_or((0.0, 0.0), |(q, _)| (q.tau, q.dc));
+        (self.taum, self.dcm) = (pm.tau, pm.dc);
+        st.y.t = p0.y.t + sigma * Stencil::mean(p0.tau, fit.extrapolated(p0.tau, pm.tau, tmm));
+        st.y.c = p0.y.c + sigma * Stencil::mean(p0.dc, fit.extrapolated(p0.dc, pm.dc, dcmm));
+        let mut m = [[0.0; MODES_MAX]; 7];
         self.modal::<N>(p0.y.a.as_slice(), &mut m[0]);
         self.modal::<N>(p0.y.a_dot.as_slice(), &mut m[1]);
         self.modal::<N>(pm.y.a_dot.as_slice(), &mut m[2]);
         self.modal_forcing::<N>(p0, taup, &mut m[3]);
         self.modal_forcing::<N>(pm, taup, &mut m[4]);
-        let [q0, v0, vm, gp0, gpm] = m;
-        (self.q0, self.v0, self.gp0) = (q0, v0, gp0);
+        if let Some((q, _)) = pmm {
+            self.modal::<N>(q.y.a_dot.as_slice(), &mut m[5]);
+            self.modal_forcing::<N>(q, taup, &mut m[6]);
+        }
+        let [q0, v0, vm, gp0, gpm, vmm, gpmm] = m;
+        (self.q0, self.v0, self.gp0, self.vm, self.gpm) = (q0, v0, gp0, vm, gpm);
         let (mut q1, mut p1) = ([0.0; MODES_MAX], [0.0; MODES_MAX]);
         for j in 0..N {
-            let w = self.osc.omega[j];
-            self.fns[j] = phi_functions(taup * w * sigma);
-            let gq0 = (p0.tau - taup) * self.v0[j];
-            let gqm = (pm.tau - taup) * vm[j];
-            let dgq = r * (gq0 - gqm);
-            let dgp = r * (self.gp0[j] - gpm[j]);
-            (q1[j], p1[j]) = self.propagate(j, sigma, gq0, dgq, dgp);
+            let theta = taup * self.osc.omega[j] * sigma;
+            self.fns[j] = phi_functions(theta);
+            let quadratic = theta.abs() <= QUADRATIC_THETA;
+            self.quadratic[j] = quadratic;
+            let gq = [p0.tau, pm.tau, tmm].map(|t| t - taup);
+            let (gq0, gqm, gqmm) = (gq[0] * v0[j], gq[1] * vm[j], gq[2] * vmm[j]);
+            let (fq, fp) = if quadratic {
+                (
+                    fit.extrapolated(gq0, gqm, gqmm),
+                    fit.extrapolated(gp0[j], gpm[j], gpmm[j]),
+                )
+            } else {
+                (
+                    fit.extrapolated_line(gq0, gqm),
+                    fit.extrapolated_line(gp0[j], gpm[j]),
+                )
+            };
+            (q1[j], p1[j]) = self.propagate(j, sigma, gq0, fq, fp);
         }
         self.vs = p1;
         self.physical::<N>(&q1, st.y.a.as_mut_slice());
@@ -218,24 +269,37 @@ impl Integrator {
     }
 
     /// The exact solution over sigma of q' = tau_bar p + Gq, p' = -tau_bar omega^2 q + Gp for
-    /// mode j, with G linear in s from (Gq0, Gp0) by (dGq, dGp), from (q0, v0).
+    /// mode j, from (q0, v0), with G = G0 + b x + c x^2 in x = s / sigma: Gq from gq0 by
+    /// fq = (b, c), Gp from the attempt's gp0 by fp. With the phi-functions of theta
+    /// (phi_k(z) = int_0^1 e^((1-x) z) x^(k-1) / (k-1)! dx), each power x^k contributes
+    /// k! sigma phi_(k+1)(sigma A) of its coefficient.
     #[inline(always)]
-    fn propagate(&self, j: usize, sigma: f64, gq0: f64, dgq: f64, dgp: f64) -> (f64, f64) {
-        let [cth, f1, f2, f3] = self.fns[j];
+    fn propagate(
+        &self,
+        j: usize,
+        sigma: f64,
+        gq0: f64,
+        fq: (f64, f64),
+        fp: (f64, f64),
+    ) -> (f64, f64) {
+        let [cth, f1, f2, f3, f4] = self.fns[j];
         let tb = self.tau_bar;
         let w = self.osc.omega[j];
         let w2 = tb * w * w;
         let (q0, v0, gp0) = (self.q0[j], self.v0[j], self.gp0[j]);
+        let ((dgq, g2q), (dgp, g2p)) = (fq, fp);
         let s2 = sigma * sigma;
         let q1 = cth * q0
             + tb * sigma * f1 * v0
             + sigma * f1 * gq0
             + tb * s2 * f2 * gp0
             + sigma * f2 * dgq
-            + tb * s2 * f3 * dgp;
+            + tb * s2 * f3 * dgp
+            + 2.0 * (sigma * f3 * g2q + tb * s2 * f4 * g2p);
         let p1 = -w2 * sigma * f1 * q0 + cth * v0 - w2 * s2 * f2 * gq0 + sigma * f1 * gp0
             - w2 * s2 * f3 * dgq
-            + sigma * f2 * dgp;
+            + sigma * f2 * dgp
+            + 2.0 * (sigma * f3 * g2p - w2 * s2 * f4 * g2q);
         (q1, p1)
     }
 
@@ -298,17 +362,29 @@ impl Integrator {
         sigma: f64,
         out: &mut Point,
     ) {
-        let tb = self.tau_bar;
-        out.y.t = p0.y.t + 0.5 * sigma * (p0.tau + st.tau);
-        out.y.c = p0.y.c + 0.5 * sigma * (p0.dc + st.dc);
+        let (tb, fit) = (self.tau_bar, self.stencil);
+        let (ft, fc) = (
+            fit.interpolated(self.taum, p0.tau, st.tau),
+            fit.interpolated(self.dcm, p0.dc, st.dc),
+        );
+        out.y.t = p0.y.t + sigma * Stencil::mean(p0.tau, ft);
+        out.y.c = p0.y.c + sigma * Stencil::mean(p0.dc, fc);
         let mut gps = [0.0; MODES_MAX];
         self.modal_forcing::<N>(st, tb, &mut gps);
         let (mut q1, mut p1) = ([0.0; MODES_MAX], [0.0; MODES_MAX]);
         for j in 0..N {
             let gq0 = (p0.tau - tb) * self.v0[j];
-            let dgq = (st.tau - tb) * self.vs[j] - gq0;
-            let dgp = gps[j] - self.gp0[j];
-            (q1[j], p1[j]) = self.propagate(j, sigma, gq0, dgq, dgp);
+            let gqm = (self.taum - tb) * self.vm[j];
+            let gqs = (st.tau - tb) * self.vs[j];
+            let (fq, fp) = if self.quadratic[j] {
+                (
+                    fit.interpolated(gqm, gq0, gqs),
+                    fit.interpolated(self.gpm[j], self.gp0[j], gps[j]),
+                )
+            } else {
+                ((gqs - gq0, 0.0), (gps[j] - self.gp0[j], 0.0))
+            };
+            (q1[j], p1[j]) = self.propagate(j, sigma, gq0, fq, fp);
         }
         self.physical::<N>(&q1, out.y.a.as_mut_slice());
         self.physical::<N>(&p1, out.y.a_dot.as_mut_slice());
@@ -320,79 +396,4 @@ impl Integrator {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// A point of the free oscillator mu a'' + k a = 0 (one elastic mode beside two rigid
-    /// ones), tau = 1, with its exact derivatives.
-    fn point(t: f64, k: &[f64], mu: f64, w: f64) -> Point {
-        let mut p = Point::new(3);
-        p.y.t = t;
-        p.y.c = 0.5;
-        p.tau = 1.0;
-        p.y.a[2] = (w * t).cos();
-        p.y.a_dot[2] = -w * (w * t).sin();
-        // Rigid modes in free flight under a constant acceleration -1.
-        p.y.a[0] = 1.0 - 0.5 * t * t;
-        p.y.a_dot[0] = -t;
-        p.dv[0] = -1.0;
-        p.dv[2] = -k[2] / mu * p.y.a[2];
-        p.sp.mass.fill_diagonal(mu);
-        p
-    }
-
-    #[test]
-    fn free_oscillation_is_propagated_exactly_at_any_omega_h() {
-        // omega sigma = 40: far beyond any explicit method's stability, the phase is exact.
-        let mu = 0.2;
-        let w = 400.0;
-        let k = [0.0, 0.0, mu * w * w];
-        let mut int = Integrator::new(&k);
-        let (pm, p0) = (point(0.0, &k, mu, w), point(0.1, &k, mu, w));
-        assert!(int.start(&p0));
-        let sigma = 0.1;
-        let mut st = Point::new(3);
-        int.predict(&p0, &pm, sigma, 0.1, &mut st).expect("attempt");
-        let exact = point(0.2, &k, mu, w);
-        assert!((st.y.t - 0.2).abs() < 1e-15);
-        for (x, e) in [(st.y.a[2], exact.y.a[2]), (st.y.a[0], exact.y.a[0])] {
-            assert!((x - e).abs() < 1e-12, "predictor {x} vs {e}");
-        }
-        // The corrector with the exact forcing at the predicted point: exact too, and the
-        // error estimate vanishes.
-        let st = exact.clone();
-        let mut out = Point::new(3);
-        int.correct(&p0, &st, sigma, &mut out);
-        assert!((out.y.a[2] - exact.y.a[2]).abs() < 1e-12);
-        assert!((out.y.a_dot[2] - exact.y.a_dot[2]).abs() < 1e-9 * w);
-        assert!(int.ea.amax() < 1e-12 && (int.milne - 1.0 / 6.0).abs() < 1e-15);
-    }
-
-    #[test]
-    fn a_rigid_plate_needs_no_decomposition_and_falls_freely() {
-        // K = 0: the transforms are copies. Free flight under the constant acceleration -1 of
-        // mode 0 is quadratic in t, which AB2 and the trapezoid integrate exactly (round-off,
-        // 1e-15), predictor and corrector alike, with a step twice the last (r = 2).
-        let k = [0.0, 0.0, 0.0];
-        let mut int = Integrator::new(&k);
-        let rest = |t: f64| {
-            let mut p = point(t, &k, 0.2, 1.0);
-            p.y.a[2] = 0.0;
-            p.y.a_dot[2] = 0.0;
-            p.dv[2] = 0.0;
-            p
-        };
-        let (pm, p0) = (rest(0.0), rest(0.1));
-        assert!(int.start(&p0));
-        let mut st = Point::new(3);
-        int.predict(&p0, &pm, 0.2, 0.1, &mut st).expect("attempt");
-        let exact = rest(0.3);
-        assert!((st.y.a[0] - exact.y.a[0]).abs() < 1e-15);
-        assert!((st.y.a_dot[0] - exact.y.a_dot[0]).abs() < 1e-15);
-        let mut out = Point::new(3);
-        int.correct(&p0, &exact, 0.2, &mut out);
-        assert!((out.y.a[0] - exact.y.a[0]).abs() < 1e-15);
-        assert!((out.y.a_dot[0] - exact.y.a_dot[0]).abs() < 1e-15);
-        assert!(out.y.a[2].abs() <= 0.0 && int.ea.amax() < 1e-15);
-    }
-}
+mod tests;

@@ -1,0 +1,117 @@
+use super::*;
+use crate::solver::adams::Stencil;
+
+/// A point of the free oscillator mu a'' + k a = 0 (one elastic mode beside two rigid
+/// ones), tau = 1, with its exact derivatives.
+fn point(t: f64, k: &[f64], mu: f64, w: f64) -> Point {
+    let mut p = Point::new(3);
+    p.y.t = t;
+    p.y.c = 0.5;
+    p.tau = 1.0;
+    p.y.a[2] = (w * t).cos();
+    p.y.a_dot[2] = -w * (w * t).sin();
+    // Rigid modes in free flight under a constant acceleration -1.
+    p.y.a[0] = 1.0 - 0.5 * t * t;
+    p.y.a_dot[0] = -t;
+    p.dv[0] = -1.0;
+    p.dv[2] = -k[2] / mu * p.y.a[2];
+    p.sp.mass.fill_diagonal(mu);
+    p
+}
+
+#[test]
+fn free_oscillation_is_propagated_exactly_at_any_omega_h() {
+    // omega sigma = 40: far beyond any explicit method's stability, the phase is exact.
+    let mu = 0.2;
+    let w = 400.0;
+    let k = [0.0, 0.0, mu * w * w];
+    let mut int = Integrator::new(&k);
+    let (pm, p0) = (point(0.0, &k, mu, w), point(0.1, &k, mu, w));
+    assert!(int.start(&p0));
+    let sigma = 0.1;
+    let mut st = Point::new(3);
+    int.predict(&p0, &pm, None, sigma, 0.1, &mut st)
+        .expect("attempt");
+    let exact = point(0.2, &k, mu, w);
+    assert!((st.y.t - 0.2).abs() < 1e-15);
+    for (x, e) in [(st.y.a[2], exact.y.a[2]), (st.y.a[0], exact.y.a[0])] {
+        assert!((x - e).abs() < 1e-12, "predictor {x} vs {e}");
+    }
+    // The corrector with the exact forcing at the predicted point: exact too, and the
+    // error estimate vanishes.
+    let st = exact.clone();
+    let mut out = Point::new(3);
+    int.correct(&p0, &st, sigma, &mut out);
+    assert!((out.y.a[2] - exact.y.a[2]).abs() < 1e-12);
+    assert!((out.y.a_dot[2] - exact.y.a_dot[2]).abs() < 1e-9 * w);
+    assert!(int.ea.amax() < 1e-12 && (int.milne - 1.0 / 6.0).abs() < 1e-15);
+}
+
+#[test]
+fn a_rigid_plate_needs_no_decomposition_and_falls_freely() {
+    // K = 0: the transforms are copies. Free flight under the constant acceleration -1 of
+    // mode 0 is quadratic in t, which AB2 and the trapezoid integrate exactly (round-off,
+    // 1e-15), predictor and corrector alike, with a step twice the last (r = 2).
+    let k = [0.0, 0.0, 0.0];
+    let mut int = Integrator::new(&k);
+    let rest = |t: f64| {
+        let mut p = point(t, &k, 0.2, 1.0);
+        p.y.a[2] = 0.0;
+        p.y.a_dot[2] = 0.0;
+        p.dv[2] = 0.0;
+        p
+    };
+    let (pm, p0) = (rest(0.0), rest(0.1));
+    assert!(int.start(&p0));
+    let mut st = Point::new(3);
+    int.predict(&p0, &pm, None, 0.2, 0.1, &mut st)
+        .expect("attempt");
+    let exact = rest(0.3);
+    assert!((st.y.a[0] - exact.y.a[0]).abs() < 1e-15);
+    assert!((st.y.a_dot[0] - exact.y.a_dot[0]).abs() < 1e-15);
+    let mut out = Point::new(3);
+    int.correct(&p0, &exact, 0.2, &mut out);
+    assert!((out.y.a[0] - exact.y.a[0]).abs() < 1e-15);
+    assert!((out.y.a_dot[0] - exact.y.a_dot[0]).abs() < 1e-15);
+    assert!(out.y.a[2].abs() <= 0.0 && int.ea.amax() < 1e-15);
+}
+
+#[test]
+fn third_order_integrates_a_quartic_fall_exactly() {
+    // K = 0, mode 0 under the acceleration -1 + 6 t^2: a quartic in t, which the quadratic
+    // forcing of the third-order pair integrates exactly, predictor and corrector, over
+    // unequal steps (0.1, 0.2, then 0.15); the line of the second-order pair does not (its
+    // error is ~1e-3 here). Round-off: 1e-15.
+    let k = [0.0, 0.0, 0.0];
+    let fall = |t: f64| {
+        let mut p = point(t, &k, 0.2, 1.0);
+        (p.y.a[2], p.y.a_dot[2], p.dv[2]) = (0.0, 0.0, 0.0);
+        p.y.a[0] = 1.0 - 0.5 * t * t + 0.5 * t.powi(4);
+        p.y.a_dot[0] = -t + 2.0 * t.powi(3);
+        p.dv[0] = -1.0 + 6.0 * t * t;
+        p
+    };
+    let (pmm, pm, p0) = (fall(0.0), fall(0.1), fall(0.3));
+    let exact = fall(0.45);
+    for (third, bound) in [(true, 1e-15), (false, 1e-5)] {
+        let mut int = Integrator::new(&k);
+        assert!(int.start(&p0));
+        let back = third.then_some((&pmm, 0.1));
+        let mut st = Point::new(3);
+        int.predict(&p0, &pm, back, 0.15, 0.2, &mut st)
+            .expect("attempt");
+        let e_pred = (st.y.a[0] - exact.y.a[0]).abs();
+        let mut out = Point::new(3);
+        int.correct(&p0, &exact, 0.15, &mut out);
+        let e_corr = (out.y.a[0] - exact.y.a[0]).abs() + (out.y.a_dot[0] - exact.y.a_dot[0]).abs();
+        if third {
+            assert!(e_pred < bound && e_corr < bound, "{e_pred} {e_corr}");
+            assert!((int.milne - Stencil::new(0.15, 0.2, Some(0.1)).milne()).abs() < 1e-16);
+        } else {
+            assert!(
+                e_pred > bound,
+                "the line is exact only for a quadratic: {e_pred}"
+            );
+        }
+    }
+}
