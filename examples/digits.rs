@@ -1,9 +1,9 @@
 //! The measurement behind the digits of the run summary (`src/report/digits.rs`, issue 9): for
 //! each case of `examples/convergence.rs`, with the trailing edge of [P] and with the
-//! Brillouin-Villat variant, the default settings against a run 100 times tighter (tolerance
-//! 2e-8). For every printed figure, the worst difference over the cases of each table of
-//! bounds (trailing edge; variant; variant ending in a rear reversal), what it is measured
-//! against, and whether it stays within the table's bound and below one unit of the digit the
+//! Brillouin-Villat variant, and for eleven plates of other stiffness with the trailing edge,
+//! the default settings against a run 100 times tighter (tolerance 2e-8). For every printed
+//! figure, the worst difference over the cases of each table of bounds (trailing edge; stiff
+//! elastic plate; variant; variant ending in a rear reversal), what it is measured against, and whether it stays within the table's bound and below one unit of the digit the
 //! summary prints. Exit status 1 if one does not: then raise that bound, or fix the solver.
 //!
 //! `cargo run --release --example digits` (about 5 s on two cores).
@@ -12,7 +12,9 @@
 //! and places, are left out, as the summary flags them.
 
 use plate_impact::criteria::Criteria;
-use plate_impact::report::digits::{Bound, Earned, BRILLOUIN_VILLAT, REAR_REVERSAL, TRAILING_EDGE};
+use plate_impact::report::digits::{
+    Bound, Earned, BRILLOUIN_VILLAT, REAR_REVERSAL, STIFF, TRAILING_EDGE,
+};
 use plate_impact::report::RunReport;
 use plate_impact::{simulate, Case, Numerics, Record, Separation};
 
@@ -55,6 +57,35 @@ fn cases() -> Vec<(&'static str, Case)> {
         ("10 deg 6 m/s", at(7, 10.0, 6.0, p)),
         ("aluminium U 40", alu),
         ("aluminium U 40 6 deg 3 m/s", at(7, 6.0, 3.0, alu)),
+    ]
+}
+
+/// Plates between the paper's (D = 2.86e6 N m, gamma 0.36) and the study's D = 1e10 N m: D = 1e7,
+/// 3e7, 6e7 N m (gamma 1.3 to 7.5, the [`TRAILING_EDGE`] table), and the stiff ones (gamma >=
+/// `digits::STIFF_GAMMA`, the [`STIFF`] table) from 1e8 to 1e12 N m at the paper's impact, and
+/// D = 1e9 at two other impacts. With the trailing edge only: the variant's stiff elastic runs
+/// end in a rear reversal soon after leaving the edge (README, issue 13), its own table.
+fn stiffness_cases() -> Vec<(&'static str, Case)> {
+    let p = Case::paper();
+    let d = |rigidity: f64, alpha: f64, v: f64| {
+        let mut c = p;
+        c.plate.rigidity_n_m = rigidity;
+        c.alpha_deg = alpha;
+        c.v_m_s = v;
+        c
+    };
+    vec![
+        ("D = 1e7 N m", d(1e7, 8.6, 6.0)),
+        ("D = 3e7 N m", d(3e7, 8.6, 6.0)),
+        ("D = 6e7 N m", d(6e7, 8.6, 6.0)),
+        ("D = 1e8 N m", d(1e8, 8.6, 6.0)),
+        ("D = 1e9 N m", d(1e9, 8.6, 6.0)),
+        ("D = 3e9 N m", d(3e9, 8.6, 6.0)),
+        ("D = 3e10 N m", d(3e10, 8.6, 6.0)),
+        ("D = 1e11 N m", d(1e11, 8.6, 6.0)),
+        ("D = 1e12 N m", d(1e12, 8.6, 6.0)),
+        ("D = 1e9 N m 12 deg 3 m/s", d(1e9, 12.0, 3.0)),
+        ("D = 1e9 N m 6 deg 8 m/s", d(1e9, 6.0, 8.0)),
     ]
 }
 
@@ -258,8 +289,9 @@ struct Worst {
 }
 
 /// The tables of bounds, as `RunReport::earned` chooses them.
-const TABLES: [(&str, &Earned); 3] = [
+const TABLES: [(&str, &Earned); 4] = [
     ("trailing edge", &TRAILING_EDGE),
+    ("trailing edge, stiff elastic plate", &STIFF),
     (
         "Brillouin-Villat, not ending in a rear reversal",
         &BRILLOUIN_VILLAT,
@@ -277,8 +309,16 @@ fn measure(figs: &[Figure]) -> Vec<(usize, Vec<Worst>)> {
         .iter()
         .map(|_| (0, figs.iter().map(|_| Worst::default()).collect()))
         .collect();
-    for separation in [Separation::TrailingEdge, Separation::BrillouinVillat] {
-        for (name, case) in cases() {
+    let runs = [Separation::TrailingEdge, Separation::BrillouinVillat]
+        .into_iter()
+        .flat_map(|separation| cases().into_iter().map(move |c| (separation, c)))
+        .chain(
+            stiffness_cases()
+                .into_iter()
+                .map(|c| (Separation::TrailingEdge, c)),
+        );
+    {
+        for (separation, (name, case)) in runs {
             let case = Case { separation, ..case };
             let d = report(&case, Numerics::TOLERANCE);
             let t = report(&case, Numerics::TOLERANCE / 100.0);

@@ -228,11 +228,13 @@ fn the_summary_prints_only_digits_a_100x_tighter_run_confirms() {
         String::from_utf8(out.stdout).unwrap()
     };
     let bv = ["--separation", "brillouin-villat"];
+    // A stiff plate (gamma 126) prints to its own table's digits (src/report/digits.rs STIFF).
     for args in [
         &[][..],
         &["--modes", "2"],
         &bv,
         &["--modes", "2", bv[0], bv[1]],
+        &["--rigidity-n-m", "1e9"],
     ] {
         let (default, tight) = (summary(args, "2e-6"), summary(args, "2e-8"));
         assert_eq!(
@@ -280,9 +282,16 @@ fn the_summary_prints_only_digits_a_100x_tighter_run_confirms() {
         elastic.contains("energy at t = 0.4818 (units 74.75 kJ/m): plate 0.2690"),
         "{elastic}"
     );
+    let stiff = summary(&["--rigidity-n-m", "1e9"], "2e-6");
+    assert!(
+        stiff.contains("min pressure -70 kPa at t = 0.48, s = 0.6;")
+            && stiff.contains("note: a stiff plate (gamma = 126 >= 10)"),
+        "{stiff}"
+    );
+    assert!(!elastic.contains("stiff plate"), "{elastic}");
     let rigid = summary(&["--modes", "2"], "2e-6");
     assert!(
-        rigid.contains("peak force 218 kN/m at t = 0.442"),
+        rigid.contains("peak force 217.7 kN/m at t = 0.442"),
         "{rigid}"
     );
 }

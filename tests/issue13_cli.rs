@@ -217,8 +217,9 @@ fn figures_mark_the_patch_and_compare_the_models() {
         .unwrap();
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     assert!(
-        // 217.7 kN/m to the three figures a force earns (src/report/digits.rs).
-        stdout(&out).contains("separation comparison (trailing_edge): peak force 218 kN/m"),
+        // 217.74 kN/m to the four figures a force of this size earns (src/report/digits.rs:
+        // 4e-4 of 217.7 is 0.09, the first decimal).
+        stdout(&out).contains("separation comparison (trailing_edge): peak force 217.7 kN/m"),
         "{}",
         stdout(&out)
     );

@@ -181,14 +181,14 @@ def test_to_pandas_has_one_row_per_cell_and_the_json_s_columns(ci_small):
 
 def test_a_failed_cell_is_a_row_with_its_reason():
     pd = pytest.importorskip("pandas")
-    # A step bound of 165 attempts stops the run at alpha 8 deg, V 4 m/s (~170 attempts; the
-    # other eleven take 131-160, tests/robust.rs): that cell fails, with the reason; the sweep
-    # goes on and the others keep their class.
-    m = plate_impact.sweep({**SMALL, "numerics": {"max_steps": 165}})
+    # A step bound of 100 attempts (the least allowed) stops ten of the twelve runs (101-116
+    # attempts; the zero-angle ends at 6 deg, V 2 and 10 deg, V 4 take 90 and 86): those cells
+    # fail, with the reason; the sweep goes on and the other two keep their class.
+    m = plate_impact.sweep({**SMALL, "numerics": {"max_steps": 100}})
     df = m.to_pandas()
     failed = df[df["termination"] == "failed"]
     assert 0 < len(failed) < len(df) == 12
-    assert failed["failure"].str.contains("step bound 165").all()
+    assert failed["failure"].str.contains("step bound 100").all()
     assert df[df["termination"] != "failed"]["failure"].isna().all()
     assert list(df.columns).index("failure") == list(df.columns).index("termination") + 1
     assert m.counts["failed"] == len(failed)
@@ -290,7 +290,7 @@ def test_plot_map_shows_failed_cells_black_and_a_log_field():
     import matplotlib.colors as mc
     import matplotlib.pyplot as plt
 
-    m = plate_impact.sweep({**SMALL, "numerics": {"max_steps": 165}})   # one cell fails
+    m = plate_impact.sweep({**SMALL, "numerics": {"max_steps": 100}})   # ten cells fail
     ax = plate_impact.plot_map(m)
     mesh = ax.collections[0]
     drawn = [mc.to_hex(c) for c in mesh.to_rgba(mesh.get_array()).reshape(-1, 4)]

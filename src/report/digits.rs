@@ -12,9 +12,11 @@
 //!
 //! The measurement: `cargo run --release --example digits` runs the 18 cases of
 //! `examples/convergence.rs` with the trailing edge of [P] and with the Brillouin-Villat
-//! variant, and prints each figure's worst difference against its bound in the table the run
-//! uses: [`TRAILING_EDGE`], [`BRILLOUIN_VILLAT`], or [`REAR_REVERSAL`] for a variant's run that
-//! ends in a rear reversal, whose end converges more slowly. It fails if a bound is exceeded.
+//! variant, and eight stiff elastic plates more, and prints each figure's worst difference
+//! against its bound in the table the run uses: [`TRAILING_EDGE`], [`STIFF`] for a stiff
+//! elastic plate ([`STIFF_GAMMA`]) at the trailing edge, [`BRILLOUIN_VILLAT`], or
+//! [`REAR_REVERSAL`] for a variant's run that ends in a rear reversal, whose end converges
+//! more slowly. It fails if a bound is exceeded.
 //! The figures below: 2026-12-15, the third-order stepper (branch speed12); those of main at
 //! 96833a9 (second order) in brackets. When the solver changes, rerun it and update the bounds.
 //!
@@ -135,37 +137,69 @@ pub struct SeparationEarned {
     pub d_at_peak: Bound,
 }
 
-/// The trailing edge of [P], over the 18 cases (third-order stepper, 2026-12-15; the figures of
-/// the second-order one in brackets where they differ). Worst default-vs-tight differences:
-/// t_end 8.4e-6 of t_end (rigid 14 deg 1 m/s) [4.81e-5, paper elastic]; t_peak 7.5e-4 of t_end
-/// (12 modes 16 deg 0.5 m/s, a flat peak: 0.21726 vs 0.21766 [4.37e-4]); c at the peak 7.2e-4
-/// (D = 1e10 N m [3.3e-4]); force 4.0e-4 (D = 1e10 N m [4.39e-4, rho_S = 1 kg/m3]; four figures
-/// are not earned); impulse 3.9e-5 (rigid 8.6 deg 4 m/s [9.8e-5]); lowest pressure 2.9e-3 (12
-/// modes 16 deg 0.5 m/s, a positive minimum at the trailing edge, 0.975 kPa [2.64e-3,
-/// aluminium U 40]; the paper's elastic -126.92 vs -127.21; a floor of 3e-6 of the scale for a
-/// minimum near zero), its time 3.7e-3 of t_end (the same case: that flat minimum moves along
-/// the run [2.9e-4]) and place 7.5e-4 (D = 1e10 N m [8.3e-4]); stress 3.8e-4 (D = 1e10 N m
-/// [4.6e-4, 2 deg 8.7 m/s]), its time 9.7e-3 of t_end and place 4.0e-3 (12 modes 16 deg 0.5
-/// m/s, a flat maximum: t = 0.1494 vs 0.1546 [3.95e-3 and 1.6e-3]); energy 1.9e-5 of the
-/// energy put in (2 deg 6 m/s [1.06e-4]).
+/// The trailing edge of [P], over the 17 of the 18 cases whose plate is not stiff (D = 1e10 N m
+/// takes [`STIFF`]) and the plates of D = 1e7, 3e7, 6e7 N m of `examples/digits.rs`;
+/// third-order stepper, 2026-12-15, the second-order one's figures over the 18 in brackets where
+/// they differ. Worst default-vs-tight differences: t_end 8.4e-6 of t_end (rigid 14 deg 1 m/s)
+/// [4.81e-5, paper elastic]; t_peak 7.5e-4 of t_end (12 modes 16 deg 0.5 m/s, a flat peak:
+/// 0.21726 vs 0.21766 [4.37e-4]); c at the peak 7.0e-4 (10 deg 6 m/s [3.3e-4, D = 1e10 N m]);
+/// force 3.3e-4 (D = 3e7 N m; the paper's elastic 432.61 vs 432.72 kN/m, so four figures are
+/// not earned [4.39e-4, rho_S = 1 kg/m3]); impulse 3.9e-5 (rigid 8.6 deg 4 m/s [9.8e-5]);
+/// lowest pressure 2.9e-3 (12 modes 16 deg 0.5 m/s, a positive minimum at the trailing edge,
+/// 0.975 kPa [2.64e-3, aluminium U 40]; the paper's elastic -126.92 vs -127.21; a floor of 3e-6
+/// of the scale for a minimum near zero), its time 3.7e-3 of t_end (the same case: that flat
+/// minimum moves along the run [2.9e-4]) and place 1.4e-3 (D = 3e7 N m [8.3e-4, D = 1e10 N m;
+/// the study's cases alone 2.5e-4]); stress 3.6e-4 (2 deg 8.7 m/s [4.6e-4]), its time 9.7e-3 of
+/// t_end and place 4.0e-3 (12 modes 16 deg 0.5 m/s, a flat maximum: t = 0.1494 vs 0.1546
+/// [3.95e-3 and 1.6e-3]); energy 1.9e-5 of the energy put in (2 deg 6 m/s [1.06e-4]).
 pub const TRAILING_EDGE: Earned = Earned {
     t_end: Bound::of_scale(5e-5),
     t_peak: Bound::of_scale(8e-4),
-    c_at_peak: Bound::of_scale(8e-4),
-    force: Bound::relative(5e-4),
+    c_at_peak: Bound::of_scale(7e-4),
+    force: Bound::relative(4e-4),
     impulse: Bound::relative(1e-4),
     pressure: Bound {
         rel: 3e-3,
         of_scale: 3e-6,
     },
     pressure_t: Bound::of_scale(4e-3),
-    pressure_s: Bound::of_scale(9e-4),
-    stress: Bound::relative(5e-4),
+    pressure_s: Bound::of_scale(2e-3),
+    stress: Bound::relative(4e-4),
     stress_t: Bound::of_scale(1e-2),
     stress_s: Bound::of_scale(5e-3),
     energy: Bound::of_scale(2e-4),
     // No separation line: the variant's bounds, unused.
     separation: SEPARATION,
+};
+
+/// An elastic plate with gamma = D / (rho L^3 U^2) at or above this is stiff for the summary:
+/// its lowest pressure, and less its bending stress, converge erratically with the tolerance
+/// (docs/numerics.md, "Convergence", "Stiff plates"; the paper's plate has gamma = 0.36). Its
+/// figures take [`STIFF`].
+pub const STIFF_GAMMA: f64 = 10.0;
+
+/// The trailing edge for a stiff elastic plate (gamma >= [`STIFF_GAMMA`]), over the eight
+/// stiff plates of `examples/digits.rs` (D from 1e8 to 1e12 N m, 7 modes, the paper's impact
+/// and two others) and the study's D = 1e10 N m; each bound at least the trailing edge's.
+/// Worst differences (2026-12-15, third-order stepper): force 9.6e-4 (D = 1e11 N m); t_peak
+/// 1.2e-2 of t_end and c there 2.6e-2 (D = 3e9 N m: two near-equal maxima of the force, which
+/// carries the stiff modes' noise); the lowest pressure 7.2e-3, its time 2.0e-2 of t_end and
+/// place 4.6e-2 (D = 1e9 N m: s = 0.566 vs 0.611); stress 4.3e-3 and its place 5.7e-3 (D =
+/// 1e11 N m: 113.9 vs 113.4 MPa); t_end 5.9e-7 of t_end, the impulse 9.6e-7 and the energy
+/// 1.6e-5 converge as for any plate.
+pub const STIFF: Earned = Earned {
+    t_peak: Bound::of_scale(2e-2),
+    c_at_peak: Bound::of_scale(3e-2),
+    force: Bound::relative(1e-3),
+    pressure: Bound {
+        rel: 1e-2,
+        of_scale: 3e-6,
+    },
+    pressure_t: Bound::of_scale(2e-2),
+    pressure_s: Bound::of_scale(6e-2),
+    stress: Bound::relative(7e-3),
+    stress_s: Bound::of_scale(6e-3),
+    ..TRAILING_EDGE
 };
 
 /// The Brillouin-Villat variant, over the 8 of the 18 cases that do not end in a rear
@@ -203,7 +237,8 @@ const SEPARATION: SeparationEarned = SeparationEarned {
 /// slowly at its end; each bound at least the variant's. Worst differences (2026-12-15,
 /// third-order stepper; second-order in brackets): t_end 3.8e-3 of t_end (rho_S = 1 kg/m3
 /// [3.67e-3, D = 1e10 N m, a reversal 3e-4 after the flow leaves the trailing edge: 0.10089 vs
-/// 0.10052]); t_peak 5.5e-4 of t_end (paper elastic [6.2e-4]); impulse 4.4e-3 (D = 1e10 N m);
+/// 0.10052]); force 3.6e-4 (rho_S = 1 kg/m3); t_peak 5.5e-4 of t_end (paper elastic [6.2e-4]);
+/// impulse 4.4e-3 (D = 1e10 N m);
 /// the lowest pressure 1.2e-5 of the scale (2 deg 6 m/s [2.99e-5]) and its time 5.2e-3 of t_end
 /// (D = 1e10 N m); stress 4.1e-4 (D = 1e10 N m [2.41e-3, 2 deg 8.7 m/s]); energy 1.03e-3 of
 /// the energy put in (D = 1e10 N m); the time the flow leaves the trailing edge 3.5e-4 of t_end
@@ -212,6 +247,7 @@ const SEPARATION: SeparationEarned = SeparationEarned {
 pub const REAR_REVERSAL: Earned = Earned {
     t_end: Bound::of_scale(4e-3),
     t_peak: Bound::of_scale(8e-4),
+    force: Bound::relative(4e-4),
     impulse: Bound::relative(5e-3),
     pressure: Bound {
         rel: 3e-3,
@@ -231,9 +267,11 @@ pub const REAR_REVERSAL: Earned = Earned {
 };
 
 impl Earned {
-    /// The bounds of a run with this separation model and ending.
-    pub fn of(separation: Separation, termination: Termination) -> &'static Earned {
+    /// The bounds of a run with this separation model and ending, of a stiff elastic plate
+    /// ([`STIFF_GAMMA`]) or not.
+    pub fn of(separation: Separation, termination: Termination, stiff: bool) -> &'static Earned {
         match (separation.is_trailing_edge(), termination) {
+            (true, _) if stiff => &STIFF,
             (true, _) => &TRAILING_EDGE,
             (false, Termination::RearReversal) => &REAR_REVERSAL,
             (false, _) => &BRILLOUIN_VILLAT,
@@ -290,7 +328,7 @@ mod tests {
         assert_eq!(at_place(7.0, 1), "1e1");
         // A tiny input's figures stay short (V = 1e-300: a force near 1e-300).
         let s = TRAILING_EDGE.force.show(2.2e-300, 0.0);
-        assert!(s.len() < 10, "{s}");
+        assert_eq!(s, "2.200e-300");
         assert_eq!(at_place(0.4818, 0), "0");
         assert_eq!(at_place(-0.0001, -3), "-0.000");
     }
@@ -322,6 +360,7 @@ mod tests {
         for (a, b) in [
             (&TRAILING_EDGE, &BRILLOUIN_VILLAT),
             (&BRILLOUIN_VILLAT, &REAR_REVERSAL),
+            (&TRAILING_EDGE, &STIFF),
         ] {
             for (x, y) in pairs(a, b) {
                 assert!(y.rel >= x.rel && y.of_scale >= x.of_scale, "{x:?} {y:?}");
@@ -329,14 +368,18 @@ mod tests {
         }
         let of = Earned::of;
         assert_eq!(
-            of(Separation::TrailingEdge, Termination::FullyWetted),
+            of(Separation::TrailingEdge, Termination::FullyWetted, false),
             &TRAILING_EDGE
         );
         assert_eq!(
-            of(Separation::BrillouinVillat, Termination::Exit),
+            of(Separation::TrailingEdge, Termination::FullyWetted, true),
+            &STIFF
+        );
+        assert_eq!(
+            of(Separation::BrillouinVillat, Termination::Exit, false),
             &BRILLOUIN_VILLAT
         );
-        let rr = of(Separation::BrillouinVillat, Termination::RearReversal);
+        let rr = of(Separation::BrillouinVillat, Termination::RearReversal, true);
         assert_eq!(rr, &REAR_REVERSAL);
     }
 }

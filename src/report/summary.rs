@@ -1,7 +1,7 @@
 //! The run summary for the terminal: the figures of a [`RunReport`] to the digits the default
 //! tolerance earns ([`super::digits`]), with the design criteria and the notes on settings.
 
-use super::digits::{at_place, Bound, Earned};
+use super::digits::{at_place, Bound, Earned, STIFF_GAMMA};
 use super::{ModelLabel, RunReport};
 use crate::error::show;
 use crate::numerics::Numerics;
@@ -38,9 +38,14 @@ pub struct Printed {
 
 impl RunReport {
     /// The error bounds of this run's figures: those measured for its separation model and
-    /// ending.
+    /// ending, and for a stiff elastic plate.
     pub fn earned(&self) -> &'static Earned {
-        Earned::of(self.case.separation, self.termination)
+        Earned::of(self.case.separation, self.termination, self.stiff())
+    }
+
+    /// Whether the plate is elastic with gamma >= [`STIFF_GAMMA`].
+    fn stiff(&self) -> bool {
+        self.case.modes > 2 && self.case.groups().gamma >= STIFF_GAMMA
     }
 
     /// The figures of this run as the summary prints them.
@@ -181,6 +186,7 @@ impl RunReport {
             self.wagner_residual_max
         ));
         s.push_str(&self.convergence_note());
+        s.push_str(&self.stiffness_note());
         s.push_str(&self.energy_note());
         s.push_str(&self.resolution_note());
         s
@@ -204,6 +210,19 @@ impl RunReport {
             ));
         }
         s
+    }
+
+    /// A note for a stiff elastic plate, whose lowest pressure and stress print to fewer digits.
+    fn stiffness_note(&self) -> String {
+        if !(self.stiff() && self.case.separation.is_trailing_edge()) {
+            return String::new();
+        }
+        format!(
+            "note: a stiff plate (gamma = {:.0} >= {STIFF_GAMMA}): its lowest pressure and bending \
+             stress converge only to ~1 % at the default tolerance, its peak force to 0.1 %, and \
+             they print to those digits (docs/numerics.md, \"Stiff plates\")\n",
+            self.case.groups().gamma
+        )
     }
 
     /// A note when the energy budget does not close: above [`ENERGY_RESIDUAL_NOTE`] the run is
