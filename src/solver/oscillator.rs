@@ -302,8 +302,8 @@ impl Oscillator {
 #[inline(always)]
 pub fn phi_functions(theta: f64) -> [f64; 5] {
     let t2 = theta * theta;
-    let f4 = if theta.abs() < 0.5 {
-        // sum_m (-theta^2)^m / (2m + 4)!
+    // sum_m (-theta^2)^m / (2m + 4)!
+    let series4 = || {
         let mut term = 1.0 / 24.0;
         let mut sum = term;
         for m in 1..7 {
@@ -311,8 +311,6 @@ pub fn phi_functions(theta: f64) -> [f64; 5] {
             sum += term;
         }
         sum
-    } else {
-        (0.5 * t2 - 1.0 + theta.cos()) / (t2 * t2)
     };
     if theta.abs() < 1e-2 {
         [
@@ -320,10 +318,15 @@ pub fn phi_functions(theta: f64) -> [f64; 5] {
             1.0 - t2 / 6.0 + t2 * t2 / 120.0,
             0.5 - t2 / 24.0 + t2 * t2 / 720.0,
             1.0 / 6.0 - t2 / 120.0 + t2 * t2 / 5040.0,
-            f4,
+            series4(),
         ]
     } else {
         let (s, c) = theta.sin_cos();
+        let f4 = if theta.abs() < 0.5 {
+            series4()
+        } else {
+            (0.5 * t2 - 1.0 + c) / (t2 * t2)
+        };
         [c, s / theta, (1.0 - c) / t2, (theta - s) / (t2 * theta), f4]
     }
 }
