@@ -317,27 +317,25 @@ fn measure(figs: &[Figure]) -> Vec<(usize, Vec<Worst>)> {
                 .into_iter()
                 .map(|c| (Separation::TrailingEdge, c)),
         );
-    {
-        for (separation, (name, case)) in runs {
-            let case = Case { separation, ..case };
-            let d = report(&case, Numerics::TOLERANCE);
-            let t = report(&case, Numerics::TOLERANCE / 100.0);
-            assert_eq!(d.termination, t.termination, "{name}: the class moved");
-            let e = d.earned();
-            let k = TABLES
-                .iter()
-                .position(|(_, x)| std::ptr::eq(*x, e))
-                .unwrap();
-            worst[k].0 += 1;
-            for (fig, w) in figs.iter().zip(&mut worst[k].1) {
-                let skip = match fig.skip {
-                    Skip::None => false,
-                    Skip::Force => !d.peak_force_converged,
-                    Skip::Pressure => !d.min_pressure_converged,
-                };
-                if !skip {
-                    compare(name, (fig.bound)(e), (fig.values)(&d), (fig.values)(&t), w);
-                }
+    for (separation, (name, case)) in runs {
+        let case = Case { separation, ..case };
+        let d = report(&case, Numerics::TOLERANCE);
+        let t = report(&case, Numerics::TOLERANCE / 100.0);
+        assert_eq!(d.termination, t.termination, "{name}: the class moved");
+        let e = d.earned();
+        let k = TABLES
+            .iter()
+            .position(|(_, x)| std::ptr::eq(*x, e))
+            .unwrap();
+        worst[k].0 += 1;
+        for (fig, w) in figs.iter().zip(&mut worst[k].1) {
+            let skip = match fig.skip {
+                Skip::None => false,
+                Skip::Force => !d.peak_force_converged,
+                Skip::Pressure => !d.min_pressure_converged,
+            };
+            if !skip {
+                compare(name, (fig.bound)(e), (fig.values)(&d), (fig.values)(&t), w);
             }
         }
     }

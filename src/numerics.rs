@@ -14,14 +14,15 @@ pub struct Numerics {
     /// control"): relative to max(1, |y|) for t, c and the rigid modes, to the run's own
     /// curvature scale for the elastic modes, and to the run's force scale for the force.
     /// 2e-6 puts every reported number of the convergence study within 0.5 % (t_end within
-    /// 1e-4) of the run at 2e-8; the error falls like tolerance^(2/3).
+    /// 1e-4) of the run at 2e-8; the error falls like tolerance^(3/4).
     pub tolerance: f64,
     /// Fixed time step in units of L/U, for convergence studies: the same integrator at steps
     /// of dt in t (`None`, the default: error control at `tolerance`). The stiff structural
     /// part is integrated exactly, so any dt is stable; dt sets the accuracy (the error falls
-    /// like dt^2). A step is shortened only where its local error estimate exceeds 1e-3, the
-    /// loosest tolerance (`solver::control::FIXED_GUARD`), where dt does not resolve the run at
-    /// all, so that no class depends on dt.
+    /// like dt^3 for the elastic modes, like dt^2 at most through the wake). A step is
+    /// shortened only where its local error estimate exceeds 1e-3, the loosest tolerance
+    /// (`solver::control::FIXED_GUARD`), where dt does not resolve the run at all, so that no
+    /// class depends on dt.
     pub dt: Option<f64>,
     /// Largest time simulated, L/U, in [1e-4, 100]; a run with no event by then ends
     /// `time_limit`.
@@ -40,7 +41,7 @@ pub struct Numerics {
     pub stress_points: usize,
     /// Largest number of steps of an error-controlled run before it is declared `failed` (a
     /// guard against a runaway step-size reduction, counting rejected attempts; the paper's
-    /// case takes 662 at the default tolerance, about 5 700 at 2e-8). A fixed-step run may take
+    /// case takes 309 at the default tolerance, about 1 000 at 2e-8). A fixed-step run may take
     /// 1.25 t_max / dt + 1000.
     pub max_steps: usize,
 }

@@ -200,7 +200,7 @@ pub struct NumericsArgs {
     )]
     pub tolerance: f64,
     /// Fixed time step, units L/U, in [1e-7, 0.01], for convergence studies in dt: the same
-    /// integrator at steps of dt (any dt is stable; the error falls like dt^2), shortened only
+    /// integrator at steps of dt (any dt is stable; the error falls like dt^2 or faster), shortened only
     /// where the local error exceeds 1e-3 (dt does not resolve the run). Without it the step
     /// is chosen by --tolerance.
     #[arg(long, allow_hyphen_values = true)]

@@ -12,7 +12,7 @@
 //!
 //! The measurement: `cargo run --release --example digits` runs the 18 cases of
 //! `examples/convergence.rs` with the trailing edge of [P] and with the Brillouin-Villat
-//! variant, and eight stiff elastic plates more, and prints each figure's worst difference
+//! variant, and eleven plates of other stiffness (eight of them stiff), and prints each figure's worst difference
 //! against its bound in the table the run uses: [`TRAILING_EDGE`], [`STIFF`] for a stiff
 //! elastic plate ([`STIFF_GAMMA`]) at the trailing edge, [`BRILLOUIN_VILLAT`], or
 //! [`REAR_REVERSAL`] for a variant's run that ends in a rear reversal, whose end converges
@@ -192,12 +192,12 @@ pub const STIFF: Earned = Earned {
     c_at_peak: Bound::of_scale(3e-2),
     force: Bound::relative(1e-3),
     pressure: Bound {
-        rel: 1e-2,
+        rel: 8e-3,
         of_scale: 3e-6,
     },
     pressure_t: Bound::of_scale(2e-2),
     pressure_s: Bound::of_scale(6e-2),
-    stress: Bound::relative(7e-3),
+    stress: Bound::relative(5e-3),
     stress_s: Bound::of_scale(6e-3),
     ..TRAILING_EDGE
 };

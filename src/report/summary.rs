@@ -218,9 +218,10 @@ impl RunReport {
             return String::new();
         }
         format!(
-            "note: a stiff plate (gamma = {:.0} >= {STIFF_GAMMA}): its lowest pressure and bending \
-             stress converge only to ~1 % at the default tolerance, its peak force to 0.1 %, and \
-             they print to those digits (docs/numerics.md, \"Stiff plates\")\n",
+            "note: a stiff plate (gamma = {:.0} >= {STIFF_GAMMA}): its lowest pressure (and where \
+             and when), its bending stress and the time of its peak force converge only to ~1 % \
+             at the default tolerance, its peak force to 0.1 %, and they print to those digits \
+             (docs/numerics.md, \"Stiff plates\")\n",
             self.case.groups().gamma
         )
     }

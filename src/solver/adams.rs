@@ -75,7 +75,8 @@ impl Stencil {
     /// For a smooth forcing the errors of the predictor and of the corrector are C_p K and
     /// C_c K with the same K (sigma^(p+1) times a derivative of the forcing) and
     /// C_p = int_0^1 x (x - x1) (x - x2) dx, C_c = int_0^1 x (x - x1) (x - 1) dx at third
-    /// order (without the factor x2 or 1 at second order), so the corrector's error is
+    /// order (C_p = int_0^1 x (x - x1) dx, C_c = int_0^1 x (x - 1) dx at second), so the
+    /// corrector's error is
     /// C_c / (C_p - C_c) (corrector - predictor): 1/10 for equal steps at third order,
     /// r / (3 (1 + r)) at second.
     pub fn milne(&self) -> f64 {

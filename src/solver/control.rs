@@ -16,15 +16,18 @@ const ELASTIC_FACTOR: f64 = 30.0;
 const FORCE_FACTOR: f64 = 3.0;
 /// Tolerance factor of the rear point's error (separation variant): with 50 the elastic paper
 /// case's rear reversal is at 0.17799 at tolerance 1e-4 (0.2208 without the indicator) and
-/// 0.17743 at the default, for 3 % more steps; with 1 the default's steps double.
+/// 0.17743 at the default, for 3 % more steps; with 1 the default's steps double (measured with
+/// the second-order stepper; the third-order one gives 0.17746 at the default).
 const REAR_FACTOR: f64 = 50.0;
 /// Tolerance factor of the wake-resolution indicator of a piecewise-constant wake (the
 /// variant's panels).
 const WAKE_FACTOR: f64 = 5.0;
 /// Tolerance factor of the wake-resolution indicator of the piecewise-linear wake: with 10 the
-/// indicator rarely binds (the paper case takes 147 rigid / 337 elastic steps, against 144 /
-/// 329 without it), yet every case of the convergence study keeps t_end within 2.5e-5 of the
-/// tight run, contact reversal within 7e-6 (first-order wake without its indicator: 5.6e-4).
+/// indicator rarely binds (with the second-order stepper the paper case took 147 rigid / 337
+/// elastic steps, against 144 / 329 without it; 104 / 252 with the third-order one), yet every
+/// case of the convergence study keeps t_end within 2.5e-5 of the tight run (5e-6 with the
+/// third-order stepper), contact reversal within 7e-6 (first-order wake without its indicator:
+/// 5.6e-4).
 const LINEAR_WAKE_FACTOR: f64 = 10.0;
 /// The spray-root speed 1 + c_dot above which a fixed step is held in the spray-root position
 /// instead of in t (the paper's runs stay below 9 until the last 1 % of c).
@@ -155,7 +158,8 @@ impl Control {
     /// d_dot) dt (dt at the trailing edge). The indicators of the wake and of the rear point,
     /// which the step rule counts as third-order quantities, are raised to the power that
     /// keeps the rule's response to them when the attempt is of third order (they still
-    /// accept at <= 1).
+    /// accept at <= 1). With a fixed step every indicator is taken against [`FIXED_GUARD`]
+    /// ([`Control::guarded`]) before any power, so that each still binds only past it.
     pub fn end_error(
         &self,
         int: &Integrator,
@@ -177,17 +181,19 @@ impl Control {
             // The separation variant (issue 13): its predictor takes the extrapolated rear point,
             // the end point the root, so their difference is the step's error in d, O(h^2);
             // the wetted width is O(1) like c, so the tolerance is on d itself.
-            side = side.max((out.rear.d - st.rear.d).abs() / (tol * REAR_FACTOR));
+            let rear = (out.rear.d - st.rear.d).abs() / (tol * REAR_FACTOR);
+            side = side.max(self.guarded(rear));
         }
-        ef.max(ec).max(side.powf(1.0 / (3.0 * int.exponent())))
+        let power = 1.0 / (3.0 * int.exponent());
+        self.guarded(ef.max(ec)).max(side.powf(power))
     }
 
     /// The wake cells are the steps. Piecewise linear (the base model): the jump of the
     /// slopes of g1, g2 from the last frozen cell to the new one times the new cell's length
     /// squared (~ g'' dt^3, the interpolation error of phi~ on the cell), relative to
-    /// max(1, |phi~|), third order in the step like the state's estimate. Piecewise constant
-    /// (the variant's panels): the jump of g1, g2 times the cell's length (~ g' dt^2), raised
-    /// to 3/2 so that one controller exponent serves.
+    /// max(1, |phi~|). Piecewise constant (the variant's panels): the jump of g1, g2 times the
+    /// cell's length (~ g' dt^2), raised to 3/2, a third-order quantity like the other. Each
+    /// against the guard with a fixed step ([`Control::guarded`]), before the power.
     fn wake_error(&self, out: &Point, last: Option<LastCell>, cell: f64) -> f64 {
         let Some(last) = last else {
             return 0.0;
@@ -199,13 +205,13 @@ impl Control {
                 let jump = ((o1 - g1) / cell - s1)
                     .abs()
                     .max(((o2 - g2) / cell - s2).abs());
-                jump * cell * cell / (self.tol * LINEAR_WAKE_FACTOR * self.phi_ref)
+                self.guarded(jump * cell * cell / (self.tol * LINEAR_WAKE_FACTOR * self.phi_ref))
             }
             Some(_) => 0.0,
             None => {
                 let jump = (o1 - g1).abs().max((o2 - g2).abs());
                 let e = jump * cell / (self.tol * WAKE_FACTOR * self.phi_ref);
-                e.powf(1.5)
+                self.guarded(e).powf(1.5)
             }
         }
     }

@@ -64,7 +64,7 @@ const REJECTIONS: usize = 20;
 /// The relative residual the oscillator's eigen-decompositions are taken to: 1 % of the
 /// tolerance under error control (the operator is then exact to far below the step's error; a
 /// second Jacobi sweep for 1e-12, at 2e-6, cost 15 % of an elastic run's time), 1e-12 with a
-/// fixed step (whose error falls like dt^2 below any tolerance).
+/// fixed step (whose error falls like dt^2 or faster below any tolerance).
 fn decomposition_accuracy(numerics: &Numerics) -> f64 {
     if numerics.dt.is_some() {
         oscillator::OFF_TIGHT
@@ -301,8 +301,7 @@ impl<'m, F: Flow> Run<'m, F> {
         }
         let (last, (nx, p)) = (self.flow.last_cell(), (&self.nx, &self.p));
         let cell = nx.y.t + nx.rear.d - (p.y.t + p.rear.d);
-        let e = self.control.end_error(&self.int, &self.st, nx, last, cell);
-        err.max(self.control.guarded(e))
+        err.max(self.control.end_error(&self.int, &self.st, nx, last, cell))
     }
 
     /// Evaluates the attempt's end point nx.

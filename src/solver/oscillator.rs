@@ -42,7 +42,7 @@ pub struct Oscillator {
 }
 
 /// The tightest decomposition: off-diagonal mass 1e-12 of the diagonal (fixed steps, whose
-/// error falls like dt^2 far below any tolerance).
+/// error falls like dt^2 or faster, far below any tolerance).
 pub const OFF_TIGHT: f64 = 1e-12;
 
 impl Oscillator {

@@ -115,3 +115,39 @@ fn third_order_integrates_a_quartic_fall_exactly() {
         }
     }
 }
+
+#[test]
+fn a_vibrating_mode_under_a_quadratic_load_is_propagated_exactly() {
+    // One elastic mode, mu a'' + k a = g(t) with g quadratic (the phi_3 and phi_4 terms of
+    // propagate): a = a_p + cos(w t) + 0.3 sin(w t), a_p the quadratic particular solution.
+    // w = 40 turns the mode by 6 rad over the step of 0.15 (below QUADRATIC_THETA), where no
+    // polynomial in t comes near the cosine; the third-order pair, fed exact points, is exact
+    // to round-off (1e-12 of the amplitude, as the free oscillation's test).
+    let (mu, w) = (0.2, 40.0);
+    let k = [0.0, 0.0, mu * w * w];
+    let (g0, g1, g2) = (3.0, -20.0, 50.0);
+    let w2 = w * w;
+    let vib = |t: f64| {
+        let mut p = point(t, &k, mu, w);
+        let (c2, c1) = (g2 / mu / w2, g1 / mu / w2);
+        let c0 = (g0 / mu - 2.0 * c2) / w2;
+        let (s, c) = (w * t).sin_cos();
+        p.y.a[2] = c0 + c1 * t + c2 * t * t + c + 0.3 * s;
+        p.y.a_dot[2] = c1 + 2.0 * c2 * t - w * s + 0.3 * w * c;
+        let load = g0 + g1 * t + g2 * t * t;
+        p.dv[2] = (load - k[2] * p.y.a[2]) / mu;
+        p
+    };
+    let (pmm, pm, p0, exact) = (vib(0.0), vib(0.1), vib(0.3), vib(0.45));
+    let mut int = Integrator::new(&k);
+    assert!(int.start(&p0));
+    let mut st = Point::new(3);
+    int.predict(&p0, &pm, Some((&pmm, 0.1)), 0.15, 0.2, &mut st)
+        .expect("attempt");
+    assert!((st.y.a[2] - exact.y.a[2]).abs() < 1e-12, "{}", st.y.a[2]);
+    assert!((st.y.a_dot[2] - exact.y.a_dot[2]).abs() < 1e-12 * w);
+    let mut out = Point::new(3);
+    int.correct(&p0, &exact, 0.15, &mut out);
+    assert!((out.y.a[2] - exact.y.a[2]).abs() < 1e-12);
+    assert!((out.y.a_dot[2] - exact.y.a_dot[2]).abs() < 1e-12 * w);
+}
