@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::bin;
+use common::{bin, stdout_ok};
 
 #[test]
 fn bad_input_exits_2_naming_the_flag() {
@@ -317,15 +317,7 @@ fn the_figure_parser_reads_the_unit_of_the_last_digit() {
 /// a fixed step; the default and a tighter tolerance print none.
 #[test]
 fn loose_settings_are_flagged_under_the_summary() {
-    let text = |extra: &[&str]| {
-        let out = bin()
-            .args(["run", "--modes", "2"])
-            .args(extra)
-            .output()
-            .unwrap();
-        assert_eq!(out.status.code(), Some(0), "{extra:?}");
-        String::from_utf8(out.stdout).unwrap()
-    };
+    let text = |extra: &[&str]| stdout_ok(&[&["run", "--modes", "2"], extra].concat());
     let loose = text(&["--tolerance", "1e-3"]);
     assert!(
         loose.contains("note: tolerance 1.0e-3 is looser than the default 2e-6"),

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{bin, stderr, stdout};
+use common::{bin, stderr, stdout, stdout_ok};
 
 /// The run JSON of `args` (exit 0 asserted) as a value.
 fn run_json(args: &[&str]) -> serde_json::Value {
@@ -74,17 +74,9 @@ fn the_end_spike_of_an_approaching_jump_is_not_called_converged() {
 #[test]
 fn an_energy_budget_that_does_not_close_is_noted() {
     // rho_S = 1e-6 kg/m3: residual 5.7e-2 of the energy put in, no smaller at a tighter
-    // tolerance; the summary printed it with exit 0 and no word. The paper's case closes to
-    // 1.7e-5 and says nothing.
-    let text = |extra: &[&str]| {
-        let out = bin()
-            .args(["run", "--modes", "2"])
-            .args(extra)
-            .output()
-            .unwrap();
-        assert_eq!(out.status.code(), Some(0), "{extra:?}");
-        stdout(&out)
-    };
+    // tolerance; the summary printed it with exit 0 and no word. The paper's rigid case closes
+    // to 4.9e-7 and says nothing.
+    let text = |extra: &[&str]| stdout_ok(&[&["run", "--modes", "2"], extra].concat());
     let light = text(&["--density-kg-m3", "1e-6"]);
     assert!(
         light.contains("note: the energy budget does not close (residual 5.7e-2"),

@@ -130,7 +130,7 @@ impl Control {
     /// predictor st to the corrector out: t, c and the rigid modes mixed absolute/relative;
     /// the elastic modes as one curvature-energy norm relative to the run's curvature scale.
     pub fn state_error(&self, int: &Integrator, st: &Point, out: &Point) -> f64 {
-        let m = int.milne;
+        let m = int.milne();
         let tol = self.tol;
         let sc = |x: f64, y: f64| tol * x.abs().max(y.abs()).max(1.0);
         let (a, b) = (&out.y, &st.y);
@@ -168,7 +168,7 @@ impl Control {
         last: Option<LastCell>,
         cell: f64,
     ) -> f64 {
-        let (tol, milne) = (self.tol, int.milne);
+        let (tol, milne) = (self.tol, int.milne());
         let f_ref = out.dv[0]
             .abs()
             .max(st.dv[0].abs())

@@ -72,9 +72,7 @@ pub struct Integrator {
     /// The predictor's modal velocity, the corrector's at the predicted point (it is not
     /// taken back from a_dot: that round trip only adds rounding).
     vs: Modal,
-    /// Milne's factor of the attempt ([`Stencil::milne`]).
-    pub milne: f64,
-    /// Corrector minus predictor of a and a_dot (not yet times `milne`).
+    /// Corrector minus predictor of a and a_dot (not yet times [`Integrator::milne`]).
     pub ea: DVector<f64>,
     pub ev: DVector<f64>,
 }
@@ -100,7 +98,6 @@ impl Integrator {
             taum: 0.0,
             dcm: 0.0,
             vs: [0.0; MODES_MAX],
-            milne: 1.0,
             ea: DVector::zeros(n),
             ev: DVector::zeros(n),
         }
@@ -118,6 +115,11 @@ impl Integrator {
             || self
                 .osc_prev
                 .build(p.sp.mass.as_slice(), &self.stiffness, None)
+    }
+
+    /// Milne's factor of the attempt ([`Stencil::milne`]).
+    pub fn milne(&self) -> f64 {
+        self.stencil.milne()
     }
 
     /// The exponent of the step rule for the attempt's order ([`Stencil::exponent`]).
@@ -143,7 +145,6 @@ impl Integrator {
         st: &mut Point,
     ) -> Result<(), AttemptError> {
         self.stencil = Stencil::new(sigma, sigma_prev, pmm.map(|b| b.1));
-        self.milne = self.stencil.milne();
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU has AVX2 (checked above).

@@ -20,6 +20,13 @@ pub fn stdout(out: &Output) -> String {
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
 
+/// Runs `args` (no output files), asserts exit status 0, and returns standard output.
+pub fn stdout_ok(args: &[&str]) -> String {
+    let out = bin().args(args).output().unwrap();
+    assert_eq!(out.status.code(), Some(0), "{args:?}: {}", stderr(&out));
+    stdout(&out)
+}
+
 /// Runs `args` with `--out-dir dir`, asserts exit status 0, validates every JSON output in
 /// `dir` against the committed schemas, and returns standard output.
 pub fn run_ok(args: &[&str], dir: &Path) -> String {
