@@ -8,8 +8,7 @@
 //! - predictor: the forcing extrapolated by the quadratic through n-2, n-1, n (third order;
 //!   the line through n-1, n for the first steps), y* = E(sigma) y_n + ...;
 //! - corrector: the forcing by the quadratic through n-1, n and * (the line through n and *);
-//! - t and c by the same pair in their rates;
-//! - Milne's factor times corrector - predictor estimates the corrector's local error.
+//! - t and c by the same pair; Milne's factor times corrector - predictor estimates the error.
 
 #![allow(clippy::needless_range_loop)] // modal vectors indexed in lockstep
 
