@@ -34,6 +34,8 @@
 //! ([`cli`], feature `cli`, on by default) is the only place that knows flag names.
 
 #![deny(clippy::float_cmp)]
+// A function longer than a screen is split into named steps (threshold in clippy.toml).
+#![warn(clippy::too_many_lines)]
 
 pub mod analysis;
 #[cfg(feature = "cli")]
