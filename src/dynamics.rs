@@ -78,8 +78,6 @@ pub enum EvalError {
     WettedLengthOutOfRange(f64),
     /// A non-finite quantity appeared.
     NonFinite(&'static str),
-    /// Separation variant (issue 13): P1 >= 0 at the lowest admissible d, a rear reversal.
-    RearReversal { lo: f64 },
     /// Separation variant: the rear point could not be solved at d (a numerical failure).
     RearPoint { reason: &'static str, d: f64 },
 }
@@ -90,7 +88,6 @@ impl std::fmt::Display for EvalError {
             EvalError::MassNotPositive => write!(f, "mass matrix not positive definite"),
             EvalError::WettedLengthOutOfRange(c) => write!(f, "wetted length c = {c} out of range"),
             EvalError::NonFinite(w) => write!(f, "non-finite {w}"),
-            EvalError::RearReversal { lo } => write!(f, "rear reversal: P1 >= 0 at d = {lo}"),
             EvalError::RearPoint { reason, d } => write!(f, "rear point: {reason} (d = {d})"),
         }
     }

@@ -51,6 +51,7 @@ pub mod params;
 pub mod plate;
 pub mod plot;
 pub mod provenance;
+pub mod rear;
 pub mod report;
 pub mod schema;
 pub mod separation;

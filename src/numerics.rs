@@ -116,10 +116,10 @@ impl Numerics {
     }
 
     /// [`Numerics::validate`], and the tolerance the separation model resolves: the
-    /// Brillouin-Villat rear point moves at 1 + d_dot up to ~16 and its reversal is a
-    /// threshold event, so above [`Numerics::BV_TOLERANCE_MAX`] the elastic paper case ends
-    /// `rear_reversal` at 0.219 (3e-4) or 0.295 (1e-3) instead of the converged 0.1774
-    /// (1e-4: 0.17799; tests/issue13.rs).
+    /// Brillouin-Villat rear point moves at 1 + d_dot up to ~16; its reversal is a located
+    /// event of the law (`crate::rear::brillouin_villat`), so that the elastic paper case ends
+    /// `rear_reversal` at 0.178-0.179 from 1e-4 to 7e-4 (0.1774 at the default), but at 1e-3
+    /// its 28 steps step over the reversal (0.30), so the bound stays.
     pub fn validate_for(&self, separation: Separation) -> Result<(), InputError> {
         self.validate()?;
         if separation == Separation::BrillouinVillat && self.dt.is_none() {

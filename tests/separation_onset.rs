@@ -45,7 +45,7 @@ fn first_crossing(series: &[(f64, f64)]) -> Option<f64> {
 /// crosses zero at t = 0.10078 (dt 2.5e-4 and 1e-4 agree to 2e-6; P1 falls through zero with slope
 /// ~ -68, so the interpolation error is ~ dt^2 P1''/8, below 1e-6). model-bv.md BV9/BV13 give
 /// t = 0.1005: that figure is 2.8e-4 early (inside the issue's +-0.001, but its fourth digit is
-/// wrong); the prototype (`examples/bv_prototype.rs`) finds 0.1008 with the variant's own P1.
+/// wrong); the variant itself (`tests/issue13.rs`) leaves at 0.1008 with its own P1.
 #[test]
 fn rigid_paper_case_leaves_the_trailing_edge_at_t_0_1008() {
     let coarse = trailing_edge_p1(2.5e-4);

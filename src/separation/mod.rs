@@ -17,18 +17,14 @@
 //! | the same from one-dimensional Chebyshev tables | BV5 | [`table`] |
 //! | pressure, C_b, C_a, P1 (modal and rigid closed forms) | BV3, BV5 | [`rear`] |
 //! | one stage: open panel, c_dot, a_ddot, P1, T_d | BV4, BV5, BV10 | [`stage`] |
-//! | TE/BV decision, root of P1(d), rear reversal | BV6, BV10, BV11 | [`root`] |
-//! | Brent's bracketing root-finder | BV6 | [`brent`] |
 //! | bulk energy with the rear point at t + d | BV8 | [`energy`] |
 
-pub mod brent;
 pub mod energy;
 pub mod far;
 pub mod kernels;
 pub mod panels;
 pub mod patch;
 pub mod rear;
-pub mod root;
 pub mod shift;
 pub mod stage;
 pub mod table;

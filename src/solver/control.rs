@@ -4,10 +4,10 @@
 //! state or to the run itself (its largest force, curvature and c so far), never an absolute
 //! constant that a small step could cross.
 
-use super::flow::LastCell;
 use super::point::Point;
 use super::step::Integrator;
 use crate::params::Groups;
+use crate::rear::LastCell;
 
 /// Tolerance factor of the elastic (curvature-energy) group: the bending stress is reported
 /// to 0.5 %, and 30 tol keeps it within 0.1 % in the convergence study.

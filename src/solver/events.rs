@@ -1,10 +1,11 @@
 //! Every way a run ends, physical or numerical, as an [`Ending`]: the regimes of [P] Figure
-//! 2(a) and the two failures of 1 + c_dot > 0 (model.md 2.6) as sign changes of event
-//! functions between accepted points, located by [`super::locate`] so that the last step lands
+//! 2(a), the two failures of 1 + c_dot > 0 (model.md 2.6) and the rear-point law's own events
+//! (`crate::rear`) as sign changes of event functions between accepted points, located by [`super::locate`] so that the last step lands
 //! on the event; numerical failure as a typed [`Failure`] that carries its time.
 
 use super::point::Point;
 use crate::dynamics::EvalError;
+use crate::rear::LAW_EVENTS;
 use crate::termination::Termination;
 
 /// c at which the plate has left the water, as a fraction of the run's largest c: the limit
@@ -116,7 +117,7 @@ impl Ending {
     }
 }
 
-/// The events in the order of their functions.
+/// The events of every run in the order of their functions; the rear-point law's follow.
 pub const EVENTS: [Termination; 6] = [
     Termination::FullyWetted,
     Termination::ZeroAngle,
@@ -125,6 +126,17 @@ pub const EVENTS: [Termination; 6] = [
     Termination::WettingJump,
     Termination::Exit,
 ];
+
+/// Event functions at a point: the six of every run, then the law's [`LAW_EVENTS`].
+pub const N_EVENTS: usize = 6 + LAW_EVENTS;
+
+/// The class event i ends a run in, `law` the rear-point law's classes (`RearLaw::EVENTS`).
+pub fn class(i: usize, law: &[Termination]) -> Termination {
+    EVENTS
+        .get(i)
+        .copied()
+        .unwrap_or_else(|| law[i - EVENTS.len()])
+}
 
 /// The event functions at a point, each an event where it changes from < 0 to >= 0:
 ///
@@ -135,36 +147,42 @@ pub const EVENTS: [Termination; 6] = [
 /// | time limit | t - t_max |
 /// | contact reversal | H (1 + c_dot = -H/B falls through 0 with B > 0) |
 /// | wetting jump | -B (the bracket of model.md 2.6 falls through 0, c_dot -> infinity) |
-/// | exit | EXIT_FRACTION l_max - l (l = c - d the wetted width, c in the base model) |
+/// | exit | EXIT_FRACTION l_max - l (l = c - d the wetted width, c at the trailing edge) |
+/// | the law's | `Rear::events` (NaN where the law has none) |
 ///
-/// The two that need the evaluation are NaN (never crossed) if the point is not evaluated.
+/// Those that need the evaluation are NaN (never crossed) if the point is not evaluated.
 /// `c_max` is the run's largest wetted width.
-pub fn functions(p: &Point, evaluated: bool, t_max: f64, c_max: f64) -> [f64; 6] {
+pub fn functions(p: &Point, evaluated: bool, t_max: f64, c_max: f64) -> [f64; N_EVENTS] {
     let (h, b) = if evaluated {
         (p.sp.h, -p.sp.bracket)
     } else {
         (f64::NAN, f64::NAN)
     };
-    [
+    let mut g = [f64::NAN; N_EVENTS];
+    g[..6].copy_from_slice(&[
         p.y.c - 1.0,
         -p.y.a[1],
         p.y.t - t_max,
         h,
         b,
         EXIT_FRACTION * c_max - p.width(),
-    ]
+    ]);
+    if evaluated {
+        g[6..].copy_from_slice(&p.rear.events);
+    }
+    g
 }
 
 /// Whether event i changed from < 0 at g0 to >= 0 at g1.
-pub fn crossed(g0: &[f64; 6], g1: &[f64; 6], i: usize) -> bool {
+pub fn crossed(g0: &[f64; N_EVENTS], g1: &[f64; N_EVENTS], i: usize) -> bool {
     g0[i] < 0.0 && g1[i] >= 0.0
 }
 
 /// The earliest event that crossed between g0 and g1, by linear interpolation of the event
 /// functions (a first guess for the root finder).
-pub fn earliest(g0: &[f64; 6], g1: &[f64; 6]) -> Option<usize> {
+pub fn earliest(g0: &[f64; N_EVENTS], g1: &[f64; N_EVENTS]) -> Option<usize> {
     let mut pick: Option<(usize, f64)> = None;
-    for i in 0..6 {
+    for i in 0..N_EVENTS {
         if crossed(g0, g1, i) {
             let x = if g1[i].is_finite() {
                 g0[i] / (g0[i] - g1[i])

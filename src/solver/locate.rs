@@ -5,10 +5,10 @@
 //! where the event has happened. If another event changed sign before it, that one is located
 //! next. The end point is evaluated there: end state, end loads and end spike are the event's.
 
-use super::events::{self, Ending, FailureKind, Stage, EVENTS};
-use super::flow::Flow;
+use super::events::{self, Ending, FailureKind, Stage, N_EVENTS};
 use super::Run;
 use crate::dynamics::EvalError;
+use crate::rear::RearLaw;
 use crate::termination::Termination;
 
 /// Root-finder trials at most (the Illinois method takes ~6-10 to 1e-13 of the step).
@@ -18,10 +18,10 @@ const WIDTH: f64 = 1e-13;
 /// Events located within one step at most (each one earlier than the last).
 const NESTED: usize = 5;
 
-impl<F: Flow> Run<'_, F> {
+impl<F: RearLaw> Run<'_, F> {
     /// The run ends on the earliest event that changed sign between the point p (event values
     /// g0) and the attempt of length sigma (values g1).
-    pub(super) fn land(&mut self, g0: [f64; 6], g1: [f64; 6], sigma: f64) -> Ending {
+    pub(super) fn land(&mut self, g0: [f64; N_EVENTS], g1: [f64; N_EVENTS], sigma: f64) -> Ending {
         let (mut xb, mut gb) = (sigma, g1);
         let mut landed = None;
         for _ in 0..NESTED {
@@ -31,7 +31,7 @@ impl<F: Flow> Run<'_, F> {
             let x = self.root(i, g0[i], xb, gb[i]);
             let gx = self.event_values_nx();
             landed = Some((i, x));
-            let other = (0..6).any(|j| j != i && events::crossed(&g0, &gx, j));
+            let other = (0..N_EVENTS).any(|j| j != i && events::crossed(&g0, &gx, j));
             if !other {
                 break;
             }
@@ -46,7 +46,7 @@ impl<F: Flow> Run<'_, F> {
             };
             return Ending::failed(kind, self.p.y.t, self.p.y.c);
         };
-        let class = EVENTS[i];
+        let class = events::class(i, F::EVENTS);
         self.advance_to_nx(x);
         if class != Termination::WettingJump {
             self.observe();

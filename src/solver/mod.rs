@@ -7,7 +7,7 @@
 //! land on an event) and the finish; the algorithm lives in the submodules:
 //! - [`start`]: the initial state and the self-similar first point;
 //! - [`point`]: an evaluated point and the independent variable;
-//! - [`flow`]: the hydrodynamic model behind each evaluation ([`flow::Flow`]);
+//! - `crate::rear`: the rear-point law behind each evaluation ([`RearLaw`]), its events;
 //! - [`oscillator`], [`step`]: the exponential predictor-corrector;
 //! - [`control`]: the error norm and the step size;
 //! - [`events`], [`locate`]: every way a run ends ([`Ending`], [`Failure`]) and the landing;
@@ -21,33 +21,33 @@
 
 mod adams;
 pub mod control;
+mod entry;
 pub mod events;
-pub mod flow;
 pub mod history;
 mod locate;
 pub mod monitors;
 pub mod oscillator;
 pub mod point;
 mod retry;
-pub mod separated;
 pub mod solution;
 pub mod start;
 pub mod step;
 
+pub use crate::rear::{solve_with, SeparationSummary};
+pub(crate) use entry::integrate;
+pub use entry::{simulate, solve};
 pub use events::{Ending, Failure, FailureKind, Stage};
 pub use history::{History, Record};
 pub use monitors::{EnergyBudget, Extremum, Peak};
-pub use separated::{solve_with, SeparationSummary};
 pub use solution::Solution;
 
 use crate::dynamics::EvalError;
 use crate::dynamics::System;
-use crate::error::InputError;
-use crate::model::Model;
 use crate::numerics::Numerics;
-use crate::params::{Case, Groups, Separation};
+
+use crate::rear::RearLaw;
 use control::Control;
-use flow::Flow;
+use events::N_EVENTS;
 use history::Energies;
 use monitors::{Monitors, Work};
 use point::{Point, Variable};
@@ -61,54 +61,9 @@ const RESERVE_MAX: usize = 1 << 20;
 /// 7 error-test failures of one step, this allows shrinking by 4^20 from a fixed step).
 const REJECTIONS: usize = 20;
 
-/// The relative residual the oscillator's eigen-decompositions are taken to: 1 % of the
-/// tolerance under error control (the operator is then exact to far below the step's error; a
-/// second Jacobi sweep for 1e-12, at 2e-6, cost 15 % of an elastic run's time), 1e-12 with a
-/// fixed step (whose error falls like dt^2 or faster below any tolerance).
-fn decomposition_accuracy(numerics: &Numerics) -> f64 {
-    if numerics.dt.is_some() {
-        oscillator::OFF_TIGHT
-    } else {
-        0.01 * numerics.tolerance
-    }
-}
-
-/// Validates the case and the numerics, builds the model and integrates one impact: the
-/// one-call entry point of the library.
-///
-/// ```
-/// use plate_impact::{simulate, Case, Numerics, Record, Termination};
-/// let rigid = Case { modes: 2, ..Case::paper() };
-/// let s = simulate(&rigid, &Numerics::default(), Record::Regime).unwrap();
-/// assert_eq!(s.termination, Termination::FullyWetted);
-/// let kn = rigid.scales().force_n_per_m / 1e3;
-/// assert!((s.peak.force * kn - 217.7).abs() < 0.1); // model.md 4.2
-///
-/// let bad = Case { alpha_deg: 45.0, ..Case::paper() };
-/// let e = simulate(&bad, &Numerics::default(), Record::Regime).unwrap_err();
-/// assert_eq!(e.field, "alpha_deg");
-/// ```
-pub fn simulate(case: &Case, numerics: &Numerics, record: Record) -> Result<Solution, InputError> {
-    let model = crate::analysis::prepare(case, numerics)?;
-    Ok(solve_with(
-        case.groups(),
-        case.separation,
-        &model,
-        numerics,
-        record,
-    ))
-}
-
-/// Integrates one impact from first touch to termination with the flow leaving the trailing
-/// edge. The inputs are taken as valid (see [`simulate`] for the validating entry point,
-/// [`solve_with`] for the separation model's choice).
-pub fn solve(groups: Groups, model: &Model, numerics: &Numerics, record: Record) -> Solution {
-    solve_with(groups, Separation::TrailingEdge, model, numerics, record)
-}
-
 /// A run in progress: the plate, the flow, the integrator and its control, the last three
 /// accepted points, the attempt's predictor and end point, the monitors and the record.
-struct Run<'m, F: Flow> {
+struct Run<'m, F: RearLaw> {
     sys: System<'m>,
     flow: F,
     numerics: &'m Numerics,
@@ -141,10 +96,9 @@ struct Run<'m, F: Flow> {
     streak: usize,
     /// The error of the last failed evaluation of the attempt (the rear point's, issue 13).
     last_error: Option<EvalError>,
-    track: separated::Track,
 }
 
-impl<'m, F: Flow> Run<'m, F> {
+impl<'m, F: RearLaw> Run<'m, F> {
     /// Set-up: every buffer sized for the whole run; nothing evaluated yet.
     fn new(sys: System<'m>, flow: F, numerics: &'m Numerics, record: Record) -> Self {
         let model = sys.model;
@@ -155,9 +109,9 @@ impl<'m, F: Flow> Run<'m, F> {
         let var = Variable::ArcLength;
         let y0 = start::initial_state(&sys.groups, n);
         let reserve = numerics.step_bound().min(RESERVE_MAX) + 2;
-        let separation = flow.separation();
         Self {
-            int: Integrator::new(&sys.stiffness).decomposed_to(decomposition_accuracy(numerics)),
+            int: Integrator::new(&sys.stiffness)
+                .decomposed_to(entry::decomposition_accuracy(numerics)),
             plate_initial: sys.plate_energy(&y0.a, &y0.a_dot),
             history: (record == Record::Full).then(|| History::with_capacity(n, reserve)),
             monitors: Monitors::new(model),
@@ -183,7 +137,6 @@ impl<'m, F: Flow> Run<'m, F> {
             evaluations: 0,
             streak: 0,
             last_error: None,
-            track: separated::Track::new(separation),
             sys,
         }
     }
@@ -353,7 +306,7 @@ impl<'m, F: Flow> Run<'m, F> {
         let model = self.sys.model;
         let g = self.sys.groups;
         self.monitors.observe(&self.p, &g, model, &mut self.flow);
-        self.track.observe(&self.p, self.p.force(&g));
+        self.flow.observe(&self.p, self.p.force(&g));
         self.record_p();
     }
 
@@ -387,11 +340,11 @@ impl<'m, F: Flow> Run<'m, F> {
         )
     }
 
-    fn event_values(&self, q: &Point, evaluated: bool) -> [f64; 6] {
+    fn event_values(&self, q: &Point, evaluated: bool) -> [f64; N_EVENTS] {
         events::functions(q, evaluated, self.numerics.t_max, self.control.c_max)
     }
 
-    fn event_values_nx(&self) -> [f64; 6] {
+    fn event_values_nx(&self) -> [f64; N_EVENTS] {
         self.event_values(&self.nx, self.nx_ok)
     }
 }

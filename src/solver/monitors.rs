@@ -3,10 +3,10 @@
 //! space and in time; the residual of [P] eq. (11) (a drift monitor); and the work integrals of
 //! the energy budget (model.md 2.11) by the parabola through the last three points.
 
-use super::flow::Flow;
 use super::point::Point;
 use crate::model::Model;
 use crate::params::Groups;
+use crate::rear::RearLaw;
 use serde::Serialize;
 
 /// The largest force and when it happened (force in units alpha rho U^2 L).
@@ -184,7 +184,7 @@ impl Monitors {
     }
 
     /// Observes the accepted point p.
-    pub fn observe<F: Flow>(&mut self, p: &Point, groups: &Groups, model: &Model, flow: &mut F) {
+    pub fn observe<F: RearLaw>(&mut self, p: &Point, groups: &Groups, model: &Model, flow: &mut F) {
         let t = p.y.t;
         self.force.sample(t, p.force(groups), p.y.c);
         self.wagner_residual_max = self.wagner_residual_max.max(p.sp.wagner_residual.abs());

@@ -7,10 +7,11 @@
 //! contact reversal (H -> 0): tau = dt/ds = B / sqrt(B^2 + H^2), dc/ds = (-H - B) / sqrt(B^2 +
 //! H^2), and tau beta = -H / (pi c sqrt(B^2 + H^2)). With a fixed step s is t itself (tau = 1).
 
-use super::flow::Flow;
 use super::step::State;
 use crate::dynamics::{cholesky_in_place, cholesky_solve, EvalError, Split};
 use crate::params::Groups;
+pub use crate::rear::Rear;
+use crate::rear::RearLaw;
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
 
@@ -21,33 +22,6 @@ pub enum Variable {
     ArcLength,
     /// The time t (fixed steps).
     Time,
-}
-
-/// The rear end of the wetted part at an evaluation: the separation point d (0 at the
-/// trailing edge, always so in the base model) and what the variant of issue 13 found there.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Rear {
-    /// d: the wetted part is d < s < c.
-    pub d: f64,
-    /// The flow leaves the trailing edge (d = 0 with P1(0) >= 0, or the base model).
-    pub attached: bool,
-    /// The Brillouin-Villat coefficient P1 at d (NaN in the base model).
-    pub p1: f64,
-    /// P1 at d = 0 where the root search evaluated it (the TE/BV decision), else NaN.
-    pub p1_edge: f64,
-    /// 1 + d_dot of the open panel [wake end, t + d] (1 at the trailing edge).
-    pub speed: f64,
-}
-
-impl Rear {
-    /// The trailing edge of the base model.
-    pub const EDGE: Rear = Rear {
-        d: 0.0,
-        attached: true,
-        p1: f64::NAN,
-        p1_edge: f64::NAN,
-        speed: 1.0,
-    };
 }
 
 /// A state and its evaluation.
@@ -108,7 +82,7 @@ impl Point {
 
     /// Evaluates the flow at `self.y` (and its rear point) and the derivatives with respect to
     /// s (`stiffness` = gamma lambda_k^4).
-    pub fn evaluate<F: Flow>(
+    pub fn evaluate<F: RearLaw>(
         &mut self,
         flow: &mut F,
         stiffness: &[f64],

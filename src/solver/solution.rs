@@ -1,10 +1,11 @@
 //! The result of one run ([`Solution`]) and the run's finish: the energy budget at the end
 //! point, the impulse and the monitors' values.
 
-use super::flow::Flow;
 use super::monitors::{EnergyBudget, Extremum, Peak};
-use super::{Ending, Failure, History, Record, Run, SeparationSummary};
+use super::{Ending, Failure, History, Record, Run};
 use crate::fluid::wake::Wake;
+use crate::rear::RearLaw;
+use crate::rear::SeparationSummary;
 use crate::separation::panels::PanelWake;
 use crate::termination::Termination;
 
@@ -62,7 +63,7 @@ pub struct Solution {
 /// paper's runs stay below until the last 1 % of c.
 pub const NEAR_JUMP_SPEED: f64 = super::control::FIXED_SPEED;
 
-impl<F: Flow> Run<'_, F> {
+impl<F: RearLaw> Run<'_, F> {
     /// The solution: the energy budget at the end point, the monitors' values.
     pub(super) fn finish(mut self, ending: Ending) -> Solution {
         // A wetting jump's loads are singular; a failed run's are no answer at all.
@@ -101,7 +102,7 @@ impl<F: Flow> Run<'_, F> {
             energy,
             wagner_residual_max: self.monitors.wagner_residual_max,
             history: self.history,
-            separation: self.track.summary(),
+            separation: self.flow.summary(),
             panels: (self.record == Record::Full)
                 .then(|| self.flow.take_panels())
                 .flatten(),

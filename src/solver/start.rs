@@ -6,11 +6,11 @@
 
 use super::control::Control;
 use super::events::{Ending, FailureKind, Stage};
-use super::flow::Flow;
 use super::point::{Point, Variable};
 use super::step::State;
 use crate::fluid::self_similar::SelfSimilar;
 use crate::params::Groups;
+use crate::rear::RearLaw;
 use nalgebra::DVector;
 
 /// The first t_1 tried.
@@ -58,7 +58,7 @@ pub fn self_similar_state(y0: &State, lambda: f64, kappa: f64, t1: f64, y: &mut 
 /// max(1, |a_dot|) (weighted as in the error norm); an evaluation that fails shrinks t_1
 /// tenfold; t_1 is at least 1e-6 / lambda (c_1 >= 1e-6).
 #[allow(clippy::too_many_arguments)] // the start's inputs, spelt out
-pub fn first_point<F: Flow>(
+pub fn first_point<F: RearLaw>(
     flow: &mut F,
     y0: &State,
     ss: &SelfSimilar,

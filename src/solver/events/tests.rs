@@ -93,3 +93,24 @@ fn a_failure_ends_the_run_at_its_time() {
         "step size underflow at t = 0.123000"
     );
 }
+
+/// A rear-point law's event (here the Brillouin-Villat reversal, slot 6) is a sign change of
+/// the function it wrote into `Rear::events`, named by the law's class list; the trailing
+/// edge's NaN never crosses.
+#[test]
+fn a_law_event_is_a_sign_change_of_its_function() {
+    let law = [Termination::RearReversal];
+    let (mut p0, mut p1) = (
+        point(0.3, 0.5, 0.1, -1.0, 1.0),
+        point(0.31, 0.51, 0.09, -1.2, 0.9),
+    );
+    (p0.rear.events, p1.rear.events) = ([-0.2], [0.1]);
+    let (g0, g1) = (
+        functions(&p0, true, 3.0, 0.51),
+        functions(&p1, true, 3.0, 0.51),
+    );
+    let i = earliest(&g0, &g1).expect("the law's event");
+    assert_eq!((i, class(i, &law)), (6, Termination::RearReversal));
+    p1.rear.events = [f64::NAN];
+    assert_eq!(earliest(&g0, &functions(&p1, true, 3.0, 0.51)), None);
+}

@@ -1,7 +1,7 @@
-//! The second separation model (issue 13, model-bv.md): the flow leaves the plate at a free
-//! rear point s = d, set by the linearised Brillouin-Villat condition P1 = 0 (BV3, BV6), or at
-//! the trailing edge while P1(0) >= 0. One [`Flow`] like [`super::TrailingEdge`]: the stepper,
-//! its error control, the events and the monitors are the base model's.
+//! The Brillouin-Villat law (issue 13, model-bv.md): the flow leaves the plate at a free rear
+//! point s = d, set by the linearised Brillouin-Villat condition P1 = 0 (BV3, BV6), or at the
+//! trailing edge while P1(0) >= 0. One [`RearLaw`] like [`super::TrailingEdge`]: the stepper,
+//! its error control, the events and the monitors are the loop's.
 //!
 //! At every evaluation (predictor and end point of each attempt, and every trial of an event's
 //! root) the rear point is solved from the state by [`solve_rear`] (docs/separation.md 4.2):
@@ -9,14 +9,25 @@
 //! slope the previous root's dP1/dd. The modal integrals on (d, c) come from the model's
 //! [`crate::separation::table::PatchTable`] (built once per mode count), the wake is the
 //! panels of [`PanelWake`], whose ends move with the rear point x = t + d. The evaluation is
-//! handed to the stepper as the base model's [`Split`] on the patch (H, B, r0, I, J, M), so
+//! handed to the stepper as the trailing edge's [`Split`] on the patch (H, B, r0, I, J, M), so
 //! that the exponential integrator's structural part is unchanged.
 //!
 //! Switching: TE -> BV where P1(0) < 0, BV -> TE where the root reaches d = 0 (inside the root
-//! search); a rear reversal (P1 >= 0 at the lowest admissible d, 1 + d_dot -> 0) is the error
-//! [`EvalError::RearReversal`], which the loop turns into the class `rear_reversal`.
+//! search). Rear reversal (BV10, BV11) is the law's event: its function is the margin
+//! [`REAR_MARGIN`] less 1 + d_dot, the rear point's speed from its last accepted positions, and
+//! the loop locates its sign change like its own events; where P1 >= 0 already at the lowest forward position
+//! (the wake's end with 1 + d_dot = [`REAR_MARGIN`] on the open panel) the evaluation holds d
+//! there, so that every trial of the landing is an evaluation (model-bv-retreat.md R4 starts
+//! its retreat from that state).
 
-use super::{Flow, LastCell};
+mod brent;
+mod errors;
+pub mod root;
+mod summary;
+
+pub use summary::SeparationSummary;
+
+use super::{LastCell, Rear, RearLaw};
 use crate::dynamics::{EvalError, Split};
 use crate::fluid::energy::EnergyResolution;
 use crate::fluid::wake::Wake;
@@ -25,18 +36,21 @@ use crate::params::{Groups, Separation};
 use crate::separation::energy::bulk_energy;
 use crate::separation::panels::PanelWake;
 use crate::separation::rear::{sine_coefficients, PatchGrid};
-use crate::separation::root::{solve_rear, Guess, RearFailure, RearSearch};
-use crate::separation::stage::{BvRates, BvSystem, BvWorkspace, StageError};
+use crate::separation::stage::{BvRates, BvSystem, BvWorkspace};
 use crate::separation::table::Part;
-use crate::solver::point::{Point, Rear};
+use crate::solver::point::Point;
 use crate::solver::step::State;
+use crate::termination::Termination;
+use errors::{root_error, stage_error};
+use root::{solve_rear, Guess, RearFailure, RearSearch};
+use summary::Track;
 
 /// The lowest admissible d lies this fraction of the step beyond the wake's end: the newest
 /// panel has 1 + d_dot >= 1e-3 (model-bv.md BV10, the prototype's margin); below it the rear
 /// point is reversing.
 const REAR_MARGIN: f64 = 1e-3;
 /// The highest admissible d lies this far short of c: the unphysical second root of P1 lies
-/// within 1.7-3 % of l from c (tests/bv_prototype.rs), the physical one far below.
+/// within 1.7-3 % of l from c (the retired prototype of issue 13, docs/separation.md 4), the physical one far below.
 const CONTACT_GAP: f64 = 1e-4;
 /// |P1| accepted as zero: the issue asks for 1e-9 along the run. From the extrapolated guess
 /// one or two secant steps with the last root's slope reach 1e-10 (measured, rigid paper case: 3.2
@@ -67,6 +81,8 @@ pub struct BrillouinVillat<'m> {
     ws: BvWorkspace,
     rates: BvRates,
     last: Accepted,
+    /// (t, d) of the accepted point before `last` (the reversal function's parabola).
+    before: Option<(f64, f64)>,
     /// dP1/dd of the last root (the next root's first secant slope).
     slope: Option<f64>,
     /// Evaluating a predictor: the extrapolated d, no root, where it is admissible.
@@ -77,6 +93,7 @@ pub struct BrillouinVillat<'m> {
     /// Scratch: sine coefficients of the pressure, physical accelerations.
     an: Vec<f64>,
     acc: Vec<f64>,
+    track: Track,
 }
 
 impl<'m> BrillouinVillat<'m> {
@@ -91,22 +108,23 @@ impl<'m> BrillouinVillat<'m> {
             rates: BvRates::zeros(n),
             wake: PanelWake::with_capacity(cells),
             last: START,
+            before: None,
             slope: None,
             loose: false,
             refined: None,
             grid: PatchGrid::midpoints(points, model.sine_terms),
             an: vec![0.0; model.sine_terms],
             acc: vec![0.0; n],
+            track: Track::new(),
             sys,
         }
     }
 
     /// The search of the rear point at the state y, from the frozen wake's end.
     fn search(&mut self, y: &State) -> (RearSearch, Option<Guess>) {
-        let (xi_end, t_end) = self.wake.end();
-        let h = y.t - t_end;
+        let h = y.t - self.wake.end().1;
         let search = RearSearch {
-            lo: (xi_end - y.t + REAR_MARGIN * h).max(0.0),
+            lo: self.lowest_forward(y).max(0.0),
             hi: y.c - CONTACT_GAP,
             step: 1e-2 * h,
             tol: 1e-14,
@@ -162,12 +180,65 @@ impl<'m> BrillouinVillat<'m> {
         self.stage(y, d)?;
         self.split(y, out);
         self.refined = self.slope.map(|k| d - self.rates.p1 / k);
-        Ok(Rear {
+        Ok(self.rear(y, d, false, f64::NAN))
+    }
+
+    /// The lowest forward position of the rear point at the state y, unclamped at 0: the wake's
+    /// end with 1 + d_dot = [`REAR_MARGIN`] on the open panel (BV10).
+    fn lowest_forward(&self, y: &State) -> f64 {
+        let (xi_end, t_end) = self.wake.end();
+        xi_end - y.t + REAR_MARGIN * (y.t - t_end)
+    }
+
+    /// The rear point d of the last stage at the state y, with its reversal function
+    /// [`REAR_MARGIN`] - (1 + d_dot): 1 + d_dot at y from the parabola through the last two
+    /// accepted rear points and this one (the chord where only one is known), so that it tends
+    /// to the accepted point's own speed as the step goes to 0 (the open panel's mean speed
+    /// would jump there); at the trailing edge 1 + d_dot = 1.
+    fn rear(&self, y: &State, d: f64, attached: bool, p1_edge: f64) -> Rear {
+        let reversal = if attached {
+            REAR_MARGIN - 1.0
+        } else {
+            REAR_MARGIN - 1.0 - self.rear_speed_slope(y.t, d)
+        };
+        Rear {
             d,
-            attached: false,
+            attached,
             p1: self.rates.p1,
-            p1_edge: f64::NAN,
+            p1_edge,
             speed: 1.0 / self.rates.open_beta,
+            events: [reversal],
+        }
+    }
+
+    /// d_dot at (t, d): the derivative at t of the parabola through the accepted (t, d) before
+    /// the last, the last and (t, d); the chord from the last where it is the only one.
+    fn rear_speed_slope(&self, t: f64, d: f64) -> f64 {
+        let (t1, d1) = (self.last.t, self.last.d);
+        match self.before {
+            Some((t0, d0)) => {
+                d0 * (t - t1) / ((t0 - t1) * (t0 - t))
+                    + d1 * (t - t0) / ((t1 - t0) * (t1 - t))
+                    + d * (2.0 * t - t0 - t1) / ((t - t0) * (t - t1))
+            }
+            None => (d - d1) / (t - t1),
+        }
+    }
+
+    /// Past a rear reversal (P1 >= 0 at the lowest forward position lo > 0): the stage held at
+    /// d = lo (the open panel's mean speed is [`REAR_MARGIN`]), so that the landing's trials are
+    /// evaluations. Its reversal function is at least P1(lo)/(k h) >= 0, the speed the root
+    /// lacks (k = dP1/dd, h the open panel's time), so that a held point is past the event even
+    /// where the parabola through an accelerating rear point says otherwise.
+    fn held(&mut self, y: &State, lo: f64, out: &mut Split) -> Result<Rear, EvalError> {
+        self.stage(y, lo)?;
+        self.split(y, out);
+        let r = self.rear(y, lo, false, f64::NAN);
+        let h = y.t - self.wake.end().1;
+        let lack = self.rates.p1 / (self.slope.unwrap_or(1.0) * h);
+        Ok(Rear {
+            events: [r.events[0].max(lack)],
+            ..r
         })
     }
 
@@ -180,44 +251,9 @@ impl<'m> BrillouinVillat<'m> {
     }
 }
 
-/// A failed stage as an evaluation error.
-fn stage_error(e: StageError, d: f64) -> EvalError {
-    match e {
-        StageError::PatchOutOfRange { d, .. } => EvalError::RearPoint {
-            reason: "wetted patch out of the table's range",
-            d,
-        },
-        StageError::RearBehindWake { .. } => EvalError::RearPoint {
-            reason: "rear point behind the wake's end",
-            d,
-        },
-        StageError::MassNotPositive => EvalError::MassNotPositive,
-        StageError::NonFinite(w) => EvalError::NonFinite(w),
-    }
-}
+impl RearLaw for BrillouinVillat<'_> {
+    const EVENTS: &'static [Termination] = &[Termination::RearReversal];
 
-/// A failed root as an evaluation error: a reversal is the class `rear_reversal`, the rest
-/// numerical failures.
-fn root_error(e: RearFailure<EvalError>) -> EvalError {
-    match e {
-        RearFailure::Reversal { lo, .. } => EvalError::RearReversal { lo },
-        RearFailure::NoRoot { hi, .. } => EvalError::RearPoint {
-            reason: "no sign change of P1 below c",
-            d: hi,
-        },
-        RearFailure::NotConverged => EvalError::RearPoint {
-            reason: "Brent's method did not converge",
-            d: f64::NAN,
-        },
-        RearFailure::Evaluation(e) => e,
-        RearFailure::NonFinite { d } => EvalError::RearPoint {
-            reason: "P1 not finite",
-            d,
-        },
-    }
-}
-
-impl Flow for BrillouinVillat<'_> {
     fn evaluate(&mut self, y: &State, out: &mut Split) -> Result<Rear, EvalError> {
         let (search, guess) = self.search(y);
         if let Some(g) = guess.filter(|g| self.loose && g.d > search.lo && g.d < search.hi) {
@@ -230,25 +266,24 @@ impl Flow for BrillouinVillat<'_> {
                     .map(|()| rates.p1)
                     .map_err(|e| stage_error(e, d))
             };
-            solve_rear(p1, guess, search).map_err(root_error)?
+            match solve_rear(p1, guess, search) {
+                Err(RearFailure::Reversal { lo, .. }) => return self.held(y, lo, out),
+                r => r.map_err(root_error)?,
+            }
         };
         if found.last.to_bits() != found.d.to_bits() {
             self.stage(y, found.d)?;
         }
         self.slope = found.slope.or(self.slope);
         self.split(y, out);
-        Ok(Rear {
-            d: found.d,
-            attached: found.attached,
-            p1: self.rates.p1,
-            p1_edge: found.p1_edge.unwrap_or(f64::NAN),
-            speed: 1.0 / self.rates.open_beta,
-        })
+        let p1_edge = found.p1_edge.unwrap_or(f64::NAN);
+        Ok(self.rear(y, found.d, found.attached, p1_edge))
     }
 
     fn freeze(&mut self, p: &Point) {
         let (t, r) = (p.y.t, p.rear);
         self.wake.push(t + r.d, t, p.sp.g1_open, p.sp.g2_open);
+        self.before = (self.wake.len() > 1).then_some((self.last.t, self.last.d));
         self.last = Accepted {
             t,
             d: r.d,
@@ -259,7 +294,9 @@ impl Flow for BrillouinVillat<'_> {
 
     fn clear(&mut self) {
         self.wake.truncate(0);
+        self.track = Track::new();
         self.last = START;
+        self.before = None;
         self.slope = None;
         self.refined = None;
     }
@@ -289,6 +326,14 @@ impl Flow for BrillouinVillat<'_> {
 
     fn predictor(&mut self, on: bool) {
         self.loose = on;
+    }
+
+    fn observe(&mut self, p: &Point, force: f64) {
+        self.track.observe(p, force);
+    }
+
+    fn summary(&self) -> Option<SeparationSummary> {
+        Some(self.track.summary())
     }
 
     /// dt/ds P_tow = sum_k a_k tau G_k, tau G_k = -(n^T dv)_k + tau (2 q a_dot - w a)_k - tau

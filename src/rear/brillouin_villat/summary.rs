@@ -1,48 +1,7 @@
-//! The run with a choice of separation model (issue 13): the dispatch to the flow, and what the
-//! run reports of the separation point ([`SeparationSummary`]).
+//! What a run with the Brillouin-Villat law reports of its rear point ([`SeparationSummary`]),
+//! tracked over its accepted points.
 
-use super::flow::{BrillouinVillat, Flow, TrailingEdge};
-use super::point::Point;
-use super::{Record, Run, Solution};
-use crate::dynamics::System;
-use crate::model::Model;
-use crate::numerics::Numerics;
-use crate::params::{Groups, Separation};
-
-/// Integrates one impact with the separation model `separation` (the inputs taken as valid).
-pub fn solve_with(
-    groups: Groups,
-    separation: Separation,
-    model: &Model,
-    numerics: &Numerics,
-    record: Record,
-) -> Solution {
-    let sys = System::new(model, groups);
-    let cells = numerics.step_bound() + 2;
-    match separation {
-        Separation::TrailingEdge => {
-            let flow = TrailingEdge::new(System::new(model, groups), cells);
-            integrate(sys, flow, numerics, record)
-        }
-        Separation::BrillouinVillat => {
-            let flow = BrillouinVillat::new(model, groups, cells);
-            integrate(sys, flow, numerics, record)
-        }
-    }
-}
-
-fn integrate<F: Flow>(sys: System<'_>, flow: F, numerics: &Numerics, record: Record) -> Solution {
-    let mut run = Run::new(sys, flow, numerics, record);
-    let ending = match run.begin() {
-        Some(ending) => ending,
-        None => loop {
-            if let Some(ending) = run.step() {
-                break ending;
-            }
-        },
-    };
-    run.finish(ending)
-}
+use crate::solver::point::Point;
 
 /// What a run with the Brillouin-Villat variant reports of its separation point, from its
 /// accepted points (nondimensional).
@@ -64,7 +23,6 @@ pub struct SeparationSummary {
 /// The running [`SeparationSummary`] of a run.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Track {
-    on: bool,
     s: SeparationSummary,
     force: f64,
     /// (t, P1(0)) of the last attached point.
@@ -72,9 +30,8 @@ pub(super) struct Track {
 }
 
 impl Track {
-    pub(super) fn new(separation: Separation) -> Self {
+    pub(super) fn new() -> Self {
         Self {
-            on: !separation.is_trailing_edge(),
             s: SeparationSummary {
                 t_leave: f64::NAN,
                 d_max: 0.0,
@@ -90,9 +47,6 @@ impl Track {
 
     /// Observes the accepted point p with force `force`.
     pub(super) fn observe(&mut self, p: &Point, force: f64) {
-        if !self.on {
-            return;
-        }
         let (r, s) = (p.rear, &mut self.s);
         if force > self.force {
             (self.force, s.width_at_peak, s.d_at_peak) = (force, p.width(), r.d);
@@ -116,7 +70,7 @@ impl Track {
         }
     }
 
-    pub(super) fn summary(&self) -> Option<SeparationSummary> {
-        self.on.then_some(self.s)
+    pub(super) fn summary(&self) -> SeparationSummary {
+        self.s
     }
 }
