@@ -2,7 +2,9 @@
 //! the binary (model-bv.md BV12, BV13; the acceptance of issue 13). Each tolerance is the
 //! issue's; the comments say what the variant reproduces at the default tolerance 2e-6.
 
-use plate_impact::{simulate, Case, Numerics, Record, Separation, Solution, Termination};
+use plate_impact::{
+    simulate, solve_with, Case, Model, Numerics, Record, Separation, Solution, Termination,
+};
 
 fn case(modes: usize) -> Case {
     Case {
@@ -97,4 +99,58 @@ fn the_reversal_time_holds_at_a_coarser_tolerance() {
     let s = simulate(&case(7), &num, Record::Summary).expect("valid");
     assert_eq!(s.termination, Termination::RearReversal, "{:?}", s.failure);
     assert!((s.t_end - 0.1775).abs() <= 2e-3, "t_end {}", s.t_end);
+}
+
+/// Rear reversal is located as the law's event (issue 27), not read from failed attempts: at
+/// tolerances the input check refuses (3e-4, 7e-4; solved here unvalidated) the elastic
+/// reversal still lies within the issue's 0.002 of the default's 0.17741 (measured 0.179 at
+/// both, where counting failed attempts gave 0.219 at 3e-4). At 1e-3 its 28 steps still step
+/// over it (0.30), which is why the input bound stays (docs/separation.md).
+#[test]
+fn the_reversal_is_located_at_tolerances_beyond_the_bound() {
+    let model = Model::new(7, &Numerics::default()).expect("valid model");
+    for tolerance in [3e-4, 7e-4] {
+        let num = Numerics {
+            tolerance,
+            ..Numerics::default()
+        };
+        let sep = Separation::BrillouinVillat;
+        let s = solve_with(case(7).groups(), sep, &model, &num, Record::Summary);
+        assert_eq!(s.termination, Termination::RearReversal, "{:?}", s.failure);
+        assert!(
+            (s.t_end - 0.1774).abs() <= 2e-3,
+            "{tolerance}: t_end {}",
+            s.t_end
+        );
+    }
+}
+
+/// The switching both ways (BV6) and class C (BV11), from the retired prototype of issue 13
+/// (`examples/bv_prototype/`, Heun at dt 1e-3 .. 1.25e-4: leaves at 0.26463, re-attaches once
+/// at 0.7255-0.7260, exits at 0.7361085 with d = 0): a rigid plate at V = 2 m/s leaves the
+/// trailing edge within 1e-4 of the prototype (the onset's interpolation between steps), moves
+/// its rear point up to d > 0.05 and is back at the trailing edge (d = 0) when it exits, within
+/// 2e-3 of the prototype (measured 0.737: the first-order panels at the default
+/// tolerance against the prototype's converged fixed step).
+#[test]
+fn rigid_plate_at_low_speed_reattaches_then_exits() {
+    let c = Case {
+        v_m_s: 2.0,
+        ..case(2)
+    };
+    let s = simulate(&c, &Numerics::default(), Record::Full).expect("valid case");
+    assert_eq!(s.termination, Termination::Exit, "{:?}", s.failure);
+    assert!((s.t_end - 0.7361085).abs() <= 2e-3, "t_end {}", s.t_end);
+    let sep = s.separation.expect("separation summary");
+    assert!(
+        (sep.t_leave - 0.26463).abs() <= 1e-4,
+        "leaves {}",
+        sep.t_leave
+    );
+    let d = &s.history.as_ref().expect("full record").d;
+    assert!(sep.d_max > 0.05, "{sep:?}");
+    assert!(*d.last().expect("a series") == 0.0, "d at the exit");
+    assert!(sep.p1_max <= 1e-9, "{sep:?}");
+    // The prototype's residual was 2.3e-5 at dt 1e-3; 5.4e-5 measured here.
+    assert!(s.energy.residual_rel.abs() <= 1e-4, "{:?}", s.energy);
 }
