@@ -154,3 +154,19 @@ fn rigid_plate_at_low_speed_reattaches_then_exits() {
     // The prototype's residual was 2.3e-5 at dt 1e-3; 5.4e-5 measured here.
     assert!(s.energy.residual_rel.abs() <= 1e-4, "{:?}", s.energy);
 }
+
+/// Where counting failed attempts stepped over a reversal, the located event does not: elastic
+/// (7 modes), alpha 10 deg, V 2 m/s at the default tolerance reverses at 0.273612, within 1e-4
+/// (issue 9's criterion for t_end) of the same run at tolerance 2e-8 (0.273603; 0.273607 when
+/// the reversal was counted from failures, which at the default ran on to 0.5290).
+#[test]
+fn a_reversal_the_default_once_stepped_over_is_located() {
+    let c = Case {
+        alpha_deg: 10.0,
+        v_m_s: 2.0,
+        ..case(7)
+    };
+    let s = simulate(&c, &Numerics::default(), Record::Summary).expect("valid case");
+    assert_eq!(s.termination, Termination::RearReversal, "{:?}", s.failure);
+    assert!((s.t_end - 0.273603).abs() <= 1e-4, "t_end {}", s.t_end);
+}
