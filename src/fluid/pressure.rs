@@ -131,7 +131,17 @@ impl PressureGrid {
         for (n, v) in an.iter_mut().enumerate() {
             *v /= (n + 1) as f64;
         }
-        // p_0(theta_j) = -(c/2) sum_n A_n/n sin(n theta_j): one axpy per n over the points.
+        self.sine_series(c, an, -beta_h, out);
+    }
+
+    /// p(theta_j) = -(l/2) sum_n (A_n/n) sin(n theta_j) + C_b tan(theta_j/2) at every grid
+    /// point into `out`, from `an` = A_n/n (as many terms as are used, at most the grid's): the
+    /// bounded part and the spray root's singular term on a wetted part of width l, at
+    /// s = d + l (1 - cos theta)/2 (model.md 2.7 with l = c and C_b = -beta H; model-bv.md BV3
+    /// with C_a = 0, where (9') holds). One axpy per n over the points.
+    #[inline(always)]
+    pub fn sine_series(&self, l: f64, an: &[f64], c_b: f64, out: &mut [f64]) {
+        debug_assert!(an.len() <= self.nc && out.len() == self.len());
         out.fill(0.0);
         let m = out.len();
         for (n, v) in an.iter().enumerate() {
@@ -141,7 +151,7 @@ impl PressureGrid {
             }
         }
         for (j, o) in out.iter_mut().enumerate() {
-            *o = -0.5 * c * *o - beta_h * self.tan_half[j];
+            *o = -0.5 * l * *o + c_b * self.tan_half[j];
         }
     }
 }

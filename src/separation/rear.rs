@@ -83,55 +83,6 @@ pub fn sine_coefficients(
     }
 }
 
-/// Fixed points theta_j of (0, pi) on the patch, with sin(n theta_j) precomputed: the pressure
-/// profile of an accepted state without trigonometric calls.
-#[derive(Debug, Clone)]
-pub struct PatchGrid {
-    pub theta: Vec<f64>,
-    /// (s - d)/l = (1 - cos theta)/2.
-    pub fraction: Vec<f64>,
-    nc: usize,
-    sin_n: Vec<f64>,
-    tan_half: Vec<f64>,
-}
-
-impl PatchGrid {
-    /// `points` midpoints theta_j = pi (j + 1/2)/points.
-    pub fn midpoints(points: usize, nc: usize) -> Self {
-        let theta: Vec<f64> = (0..points)
-            .map(|j| PI * (j as f64 + 0.5) / points as f64)
-            .collect();
-        let mut sin_n = Vec::with_capacity(points * nc);
-        for t in &theta {
-            sin_n.extend((1..=nc).map(|n| (n as f64 * t).sin()));
-        }
-        Self {
-            fraction: theta.iter().map(|t| 0.5 * (1.0 - t.cos())).collect(),
-            tan_half: theta.iter().map(|t| (0.5 * t).tan()).collect(),
-            theta,
-            nc,
-            sin_n,
-        }
-    }
-
-    pub fn len(&self) -> usize {
-        self.theta.len()
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.theta.is_empty()
-    }
-
-    /// p at every grid point into `out`, from `an` = A_n/n and the singular coefficients.
-    pub fn profile(&self, l: f64, an: &[f64], c_b: f64, c_a: f64, out: &mut [f64]) {
-        for (j, o) in out.iter_mut().enumerate() {
-            let row = &self.sin_n[j * self.nc..(j + 1) * self.nc];
-            let th = self.tan_half[j];
-            *o = -0.5 * l * dot(an, row) + c_b * th + c_a / th;
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

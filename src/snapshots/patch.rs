@@ -5,10 +5,11 @@
 
 use super::{StateAt, SNAPSHOT_POINTS};
 use crate::fluid::energy::EnergyResolution;
+use crate::fluid::pressure::PressureGrid;
 use crate::model::Model;
 use crate::separation::energy::bulk_energy;
 use crate::separation::panels::PanelWake;
-use crate::separation::rear::{sine_coefficients, PatchGrid};
+use crate::separation::rear::sine_coefficients;
 use crate::separation::table::Part;
 use crate::solver::History;
 
@@ -19,15 +20,15 @@ pub(super) fn patch_pressure(model: &Model, st: &StateAt) -> (Vec<f64>, Vec<f64>
     let table = model.patch_table();
     let (mut vals, mut scratch) = table.values();
     table.eval_into(st.d, st.c, Part::Spectral, &mut vals, &mut scratch);
-    let grid = PatchGrid::midpoints(SNAPSHOT_POINTS, model.sine_terms);
+    let grid = PressureGrid::midpoints(SNAPSHOT_POINTS, model.sine_terms);
     let mut an = vec![0.0; model.sine_terms];
     sine_coefficients(&vals, &st.a, &st.a_dot, &st.a_ddot, &mut an);
     let l = st.c - st.d;
     let mut p = vec![0.0; grid.len()];
     // C_b = -beta H (the base model's singular coefficient, as the flow's own profile); C_a = 0
     // where (9') holds (TE and BV).
-    grid.profile(l, &an, -st.beta_h, 0.0, &mut p);
-    let s = grid.fraction.iter().map(|f| st.d + l * f).collect();
+    grid.sine_series(l, &an, -st.beta_h, &mut p);
+    let s = grid.s_over_c.iter().map(|f| st.d + l * f).collect();
     (s, p)
 }
 

@@ -30,12 +30,13 @@ pub use summary::SeparationSummary;
 use super::{LastCell, Rear, RearLaw};
 use crate::dynamics::{EvalError, Split};
 use crate::fluid::energy::EnergyResolution;
+use crate::fluid::pressure::PressureGrid;
 use crate::fluid::wake::Wake;
 use crate::model::Model;
 use crate::params::{Groups, Separation};
 use crate::separation::energy::bulk_energy;
 use crate::separation::panels::PanelWake;
-use crate::separation::rear::{sine_coefficients, PatchGrid};
+use crate::separation::rear::sine_coefficients;
 use crate::separation::stage::{BvRates, BvSystem, BvWorkspace};
 use crate::separation::table::Part;
 use crate::solver::point::Point;
@@ -89,7 +90,8 @@ pub struct BrillouinVillat<'m> {
     loose: bool,
     /// The predictor's root estimate d - P1/slope: the guess of the end point's root.
     refined: Option<f64>,
-    grid: PatchGrid,
+    /// The model's pressure grid in theta (the monitors' points).
+    grid: &'m PressureGrid,
     /// Scratch: sine coefficients of the pressure, physical accelerations.
     an: Vec<f64>,
     acc: Vec<f64>,
@@ -102,7 +104,6 @@ impl<'m> BrillouinVillat<'m> {
     pub fn new(model: &'m Model, groups: Groups, cells: usize) -> Self {
         let sys = BvSystem::new(model.patch_table(), &model.modes, groups);
         let n = model.n_modes();
-        let points = model.pressure_grid.theta.len();
         Self {
             ws: sys.workspace(),
             rates: BvRates::zeros(n),
@@ -112,7 +113,7 @@ impl<'m> BrillouinVillat<'m> {
             slope: None,
             loose: false,
             refined: None,
-            grid: PatchGrid::midpoints(points, model.sine_terms),
+            grid: &model.pressure_grid,
             an: vec![0.0; model.sine_terms],
             acc: vec![0.0; n],
             track: Track::new(),
@@ -356,7 +357,8 @@ impl RearLaw for BrillouinVillat<'_> {
         power
     }
 
-    /// The pressure at the grid's theta on the patch, s = d + l (1 - cos theta)/2 (BV3).
+    /// The pressure at the model's grid in theta on the patch, s = d + l (1 - cos theta)/2
+    /// (BV3, C_b = -beta H, C_a = 0).
     fn pressure_profile(&mut self, p: &Point, out: &mut [f64]) {
         self.entries_at(p.rear.d, p.y.c, Part::Spectral);
         for (o, d) in self.acc.iter_mut().zip(p.dv.iter()) {
@@ -364,8 +366,7 @@ impl RearLaw for BrillouinVillat<'_> {
         }
         let (a, a_dot) = (p.y.a.as_slice(), p.y.a_dot.as_slice());
         sine_coefficients(&self.ws.vals, a, a_dot, &self.acc, &mut self.an);
-        self.grid
-            .profile(p.width(), &self.an, -p.beta_h(), 0.0, out);
+        self.grid.sine_series(p.width(), &self.an, -p.beta_h(), out);
     }
 
     /// The bulk energy with the rear point of the last frozen panel (BV8).
