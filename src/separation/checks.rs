@@ -304,6 +304,7 @@ fn attached_stage_is_the_base_evaluation() {
         let (mut bws, mut br) = (bv.workspace(), BvRates::zeros(n));
         bv.evaluate(t, c, 0.0, &a, &ad, &pw, &mut bws, &mut br)
             .unwrap();
+        let br = &br.base;
         let pairs = [
             (br.c_dot, r.c_dot),
             (br.h, r.h),

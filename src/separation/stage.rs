@@ -16,35 +16,24 @@ use super::panels::PanelWake;
 use super::patch::PatchValues;
 use super::rear;
 use super::table::{Part, PatchTable, TableScratch};
+use crate::dynamics::Rates;
 use crate::params::Groups;
 use crate::plate::Modes;
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
 
-/// The rates and by-products of one evaluation.
+/// The rates and by-products of one evaluation on the patch: the trailing edge's [`Rates`]
+/// (with l = c - d: beta = (1 + c_dot)/(pi l), C_b = -beta H; g1, g2 those of the open panel;
+/// the residual that of (11')), and what the rear point adds.
 #[derive(Debug, Clone)]
 pub struct BvRates {
+    pub base: Rates,
     /// The rear point d the evaluation was made at.
     pub d: f64,
-    pub c_dot: f64,
-    pub a_ddot: DVector<f64>,
-    /// H = sum (a_dot I - a J) + Q.
-    pub h: f64,
-    /// sum a_k dI_k/dc - E/2, the factor of (1 + c_dot) in BV4.
-    pub bracket: f64,
-    /// beta = (1 + c_dot)/(pi l); C_b = -beta H.
-    pub beta: f64,
-    pub q: f64,
     /// The Brillouin-Villat coefficient P1 (BV3).
     pub p1: f64,
-    /// F_0 = mu (a_ddot_0 + kappa).
-    pub force: f64,
-    /// g1, g2 of the open panel and its beta = 1/(1 + d_dot).
-    pub g1_open: f64,
-    pub g2_open: f64,
+    /// beta = 1/(1 + d_dot) of the open panel.
     pub open_beta: f64,
-    /// Residual of (11'), left minus right side.
-    pub wagner_residual: f64,
     /// T_d of BV4 (the factor of 1 + d_dot in d/dt of (11')).
     pub t_d: f64,
 }
@@ -52,30 +41,18 @@ pub struct BvRates {
 impl BvRates {
     pub fn zeros(n: usize) -> Self {
         Self {
+            base: Rates::zeros(n),
             d: 0.0,
-            c_dot: 0.0,
-            a_ddot: DVector::zeros(n),
-            h: 0.0,
-            bracket: 0.0,
-            beta: 0.0,
-            q: 0.0,
             p1: 0.0,
-            force: 0.0,
-            g1_open: 0.0,
-            g2_open: 0.0,
             open_beta: 0.0,
-            wagner_residual: 0.0,
             t_d: 0.0,
         }
     }
 
     /// Copies `o` into `self` without allocating.
     pub fn copy_from(&mut self, o: &BvRates) {
-        self.a_ddot.copy_from(&o.a_ddot);
-        (self.d, self.c_dot, self.h, self.bracket) = (o.d, o.c_dot, o.h, o.bracket);
-        (self.beta, self.q, self.p1, self.force) = (o.beta, o.q, o.p1, o.force);
-        (self.g1_open, self.g2_open, self.open_beta) = (o.g1_open, o.g2_open, o.open_beta);
-        (self.wagner_residual, self.t_d) = (o.wagner_residual, o.t_d);
+        self.base.copy_from(&o.base);
+        (self.d, self.p1, self.open_beta, self.t_d) = (o.d, o.p1, o.open_beta, o.t_d);
     }
 }
 
@@ -187,22 +164,20 @@ impl<'m> BvSystem<'m> {
         }
         let beta = one_plus_c_dot / (PI * l);
         self.accelerations(a, a_dot, beta * h, ws)?;
-        out.a_ddot.copy_from(&ws.rhs);
-        if out.a_ddot.iter().any(|x| !x.is_finite()) {
+        let r = &mut out.base;
+        r.a_ddot.copy_from(&ws.rhs);
+        if r.a_ddot.iter().any(|x| !x.is_finite()) {
             return Err(StageError::NonFinite("modal acceleration"));
         }
         let v = &ws.vals;
-        let (sa, sad, sadd) = (a.as_slice(), a_dot.as_slice(), out.a_ddot.as_slice());
+        let (sa, sad, sadd) = (a.as_slice(), a_dot.as_slice(), r.a_ddot.as_slice());
         out.p1 = rear::p1(v, sa, sad, sadd, one_plus_c_dot, h);
-        out.d = d;
-        out.c_dot = one_plus_c_dot - 1.0;
-        out.h = h;
-        out.bracket = bracket;
-        out.beta = beta;
-        out.q = sums.q;
-        out.force = self.groups.mu * (out.a_ddot[0] + self.groups.kappa);
-        (out.g1_open, out.g2_open, out.open_beta) = (g1, g2, sums.open_beta);
-        out.wagner_residual = sums.wagner11 + dot(v.i(), a);
+        r.c_dot = one_plus_c_dot - 1.0;
+        (r.h, r.bracket, r.beta, r.q) = (h, bracket, beta, sums.q);
+        r.force = self.groups.mu * (r.a_ddot[0] + self.groups.kappa);
+        (r.g1_open, r.g2_open) = (g1, g2);
+        r.wagner_residual = sums.wagner11 + dot(v.i(), a);
+        (out.d, out.open_beta) = (d, sums.open_beta);
         out.t_d = 0.5 * sums.s0 + dot(v.di_dd(), a);
         Ok(())
     }
@@ -254,6 +229,7 @@ impl<'m> BvSystem<'m> {
     ) -> f64 {
         let v = &ws.vals;
         let (nm, qm, wm) = (v.n(), v.q(), v.w());
+        let r = &r.base;
         let c_b = -r.beta * r.h;
         let mut p = 0.0;
         for k in 0..a.len() {

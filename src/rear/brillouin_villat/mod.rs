@@ -159,7 +159,7 @@ impl<'m> BrillouinVillat<'m> {
     /// The base model's split evaluation on the patch, from the rates and core entries of the
     /// last stage.
     fn split(&self, y: &State, out: &mut Split) {
-        let (v, r, g) = (&self.ws.vals, &self.rates, &self.sys.groups);
+        let (v, r, g) = (&self.ws.vals, &self.rates.base, &self.sys.groups);
         (out.h, out.bracket, out.q) = (r.h, r.bracket, r.q);
         (out.g1_open, out.g2_open) = (r.g1_open, r.g2_open);
         out.wagner_residual = r.wagner_residual;
