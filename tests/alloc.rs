@@ -4,8 +4,7 @@
 use plate_impact::{solve, Case, Model, Numerics, Record};
 mod counting;
 
-use counting::ALLOCS;
-use std::sync::atomic::Ordering;
+use counting::allocated;
 
 fn allocations(t_max: f64, record: Record) -> (usize, usize) {
     let case = Case::paper();
@@ -14,9 +13,9 @@ fn allocations(t_max: f64, record: Record) -> (usize, usize) {
         ..Numerics::default()
     };
     let model = Model::new(7, &num).expect("valid model");
-    let before = ALLOCS.load(Ordering::Relaxed);
+    let before = allocated();
     let s = solve(case.groups(), &model, &num, record);
-    (ALLOCS.load(Ordering::Relaxed) - before, s.steps)
+    (allocated() - before, s.steps)
 }
 
 #[test]

@@ -5,8 +5,7 @@
 use plate_impact::{solve_with, Case, Model, Numerics, Record, Separation};
 mod counting;
 
-use counting::ALLOCS;
-use std::sync::atomic::Ordering;
+use counting::allocated;
 
 fn allocations(model: &Model, t_max: f64, record: Record) -> (usize, usize) {
     let case = Case {
@@ -17,7 +16,7 @@ fn allocations(model: &Model, t_max: f64, record: Record) -> (usize, usize) {
         t_max,
         ..Numerics::default()
     };
-    let before = ALLOCS.load(Ordering::Relaxed);
+    let before = allocated();
     let s = solve_with(
         case.groups(),
         Separation::BrillouinVillat,
@@ -25,7 +24,7 @@ fn allocations(model: &Model, t_max: f64, record: Record) -> (usize, usize) {
         &num,
         record,
     );
-    (ALLOCS.load(Ordering::Relaxed) - before, s.steps)
+    (allocated() - before, s.steps)
 }
 
 #[test]
