@@ -14,9 +14,9 @@
 //!
 //! Switching: TE -> BV where P1(0) < 0, BV -> TE where the root reaches d = 0 (inside the root
 //! search). Rear reversal (BV10, BV11) is the law's event: its function is the margin
-//! [`REAR_MARGIN`] less 1 + d_dot, the rear point's speed from its last accepted positions, and
+//! `REAR_MARGIN` less 1 + d_dot, the rear point's speed from its last accepted positions, and
 //! the loop locates its sign change like its own events; where P1 >= 0 already at the lowest forward position
-//! (the wake's end with 1 + d_dot = [`REAR_MARGIN`] on the open panel) the evaluation holds d
+//! (the wake's end with 1 + d_dot = `REAR_MARGIN` on the open panel) the evaluation holds d
 //! there, so that every trial of the landing is an evaluation (model-bv-retreat.md R4 starts
 //! its retreat from that state).
 
@@ -185,14 +185,14 @@ impl<'m> BrillouinVillat<'m> {
     }
 
     /// The lowest forward position of the rear point at the state y, unclamped at 0: the wake's
-    /// end with 1 + d_dot = [`REAR_MARGIN`] on the open panel (BV10).
+    /// end with 1 + d_dot = `REAR_MARGIN` on the open panel (BV10).
     fn lowest_forward(&self, y: &State) -> f64 {
         let (xi_end, t_end) = self.wake.end();
         xi_end - y.t + REAR_MARGIN * (y.t - t_end)
     }
 
     /// The rear point d of the last stage at the state y, with its reversal function
-    /// [`REAR_MARGIN`] - (1 + d_dot): 1 + d_dot at y from the parabola through the last two
+    /// `REAR_MARGIN` - (1 + d_dot): 1 + d_dot at y from the parabola through the last two
     /// accepted rear points and this one (the chord where only one is known), so that it tends
     /// to the accepted point's own speed as the step goes to 0 (the open panel's mean speed
     /// would jump there); at the trailing edge 1 + d_dot = 1.
@@ -227,7 +227,7 @@ impl<'m> BrillouinVillat<'m> {
     }
 
     /// Past a rear reversal (P1 >= 0 at the lowest forward position lo > 0): the stage held at
-    /// d = lo (the open panel's mean speed is [`REAR_MARGIN`]), so that the landing's trials are
+    /// d = lo (the open panel's mean speed is `REAR_MARGIN`), so that the landing's trials are
     /// evaluations. Its reversal function is at least P1(lo)/(k h) >= 0, the speed the root
     /// lacks (k = dP1/dd, h the open panel's time), so that a held point is past the event even
     /// where the parabola through an accelerating rear point says otherwise.
