@@ -11,7 +11,7 @@
 //!   they do not settle, bracketed next to the guess and solved by Brent;
 //! - P1(lo) >= 0 with lo > 0: the root would need 1 + d_dot <= 0, a rear reversal (class R).
 //!
-//! Brent's method is [`super::brent`].
+//! Brent's method is `super::brent`.
 
 use super::brent::brent;
 
