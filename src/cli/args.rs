@@ -75,6 +75,10 @@ pub struct CompletionsArgs {
 pub struct ManArgs {
     /// A subcommand's page (`plate-impact man sweep`); the main page without it.
     pub command: Option<String>,
+    /// Write every page into DIR instead (plate-impact.1 and plate-impact-COMMAND.1 for each
+    /// command), e.g. a directory on MANPATH such as ~/.local/share/man/man1.
+    #[arg(long, value_name = "DIR", conflicts_with = "command")]
+    pub dir: Option<PathBuf>,
 }
 
 #[derive(Debug, Clone, Args)]

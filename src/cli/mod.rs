@@ -88,7 +88,8 @@ pub enum Command {
     Merge(MergeArgs),
     /// Print a shell completion script (bash, zsh, fish, elvish, powershell) to stdout.
     Completions(CompletionsArgs),
-    /// Print the manual page (roff) to stdout: `plate-impact man | man -l -`.
+    /// Print the manual page (roff) to stdout: `plate-impact man | man -l -`; `--dir DIR`
+    /// writes one page per command.
     Man(ManArgs),
 }
 
