@@ -106,3 +106,58 @@ fn every_kind_of_output_validates() {
         Some("sweep-result.schema.json")
     );
 }
+
+#[test]
+fn every_schema_has_its_id_and_every_shipped_sweep_validates_against_the_sweep_schema() {
+    for f in plate_impact::schema::FILES {
+        let v = (f.schema)();
+        assert_eq!(
+            v["$id"],
+            format!("{}{}", plate_impact::schema::ID_BASE, f.file),
+            "{}",
+            f.file
+        );
+    }
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps");
+    let mut n = 0;
+    for e in std::fs::read_dir(&dir).unwrap() {
+        let p = e.unwrap().path();
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&p).unwrap()).unwrap();
+        common::assert_valid(&v, "sweep.schema.json", &p.display().to_string());
+        n += 1;
+    }
+    assert_eq!(n, plate_impact::sweep::shipped::SHIPPED.len());
+}
+
+#[test]
+fn the_sweep_schema_refuses_what_the_program_refuses_and_a_sweep_may_name_it() {
+    let schema = plate_impact::schema::sweep_file();
+    let validator = jsonschema::validator_for(&schema).unwrap();
+    let good = serde_json::json!({
+        "$schema": "../docs/schema/sweep.schema.json",
+        "name": "s", "plate": "paper-steel", "modes": 2, "u_m_s": 24.0,
+        "alpha_deg": {"from": 4.0, "to": 12.0, "count": 3},
+        "v_m_s": {"from": 1.0, "to": 9.0, "count": 3}
+    });
+    assert!(validator.is_valid(&good));
+    // The program reads it too, and drops "$schema" from its outputs.
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("s.json");
+    std::fs::write(&file, good.to_string()).unwrap();
+    let out = dir.path().join("out");
+    run_ok(&["sweep", &file.display().to_string(), "--quiet"], &out);
+    let map = std::fs::read_to_string(out.join("s.json")).unwrap();
+    assert!(!map.contains("$schema"));
+    // A misspelt field, a plate of the wrong type and a missing name: refused by both.
+    for bad in [
+        serde_json::json!({"name": "s", "plate": "paper-steel", "modes": 2, "mode": 2}),
+        serde_json::json!({"name": "s", "plate": 7, "modes": 2}),
+        serde_json::json!({"plate": "paper-steel", "modes": 2}),
+    ] {
+        assert!(!validator.is_valid(&bad), "{bad}");
+        std::fs::write(&file, bad.to_string()).unwrap();
+        let r = bin().arg("check").arg(&file).output().unwrap();
+        assert_eq!(r.status.code(), Some(2), "{bad}");
+    }
+}

@@ -233,6 +233,10 @@ impl ExpectEntry {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SweepFile {
+    /// The schema an editor may be pointed to (`docs/schema/sweep.schema.json`); read and
+    /// dropped, never part of the sweep's identity or of its outputs.
+    #[serde(rename = "$schema", default, skip_serializing)]
+    pub schema: Option<String>,
     pub name: String,
     /// A preset name ("paper-steel") or an object (see [`PlateObject`]).
     pub plate: PlateSpec,
@@ -326,7 +330,7 @@ pub fn parse(text: &str, file: &str) -> Result<SweepPlan, SpecError> {
         None => (text, false),
     };
     let de = &mut serde_json::Deserializer::from_str(text);
-    let raw: SweepFile = serde_path_to_error::deserialize(&mut *de).map_err(|e| {
+    let mut raw: SweepFile = serde_path_to_error::deserialize(&mut *de).map_err(|e| {
         let v = serde_json::from_str::<serde_json::Value>(text).unwrap_or_default();
         match v.get("cells").is_some() && v.get("format_version").is_some() {
             // Once "field `format_version`: unknown field".
@@ -340,6 +344,7 @@ pub fn parse(text: &str, file: &str) -> Result<SweepPlan, SpecError> {
             format!("malformed JSON: trailing characters after the sweep: {e}"),
         )
     })?;
+    raw.schema = None;
     let mut plan = super::validate::validate(raw, file)?;
     // The convergence study checks the default settings only (README, "Convergence").
     let (tol, default) = (plan.numerics.tolerance, Numerics::TOLERANCE);

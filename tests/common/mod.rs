@@ -58,6 +58,22 @@ pub fn validate_output(path: &Path) -> Option<&'static str> {
     // byte-order mark) need not be plain JSON; every output is.
     let v: serde_json::Value = serde_json::from_str(&text).ok()?;
     let file = schema_file_for(&v)?;
+    assert_valid(&v, file, &path.display().to_string());
+    // A map's or a shard's `spec` is the sweep file it was made from: so every sweep a test
+    // runs to a map is checked against the sweep file's schema as well.
+    if let Some(spec) = v.get("spec").filter(|_| file != "run.schema.json") {
+        assert_valid(
+            spec,
+            "sweep.schema.json",
+            &format!("{}: spec", path.display()),
+        );
+    }
+    Some(file)
+}
+
+/// Asserts that `v` validates against `docs/schema/<file>` (panics naming `what` and the first
+/// violations).
+pub fn assert_valid(v: &serde_json::Value, file: &str, what: &str) {
     let schema_path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("docs/schema")
         .join(file);
@@ -65,16 +81,14 @@ pub fn validate_output(path: &Path) -> Option<&'static str> {
         serde_json::from_str(&std::fs::read_to_string(&schema_path).unwrap()).unwrap();
     let validator = jsonschema::validator_for(&schema).expect("the schema is valid");
     let errors: Vec<String> = validator
-        .iter_errors(&v)
+        .iter_errors(v)
         .take(5)
         .map(|e| format!("{} at {}", e, e.instance_path))
         .collect();
     assert!(
         errors.is_empty(),
-        "{} does not validate against {file}: {errors:#?}",
-        path.display()
+        "{what} does not validate against {file}: {errors:#?}"
     );
-    Some(file)
 }
 
 /// Validates every JSON output in `dir` (not below it) against its schema.
