@@ -82,10 +82,12 @@ impl Default for Environment {
 )]
 #[serde(rename_all = "snake_case")]
 pub enum Separation {
-    /// The flow leaves the trailing edge (model.md 2; [P]).
+    /// The flow leaves the trailing edge (docs/model.md; [P]). Also read as the CLI spells it.
     #[default]
+    #[serde(alias = "trailing-edge")]
     TrailingEdge,
-    /// The rear point d is free and set by P1 = 0 (model-bv.md BV3, BV6).
+    /// The rear point d is free and set by P1 = 0 (docs/model.md, "Early water detachment").
+    #[serde(alias = "brillouin-villat")]
     BrillouinVillat,
 }
 

@@ -410,12 +410,13 @@ fn odd_settings_are_refused_or_noted() {
     let dir = tempfile::tempdir().unwrap();
     let text = small_sweep(dir.path(), "", &["--threads", "1"]);
     assert!(text.contains(" s on 1 thread\n"), "{text}");
-    // Flags that change nothing say so.
+    // Flags that change nothing say so, on stderr (stdout is the summary alone).
     let note = |args: &[&str], said: &str| {
         let out = bin().arg("run").args(args).output().unwrap();
         assert_eq!(out.status.code(), Some(0), "{args:?}");
-        let text = String::from_utf8(out.stdout).unwrap();
+        let text = String::from_utf8(out.stderr).unwrap();
         assert!(text.contains(said), "{args:?}: {text}");
+        assert!(!String::from_utf8(out.stdout).unwrap().contains(said));
     };
     note(
         &["--modes", "2", "--snapshots", "0.3"],

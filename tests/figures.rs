@@ -255,9 +255,14 @@ fn rigid_run_figures_and_dropped_snapshots() {
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(0));
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(stdout.contains("t = 0 dropped"), "{stdout}");
-    assert!(stdout.contains("t = 9 dropped"), "{stdout}");
+    // Warnings go to stderr, the summary (data) to stdout.
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("warning: pressure snapshot at t = 0 dropped"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("t = 9 dropped"), "{stderr}");
+    assert!(!String::from_utf8_lossy(&out.stdout).contains("dropped"));
     common::validate_output(&json);
     let v: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
     assert_eq!(v["snapshots"].as_array().unwrap().len(), 1);

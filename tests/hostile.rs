@@ -378,7 +378,7 @@ fn a_tiny_input_prints_in_exponent_form_in_the_summary() {
         text.lines()
             .next()
             .unwrap_or_default()
-            .contains("D = 2860000 N m"),
+            .contains("D = 2.86e6 N m"),
         "{text}"
     );
 }

@@ -249,7 +249,9 @@ pub struct RunArgs {
     /// 0, 0.10, 0.19, 0.29, 0.39, 0.48]; a time after the end is moved to the end.
     #[arg(long, value_name = "T1,T2,...", allow_hyphen_values = true)]
     pub motion_times: Option<String>,
-    /// Rear separation: trailing-edge (the paper's Kutta condition) or brillouin-villat (issue 13)
+    /// Rear separation: trailing-edge (the paper's Kutta condition) or brillouin-villat (the
+    /// rear point set free by the Brillouin-Villat condition; docs/model.md); the sweep files'
+    /// spellings trailing_edge and brillouin_villat are accepted too
     #[arg(long, value_enum, default_value = "trailing-edge")]
     pub separation: SeparationArg,
     /// Also solve the case with the other separation model and overlay its force, dashed, on

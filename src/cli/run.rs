@@ -98,10 +98,10 @@ pub fn run(args: &RunArgs) -> Result<i32, CliError> {
     let mut main = solve_case(&req, &req.case, req.snapshot_times.as_deref(), plot_times)?;
     super::output::out(format_args!("{}", main.report.summary()));
     for n in &main.notes {
-        say!("{n}");
+        tell!("warning: {n}");
     }
     for n in ignored_flags(args, req.case.modes) {
-        say!("note: {n}");
+        tell!("note: {n}");
     }
     let rigid = match args.compare_rigid {
         true => Some(compare_rigid(&req, &main.report, plot_times)?),
@@ -151,12 +151,12 @@ fn compare_rigid(
         f.min_pressure
     );
     for n in &r.notes {
-        say!("{n}");
+        tell!("warning: {n}");
     }
     Ok(r)
 }
 
-/// The same case with the other separation model (issue 13), for the force figure.
+/// The same case with the other separation model, for the force figure.
 fn compare_separation(req: &RunRequest, plot_times: Option<&[f64]>) -> Result<Solved, CliError> {
     let case = Case {
         separation: super::separation::other(req.case.separation),

@@ -1,11 +1,13 @@
-//! The values of `run --separation` (issue 13) and the model they choose.
+//! The values of `run --separation` and the model they choose.
 
 use crate::params::Separation;
 
 /// The values of `--separation`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum SeparationArg {
+    #[value(alias = "trailing_edge")]
     TrailingEdge,
+    #[value(alias = "brillouin_villat")]
     BrillouinVillat,
 }
 

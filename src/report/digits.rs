@@ -1,4 +1,4 @@
-//! The digits of the run summary (issue 9: "every reported number converged at the default
+//! The digits of the run summary ("every reported number converged at the default
 //! settings"): each figure is printed to the digits the default tolerance has earned, and no
 //! further. The JSON keeps full precision; only the text is rounded.
 //!

@@ -1,4 +1,4 @@
-//! What the run JSON reports of the separation point of the Brillouin-Villat variant (issue 13,
+//! What the run JSON reports of the separation point of the Brillouin-Villat variant (
 //! model-bv.md): when it first leaves the trailing edge, how far it moves, and the wetted width
 //! at the peak force. Lengths in units of L from the trailing edge, times in L/U (and s).
 

@@ -8,8 +8,8 @@ use crate::numerics::Numerics;
 use crate::termination::Termination;
 
 /// The energy residual (of the energy put in) above which the summary says the budget does
-/// not close: twenty times the convergence study's worst (5.2e-5), ten times issue 9's
-/// acceptance (1e-4). A plate of rho_S = 1e-6 kg/m3 ends at 5.7e-2, no smaller at a tighter
+/// not close: twenty times the convergence study's worst (5.2e-5), ten times the solver's
+/// acceptance criterion (1e-4). A plate of rho_S = 1e-6 kg/m3 ends at 5.7e-2, no smaller at a tighter
 /// tolerance.
 pub const ENERGY_RESIDUAL_NOTE: f64 = 1e-3;
 
@@ -117,12 +117,16 @@ impl RunReport {
         let c = &self.case;
         let g = &self.nondimensional;
         format!(
-            "plate L = {} m, h = {} m, rho_S = {} kg/m3, D = {} N m ({})\n\
-             U = {} m/s, alpha = {} deg, V = {} m/s; mu = {}, gamma = {}, kappa = {}, v0 = {}\n",
+            "plate: length L = {} m, thickness h = {} m, density rho_S = {} kg/m3, flexural \
+             rigidity D = {} N m ({})\n\
+             impact: horizontal speed U = {} m/s, angle of attack alpha = {} deg, descent speed \
+             V = {} m/s\n\
+             nondimensional: plate mass mu = {}, stiffness gamma = {}, gravity kappa = {}, \
+             descent v0 = V/(alpha U) = {}\n",
             show(c.plate.length_m),
             show(c.plate.thickness_m),
             show(c.plate.density_kg_m3),
-            show(c.plate.rigidity_n_m),
+            significant(c.plate.rigidity_n_m),
             ModelLabel(c.modes).short(),
             show(c.u_m_s),
             show(c.alpha_deg),
@@ -182,7 +186,7 @@ impl RunReport {
             s.push_str(&sep.summary(&self.earned().separation, self.t_end));
         }
         s.push_str(&format!(
-            "Wagner (11) residual max {:.1e}\n",
+            "Wagner condition (11) residual max {:.1e}\n",
             self.wagner_residual_max
         ));
         s.push_str(&self.convergence_note());
@@ -242,9 +246,9 @@ impl RunReport {
     }
 
     /// A note under the summary when its digits come from settings looser than the default,
-    /// the only ones whose figures the convergence study checks (README, "Convergence"): a
-    /// fixed step, or a tolerance above the default.
-    fn convergence_note(&self) -> String {
+    /// the only ones whose figures the convergence study checks (docs/convergence.md): a
+    /// fixed step, or a tolerance above the default. Python's `run()` warns with it.
+    pub fn convergence_note(&self) -> String {
         let default = Numerics::TOLERANCE;
         match self.dt {
             Some(dt) => format!(
@@ -254,7 +258,7 @@ impl RunReport {
             ),
             None if self.numerics.tolerance > default => format!(
                 "note: tolerance {:.1e} is looser than the default {default:.0e}, the one whose \
-                 figures are checked to converge (README, \"Convergence\"); compare with a tighter \
+                 figures are checked to converge (docs/convergence.md); compare with a tighter \
                  run before trusting these digits\n",
                 self.numerics.tolerance
             ),
@@ -298,6 +302,21 @@ impl RunReport {
 /// A nondimensional group (or c_dot(0), with five decimals): six decimals, or six figures in
 /// exponent form outside [1e-4, 1e6) (`run --u-m-s 1e-6` has gamma = 2.06887e14, which six
 /// decimals wrote with 21 digits, the last five beyond a double's).
+/// A value computed from the inputs (D from E, h and nu) to six significant digits, trailing
+/// zeros dropped: 2.86e6, 1.23077e6 (not 1230769.230769231).
+fn significant(x: f64) -> String {
+    if !x.is_finite() || x.abs() < 1e-300 {
+        return format!("{x}");
+    }
+    let s = format!("{x:.5e}");
+    let (mantissa, exp) = s.split_once('e').expect("exponent form");
+    let mantissa = mantissa.trim_end_matches('0').trim_end_matches('.');
+    match exp.parse::<i32>() {
+        Ok(0) => mantissa.to_string(),
+        _ => format!("{mantissa}e{exp}"),
+    }
+}
+
 fn group(x: f64, decimals: usize) -> String {
     let a = x.abs();
     if !x.is_finite() || a < 1e-300 || (1e-4..1e6).contains(&a) {
