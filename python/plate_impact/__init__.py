@@ -6,13 +6,16 @@ NumPy arrays out::
 
     import plate_impact
     r = plate_impact.run(alpha_deg=8.6, v_m_s=6.0, plate="paper-steel", modes=7)
-    r.termination, r.peak_force_kn_per_m      # ('fully_wetted', 432.4...)
-    r.t, r.force_kn_per_m, r.a                # time series (a: steps x modes)
+    r.termination, r.peak_force_kn_per_m      # ('fully_wetted', 432.61...)
+    r.t, r.force_kn_per_m, r.a                # time series (a: steps x modes); r.to_pandas()
     s, p_kpa = r.pressure(0.3)                # pressure along the wetted part at t = 0.3 L/U
 
     m = plate_impact.sweep("ci-small", refine=True)   # a regime map (dict, file or shipped name)
     m.counts, m.boundaries, m.to_pandas()     # cells per class, refined boundaries, a DataFrame
+    m.field("t_end")                          # shape (len(m.y), len(m.x)), as pcolormesh wants
     plate_impact.plot_map(m)                  # the class map with matplotlib
+
+`Run` and `Sweep` pickle, so a process pool or a Dask cluster can return them.
 
 Bad input raises :class:`InputError` or :class:`SpecError` (both ``ValueError``) naming the
 field, the value and the allowed range.
@@ -20,6 +23,7 @@ field, the value and the allowed range.
 
 from ._core import (
     CLASS_COLOURS,
+    FIELD_UNITS,
     FIELDS,
     PRESETS,
     TERMINATIONS,
@@ -39,5 +43,5 @@ from ._plot import plot_map
 __all__ = [
     "run", "Run", "sweep", "Sweep", "sweep_shard", "merge", "plot_map",
     "InputError", "SpecError", "SweepError",
-    "PRESETS", "TERMINATIONS", "CLASS_COLOURS", "FIELDS", "__version__",
+    "PRESETS", "TERMINATIONS", "CLASS_COLOURS", "FIELDS", "FIELD_UNITS", "__version__",
 ]

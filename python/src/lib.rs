@@ -1,6 +1,7 @@
 //! `plate_impact`, the Python module: the solver of the main crate with NumPy arrays out.
 //!
-//! - [`run`]: `plate_impact.run(...) -> Run`, one impact (the CLI's `run`);
+//! - [`solve`]: `plate_impact.run(...) -> Run`, one impact (the CLI's `run`); [`run`]: the
+//!   `Run` (its report, arrays, state, pickling);
 //! - [`inputs`]: keyword arguments -> validated `Case` and `Numerics` (the CLI's flags);
 //! - [`errors`]: `plate_impact.InputError`, a ValueError naming field, value and range;
 //! - [`convert`]: serde_json values -> Python objects (the report's fields as attributes);
@@ -16,6 +17,7 @@ mod inputs;
 mod interrupt;
 mod map;
 mod run;
+mod solve;
 mod spec;
 mod sweep;
 
@@ -24,7 +26,7 @@ use pyo3::prelude::*;
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
-    m.add_function(wrap_pyfunction!(run::run, m)?)?;
+    m.add_function(wrap_pyfunction!(solve::run, m)?)?;
     m.add_class::<run::Run>()?;
     m.add_function(wrap_pyfunction!(sweep::sweep, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_shard, m)?)?;
@@ -35,7 +37,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("SweepError", py.get_type::<errors::SweepError>())?;
     m.add("CLASS_COLOURS", class_colours(py)?)?;
     m.add("FIELDS", fields(py)?)?;
-    m.add("PRESETS", plate_impact::Plate::PRESETS.to_vec())?;
+    m.add("PRESETS", presets(py)?)?;
+    m.add("FIELD_UNITS", field_units(py)?)?;
     m.add(
         "TERMINATIONS",
         plate_impact::Termination::ALL
@@ -62,6 +65,44 @@ fn fields(py: Python<'_>) -> PyResult<Bound<'_, pyo3::types::PyDict>> {
     let d = pyo3::types::PyDict::new(py);
     for f in plate_impact::sweep::fields::Field::ALL {
         d.set_item(f.name(), f.words())?;
+    }
+    Ok(d)
+}
+
+/// Every preset by name, with its values: the plate presets (`run(plate=...)`, a sweep file's
+/// `"plate"`) under `"plate"` and the materials (`run(material=...)`, a sweep file's
+/// `{"preset": ...}` with a size) under `"material"`.
+fn presets(py: Python<'_>) -> PyResult<Bound<'_, pyo3::types::PyDict>> {
+    use plate_impact::material::Material;
+    let d = pyo3::types::PyDict::new(py);
+    for name in plate_impact::Plate::PRESETS {
+        let p = plate_impact::Plate::preset(name).expect("a listed preset");
+        let v = pyo3::types::PyDict::new(py);
+        v.set_item("kind", "plate")?;
+        v.set_item("length_m", p.length_m)?;
+        v.set_item("thickness_m", p.thickness_m)?;
+        v.set_item("density_kg_m3", p.density_kg_m3)?;
+        v.set_item("rigidity_n_m", p.rigidity_n_m)?;
+        d.set_item(*name, v)?;
+    }
+    for name in Material::PRESETS {
+        let m = Material::preset(name).expect("a listed material");
+        let v = pyo3::types::PyDict::new(py);
+        v.set_item("kind", "material")?;
+        v.set_item("youngs_modulus_pa", m.youngs_modulus_pa)?;
+        v.set_item("poisson_ratio", m.poisson_ratio)?;
+        v.set_item("density_kg_m3", m.density_kg_m3)?;
+        v.set_item("yield_stress_pa", m.yield_stress_pa)?;
+        d.set_item(*name, v)?;
+    }
+    Ok(d)
+}
+
+/// The unit of each field of `FIELDS` ("" for a ratio), as in the map's hover text.
+fn field_units(py: Python<'_>) -> PyResult<Bound<'_, pyo3::types::PyDict>> {
+    let d = pyo3::types::PyDict::new(py);
+    for f in plate_impact::sweep::fields::Field::ALL {
+        d.set_item(f.name(), f.unit())?;
     }
     Ok(d)
 }

@@ -11,10 +11,8 @@ use plate_impact::sweep::spec::SpecError;
 use plate_impact::sweep::table;
 use plate_impact::sweep::verify::verify;
 use plate_impact::Termination;
-use pyo3::exceptions::{PyAttributeError, PyImportError};
+use pyo3::exceptions::PyAttributeError;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList};
-use std::collections::BTreeSet;
 use std::path::PathBuf;
 
 /// The result of a sweep (`plate_impact.sweep`, `plate_impact.merge`): a regime map over two
@@ -23,10 +21,14 @@ use std::path::PathBuf;
 /// - `cells`: one dict per grid point with the JSON's field names (the two coordinates under
 ///   the axes' names, `termination`, `failure`, `t_end`, `peak_force_kn_per_m`, ...);
 /// - `boundaries` (None without refinement), `counts` (cells per class), `axes` (the two
-///   inputs' names), `x` and `y` (their values, NumPy arrays), `shape` = (len(x), len(y));
-/// - `field(name)`: a field as an array of that shape; `classes`: the class names, nested;
+///   inputs' names), `axis_units`, `x` and `y` (their values, NumPy arrays), `shape` =
+///   (len(y), len(x));
+/// - `field(name)`: a field as an array of that shape, rows along y and columns along x, the
+///   orientation of matplotlib's `pcolormesh(x, y, C)` and `imshow(C, origin="lower")`;
+///   `classes`: the class names, nested the same way (over y, then x);
 /// - `to_json()` / `to_csv()`: exactly the CLI's `DIR/<name>.json` and `.csv`;
-///   `to_pandas()`: the cells as a DataFrame (needs pandas);
+///   `to_pandas()`: the CSV as a DataFrame (needs pandas); `to_xarray()`: the fields on the
+///   grid as an `xarray.Dataset` (needs xarray);
 /// - every other field of the JSON as an attribute (`name`, `spec`, `plate`, `modes`,
 ///   `solves`, `fixed`, `criteria`, ...); `files`: the files written (with `out_dir`).
 #[pyclass(module = "plate_impact", frozen)]
@@ -59,29 +61,8 @@ impl Sweep {
     }
 }
 
-/// The cells' keys in the JSON's order, each once (a failed cell has `failure`, others not).
-fn columns(cells: &[Json]) -> Vec<String> {
-    let mut cols: Vec<String> = Vec::new();
-    let mut seen = BTreeSet::new();
-    for c in cells {
-        let Json::Object(fields) = c else { continue };
-        let keys: Vec<&str> = fields.iter().map(|(k, _)| k.as_str()).collect();
-        if !seen.insert(keys.join("\u{0}")) {
-            continue;
-        }
-        let mut at = 0;
-        for k in keys {
-            match cols.iter().position(|c| c == k) {
-                Some(p) => at = p + 1,
-                None => {
-                    cols.insert(at, k.to_string());
-                    at += 1;
-                }
-            }
-        }
-    }
-    cols
-}
+/// The name of the helper module of pure-Python conversions.
+const FRAMES: &str = "plate_impact._frames";
 
 #[pymethods]
 impl Sweep {
@@ -116,10 +97,31 @@ impl Sweep {
         array1(py, &self.result.grid.y.values, Access::Writable)
     }
 
-    /// (len(x), len(y)).
+    /// (len(y), len(x)): the shape of `field()`, rows along y.
     #[getter(shape)]
     fn grid_shape(&self) -> (usize, usize) {
-        self.shape()
+        let (nx, ny) = self.shape();
+        (ny, nx)
+    }
+
+    /// The axes' units ("deg", "m/s", ...; "" for v0).
+    #[getter]
+    fn axis_units(&self) -> Vec<String> {
+        use plate_impact::sweep::input::Unit;
+        let unit = |u: Unit| match u {
+            Unit::Deg => "deg",
+            Unit::MetrePerSecond => "m/s",
+            Unit::Metre => "m",
+            Unit::KgPerM3 => "kg/m3",
+            Unit::NewtonMetre => "N m",
+            Unit::Pascal => "Pa",
+            Unit::One => "",
+        };
+        self.result
+            .axes
+            .iter()
+            .map(|a| unit(a.unit()).into())
+            .collect()
     }
 
     /// The axes' titles as the CLI's maps write them ("initial angle of attack α (deg)", ...).
@@ -128,14 +130,14 @@ impl Sweep {
         self.result.axes.iter().map(|a| a.title()).collect()
     }
 
-    /// The class name of every cell, a list (over x) of lists (over y).
+    /// The class name of every cell, a list (over y) of lists (over x), as `field()`.
     #[getter]
     fn classes(&self) -> Vec<Vec<&'static str>> {
         let (nx, ny) = self.shape();
-        (0..nx)
-            .map(|i| {
-                (0..ny)
-                    .map(|j| self.result.cell(i, j).termination.name())
+        (0..ny)
+            .map(|j| {
+                (0..nx)
+                    .map(|i| self.result.cell(i, j).termination.name())
                     .collect()
             })
             .collect()
@@ -148,7 +150,8 @@ impl Sweep {
     }
 
     /// A continuous field of the cells (a name of `plate_impact.FIELDS`: `t_end`,
-    /// `peak_force_kn_per_m`, ...) as a float array of shape (len(x), len(y)), the JSON's
+    /// `peak_force_kn_per_m`, ...) as a float array of shape (len(y), len(x)): row j is
+    /// y[j], column i is x[i], as `matplotlib.pyplot.pcolormesh(m.x, m.y, C)` expects; the JSON's
     /// values (NaN for a null; a failed cell holds the values at its failure). With
     /// `converged_only`, NaN where the value is no result: a failed cell, and the force and
     /// pressure of a wetting jump (not converged), the cells the CLI's field maps grey out.
@@ -168,21 +171,20 @@ impl Sweep {
                 format!("must be one of {}", names.join(", ")),
             ));
         };
-        let values: Vec<f64> = self
-            .result
-            .cells
-            .iter()
-            .map(|c| {
-                let no_result = c.termination == Termination::Failed || !f.converged(c);
-                if converged_only && no_result {
-                    f64::NAN
-                } else {
-                    f.of(c)
-                }
-            })
-            .collect();
+        let value = |c: &plate_impact::sweep::cell::Cell| {
+            let no_result = c.termination == Termination::Failed || !f.converged(c);
+            if converged_only && no_result {
+                f64::NAN
+            } else {
+                f.of(c)
+            }
+        };
         let (nx, ny) = self.shape();
-        array2(py, &values, nx, ny, Access::Writable)
+        let values: Vec<f64> = (0..ny)
+            .flat_map(|j| (0..nx).map(move |i| (i, j)))
+            .map(|(i, j)| value(self.result.cell(i, j)))
+            .collect();
+        array2(py, &values, ny, nx, Access::Writable)
     }
 
     /// A map document read back: the text of a `DIR/<name>.json` the CLI (or `to_json`) wrote,
@@ -221,28 +223,22 @@ impl Sweep {
         table::csv(&self.result)
     }
 
-    /// The cells as a pandas DataFrame, one row per cell, the JSON's field names as columns
-    /// (a JSON null is None, NaN in a float column). Needs pandas (not a dependency).
+    /// The CSV (`to_csv()`, the CLI's `DIR/<name>.csv`) as a pandas DataFrame: one row per
+    /// cell in grid order, the CSV's columns (`failure` among them, empty but for a failed
+    /// cell), an empty field NaN. Needs pandas (not a dependency).
     fn to_pandas<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let pandas = py.import("pandas").map_err(|e| {
-            PyImportError::new_err(format!(
-                "Sweep.to_pandas() needs pandas, which cannot be imported ({e}): \
-                 `pip install pandas`; without it the cells are in Sweep.cells"
-            ))
-        })?;
-        let Json::Array(cells) = Json::of(&self.result.cells) else {
-            unreachable!("cells serialise as an array")
-        };
-        let cols = columns(&cells);
-        let rows = cells
-            .iter()
-            .map(|c| to_py(py, c))
-            .collect::<PyResult<Vec<_>>>()?;
-        let kw = PyDict::new(py);
-        kw.set_item("columns", PyList::new(py, cols)?)?;
-        pandas
-            .getattr("DataFrame")?
-            .call((PyList::new(py, rows)?,), Some(&kw))
+        py.import(FRAMES)?
+            .call_method1("csv_frame", (self.to_csv(), "Sweep.to_pandas()"))
+    }
+
+    /// The map as an `xarray.Dataset`: dimensions and coordinates named after the axes (units
+    /// and titles in their attrs), one variable per field of `plate_impact.FIELDS` (units in
+    /// attrs) and `termination`; the document's name, model and counts in the Dataset's attrs.
+    /// Needs xarray (not a dependency: `pip install xarray`).
+    fn to_xarray<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
+        slf.py()
+            .import(FRAMES)?
+            .call_method1("sweep_to_xarray", (slf,))
     }
 
     fn __len__(&self) -> usize {

@@ -1,20 +1,20 @@
-//! `plate_impact.run(...) -> Run`: one impact, solved with the GIL released, with the report the
-//! CLI's `run --json` writes and the recorded state for pressure and shape at any time.
+//! `plate_impact.Run`: the report the CLI's `run --json` writes, its series as NumPy arrays,
+//! and the recorded state for pressure and shape at any time. A `Run` pickles (multiprocessing,
+//! Dask) as its JSON, CSV and summary texts with the keywords it was solved with: unpickled, it
+//! has every field and array bit for bit, and solves the case again (the same bytes) only when
+//! `pressure(t)` or `shape(t)` first needs the recorded state.
 
 use crate::arrays::{array1, from_json, Access};
 use crate::convert::{to_py, Json};
-use crate::errors::{bad, input_error};
-use crate::inputs::{snapshot_times, CaseKw, NumericsKw};
-use plate_impact::analysis::{self, Analysis};
-use plate_impact::criteria::Criteria;
-use plate_impact::material::MaterialInputs;
+use crate::errors::bad;
+use plate_impact::analysis::Analysis;
 use plate_impact::params::Scales;
-use plate_impact::report::RunReport;
 use plate_impact::snapshots::{self, PLATE_POINTS};
-use plate_impact::{Model, Record, Solution};
-use pyo3::exceptions::{PyAttributeError, PyUserWarning};
+use plate_impact::{Model, Solution};
+use pyo3::exceptions::PyAttributeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyTuple};
+use std::sync::{Arc, OnceLock};
 
 /// The result of one impact (`plate_impact.run`).
 ///
@@ -30,64 +30,122 @@ use pyo3::types::{PyDict, PyList, PyTuple};
 /// The JSON's time series (`series`) are attributes too, as read-only NumPy arrays with one
 /// entry per recorded step: `t` (units L/U), `t_s` (s), `c` (wetted length, units L), `c_dot`,
 /// `force_kn_per_m`, and `a`, the modal amplitudes, of shape (steps, modes) (deflection
-/// alpha L sum_k a_k psi_k(s)); `series_names` lists them.
+/// alpha L sum_k a_k psi_k(s)); `series_names` lists them; `to_pandas()` is the same table as
+/// the CSV, one row per time. A `Run` pickles, so it can come back from a process pool.
 #[pyclass(module = "plate_impact", frozen)]
 pub struct Run {
-    report: RunReport,
+    /// The JSON, the CSV, the summary text and the repr, rendered once.
+    texts: Texts,
     /// The report's JSON fields but `series` and `snapshots`, in the JSON's order.
     summary: Vec<(String, Json)>,
     /// The report's `series`, each as a read-only array, in the JSON's order.
     series: Vec<(String, Py<PyAny>)>,
-    model: std::sync::Arc<Model>,
+    /// The report's `snapshots` (null without them).
+    snapshots: Json,
+    /// The keywords `plate_impact.run` was called with (for pickling and a solve again).
+    kwargs: Py<PyDict>,
+    /// The recorded state: from the solve, or solved again on first need after unpickling.
+    state: OnceLock<Arc<State>>,
+}
+
+/// What `pressure(t)` and `shape(t)` read: the model and the recorded solution.
+pub struct State {
+    model: Arc<Model>,
     solution: Solution,
     scales: Scales,
 }
 
+#[derive(Clone)]
+struct Texts {
+    json: String,
+    csv: String,
+    text: String,
+    repr: String,
+}
+
 impl Run {
-    fn new(py: Python<'_>, s: Analysis) -> PyResult<Self> {
-        let fields = Json::of(&RunReport {
-            series: None,
-            snapshots: None,
-            ..s.report.clone()
-        })
-        .into_fields();
-        let summary: Vec<(String, Json)> = fields
-            .into_iter()
-            .filter(|(k, _)| k != "series" && k != "snapshots")
-            .collect();
+    /// The `Run` of a solved case, called with `kwargs`.
+    pub fn new(py: Python<'_>, s: Analysis, kwargs: Py<PyDict>) -> PyResult<Self> {
+        let r = &s.report;
+        let c = &r.case;
+        let f = r.printed();
+        let texts = Texts {
+            json: serde_json::to_string_pretty(r).expect("report serialises"),
+            csv: r.csv(),
+            text: r.summary(),
+            repr: format!(
+                "<plate_impact.Run alpha_deg={} v_m_s={} modes={}: {} at t_end={}, peak {} kN/m>",
+                c.alpha_deg, c.v_m_s, c.modes, r.termination, f.t_end, f.peak_force
+            ),
+        };
+        let state = State {
+            scales: r.scales,
+            model: s.model,
+            solution: s.solution,
+        };
+        let run = Self::from_texts(py, texts, kwargs)?;
+        let _ = run.state.set(Arc::new(state));
+        Ok(run)
+    }
+
+    /// A `Run` from its rendered texts (the fields and arrays are the JSON's), state unsolved.
+    fn from_texts(py: Python<'_>, texts: Texts, kwargs: Py<PyDict>) -> PyResult<Self> {
+        let doc: Json = serde_json::from_str(&texts.json)
+            .map_err(|e| PyAttributeError::new_err(format!("not a run JSON: {e}")))?;
+        let mut summary = Vec::new();
         let mut series = Vec::new();
-        if let Some(x) = &s.report.series {
-            for (k, v) in Json::of(x).into_fields() {
-                let a = match from_json(py, &v, Access::ReadOnly)? {
-                    Some(a) => a,
-                    None => to_py(py, &v)?,
-                };
-                series.push((k, a.unbind()));
+        let mut snaps = Json::Null;
+        for (k, v) in doc.into_fields() {
+            match k.as_str() {
+                "series" => {
+                    for (name, x) in v.into_fields() {
+                        let a = match from_json(py, &x, Access::ReadOnly)? {
+                            Some(a) => a,
+                            None => to_py(py, &x)?,
+                        };
+                        series.push((name, a.unbind()));
+                    }
+                }
+                "snapshots" => snaps = v,
+                _ => summary.push((k, v)),
             }
         }
         Ok(Self {
-            scales: s.report.scales,
-            report: s.report,
+            texts,
             summary,
             series,
-            model: s.model,
-            solution: s.solution,
+            snapshots: snaps,
+            kwargs,
+            state: OnceLock::new(),
         })
     }
 
-    /// The last recorded time (the event's point; at a wetting jump, whose pressure is singular
-    /// there, the last point before it).
-    fn t_last(&self) -> f64 {
-        self.solution
-            .history
-            .as_ref()
-            .and_then(|h| h.t.last().copied())
-            .unwrap_or(0.0)
+    /// The recorded state, solving the case again with its keywords if this `Run` was
+    /// unpickled (deterministic: the same solution to the last bit).
+    fn state(&self, py: Python<'_>) -> PyResult<Arc<State>> {
+        if let Some(s) = self.state.get() {
+            return Ok(s.clone());
+        }
+        let again = py
+            .import("plate_impact._frames")?
+            .call_method1("solve_again", (self.kwargs.bind(py),))?;
+        let again = again.cast::<Run>()?.get();
+        let s = again
+            .state
+            .get()
+            .expect("a solved run has its state")
+            .clone();
+        Ok(self.state.get_or_init(|| s).clone())
     }
 
     /// Checks that t lies in the recorded run, [0, t_last].
-    fn check_t(&self, py: Python<'_>, t: f64) -> PyResult<()> {
-        let last = self.t_last();
+    fn check_t(&self, py: Python<'_>, state: &State, t: f64) -> PyResult<()> {
+        let last = state
+            .solution
+            .history
+            .as_ref()
+            .and_then(|h| h.t.last().copied())
+            .unwrap_or(0.0);
         if t.is_finite() && (0.0..=last).contains(&t) {
             Ok(())
         } else {
@@ -120,19 +178,24 @@ impl Run {
     }
 
     /// The pressure snapshots of the run JSON (at the `snapshots` times given to `run`, by
-    /// default the time of peak force and the end): a list of dicts with `t`, `c` and the
-    /// arrays `s` (units L from the trailing edge) and `p_kpa`.
+    /// default the time of peak force and the end): a list of dicts with `t`, `c` (and `d`
+    /// with the Brillouin-Villat model) and the arrays `s` (units L from the trailing edge)
+    /// and `p_kpa`.
     #[getter]
     fn snapshots<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
-        let snaps = self.report.snapshots.as_deref().unwrap_or(&[]);
+        let Json::Array(snaps) = &self.snapshots else {
+            return Ok(PyList::empty(py));
+        };
         let items = snaps
             .iter()
             .map(|s| {
                 let d = PyDict::new(py);
-                d.set_item("t", s.t)?;
-                d.set_item("c", s.c)?;
-                d.set_item("s", array1(py, &s.s, Access::Writable)?)?;
-                d.set_item("p_kpa", array1(py, &s.p_kpa, Access::Writable)?)?;
+                for (k, v) in s.clone().into_fields() {
+                    match from_json(py, &v, Access::Writable)? {
+                        Some(a) => d.set_item(k, a)?,
+                        None => d.set_item(k, to_py(py, &v)?)?,
+                    }
+                }
                 Ok(d)
             })
             .collect::<PyResult<Vec<_>>>()?;
@@ -145,9 +208,10 @@ impl Run {
     /// Between two recorded steps the state is interpolated linearly in time, as for the
     /// snapshots of the run JSON, which this reproduces exactly at their times.
     fn pressure<'py>(&self, py: Python<'py>, t: f64) -> PyResult<Bound<'py, PyTuple>> {
-        self.check_t(py, t)?;
+        let st = self.state(py)?;
+        self.check_t(py, &st, t)?;
         let (snaps, skipped) =
-            snapshots::pressure_snapshots(&self.model, &self.solution, &self.scales, &[t]);
+            snapshots::pressure_snapshots(&st.model, &st.solution, &st.scales, &[t]);
         match (snaps.first(), skipped.first()) {
             (Some(s), _) => PyTuple::new(
                 py,
@@ -165,13 +229,14 @@ impl Run {
     /// points 0 <= s <= 1 (units L from the trailing edge), zeta = sum_k a_k psi_k(s) in units
     /// alpha L (deflection alpha L zeta; in the fluid frame the plate is at x = t + s).
     fn shape<'py>(&self, py: Python<'py>, t: f64) -> PyResult<Bound<'py, PyTuple>> {
-        self.check_t(py, t)?;
-        let h = self
+        let st = self.state(py)?;
+        self.check_t(py, &st, t)?;
+        let h = st
             .solution
             .history
             .as_ref()
             .expect("Record::Full keeps the history");
-        let shapes = snapshots::plate_shapes(&self.model, h, &[t]);
+        let shapes = snapshots::plate_shapes(&st.model, h, &[t]);
         let Some(p) = shapes.first() else {
             // Only a run that failed before recording any state has none at t.
             return Err(bad(
@@ -197,28 +262,70 @@ impl Run {
     /// The run JSON exactly as `plate-impact run --json FILE` writes it (with `--snapshots` if
     /// `snapshots` was given to `run`).
     fn to_json(&self) -> String {
-        serde_json::to_string_pretty(&self.report).expect("report serialises")
+        self.texts.json.clone()
     }
 
     /// The time series as CSV exactly as `plate-impact run --csv FILE` writes it.
     fn to_csv(&self) -> String {
-        self.report.csv()
+        self.texts.csv.clone()
+    }
+
+    /// The time series as a pandas DataFrame, one row per recorded time, the columns named as
+    /// the CSV's (`t`, `t_s`, `c`, `c_dot`, `force_kn_per_m`, `a0`, ...). Needs pandas.
+    fn to_pandas<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
+        slf.py()
+            .import("plate_impact._frames")?
+            .call_method1("csv_frame", (slf.get().to_csv(), "Run.to_pandas()"))
+    }
+
+    /// Pickling: the texts and the keywords; see the module's doc.
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let py = slf.py();
+        let me = slf.get();
+        let t = &me.texts;
+        let args = PyTuple::new(
+            py,
+            [
+                t.json.clone().into_pyobject(py)?.into_any(),
+                t.csv.clone().into_pyobject(py)?.into_any(),
+                t.text.clone().into_pyobject(py)?.into_any(),
+                t.repr.clone().into_pyobject(py)?.into_any(),
+                me.kwargs.bind(py).clone().into_any(),
+            ],
+        )?;
+        Ok((slf.get_type().getattr("_restore")?, args))
+    }
+
+    /// The inverse of `__reduce__`.
+    #[staticmethod]
+    fn _restore(
+        py: Python<'_>,
+        json: String,
+        csv: String,
+        text: String,
+        repr: String,
+        kwargs: Bound<'_, PyDict>,
+    ) -> PyResult<Run> {
+        let texts = Texts {
+            json,
+            csv,
+            text,
+            repr,
+        };
+        Run::from_texts(py, texts, kwargs.unbind())
     }
 
     /// The summary the CLI prints for `run`.
     fn __str__(&self) -> String {
-        self.report.summary()
+        self.texts.text.clone()
     }
 
     /// t_end and the peak force to the digits the summary prints (the attributes keep every
     /// digit).
     fn __repr__(&self) -> String {
-        let c = &self.report.case;
-        let f = self.report.printed();
-        format!(
-            "<plate_impact.Run alpha_deg={} v_m_s={} modes={}: {} at t_end={}, peak {} kN/m>",
-            c.alpha_deg, c.v_m_s, c.modes, self.report.termination, f.t_end, f.peak_force
-        )
+        self.texts.repr.clone()
     }
 
     /// The JSON's series and fields as attributes (looked up only when no method has the name).
@@ -243,188 +350,5 @@ impl Run {
         names.sort();
         names.dedup();
         Ok(names)
-    }
-}
-
-/// Solves one impact from first touch to termination and returns its `Run`.
-///
-/// The names, units and defaults are the CLI's `plate-impact run` flags (without `--`, with
-/// `_`); the defaults are the paper's case: the steel plate, U = 24 m/s, alpha = 8.6 deg,
-/// V = 6 m/s, 7 modes.
-///
-/// - `alpha_deg`: initial angle of attack, degrees, in (0, 20].
-/// - `v_m_s`: initial descent speed V, m/s.
-/// - `plate`: a preset name (`"paper-steel"`: L = 2.4 m, h = 0.054 m, rho_S = 7850 kg/m3,
-///   D = 2860 kN m) or a dict with `length_m`, `thickness_m`, `density_kg_m3`, `rigidity_n_m`.
-/// - `modes`: number of dry modes, 2 = rigid plate, up to 12 (the paper: 7).
-/// - `u_m_s`: horizontal speed U, m/s.
-/// - `length_m`, `thickness_m`, `density_kg_m3`, `rigidity_n_m`: override the plate's values
-///   (m, m, kg/m3, N m).
-/// - `water_density_kg_m3`: rho_F, kg/m3. `gravity_m_s2`: g, m/s2 (acts on the plate only).
-/// - `tolerance`: local error tolerance of the error-controlled time stepping, in [1e-9, 1e-3]
-///   (every reported number is converged at the default 2e-6). `dt`: a fixed time step, units
-///   L/U, in [1e-7, 0.01], for convergence studies (None: error control). `t_max`: largest
-///   time, units L/U, in [1e-4, 100]. `quadrature`: Gauss-Legendre points. `sine_terms`: sine terms (None:
-///   ceil(lambda_max) + 16).
-/// - `snapshots`: times (units L/U) of the pressure snapshots of the JSON (None: the time of
-///   peak force and the end); a time after the end, or t = 0, is dropped with a warning.
-/// - `separation`: `"trailing_edge"` (default, [P]'s Kutta condition) or `"brillouin_villat"`
-///   (the free rear point d of issue 13, as the CLI's `--separation brillouin-villat`; its
-///   snapshots lie on the wetted patch d < s < c; tolerance at most 1e-4).
-///
-/// Bad input raises `plate_impact.InputError` (a ValueError) naming the field, the value and
-/// the allowed range. A numerical failure is not an exception: the run ends with termination
-/// "failed" and says why in `failure`. The GIL is released while solving.
-#[pyfunction]
-#[pyo3(signature = (
-    *,
-    alpha_deg = 8.6,
-    v_m_s = 6.0,
-    plate = None,
-    modes = 7,
-    u_m_s = 24.0,
-    length_m = None,
-    thickness_m = None,
-    density_kg_m3 = None,
-    rigidity_n_m = None,
-    material = None,
-    youngs_modulus_pa = None,
-    poisson_ratio = None,
-    yield_stress_pa = None,
-    ambient_pressure_kpa = plate_impact::criteria::AMBIENT_PRESSURE_KPA,
-    vapour_pressure_kpa = plate_impact::criteria::VAPOUR_PRESSURE_KPA,
-    water_density_kg_m3 = 1000.0,
-    gravity_m_s2 = 9.81,
-    tolerance = plate_impact::Numerics::TOLERANCE,
-    dt = None,
-    t_max = 3.0,
-    quadrature = 128,
-    sine_terms = None,
-    snapshots = None,
-    separation = None,
-),
-text_signature = "(*, alpha_deg=8.6, v_m_s=6.0, plate='paper-steel', modes=7, u_m_s=24.0, \
-    length_m=None, thickness_m=None, density_kg_m3=None, rigidity_n_m=None, \
-    material=None, youngs_modulus_pa=None, poisson_ratio=None, yield_stress_pa=None, \
-    ambient_pressure_kpa=101.325, vapour_pressure_kpa=2.34, \
-    water_density_kg_m3=1000.0, gravity_m_s2=9.81, tolerance=2e-06, \
-    dt=None, t_max=3.0, quadrature=128, \
-    sine_terms=None, snapshots=None, separation=None)")]
-#[allow(clippy::too_many_arguments)]
-pub fn run<'py>(
-    py: Python<'py>,
-    alpha_deg: f64,
-    v_m_s: f64,
-    plate: Option<Bound<'py, PyAny>>,
-    modes: i64,
-    u_m_s: f64,
-    length_m: Option<f64>,
-    thickness_m: Option<f64>,
-    density_kg_m3: Option<f64>,
-    rigidity_n_m: Option<f64>,
-    material: Option<String>,
-    youngs_modulus_pa: Option<f64>,
-    poisson_ratio: Option<f64>,
-    yield_stress_pa: Option<f64>,
-    ambient_pressure_kpa: f64,
-    vapour_pressure_kpa: f64,
-    water_density_kg_m3: f64,
-    gravity_m_s2: f64,
-    tolerance: f64,
-    dt: Option<f64>,
-    t_max: f64,
-    quadrature: i64,
-    sine_terms: Option<i64>,
-    snapshots: Option<Vec<f64>>,
-    separation: Option<String>,
-) -> PyResult<Run> {
-    let plate = match plate {
-        Some(p) => p,
-        None => pyo3::types::PyString::new(py, "paper-steel").into_any(),
-    };
-    let case = CaseKw {
-        plate,
-        length_m,
-        thickness_m,
-        density_kg_m3,
-        rigidity_n_m,
-        u_m_s,
-        alpha_deg,
-        v_m_s,
-        water_density_kg_m3,
-        gravity_m_s2,
-        modes,
-    }
-    .to_case(py)?;
-    // A plate from a material, as the CLI's --material / --youngs-modulus-pa / --poisson-ratio:
-    // D = E h^3 / (12 (1 - nu^2)) with the plate's length and thickness.
-    let (case, material) = {
-        let given = MaterialInputs {
-            material: material.as_deref(),
-            youngs_modulus_pa,
-            poisson_ratio,
-            density_kg_m3,
-            yield_stress_pa,
-            rigidity_given: rigidity_n_m.is_some(),
-        };
-        let mut case = case;
-        let m = given
-            .resolve(case.plate.density_kg_m3)
-            .map_err(|e| input_error(py, &e))?;
-        if let Some(m) = &m {
-            case.plate = m.plate(case.plate.length_m, case.plate.thickness_m);
-            case.validate().map_err(|e| input_error(py, &e))?;
-        }
-        (case, m)
-    };
-    let criteria = Criteria {
-        yield_stress_pa: yield_stress_pa.or(material.and_then(|m| m.yield_stress_pa)),
-        ambient_pressure_kpa,
-        vapour_pressure_kpa,
-    };
-    criteria.validate().map_err(|e| input_error(py, &e))?;
-    let case = plate_impact::Case {
-        separation: separation_of(py, separation.as_deref())?,
-        ..case
-    };
-    let numerics = NumericsKw {
-        tolerance,
-        dt,
-        t_max,
-        quadrature,
-        sine_terms,
-    }
-    .to_numerics(py)?;
-    let times = snapshots.map(|t| snapshot_times(py, t)).transpose()?;
-    // The CLI's path (analysis::analyse): the same validation, solve, report and snapshots.
-    let mut solved = py
-        .detach(|| analysis::analyse(&case, &numerics, Record::Full, times.as_deref()))
-        .map_err(|e| input_error(py, &e))?;
-    solved.report.assess(&criteria, material);
-    for msg in solved.notes() {
-        PyErr::warn(
-            py,
-            &py.get_type::<PyUserWarning>(),
-            &std::ffi::CString::new(msg)?,
-            1,
-        )?;
-    }
-    Run::new(py, solved)
-}
-
-/// The separation model from its JSON name (the sweep files' `"separation"`).
-fn separation_of(py: Python<'_>, name: Option<&str>) -> PyResult<plate_impact::Separation> {
-    use plate_impact::Separation;
-    match name {
-        None | Some("trailing_edge") => Ok(Separation::TrailingEdge),
-        Some("brillouin_villat") => Ok(Separation::BrillouinVillat),
-        Some(other) => Err(input_error(
-            py,
-            &plate_impact::error::InputError {
-                field: "separation".into(),
-                value: format!("{other:?}"),
-                allowed: "\"trailing_edge\" or \"brillouin_villat\"".into(),
-            },
-        )),
     }
 }

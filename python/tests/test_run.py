@@ -201,7 +201,11 @@ def test_runs_in_threads_equal_runs_in_turn(paper):
 
 
 def test_module_surface():
-    assert plate_impact.PRESETS == ["paper-steel"]
+    # Every preset, with its values: the plate of [P] and the two materials.
+    assert list(plate_impact.PRESETS) == ["paper-steel", "steel", "aluminium"]
+    assert plate_impact.PRESETS["paper-steel"]["rigidity_n_m"] == 2.86e6
+    assert plate_impact.PRESETS["aluminium"]["youngs_modulus_pa"] == 70e9
+    assert {p["kind"] for p in plate_impact.PRESETS.values()} == {"plate", "material"}
     assert "fully_wetted" in plate_impact.TERMINATIONS and "failed" in plate_impact.TERMINATIONS
     assert issubclass(plate_impact.InputError, ValueError)
     r = repr(plate_impact.run(modes=2))

@@ -44,7 +44,7 @@ def test_the_json_and_csv_are_the_cli_s_bytes(cli, ci_small):
     assert ci_small.axes == doc["axes"] == ["alpha_deg", "v_m_s"]
     assert list(ci_small.x) == doc["alpha_deg"] and list(ci_small.y) == doc["v_m_s"]
     assert ci_small.solves == doc["solves"] and ci_small.spec == doc["spec"]
-    assert len(ci_small) == 45 and ci_small.shape == (5, 9)
+    assert len(ci_small) == 45 and ci_small.shape == (9, 5)          # (len(y), len(x))
 
 
 def test_a_dict_a_path_and_a_shipped_name_are_the_same_sweep(tmp_path, ci_small):
@@ -77,8 +77,8 @@ def test_refine_bisects_each_change_of_class_as_the_cli(cli, tmp_path):
     assert plain.boundaries is None
     m = plate_impact.sweep(SMALL, refine=True)
     assert m.to_json() == (cli.sweep(write(tmp_path, SMALL), "--refine") / "small.json").read_text()
-    classes = m.classes
-    changes = sum(a != b for row in classes for a, b in zip(row, row[1:]))
+    along_v = zip(*m.classes)                             # classes: rows along y (V)
+    changes = sum(a != b for col in along_v for a, b in zip(col, col[1:]))
     # At least one boundary per change of class on the grid: a third class inside a grid
     # interval gives two (the bisection follows both sides; src/sweep/refine.rs).
     assert len(m.boundaries) >= changes > 0
@@ -94,13 +94,15 @@ def test_refine_bisects_each_change_of_class_as_the_cli(cli, tmp_path):
 
 
 def test_a_cell_is_the_run_at_its_point(ci_small):
-    c = ci_small.cells[ci_small.shape[1] * 2 + 5]          # alpha 8, V 6: x outer, y inner
+    c = ci_small.cells[len(ci_small.y) * 2 + 5]            # alpha 8, V 6: x outer, y inner
     assert (c["alpha_deg"], c["v_m_s"]) == (8.0, 6.0)
     r = plate_impact.run(alpha_deg=8.0, v_m_s=6.0, modes=2)
     assert c["termination"] == r.termination
     for k in ("t_end", "peak_force_kn_per_m", "min_pressure_kpa"):
         assert c[k] == getattr(r, k), k                    # the same solve: equal to the bit
-    assert ci_small.field("peak_force_kn_per_m")[2, 5] == c["peak_force_kn_per_m"]
+    # field(): row j is y[j], column i is x[i] (the orientation of pcolormesh).
+    assert ci_small.field("peak_force_kn_per_m")[5, 2] == c["peak_force_kn_per_m"]
+    assert ci_small.classes[5][2] == c["termination"]
 
 
 @pytest.mark.parametrize("change, words", [
@@ -218,7 +220,7 @@ def test_plot_map_draws_the_classes_and_a_field(ci_small):
     assert plate_impact.plot_map(ci_small, field="peak_force_kn_per_m", ax=ax) is ax
     assert len(fig.axes) == 2                             # the map and its colour bar
     values = ax.collections[0].get_array()
-    assert values.T.tolist() == ci_small.field("peak_force_kn_per_m").tolist()
+    assert values.tolist() == ci_small.field("peak_force_kn_per_m").tolist()
     plt.close(fig)
     with pytest.raises(ValueError, match="field = 'nope'"):
         plate_impact.plot_map(ci_small, field="nope")
@@ -300,7 +302,7 @@ def test_plot_map_shows_failed_cells_black_and_a_log_field():
     ax = plate_impact.plot_map(m, field="t_end", log=True)
     assert isinstance(ax.collections[0].norm, mc.LogNorm)
     # Failed cells have no value: masked (grey), as on the CLI's field maps.
-    masked = ax.collections[0].get_array().mask.T
+    masked = ax.collections[0].get_array().mask
     failed = [[c == "failed" for c in row] for row in m.classes]
     assert masked.tolist() == failed
     plt.close(ax.figure)

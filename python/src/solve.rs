@@ -1,0 +1,217 @@
+//! `plate_impact.run(...) -> Run`: one impact from keyword arguments (the CLI's `run` flags),
+//! solved with the GIL released, warning as `sweep` does about settings whose figures the
+//! convergence study does not check.
+
+use crate::errors::input_error;
+use crate::inputs::{snapshot_times, CaseKw, NumericsKw};
+use crate::run::Run;
+use plate_impact::analysis;
+use plate_impact::criteria::Criteria;
+use plate_impact::material::MaterialInputs;
+use plate_impact::Record;
+use pyo3::exceptions::PyUserWarning;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+/// The keywords of a call, for pickling its `Run` and solving it again.
+macro_rules! keywords {
+    ($py:expr; $($name:ident),* $(,)?) => {{
+        let d = PyDict::new($py);
+        $( d.set_item(stringify!($name), &$name)?; )*
+        d
+    }};
+}
+
+/// Solves one impact from first touch to termination and returns its `Run`.
+///
+/// The names, units and defaults are the CLI's `plate-impact run` flags (without `--`, with
+/// `_`); the defaults are the paper's case: the steel plate, U = 24 m/s, alpha = 8.6 deg,
+/// V = 6 m/s, 7 modes.
+///
+/// - `alpha_deg`: initial angle of attack, degrees, in (0, 20].
+/// - `v_m_s`: initial descent speed V, m/s.
+/// - `plate`: a preset name (`"paper-steel"`: L = 2.4 m, h = 0.054 m, rho_S = 7850 kg/m3,
+///   D = 2860 kN m) or a dict with `length_m`, `thickness_m`, `density_kg_m3`, `rigidity_n_m`.
+/// - `modes`: number of dry modes, 2 = rigid plate, up to 12 (the paper: 7).
+/// - `u_m_s`: horizontal speed U, m/s.
+/// - `length_m`, `thickness_m`, `density_kg_m3`, `rigidity_n_m`: override the plate's values
+///   (m, m, kg/m3, N m).
+/// - `water_density_kg_m3`: rho_F, kg/m3. `gravity_m_s2`: g, m/s2 (acts on the plate only).
+/// - `tolerance`: local error tolerance of the error-controlled time stepping, in [1e-9, 1e-3]
+///   (every reported number is converged at the default 2e-6). `dt`: a fixed time step, units
+///   L/U, in [1e-7, 0.01], for convergence studies (None: error control). `t_max`: largest
+///   time, units L/U, in [1e-4, 100]. `quadrature`: Gauss-Legendre points. `sine_terms`: sine terms (None:
+///   ceil(lambda_max) + 16).
+/// - `snapshots`: times (units L/U) of the pressure snapshots of the JSON (None: the time of
+///   peak force and the end); a time after the end, or t = 0, is dropped with a warning.
+/// - `separation`: `"trailing_edge"` (default, [P]'s Kutta condition) or `"brillouin_villat"`
+///   (the rear point d set free by the Brillouin-Villat condition, as the CLI's `--separation
+///   brillouin-villat`, which spelling is accepted too; its snapshots lie on the wetted patch
+///   d < s < c; tolerance at most 1e-4).
+///
+/// A fixed `dt`, or a `tolerance` looser than the default, warns (UserWarning) as `sweep`
+/// does: the convergence study checks the default only. The `Run` pickles, so
+/// `ProcessPoolExecutor().submit(plate_impact.run, ...)` returns it from another process.
+///
+/// Bad input raises `plate_impact.InputError` (a ValueError) naming the field, the value and
+/// the allowed range. A numerical failure is not an exception: the run ends with termination
+/// "failed" and says why in `failure`. The GIL is released while solving.
+#[pyfunction]
+#[pyo3(signature = (
+    *,
+    alpha_deg = 8.6,
+    v_m_s = 6.0,
+    plate = None,
+    modes = 7,
+    u_m_s = 24.0,
+    length_m = None,
+    thickness_m = None,
+    density_kg_m3 = None,
+    rigidity_n_m = None,
+    material = None,
+    youngs_modulus_pa = None,
+    poisson_ratio = None,
+    yield_stress_pa = None,
+    ambient_pressure_kpa = plate_impact::criteria::AMBIENT_PRESSURE_KPA,
+    vapour_pressure_kpa = plate_impact::criteria::VAPOUR_PRESSURE_KPA,
+    water_density_kg_m3 = 1000.0,
+    gravity_m_s2 = 9.81,
+    tolerance = plate_impact::Numerics::TOLERANCE,
+    dt = None,
+    t_max = 3.0,
+    quadrature = 128,
+    sine_terms = None,
+    snapshots = None,
+    separation = None,
+),
+text_signature = "(*, alpha_deg=8.6, v_m_s=6.0, plate='paper-steel', modes=7, u_m_s=24.0, \
+    length_m=None, thickness_m=None, density_kg_m3=None, rigidity_n_m=None, \
+    material=None, youngs_modulus_pa=None, poisson_ratio=None, yield_stress_pa=None, \
+    ambient_pressure_kpa=101.325, vapour_pressure_kpa=2.34, \
+    water_density_kg_m3=1000.0, gravity_m_s2=9.81, tolerance=2e-06, \
+    dt=None, t_max=3.0, quadrature=128, \
+    sine_terms=None, snapshots=None, separation=None)")]
+#[allow(clippy::too_many_arguments)]
+pub fn run<'py>(
+    py: Python<'py>,
+    alpha_deg: f64,
+    v_m_s: f64,
+    plate: Option<Bound<'py, PyAny>>,
+    modes: i64,
+    u_m_s: f64,
+    length_m: Option<f64>,
+    thickness_m: Option<f64>,
+    density_kg_m3: Option<f64>,
+    rigidity_n_m: Option<f64>,
+    material: Option<String>,
+    youngs_modulus_pa: Option<f64>,
+    poisson_ratio: Option<f64>,
+    yield_stress_pa: Option<f64>,
+    ambient_pressure_kpa: f64,
+    vapour_pressure_kpa: f64,
+    water_density_kg_m3: f64,
+    gravity_m_s2: f64,
+    tolerance: f64,
+    dt: Option<f64>,
+    t_max: f64,
+    quadrature: i64,
+    sine_terms: Option<i64>,
+    snapshots: Option<Vec<f64>>,
+    separation: Option<String>,
+) -> PyResult<Run> {
+    let kwargs = keywords!(py; alpha_deg, v_m_s, plate, modes, u_m_s, length_m, thickness_m,
+        density_kg_m3, rigidity_n_m, material, youngs_modulus_pa, poisson_ratio,
+        yield_stress_pa, ambient_pressure_kpa, vapour_pressure_kpa, water_density_kg_m3,
+        gravity_m_s2, tolerance, dt, t_max, quadrature, sine_terms, snapshots, separation);
+    let plate = match plate {
+        Some(p) => p,
+        None => pyo3::types::PyString::new(py, "paper-steel").into_any(),
+    };
+    let case = CaseKw {
+        plate,
+        length_m,
+        thickness_m,
+        density_kg_m3,
+        rigidity_n_m,
+        u_m_s,
+        alpha_deg,
+        v_m_s,
+        water_density_kg_m3,
+        gravity_m_s2,
+        modes,
+    }
+    .to_case(py)?;
+    // A plate from a material, as the CLI's --material / --youngs-modulus-pa / --poisson-ratio:
+    // D = E h^3 / (12 (1 - nu^2)) with the plate's length and thickness.
+    let (case, material) = {
+        let given = MaterialInputs {
+            material: material.as_deref(),
+            youngs_modulus_pa,
+            poisson_ratio,
+            density_kg_m3,
+            yield_stress_pa,
+            rigidity_given: rigidity_n_m.is_some(),
+        };
+        let mut case = case;
+        let m = given
+            .resolve(case.plate.density_kg_m3)
+            .map_err(|e| input_error(py, &e))?;
+        if let Some(m) = &m {
+            case.plate = m.plate(case.plate.length_m, case.plate.thickness_m);
+            case.validate().map_err(|e| input_error(py, &e))?;
+        }
+        (case, m)
+    };
+    let criteria = Criteria {
+        yield_stress_pa: yield_stress_pa.or(material.and_then(|m| m.yield_stress_pa)),
+        ambient_pressure_kpa,
+        vapour_pressure_kpa,
+    };
+    criteria.validate().map_err(|e| input_error(py, &e))?;
+    let case = plate_impact::Case {
+        separation: separation_of(py, separation.as_deref())?,
+        ..case
+    };
+    let numerics = NumericsKw {
+        tolerance,
+        dt,
+        t_max,
+        quadrature,
+        sine_terms,
+    }
+    .to_numerics(py)?;
+    let times = snapshots.map(|t| snapshot_times(py, t)).transpose()?;
+    // The CLI's path (analysis::analyse): the same validation, solve, report and snapshots.
+    let mut solved = py
+        .detach(|| analysis::analyse(&case, &numerics, Record::Full, times.as_deref()))
+        .map_err(|e| input_error(py, &e))?;
+    solved.report.assess(&criteria, material);
+    let note = solved.report.convergence_note();
+    let note = note.trim().strip_prefix("note: ").unwrap_or(note.trim());
+    for msg in solved.notes().iter().map(String::as_str).chain([note]) {
+        if !msg.is_empty() {
+            let warning = py.get_type::<PyUserWarning>();
+            PyErr::warn(py, &warning, &std::ffi::CString::new(msg)?, 1)?;
+        }
+    }
+    Run::new(py, solved, kwargs.unbind())
+}
+
+/// The separation model from its JSON name (the sweep files' `"separation"`).
+fn separation_of(py: Python<'_>, name: Option<&str>) -> PyResult<plate_impact::Separation> {
+    use plate_impact::Separation;
+    match name {
+        None | Some("trailing_edge" | "trailing-edge") => Ok(Separation::TrailingEdge),
+        Some("brillouin_villat" | "brillouin-villat") => Ok(Separation::BrillouinVillat),
+        Some(other) => Err(input_error(
+            py,
+            &plate_impact::error::InputError {
+                field: "separation".into(),
+                value: format!("{other:?}"),
+                allowed: "\"trailing_edge\" or \"brillouin_villat\" (or as the CLI spells them, \
+                          \"trailing-edge\", \"brillouin-villat\")"
+                    .into(),
+            },
+        )),
+    }
+}
