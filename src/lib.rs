@@ -2,8 +2,9 @@
 //!
 //! Linearised planing impact of a free rigid or elastic plate onto deep water at high horizontal
 //! speed, after Reinhard, Korobkin & Cooker, "Elastic plate impact onto water at high horizontal
-//! speed" ([P], `shared/paper/seed-paper.md`), with the formulation worked out in
-//! `shared/docs/model.md` (model.md); the implementation choices are in `docs/numerics.md`.
+//! speed" ([P]), with the formulation stated in the repository's `docs/model.md` (the section
+//! numbers "model.md n.m" below are those of the derivation it summarises); the implementation
+//! choices are in `docs/numerics.md`.
 //!
 //! Equation -> module:
 //!

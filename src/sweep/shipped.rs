@@ -29,7 +29,7 @@ pub const SHIPPED: [Shipped; 6] = [
         name: "fig2a-rigid-bv",
         source: "sweeps/fig2a-rigid-bv.json",
         text: include_str!("../../sweeps/fig2a-rigid-bv.json"),
-        about: "Figure 2(a)'s grid, rigid plate, Brillouin-Villat separation (issue 13)",
+        about: "Figure 2(a)'s grid, rigid plate, Brillouin-Villat separation",
     },
     Shipped {
         name: "fig2a-elastic",

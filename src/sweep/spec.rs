@@ -346,7 +346,7 @@ pub fn parse(text: &str, file: &str) -> Result<SweepPlan, SpecError> {
     })?;
     raw.schema = None;
     let mut plan = super::validate::validate(raw, file)?;
-    // The convergence study checks the default settings only (README, "Convergence").
+    // The convergence study checks the default settings only (docs/convergence.md).
     let (tol, default) = (plan.numerics.tolerance, Numerics::TOLERANCE);
     if let Some(dt) = plan.numerics.dt {
         plan.notes.push(format!(
@@ -357,7 +357,7 @@ pub fn parse(text: &str, file: &str) -> Result<SweepPlan, SpecError> {
     } else if tol > default {
         plan.notes.push(format!(
             "{file}: numerics.tolerance {tol:.1e} is looser than the default {default:.0e}, the \
-             one whose figures are checked to converge (README, \"Convergence\"): compare with \
+             one whose figures are checked to converge (docs/convergence.md): compare with \
              a tighter map before trusting the loads and the boundaries"
         ));
     }
