@@ -1,6 +1,6 @@
 //! Design criteria applied to a run's extremes: the largest bending stress against the yield
 //! stress, and the lowest pressure against the vapour pressure of water. Where the ambient
-//! pressure plus the lowest gauge pressure of the model ([P] section 4, model.md 2.7) falls below
+//! pressure plus the lowest gauge pressure of the model (\[P\] section 4, model.md 2.7) falls below
 //! the vapour pressure, the linearised model's suction is not physical: the water would cavitate
 //! or the plate ventilate.
 

@@ -2,13 +2,13 @@
 //!
 //! Linearised planing impact of a free rigid or elastic plate onto deep water at high horizontal
 //! speed, after Reinhard, Korobkin & Cooker, "Elastic plate impact onto water at high horizontal
-//! speed" ([P]), with the formulation stated in the repository's `docs/model.md` (the section
+//! speed" (\[P\]), with the formulation stated in the repository's `docs/model.md` (the section
 //! numbers "model.md n.m" below are those of the derivation it summarises); the implementation
 //! choices are in `docs/numerics.md`.
 //!
 //! Equation -> module:
 //!
-//! | What | [P] / model.md | Module |
+//! | What | \[P\] / model.md | Module |
 //! |------|----------------|--------|
 //! | mu, gamma, kappa, v0; scales | section 2; 1.2-1.3 | [`params`] |
 //! | dry modes psi_k | (6)-(8); 1.4 | [`plate::modes`] |

@@ -1,4 +1,4 @@
-//! Physical inputs in SI and the nondimensional groups of [P] section 2; model.md 1.2-1.3.
+//! Physical inputs in SI and the nondimensional groups of \[P\] section 2; model.md 1.2-1.3.
 //!
 //! - mu = rho_S h / (rho_F L): plate mass over fluid mass;
 //! - gamma = D / (rho_F L^3 U^2): plate rigidity;
@@ -32,7 +32,7 @@ pub struct Plate {
 }
 
 impl Plate {
-    /// The paper's steel plate ([P] section 4): L = 2.4 m, h = 0.054 m, rho_S = 7850 kg/m^3,
+    /// The paper's steel plate (\[P\] section 4): L = 2.4 m, h = 0.054 m, rho_S = 7850 kg/m^3,
     /// D = 2860 kN m.
     pub const PAPER_STEEL: Plate = Plate {
         length_m: 2.4,
@@ -60,7 +60,7 @@ impl Plate {
 /// Water and gravity; the defaults are the paper's presumed values (model.md 1.3).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Environment {
-    /// rho_F, kg/m^3 (default 1000: 1025 moves the paper case further from [P], model.md 1.3).
+    /// rho_F, kg/m^3 (default 1000: 1025 moves the paper case further from \[P\], model.md 1.3).
     pub water_density_kg_m3: f64,
     /// g, m/s^2 (default 9.81).
     pub gravity_m_s2: f64,
@@ -75,14 +75,14 @@ impl Default for Environment {
     }
 }
 
-/// How the flow leaves the plate at the rear: the model of [P] (trailing edge, Kutta) or early
+/// How the flow leaves the plate at the rear: the model of \[P\] (trailing edge, Kutta) or early
 /// detachment at a Brillouin-Villat point d (issue 13, model-bv.md; `crate::separation`).
 #[derive(
     Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize, schemars::JsonSchema,
 )]
 #[serde(rename_all = "snake_case")]
 pub enum Separation {
-    /// The flow leaves the trailing edge (docs/model.md; [P]). Also read as the CLI spells it.
+    /// The flow leaves the trailing edge (docs/model.md; \[P\]). Also read as the CLI spells it.
     #[default]
     #[serde(alias = "trailing-edge")]
     TrailingEdge,
@@ -215,7 +215,7 @@ impl Case {
     }
 }
 
-/// The nondimensional groups of [P] section 2.
+/// The nondimensional groups of \[P\] section 2.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 pub struct Groups {
     pub mu: f64,

@@ -124,7 +124,7 @@ pub struct RunReport {
     /// The same case with 2 modes (`run --compare-rigid`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub rigid_comparison: Option<RigidComparison>,
-    /// Largest |residual of [P] eq. (11)| over the run: a drift monitor.
+    /// Largest |residual of \[P\] eq. (11)| over the run: a drift monitor.
     pub wagner_residual_max: f64,
     /// Accepted steps and rejected attempts.
     pub steps: usize,

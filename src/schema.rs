@@ -58,6 +58,7 @@ fn schema_of<T: JsonSchema>(file: &str, title: &str) -> serde_json::Value {
 /// `schema` with `$id`, `title` and a `$comment` saying how it is made.
 fn annotated(schema: schemars::Schema, file: &str, title: &str) -> serde_json::Value {
     let mut v = serde_json::to_value(schema).expect("a schema serialises");
+    plain_descriptions(&mut v);
     if let Some(o) = v.as_object_mut() {
         o.insert("$id".into(), format!("{ID_BASE}{file}").into());
         o.insert("title".into(), title.into());
@@ -91,6 +92,21 @@ pub fn run() -> serde_json::Value {
     let mut v = schema_of::<RunReport>("run.schema.json", "plate-impact run result");
     nullable_numbers(&mut v);
     v
+}
+
+/// The descriptions (doc comments) as plain text: `\[P\]`, escaped for rustdoc so that it is
+/// not taken for a link, reads `[P]`.
+fn plain_descriptions(v: &mut serde_json::Value) {
+    match v {
+        serde_json::Value::Object(o) => {
+            if let Some(serde_json::Value::String(d)) = o.get_mut("description") {
+                *d = d.replace("\\[", "[").replace("\\]", "]");
+            }
+            o.values_mut().for_each(plain_descriptions);
+        }
+        serde_json::Value::Array(a) => a.iter_mut().for_each(plain_descriptions),
+        _ => {}
+    }
 }
 
 /// Turns every `"type": "number"` below `v` into `["number", "null"]`.

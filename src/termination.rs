@@ -1,4 +1,4 @@
-//! How a run ends: the regimes of [P] Figure 2(a), the two ways the model's own assumption
+//! How a run ends: the regimes of \[P\] Figure 2(a), the two ways the model's own assumption
 //! 1 + c_dot > 0 can fail (model.md 2.6), and numerical failure, which is never a regime.
 
 use serde::{Deserialize, Serialize};
@@ -18,7 +18,7 @@ use serde::{Deserialize, Serialize};
 )]
 #[serde(rename_all = "snake_case")]
 pub enum Termination {
-    /// c reaches 1: region A of [P] Fig. 2(a).
+    /// c reaches 1: region A of \[P\] Fig. 2(a).
     FullyWetted,
     /// a_1 reaches 0: region B, the plate pitches to zero angle and may trap air.
     ZeroAngle,

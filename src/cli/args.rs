@@ -2,6 +2,10 @@
 //! boundary. An [`InputError`](crate::error::InputError) of the library is named by its flag
 //! here ([`flag_error`]).
 
+// These doc comments are the `--help` text too, where `<name>` and `[P]` are literal, not HTML
+// or links.
+#![allow(rustdoc::invalid_html_tags, rustdoc::broken_intra_doc_links)]
+
 use super::error::{flag_error, CliError};
 use super::separation::SeparationArg;
 use crate::criteria::Criteria;

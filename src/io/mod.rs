@@ -1,7 +1,7 @@
-//! Files at the boundary: whole-file writes, all-or-none ([`atomic`]: a temporary file in the
+//! Files at the boundary: whole-file writes, all-or-none (`atomic`: a temporary file in the
 //! same directory, synced, then renamed; a crash never leaves a half-written result), probes
 //! that an output can be written before any work starts, the read of a regular file, and an
-//! exclusive lock file ([`lock`]).
+//! exclusive lock file (`lock`).
 //!
 //! Errors are typed and name the path; they know nothing of the command line, which adds the
 //! flag a path came from (`crate::cli`).
@@ -186,7 +186,7 @@ pub fn ensure_writable_file(path: &Path) -> Result<(), IoError> {
 }
 
 /// Refuses to write over the input file itself: an output at the input's path, or a symbolic
-/// link to it (a write follows a link and replaces its target, [`atomic`]).
+/// link to it (a write follows a link and replaces its target, `atomic`).
 pub fn check_not_input(input: &Path, outputs: &[&Path]) -> Result<(), IoError> {
     let Ok(inp) = input.canonicalize() else {
         return Ok(());

@@ -1,4 +1,4 @@
-//! Orthonormal dry modes psi_k(s) of the free-free Euler beam on 0 < s < 1, [P] eqs. (6)-(8);
+//! Orthonormal dry modes psi_k(s) of the free-free Euler beam on 0 < s < 1, \[P\] eqs. (6)-(8);
 //! model.md 1.4.
 //!
 //! - Rigid modes: psi_0 = 1 (heave), psi_1 = sqrt(3) (2s - 1) (pitch).

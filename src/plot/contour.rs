@@ -2,7 +2,7 @@
 //! linear interpolation along the edges; a square with a missing corner (a failed cell) has no
 //! contour, and a saddle is resolved by the mean of its corners.
 
-/// The segments of the level `c` of `z` (z[i][j] at (xs[i], ys[j]); NaN where unknown), in
+/// The segments of the level `c` of `z` (`z[i][j]` at `(xs[i], ys[j])`; NaN where unknown), in
 /// data coordinates.
 pub fn segments(xs: &[f64], ys: &[f64], z: &[Vec<f64>], c: f64) -> Vec<[(f64, f64); 2]> {
     let mut out = Vec::new();

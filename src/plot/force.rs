@@ -1,4 +1,4 @@
-//! [P] Figure 2(c): force per metre span in time, peak marked; the rigid run (or the other
+//! \[P\] Figure 2(c): force per metre span in time, peak marked; the rigid run (or the other
 //! separation model's, issue 13) dashed.
 
 use super::style::*;

@@ -1,4 +1,4 @@
-//! The class map, [P] Figure 2(a) for any two inputs: the termination class of every cell in
+//! The class map, \[P\] Figure 2(a) for any two inputs: the termination class of every cell in
 //! the Okabe-Ito colours, the boundaries between regions, and a legend with the count of every
 //! class; and [`all_maps`], every map of a sweep in the order its files are written.
 

@@ -1,11 +1,11 @@
 //! SVG figures, drawn from results only (never from inside the solver), returned as text; the
 //! caller writes them.
 //!
-//! - [`map`]: the regime map of a sweep ([P] Figure 2(a)), from its JSON document.
-//! - One impact ([P] Figure 2(b)-(d)), from the [`RunReport`] (force series and pressure
+//! - [`map`]: the regime map of a sweep (\[P\] Figure 2(a)), from its JSON document.
+//! - One impact (\[P\] Figure 2(b)-(d)), from the [`RunReport`] (force series and pressure
 //!   snapshots, as in the JSON) and the [`FigureData`] of the same run (plate shapes, energies,
 //!   stress): [`motion`], [`force`], [`pressure`], [`energy`]; [`render`] draws all four.
-//! - [`style`]: the toolkit they share (canvas, supersampling, ticks, fonts, colours).
+//! - `style`: the toolkit they share (canvas, supersampling, ticks, fonts, colours).
 
 #![deny(clippy::float_cmp)]
 

@@ -1,4 +1,4 @@
-//! [P] Figure 2(b): the plate in the fluid frame at chosen times, contact points marked; with
+//! \[P\] Figure 2(b): the plate in the fluid frame at chosen times, contact points marked; with
 //! the separation variant (issue 13) the rear point and the wetted patch d..c too.
 
 use super::style::*;

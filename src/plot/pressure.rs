@@ -1,4 +1,4 @@
-//! [P] Figure 2(d): gauge pressure along the plate at the snapshot times, lowest point of each
+//! \[P\] Figure 2(d): gauge pressure along the plate at the snapshot times, lowest point of each
 //! curve marked; the rigid run thin dashed. With the Brillouin-Villat variant (issue 13) each
 //! curve covers its wetted patch d < s < c only (the dry part s < d carries no pressure and is
 //! not drawn) and its rear point s = d is marked, hollow, on p = 0.

@@ -11,7 +11,7 @@
 //! the worst difference to spare.
 //!
 //! The measurement: `cargo run --release --example digits` runs the 18 cases of
-//! `examples/convergence.rs` with the trailing edge of [P] and with the Brillouin-Villat
+//! `examples/convergence.rs` with the trailing edge of \[P\] and with the Brillouin-Villat
 //! variant, and eleven plates of other stiffness (eight of them stiff), and prints each figure's worst difference
 //! against its bound in the table the run uses: [`TRAILING_EDGE`], [`STIFF`] for a stiff
 //! elastic plate ([`STIFF_GAMMA`]) at the trailing edge, [`BRILLOUIN_VILLAT`], or
@@ -82,7 +82,7 @@ impl Bound {
 const FIXED: std::ops::RangeInclusive<i32> = -6..=0;
 
 /// `x` rounded to the digit of 10^place: fixed notation (`-127`, `0.4818`) for a place in
-/// [`FIXED`], exponent form with as many digits (`1.216e6`, `3.427e-5`) otherwise.
+/// `FIXED`, exponent form with as many digits (`1.216e6`, `3.427e-5`) otherwise.
 pub fn at_place(x: f64, place: i32) -> String {
     if !x.is_finite() {
         return format!("{x}");
@@ -137,7 +137,7 @@ pub struct SeparationEarned {
     pub d_at_peak: Bound,
 }
 
-/// The trailing edge of [P], over the 17 of the 18 cases whose plate is not stiff (D = 1e10 N m
+/// The trailing edge of \[P\], over the 17 of the 18 cases whose plate is not stiff (D = 1e10 N m
 /// takes [`STIFF`]) and the plates of D = 1e7, 3e7, 6e7 N m of `examples/digits.rs`;
 /// third-order stepper, 2026-12-15, the second-order one's figures over the 18 in brackets where
 /// they differ. Worst default-vs-tight differences: t_end 8.4e-6 of t_end (rigid 14 deg 1 m/s)

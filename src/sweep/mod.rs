@@ -1,4 +1,4 @@
-//! Maps: sweeps over any two inputs (first x, second y; [P] Figure 2(a) is alpha x V).
+//! Maps: sweeps over any two inputs (first x, second y; \[P\] Figure 2(a) is alpha x V).
 //!
 //! Data flows one way: sweep file ([`spec`], or a [`shipped`] one) -> validated
 //! [`plan::SweepPlan`] (`validate/`) -> ordered list of grid points ([`grid`]) -> parallel map

@@ -209,7 +209,7 @@ impl SweepPlan {
     }
 
     /// The refinement `--refine` asks for when the file names none: 0.005 m/s along V (the
-    /// boundaries of [P] Figure 2(a) to the digits they are drawn with), a twentieth of the grid
+    /// boundaries of \[P\] Figure 2(a) to the digits they are drawn with), a twentieth of the grid
     /// spacing along any other axis (a thousandth of the value for a single point).
     pub fn default_refine(&self) -> Refine {
         let y = &self.grid.y;

@@ -14,7 +14,7 @@ pub struct Shipped {
     pub about: &'static str,
 }
 
-/// The default sweep of `plate-impact sweep`: the rigid plate's [P] Figure 2(a).
+/// The default sweep of `plate-impact sweep`: the rigid plate's \[P\] Figure 2(a).
 pub const DEFAULT: &str = "fig2a-rigid";
 
 /// Every shipped sweep; `tests/install.rs` checks that this is every file in `sweeps/`.

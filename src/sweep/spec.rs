@@ -1,5 +1,5 @@
 //! The sweep file as written: JSON parsed with serde (unknown fields rejected) and validated
-//! once into a [`SweepPlan`](super::plan::SweepPlan) (`validate.rs`), with errors naming the
+//! once into a [`SweepPlan`] (`validate.rs`), with errors naming the
 //! file, the field, the value and the allowed range.
 //!
 //! Two forms: today's (`alpha_deg` and `v_m_s` as axis objects at the top level), and any two
@@ -149,7 +149,7 @@ impl<'de> Deserialize<'de> for ValueOrAxis {
 }
 
 /// One `expect` entry as written: a point {x, y, termination} or a boundary
-/// {x, boundary: [lower, upper], <y>_within: [low, high]}, with x and y under the axes' names.
+/// `{x, boundary: [lower, upper], <y>_within: [low, high]}`, with x and y under the axes' names.
 /// The fields are listed in the order they are written.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
