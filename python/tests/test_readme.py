@@ -1,5 +1,5 @@
 """The READMEs' Python examples run as written: python/README.md and the repository's
-README.md ("From Python": the example and the sharding recipe)."""
+README.md ("From Python": the example and the process-pool recipe over run())."""
 
 import re
 from pathlib import Path

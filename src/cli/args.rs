@@ -196,7 +196,7 @@ pub struct CaseArgs {
 #[derive(Debug, Clone, Args)]
 pub struct NumericsArgs {
     /// Local error tolerance of the error-controlled time stepping, in [1e-9, 1e-3]; every
-    /// reported number is converged at the default (README, "Convergence").
+    /// reported number is converged at the default (docs/convergence.md).
     // The text of Numerics::TOLERANCE (tests/issue9.rs checks that they agree), as the default
     // would print as 0.000002.
     // With --dt it would be ignored (fixed steps): clap refuses the two together.
