@@ -2,6 +2,10 @@
 //! boundary. An [`InputError`](crate::error::InputError) of the library is named by its flag
 //! here ([`flag_error`]).
 
+// These doc comments are the `--help` text too, where `<name>` and `[P]` are literal, not HTML
+// or links.
+#![allow(rustdoc::invalid_html_tags, rustdoc::broken_intra_doc_links)]
+
 use super::error::{flag_error, CliError};
 use super::separation::SeparationArg;
 use crate::criteria::Criteria;
@@ -75,6 +79,10 @@ pub struct CompletionsArgs {
 pub struct ManArgs {
     /// A subcommand's page (`plate-impact man sweep`); the main page without it.
     pub command: Option<String>,
+    /// Write every page into DIR instead (plate-impact.1 and plate-impact-COMMAND.1 for each
+    /// command), e.g. a directory on MANPATH such as ~/.local/share/man/man1.
+    #[arg(long, value_name = "DIR", conflicts_with = "command")]
+    pub dir: Option<PathBuf>,
 }
 
 #[derive(Debug, Clone, Args)]
@@ -188,7 +196,7 @@ pub struct CaseArgs {
 #[derive(Debug, Clone, Args)]
 pub struct NumericsArgs {
     /// Local error tolerance of the error-controlled time stepping, in [1e-9, 1e-3]; every
-    /// reported number is converged at the default (README, "Convergence").
+    /// reported number is converged at the default (docs/convergence.md).
     // The text of Numerics::TOLERANCE (tests/issue9.rs checks that they agree), as the default
     // would print as 0.000002.
     // With --dt it would be ignored (fixed steps): clap refuses the two together.
@@ -245,7 +253,9 @@ pub struct RunArgs {
     /// 0, 0.10, 0.19, 0.29, 0.39, 0.48]; a time after the end is moved to the end.
     #[arg(long, value_name = "T1,T2,...", allow_hyphen_values = true)]
     pub motion_times: Option<String>,
-    /// Rear separation: trailing-edge (the paper's Kutta condition) or brillouin-villat (issue 13)
+    /// Rear separation: trailing-edge (the paper's Kutta condition) or brillouin-villat (the
+    /// rear point set free by the Brillouin-Villat condition; docs/model.md); the sweep files'
+    /// spellings trailing_edge and brillouin_villat are accepted too
     #[arg(long, value_enum, default_value = "trailing-edge")]
     pub separation: SeparationArg,
     /// Also solve the case with the other separation model and overlay its force, dashed, on

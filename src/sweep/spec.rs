@@ -1,5 +1,5 @@
 //! The sweep file as written: JSON parsed with serde (unknown fields rejected) and validated
-//! once into a [`SweepPlan`](super::plan::SweepPlan) (`validate.rs`), with errors naming the
+//! once into a [`SweepPlan`] (`validate.rs`), with errors naming the
 //! file, the field, the value and the allowed range.
 //!
 //! Two forms: today's (`alpha_deg` and `v_m_s` as axis objects at the top level), and any two
@@ -149,7 +149,7 @@ impl<'de> Deserialize<'de> for ValueOrAxis {
 }
 
 /// One `expect` entry as written: a point {x, y, termination} or a boundary
-/// {x, boundary: [lower, upper], <y>_within: [low, high]}, with x and y under the axes' names.
+/// `{x, boundary: [lower, upper], <y>_within: [low, high]}`, with x and y under the axes' names.
 /// The fields are listed in the order they are written.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
@@ -233,6 +233,10 @@ impl ExpectEntry {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SweepFile {
+    /// The schema an editor may be pointed to (`docs/schema/sweep.schema.json`); read and
+    /// dropped, never part of the sweep's identity or of its outputs.
+    #[serde(rename = "$schema", default, skip_serializing)]
+    pub schema: Option<String>,
     pub name: String,
     /// A preset name ("paper-steel") or an object (see [`PlateObject`]).
     pub plate: PlateSpec,
@@ -326,7 +330,7 @@ pub fn parse(text: &str, file: &str) -> Result<SweepPlan, SpecError> {
         None => (text, false),
     };
     let de = &mut serde_json::Deserializer::from_str(text);
-    let raw: SweepFile = serde_path_to_error::deserialize(&mut *de).map_err(|e| {
+    let mut raw: SweepFile = serde_path_to_error::deserialize(&mut *de).map_err(|e| {
         let v = serde_json::from_str::<serde_json::Value>(text).unwrap_or_default();
         match v.get("cells").is_some() && v.get("format_version").is_some() {
             // Once "field `format_version`: unknown field".
@@ -340,8 +344,9 @@ pub fn parse(text: &str, file: &str) -> Result<SweepPlan, SpecError> {
             format!("malformed JSON: trailing characters after the sweep: {e}"),
         )
     })?;
+    raw.schema = None;
     let mut plan = super::validate::validate(raw, file)?;
-    // The convergence study checks the default settings only (README, "Convergence").
+    // The convergence study checks the default settings only (docs/convergence.md).
     let (tol, default) = (plan.numerics.tolerance, Numerics::TOLERANCE);
     if let Some(dt) = plan.numerics.dt {
         plan.notes.push(format!(
@@ -352,7 +357,7 @@ pub fn parse(text: &str, file: &str) -> Result<SweepPlan, SpecError> {
     } else if tol > default {
         plan.notes.push(format!(
             "{file}: numerics.tolerance {tol:.1e} is looser than the default {default:.0e}, the \
-             one whose figures are checked to converge (README, \"Convergence\"): compare with \
+             one whose figures are checked to converge (docs/convergence.md): compare with \
              a tighter map before trusting the loads and the boundaries"
         ));
     }
