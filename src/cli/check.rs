@@ -91,7 +91,7 @@ fn asked_map(args: &PlotArgs, r: &SweepResult) -> Result<Option<MapSpec>, CliErr
 /// Reads the sweep result at `path`: a regular file (a FIFO would hang), a map document of
 /// this build's layout (an earlier one is named by its `format_version` before its fields are
 /// read), and the map its own spec defines ([`crate::sweep::verify`]).
-fn read_result(path: &Path) -> Result<SweepResult, CliError> {
+pub(super) fn read_result(path: &Path) -> Result<SweepResult, CliError> {
     let text = read_regular_file(path)?;
     let name = path.display().to_string();
     let not_result =

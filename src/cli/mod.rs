@@ -21,10 +21,12 @@ macro_rules! tell {
 
 pub mod args;
 mod check;
+mod compare;
 mod design;
 mod docs;
 pub mod error;
 pub mod output;
+mod png;
 mod pool;
 mod progress;
 mod run;
@@ -41,9 +43,11 @@ pub use error::CliError;
 pub const EXIT_STATUS: &str = "\
 Exit status:
   0    success
-  1    run: a numerical failure (class `failed`); check: an expectation does not hold
-  2    bad input, or an output that cannot be written (nothing is written then); also when
-       standard output cannot be written (the result files are kept then)
+  1    run: a numerical failure (class `failed`); check: an expectation does not hold;
+       compare: a cell has another class in B than in A
+  2    bad input (compare: maps of other axes or grids), or an output that cannot be written
+       (nothing is written then); also when standard output cannot be written (the result
+       files are kept then)
   130  sweep or merge stopped by SIGINT (Ctrl-C); 143: by SIGTERM (a Slurm time limit).
        A sweep's finished cells are in DIR/<name>.partial.jsonl: rerun with --resume.
        A second signal ends the program at once.";
@@ -56,6 +60,7 @@ Examples:
   plate-impact sweep fig2a-elastic --refine --threads 2
   plate-impact sweep thickness-steel    # a design map: thickness x V, stress against yield
   plate-impact plot output/thickness-steel.json --field stress_to_yield --contour 1
+  plate-impact compare output/fig2a-elastic.json output/fig2a-rigid.json --svg cmp.svg
   plate-impact sweeps                   # the shipped sweeps
   plate-impact sweep my.json --shard auto --resume   # inside a Slurm job array";
 
@@ -84,6 +89,9 @@ pub enum Command {
     Check(CheckArgs),
     /// Redraw a map's SVGs from its JSON, without solving.
     Plot(PlotArgs),
+    /// Compare two maps of one grid: exit 0 if no cell changes class, 1 if some do, 2 if the
+    /// maps are not comparable; with --svg, A drawn with B's class boundaries over it.
+    Compare(compare::CompareArgs),
     /// Combine the shard files of one sweep into the map a single run writes.
     Merge(MergeArgs),
     /// Print a shell completion script (bash, zsh, fish, elvish, powershell) to stdout.
@@ -101,6 +109,7 @@ pub fn main_with(cli: Cli) -> i32 {
         Command::Check(a) => check::check(a),
         Command::Plot(a) => check::plot(a),
         Command::Merge(a) => sweep::merge(a),
+        Command::Compare(a) => compare::compare(a),
         Command::Completions(a) => docs::completions(a),
         Command::Man(a) => docs::man(a),
     };

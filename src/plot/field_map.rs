@@ -243,7 +243,14 @@ fn contours(r: &SweepResult, f: &Frame, spec: &MapSpec, scale: &Scale) -> String
             "<path d=\"{d}\" stroke=\"#000000\" stroke-width=\"2\" stroke-dasharray=\"7,4\"/>"
         );
         if let Some([a, _]) = segs.get(segs.len() / 2) {
-            let _ = writeln!(out, "<text x=\"{:.1}\" y=\"{:.1}\" font-family=\"sans-serif\" font-size=\"13\" font-weight=\"bold\" fill=\"#000000\" stroke=\"#ffffff\" stroke-width=\"3\" paint-order=\"stroke\">{}</text>", a.0 + 4.0, a.1 - 4.0, esc(&show(*level)));
+            out.push_str(&super::annotate::halo_text(
+                a.0 + 4.0,
+                a.1 - 4.0,
+                13,
+                "start",
+                true,
+                &show(*level),
+            ));
         }
     }
     out.push_str("</g>\n");

@@ -38,6 +38,11 @@ impl Frame {
         self.bottom - (y - self.y.0) / (self.y.1 - self.y.0) * (self.bottom - self.top)
     }
 
+    /// The plot's left edge.
+    pub fn left(&self) -> f64 {
+        self.left
+    }
+
     /// The plot's right edge, where the side panel starts.
     pub fn right(&self) -> f64 {
         self.right

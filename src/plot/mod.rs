@@ -5,10 +5,13 @@
 //! - One impact ([P] Figure 2(b)-(d)), from the [`RunReport`] (force series and pressure
 //!   snapshots, as in the JSON) and the [`FigureData`] of the same run (plate shapes, energies,
 //!   stress): [`motion`], [`force`], [`pressure`], [`energy`]; [`render`] draws all four.
+//! - [`compare`]: map A with map B's class boundaries over it and the differing cells.
 //! - [`style`]: the toolkit they share (canvas, supersampling, ticks, fonts, colours).
 
 #![deny(clippy::float_cmp)]
 
+mod annotate;
+pub mod compare;
 pub mod contour;
 pub mod cvd;
 pub mod energy;
@@ -18,6 +21,8 @@ mod frame;
 pub mod map;
 pub mod motion;
 pub mod palette;
+#[cfg(feature = "png")]
+pub mod png;
 pub mod pressure;
 mod style;
 
@@ -39,6 +44,14 @@ impl PlotError {
     pub fn figure(e: impl std::fmt::Display) -> Self {
         Self {
             what: "plotting",
+            message: e.to_string(),
+        }
+    }
+
+    /// An error rasterising a figure to PNG.
+    pub fn png(e: impl std::fmt::Display) -> Self {
+        Self {
+            what: "writing the PNG",
             message: e.to_string(),
         }
     }

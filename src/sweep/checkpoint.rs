@@ -99,13 +99,14 @@ pub fn checkpoint_path(dir: &Path, stem: &str) -> PathBuf {
     dir.join(format!("{stem}.partial.jsonl"))
 }
 
-/// Whether two specs define the same cells: everything but `refine`, `maps` and `expect`, which
+/// Whether two specs define the same cells: everything but `refine`, `maps`, `expect` and `marks`, which
 /// act after the grid, so editing them does not invalidate finished cells.
 fn same_cells(a: &SweepFile, b: &SweepFile) -> bool {
     let strip = |s: &SweepFile| SweepFile {
         refine: None,
         maps: None,
         expect: Vec::new(),
+        marks: Vec::new(),
         ..s.clone()
     };
     strip(a) == strip(b)

@@ -15,6 +15,7 @@ pub mod cancel;
 pub mod cell;
 pub mod check;
 pub mod checkpoint;
+pub mod compare;
 pub mod driver;
 pub mod fields;
 pub mod grid;

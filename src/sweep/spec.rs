@@ -273,6 +273,18 @@ pub struct SweepFile {
     pub maps: Option<Vec<MapEntry>>,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub expect: Vec<ExpectEntry>,
+    /// Points drawn on the maps with their labels (issue 23).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub marks: Vec<Mark>,
+}
+
+/// A point marked on the maps: `{"<x name>": x, "<y name>": y, "label": "[P] case"}`, the
+/// coordinates under the axes' names (checked in `validate/extras.rs`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+pub struct Mark {
+    #[serde(flatten)]
+    pub at: BTreeMap<String, f64>,
+    pub label: String,
 }
 
 fn default_rho() -> f64 {

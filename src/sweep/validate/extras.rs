@@ -236,3 +236,51 @@ fn runnable(plan: &SweepPlan, i: usize, x: f64, y: f64) -> Result<(), InputError
         )),
     }
 }
+
+/// `marks[i]`: both axes' names with a value inside the grid (its first to its last value), no
+/// other coordinate, and a label of 1 to 40 characters (it is drawn beside the point).
+pub(super) fn marks(plan: &SweepPlan) -> Result<(), InputError> {
+    let [gx, gy] = [&plan.grid.x, &plan.grid.y];
+    for (i, m) in plan.file.marks.iter().enumerate() {
+        let at = |k: &str| format!("marks[{i}].{k}");
+        for (k, v) in &m.at {
+            let Some(g) = [gx, gy].into_iter().find(|g| g.input.name() == k) else {
+                return Err(InputError::new(
+                    at(k),
+                    v,
+                    format!(
+                        "is not an axis of this sweep (axes: {}, {})",
+                        gx.input, gy.input
+                    ),
+                ));
+            };
+            let (lo, hi) = (g.values[0], g.values[g.values.len() - 1]);
+            if !(v.is_finite() && *v >= lo && *v <= hi) {
+                return Err(InputError::new(
+                    at(k),
+                    v,
+                    format!("must be in [{}, {}], the grid's range", show(lo), show(hi)),
+                ));
+            }
+        }
+        if let Some(g) = [gx, gy]
+            .into_iter()
+            .find(|g| !m.at.contains_key(g.input.name()))
+        {
+            return Err(InputError::new(
+                at(g.input.name()),
+                "missing",
+                "a mark is placed by both axes' values",
+            ));
+        }
+        let n = m.label.chars().count();
+        if !(1..=40).contains(&n) {
+            return Err(InputError::new(
+                at("label"),
+                format!("{:?}", m.label),
+                "must be 1 to 40 characters",
+            ));
+        }
+    }
+    Ok(())
+}

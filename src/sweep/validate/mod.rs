@@ -105,6 +105,7 @@ pub(super) fn validate(raw: SweepFile, file: &str) -> Result<SweepPlan, SpecErro
     plan.refine = extras::refine(&plan).map_err(fe)?;
     plan.maps = extras::maps(&plan).map_err(fe)?;
     plan.expect = extras::expectations(&plan).map_err(fe)?;
+    extras::marks(&plan).map_err(fe)?;
     Ok(plan)
 }
 
