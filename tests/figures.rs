@@ -159,7 +159,7 @@ fn paper_case_figures_and_json() {
         (
             "motion.svg",
             &[
-                "(b) Plate position",
+                "Plate position",
                 "x = t + s, position in the fluid frame (units L = 2.4 m)",
                 "plate height zeta (units alpha L",
                 "contact point x = t + c",
@@ -170,7 +170,7 @@ fn paper_case_figures_and_json() {
         (
             "force.svg",
             &[
-                "(c) Force per metre span",
+                "Force per metre span",
                 "time t (units L/U = 0.1000 s)",
                 "force F (kN per metre span)",
                 "elastic, 7 modes: peak 432",
@@ -180,7 +180,7 @@ fn paper_case_figures_and_json() {
         (
             "pressure.svg",
             &[
-                "(d) Pressure along the plate at t = 0.450, 0.480",
+                "Pressure along the plate at t = 0.450, 0.480",
                 "s, distance from the trailing edge (units L = 2.4 m)",
                 "gauge pressure p (kPa)",
                 "p = 0 (atmospheric)",

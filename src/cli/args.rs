@@ -50,6 +50,8 @@ pub struct SweepArgs {
     /// No progress lines on stderr (errors and warnings still appear).
     #[arg(short, long)]
     pub quiet: bool,
+    #[command(flatten)]
+    pub figures: super::png::FigureArgs,
 }
 
 const SWEEP_HELP: &str = "\
@@ -124,6 +126,11 @@ pub struct PlotArgs {
     /// Contour lines at these values of the field, comma-separated (with --field).
     #[arg(long, value_name = "V1,V2,...", allow_hyphen_values = true)]
     pub contour: Option<String>,
+    /// Label each region of the class map with its class.
+    #[arg(long)]
+    pub labels: bool,
+    #[command(flatten)]
+    pub figures: super::png::FigureArgs,
 }
 
 /// Inputs of one impact, in SI; the defaults are the paper's case.
@@ -232,6 +239,8 @@ pub struct RunArgs {
     /// pressure.svg, energy.svg ([P] Figure 2(b)-(d)).
     #[arg(long, value_name = "DIR")]
     pub plot: Option<PathBuf>,
+    #[command(flatten)]
+    pub figures: super::png::FigureArgs,
     /// Also solve the same case with 2 modes (rigid plate) and overlay it, dashed, on the force
     /// and pressure figures.
     #[arg(long)]

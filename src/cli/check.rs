@@ -128,6 +128,7 @@ fn not_a_result(v: &serde_json::Value) -> Option<&'static str> {
 /// all-or-none beside it. Refuses a file that is not a regular file, a result that contradicts
 /// itself, and an SVG path that is the input itself (`plot r.svg`).
 pub fn plot(args: &PlotArgs) -> Result<i32, CliError> {
+    args.figures.check()?;
     let result = read_result(&args.file)?;
     let stem = args.file.with_extension("");
     let beside = |m: Option<&MapSpec>| -> PathBuf {
@@ -144,22 +145,23 @@ pub fn plot(args: &PlotArgs) -> Result<i32, CliError> {
             .collect(),
     };
     let paths: Vec<PathBuf> = asked.iter().map(|m| beside(m.as_ref())).collect();
-    let refs: Vec<&Path> = paths.iter().map(|p| p.as_path()).collect();
+    let pngs = args.figures.png_paths(&paths);
+    let refs: Vec<&Path> = paths.iter().chain(&pngs).map(|p| p.as_path()).collect();
     check_not_input(&args.file, &refs)?;
-    let svgs = match explicit {
-        true => vec![match &asked[0] {
-            None => crate::plot::map::regime_map_svg(&result)?,
-            Some(m) => crate::plot::field_map::field_map_svg(&result, m)?,
-        }],
-        false => crate::plot::map::all_maps(&result)?,
+    let options = crate::plot::map::MapOptions {
+        labels: args.labels,
     };
-    let pairs: Vec<(&Path, &[u8])> = refs
-        .iter()
-        .zip(&svgs)
-        .map(|(p, s)| (*p, s.as_bytes()))
-        .collect();
-    write_all_atomic(&pairs)?;
-    for p in &paths {
+    let mut files = Vec::new();
+    for (path, m) in paths.iter().zip(&asked) {
+        let svg = match m {
+            None => crate::plot::map::regime_map_with(&result, options)?,
+            Some(m) => crate::plot::field_map::field_map_svg(&result, m)?,
+        };
+        files.push((path.clone(), svg.into_bytes()));
+    }
+    args.figures.add_pngs(&mut files)?;
+    write_all_atomic(&super::png::as_refs(&files))?;
+    for (p, _) in &files {
         say!("wrote {}", p.display());
     }
     Ok(0)

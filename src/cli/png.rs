@@ -73,3 +73,25 @@ pub fn as_refs(files: &[(PathBuf, Vec<u8>)]) -> Vec<(&Path, &[u8])> {
         .map(|(p, b)| (p.as_path(), b.as_slice()))
         .collect()
 }
+
+/// The PNGs of the SVGs a sweep wrote (`files`), rasterised from those files and written
+/// together, all or none; their paths printed.
+pub fn pngs_of_written(figures: &FigureArgs, files: &[PathBuf]) -> Result<(), CliError> {
+    if figures.format == Format::Svg {
+        return Ok(());
+    }
+    let mut out = Vec::new();
+    for p in files
+        .iter()
+        .filter(|p| p.extension().is_some_and(|e| e == "svg"))
+    {
+        let bytes = std::fs::read(p).map_err(|e| CliError::Io(format!("{}: {e}", p.display())))?;
+        out.push((p.clone(), bytes));
+    }
+    figures.add_pngs(&mut out)?;
+    out.retain(|(p, _)| p.extension().is_some_and(|e| e == "png"));
+    crate::io::write_all_atomic(&as_refs(&out))?;
+    let names: Vec<String> = out.iter().map(|(p, _)| p.display().to_string()).collect();
+    say!("wrote {}", names.join(", "));
+    Ok(())
+}

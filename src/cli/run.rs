@@ -92,6 +92,7 @@ fn check_run_outputs(args: &RunArgs) -> Result<(), CliError> {
 
 /// `plate-impact run`: returns the exit status.
 pub fn run(args: &RunArgs) -> Result<i32, CliError> {
+    args.figures.check()?;
     let req = args.request()?;
     check_run_outputs(args)?;
     let plot_times = args.plot.as_ref().map(|_| req.motion_times.as_slice());
@@ -193,9 +194,13 @@ fn write_outputs(
     if let (Some(dir), Some(panel)) = (&args.plot, main.panel()) {
         let rigid_panel = rigid.and_then(|r| r.panel());
         let other_panel = other.and_then(|r| r.panel());
-        for (name, svg) in plot::render(&panel, rigid_panel.as_ref(), other_panel.as_ref())? {
-            files.push((dir.join(name), svg.into_bytes(), "--plot"));
-        }
+        let mut figures: Vec<(PathBuf, Vec<u8>)> =
+            plot::render(&panel, rigid_panel.as_ref(), other_panel.as_ref())?
+                .into_iter()
+                .map(|(name, svg)| (dir.join(name), svg.into_bytes()))
+                .collect();
+        args.figures.add_pngs(&mut figures)?;
+        files.extend(figures.into_iter().map(|(p, b)| (p, b, "--plot")));
     }
     let refs: Vec<(&std::path::Path, &[u8])> = files
         .iter()

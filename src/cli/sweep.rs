@@ -67,6 +67,7 @@ fn stopped(e: &SweepError, signals: &Signals) -> Option<(String, i32)> {
 
 /// `plate-impact sweep`.
 pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
+    args.figures.check()?;
     let (plan, input) = load_sweep(&args.file)?;
     let shard = parse_shard(args.shard.as_deref())?;
     let pool = thread_pool(args.threads)?;
@@ -87,7 +88,10 @@ pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
     progress.end();
     let threads = pool.current_num_threads();
     match finished {
-        Ok(Finished::Map(map)) => map_summary(&map, started, threads),
+        Ok(Finished::Map(map)) => {
+            map_summary(&map, started, threads);
+            super::png::pngs_of_written(&args.figures, &map.files)?;
+        }
         Ok(Finished::Shard { file, path, stem }) => {
             shard_summary(&file, &stem, &path, started, threads)
         }

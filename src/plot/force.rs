@@ -19,15 +19,15 @@ pub fn force(run: &RunPanel, rigid: Option<&RunPanel>) -> Result<String, PlotErr
         };
         let title = match rigid {
             Some(g) if models => format!(
-                "(c) Force per metre span: {} (solid) and {} (dashed)",
+                "Force per metre span: {} (solid) and {} (dashed)",
                 label(run),
                 label(g)
             ),
             Some(_) => format!(
-                "(c) Force per metre span: {} (solid) and rigid plate (dashed)",
+                "Force per metre span: {} (solid) and rigid plate (dashed)",
                 run.label()
             ),
-            None => format!("(c) Force per metre span ({})", run.label()),
+            None => format!("Force per metre span ({})", run.label()),
         };
         let area = titled(&root, &title, r)?;
         let runs: Vec<(&RunPanel, bool)> = std::iter::once((run, false))
@@ -55,7 +55,7 @@ pub fn force(run: &RunPanel, rigid: Option<&RunPanel>) -> Result<String, PlotErr
             None,
         )?;
         for (k, ((p, dashed), pts)) in runs.iter().zip(&series).enumerate() {
-            let color = if k == 0 { PALETTE[0] } else { PALETTE[3] };
+            let color = PALETTE[k.min(1)];
             let width = if *dashed { 2 } else { 3 };
             line(
                 &mut ch,

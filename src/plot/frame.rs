@@ -6,6 +6,7 @@
 use super::palette::hex;
 use super::PlotError;
 use crate::sweep::cell::Cell;
+use crate::sweep::input::Input;
 use crate::sweep::result::{Boundary, SweepResult};
 use crate::termination::Termination;
 use plotters::prelude::*;
@@ -75,57 +76,27 @@ pub(super) fn esc(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
-/// A number to `n` significant digits (the hover text: the JSON holds every digit).
-pub(super) fn sig(x: f64, n: usize) -> String {
-    if !x.is_finite() {
-        return "none".into();
-    }
-    if x == 0.0 {
-        return "0".into();
-    }
-    let e = x.abs().log10().floor() as i32;
-    if !(-4..6).contains(&e) {
-        return format!("{:.*e}", n.saturating_sub(1), x);
-    }
-    let d = (n as i32 - 1 - e).max(0) as usize;
-    format!("{x:.d$}")
+pub(super) use super::units::{sig, tick_text};
+
+/// Tick labels of an axis spanning `span` (plotters puts about 8 ticks on it), in the unit
+/// shown (`factor` from SI, [`super::units::axis`]).
+fn tick_label(span: f64, factor: f64) -> impl Fn(&f64) -> String {
+    move |v: &f64| tick_text(*v * factor, span * factor / 8.0)
 }
 
-/// A tick label at `v` for ticks `step` apart: fixed decimals as fine as the step, or powers
-/// of ten for large or small values (Young's modulus in Pa, rigidity in N m).
-pub(super) fn tick_text(v: f64, step: f64) -> String {
-    let step = step.abs().max(f64::MIN_POSITIVE);
-    let m = v.abs().max(step);
-    if !(1e-3..1e5).contains(&m) {
-        if v.abs() < 1e-9 * step {
-            return "0".into(); // not "0e0" (a rigidity axis from 1e14)
-        }
-        let digits = (m.log10().floor() - step.log10().floor()).clamp(0.0, 6.0) as usize;
-        format!("{:.*e}", digits, v)
-    } else {
-        let d = (-step.log10().floor()).clamp(0.0, 6.0) as usize;
-        let v = if v.abs() < 1e-9 * step { 0.0 } else { v };
-        format!("{v:.d$}")
-    }
-}
-
-/// Tick labels of an axis spanning `span` (plotters puts about 8 ticks on it).
-fn tick_label(span: f64) -> impl Fn(&f64) -> String {
-    move |v: &f64| tick_text(*v, span / 8.0)
-}
-
-/// The plate and the fixed inputs in one line: "steel plate (E = 2.1e11 Pa, ...), L = 2.4 m,
+/// The plate and the fixed inputs in one line: "steel plate (E = 210 GPa, ...), L = 2.4 m,
 /// U = 24 m/s, alpha = 8.6 deg; elastic, 7 modes".
 pub(super) fn case_line(r: &SweepResult) -> String {
     let mut parts = vec![match (&r.plate, &r.material) {
         (Some(p), _) => format!(
-            "{} plate (L = {} m, h = {} m)",
-            r.plate_name, p.length_m, p.thickness_m
+            "{} plate (L = {} m, {})",
+            r.plate_name,
+            p.length_m,
+            super::units::describe(Input::ThicknessM, p.thickness_m)
         ),
         (None, Some(m)) => format!("{} plate (nu = {})", r.plate_name, m.poisson_ratio),
         (None, None) => format!("{} plate", r.plate_name),
     }];
-    use crate::sweep::input::Input;
     let order = [
         Input::LengthM,
         Input::ThicknessM,
@@ -139,7 +110,7 @@ pub(super) fn case_line(r: &SweepResult) -> String {
     ];
     for input in order {
         if let Some(v) = r.fixed.get(input.name()) {
-            parts.push(input.describe(*v));
+            parts.push(super::units::describe(input, *v));
         }
     }
     format!("{}, {}", parts.join(", "), r.kind())
@@ -171,12 +142,13 @@ fn draw_axes(
         .x_label_area_size(50)
         .y_label_area_size(72)
         .build_cartesian_2d(x.0..x.1, y.0..y.1)?;
-    let (fx, fy) = (tick_label(x.1 - x.0), tick_label(y.1 - y.0));
+    let ((kx, tx), (ky, ty)) = (super::units::axis(r.axes[0]), super::units::axis(r.axes[1]));
+    let (fx, fy) = (tick_label(x.1 - x.0, kx), tick_label(y.1 - y.0, ky));
     chart
         .configure_mesh()
         .disable_mesh()
-        .x_desc(r.axes[0].title())
-        .y_desc(r.axes[1].title())
+        .x_desc(tx)
+        .y_desc(ty)
         .axis_desc_style(("sans-serif", 16))
         .label_style(("sans-serif", 13))
         .x_label_formatter(&fx)
@@ -242,7 +214,11 @@ pub(super) fn hover(r: &SweepResult, c: &Cell) -> String {
         sig(c.max_bending_stress_mpa, 4)
     ));
     if let (Some(d), Some(m)) = (c.plate_rigidity_n_m, c.plate_mass_kg_m2) {
-        lines.push(format!("D = {} N m, mass {} kg/m2", sig(d, 4), sig(m, 4)));
+        lines.push(format!(
+            "D = {} kN m, mass {} kg/m2",
+            sig(d / 1e3, 4),
+            sig(m, 4)
+        ));
     }
     lines.join("\n")
 }

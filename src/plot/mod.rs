@@ -15,6 +15,7 @@ pub mod compare;
 pub mod contour;
 pub mod cvd;
 pub mod energy;
+mod field_legend;
 pub mod field_map;
 pub mod force;
 mod frame;
@@ -24,7 +25,9 @@ pub mod palette;
 #[cfg(feature = "png")]
 pub mod png;
 pub mod pressure;
+mod scale;
 mod style;
+mod units;
 
 use crate::params::Separation;
 use crate::report::{ModelLabel, RunReport};

@@ -19,7 +19,7 @@ pub fn motion(run: &RunPanel) -> Result<String, PlotError> {
         let area = titled(
             &root,
             &format!(
-                "(b) Plate position and contact point x = t + c at t = {} ({})",
+                "Plate position and contact point x = t + c at t = {} ({})",
                 times.join(", "),
                 run.label()
             ),
@@ -27,10 +27,11 @@ pub fn motion(run: &RunPanel) -> Result<String, PlotError> {
         )?;
         let (x_lo, x_hi) = min_max(shapes.iter().flat_map(|s| s.x.iter()));
         let (z_lo, z_hi) = min_max(shapes.iter().flat_map(|s| s.zeta.iter()));
-        // Room on the right for the legend: the plate sinks as it moves right, so the upper
-        // right corner beyond the last trailing edge + L stays empty.
+        // The axis ends at the data (3 % beyond); the legend stands beside the plot.
         let (x_lo, x_hi) = (x_lo.min(0.0), x_hi.max(1.0));
-        let xr = (x_lo - 0.03 * (x_hi - x_lo), x_hi + 0.42 * (x_hi - x_lo));
+        let xr = (x_lo - 0.03 * (x_hi - x_lo), x_hi + 0.03 * (x_hi - x_lo));
+        let (area, side) = area.split_horizontally(px(SIZE.0 as i32 - 330));
+        let mut key = key_chart(&side)?;
         let yr = padded(z_lo.min(0.0), z_hi.max(0.1), 0.06);
         let l = r.case.plate.length_m;
         let al = r.case.alpha_deg.to_radians() * l;
@@ -42,7 +43,14 @@ pub fn motion(run: &RunPanel) -> Result<String, PlotError> {
             &format!("plate height zeta (units alpha L = {al:.3} m)"),
             None,
         )?;
-        hline(&mut ch, xr, 0.0, GREY, "undisturbed water level, zeta = 0")?;
+        let level = GREY.stroke_width(sw(1));
+        line(&mut ch, &[(xr.0, 0.0), (xr.1, 0.0)], yr, level, true, None)?;
+        key_line(
+            &mut key,
+            level,
+            true,
+            "undisturbed water level, zeta = 0".into(),
+        )?;
         for (i, s) in shapes.iter().enumerate() {
             let color = PALETTE[i % PALETTE.len()];
             line(
@@ -51,26 +59,28 @@ pub fn motion(run: &RunPanel) -> Result<String, PlotError> {
                 yr,
                 color.stroke_width(sw(3)),
                 false,
-                Some(format!("t = {:.2}, c = {:.3}", s.t, s.c)),
+                None,
             )?;
+            let label = format!("t = {:.2}, c = {:.3}", s.t, s.c);
+            key_line(&mut key, color.stroke_width(sw(3)), false, label)?;
             marker(&mut ch, (s.contact_x, s.contact_zeta), 6, color.filled())?;
             if let Some(d) = rear_point(r, s.t) {
                 wetted_patch(&mut ch, s, d, yr, color)?;
             }
         }
         marker_legend(
-            &mut ch,
+            &mut key,
             "contact point x = t + c (spray root)".into(),
             BLACK.filled(),
         )?;
         if r.separation.is_some() {
             marker_legend(
-                &mut ch,
+                &mut key,
                 "rear point x = t + d (separation); wetted patch d..c thick".into(),
                 BLACK.stroke_width(sw(2)),
             )?;
         }
-        legend(&mut ch, SeriesLabelPosition::UpperRight)?;
+        legend(&mut key, SeriesLabelPosition::UpperLeft)?;
         root.present().map_err(err)?;
     }
     Ok(display_size(svg, SIZE))

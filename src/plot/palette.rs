@@ -24,6 +24,22 @@ pub const CLASS_PALETTE: [RGBColor; 8] = [
     RGBColor(86, 180, 233),  // sky blue: rear reversal (separation model, issue 13)
 ];
 
+/// The colours of the curves of a run's figures, in the order they are used: the same
+/// Okabe-Ito set as the classes, without yellow (too light for a line on white), ordered so
+/// that neighbours in a legend differ most (blue, vermillion, bluish green, reddish purple,
+/// orange, sky blue, black), and a dark blue eighth. Every pair stays at least CIEDE2000 10
+/// apart under simulated protanopia, deuteranopia and tritanopia (`tests/figures_style.rs`).
+pub const SERIES_PALETTE: [RGBColor; 8] = [
+    RGBColor(0, 114, 178),
+    RGBColor(213, 94, 0),
+    RGBColor(0, 158, 115),
+    RGBColor(204, 121, 167),
+    RGBColor(230, 159, 0),
+    RGBColor(86, 180, 233),
+    RGBColor(0, 0, 0),
+    RGBColor(0, 60, 100),
+];
+
 /// The colour of a class.
 pub fn class_colour(t: Termination) -> RGBColor {
     let k = match t {
@@ -47,6 +63,19 @@ pub fn viridis(t: f64) -> RGBColor {
         0.0
     };
     let c = colorous::VIRIDIS.eval_rational((t * 255.0).round() as usize, 256);
+    RGBColor(c.r, c.g, c.b)
+}
+
+/// The diverging colour at t in [0, 1] (clamped): ColorBrewer's RdBu reversed, blue (#053061)
+/// at 0 through its neutral #f7f7f7 at 0.5 to red (#67001f) at 1. Blue and red stay apart for
+/// every dichromat, and the centre is the lightest colour of the scale.
+pub fn diverging(t: f64) -> RGBColor {
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.5
+    };
+    let c = colorous::RED_BLUE.eval_continuous(1.0 - t);
     RGBColor(c.r, c.g, c.b)
 }
 

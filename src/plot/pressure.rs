@@ -39,6 +39,7 @@ pub fn pressure(run: &RunPanel, rigid: Option<&RunPanel>) -> Result<String, Plot
             None,
         )?;
         hline(&mut ch, (0.0, x_hi), 0.0, BLACK, "p = 0 (atmospheric)")?;
+        vapour_line(&mut ch, r, el.iter().chain(rg.iter()), x_hi)?;
         let groups = [
             (el, false, run.label()),
             (rg, true, rigid.map(|g| g.label()).unwrap_or_default()),
@@ -82,15 +83,35 @@ pub fn pressure(run: &RunPanel, rigid: Option<&RunPanel>) -> Result<String, Plot
     Ok(display_size(svg, SIZE))
 }
 
+/// The vapour pressure as a gauge pressure, drawn when a snapshot falls below it: below the
+/// line the water would cavitate and the model's suction is not physical.
+fn vapour_line<'a, 'b: 'a, 's>(
+    ch: &mut Chart<'a, 'b>,
+    r: &crate::report::RunReport,
+    mut snaps: impl Iterator<Item = &'s PressureSnapshot>,
+    x_hi: f64,
+) -> Result<(), PlotError> {
+    let c = &r.criteria;
+    let pv = c.vapour_pressure_kpa - c.ambient_pressure_kpa;
+    if !snaps.any(|s| s.p_kpa.iter().any(|p| *p < pv)) {
+        return Ok(());
+    }
+    let label = format!(
+        "vapour pressure, p = {pv:.0} kPa (p_amb {} kPa): cavitation below",
+        c.ambient_pressure_kpa
+    );
+    hline(ch, (0.0, x_hi), pv, RGBColor(120, 0, 60), &label)
+}
+
 fn title(run: &RunPanel, rigid: Option<&RunPanel>, el: &[PressureSnapshot]) -> String {
     let times: Vec<String> = el.iter().map(|s| format!("{:.3}", s.t)).collect();
     match rigid {
         Some(_) => format!(
-            "(d) Pressure along the plate at t = {}: elastic (thick), rigid (thin dashed)",
+            "Pressure along the plate at t = {}: elastic (thick), rigid (thin dashed)",
             times.join(", ")
         ),
         None => format!(
-            "(d) Pressure along the plate at t = {} ({})",
+            "Pressure along the plate at t = {} ({})",
             times.join(", "),
             run.label()
         ),

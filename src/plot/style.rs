@@ -54,16 +54,8 @@ pub(super) fn ticks(span: f64) -> impl Fn(&f64) -> String {
     }
 }
 
-pub(super) const PALETTE: [RGBColor; 8] = [
-    RGBColor(31, 119, 180),
-    RGBColor(255, 127, 14),
-    RGBColor(44, 160, 44),
-    RGBColor(214, 39, 40),
-    RGBColor(148, 103, 189),
-    RGBColor(140, 86, 75),
-    RGBColor(227, 119, 194),
-    RGBColor(23, 190, 207),
-];
+/// The series colours: the maps' Okabe-Ito set ([`super::palette::SERIES_PALETTE`]).
+pub(super) const PALETTE: [RGBColor; 8] = super::palette::SERIES_PALETTE;
 pub(super) const GREY: RGBColor = RGBColor(110, 110, 110);
 
 /// A drawing error of plotters, as a [`PlotError`].
@@ -152,6 +144,35 @@ pub(super) fn legend<'a, 'b: 'a>(
         .label_font((FONT, px(15)))
         .draw()
         .map_err(err)
+}
+
+/// A chart without axes on `area`, to hold a legend beside a plot (plotters clips a legend to
+/// its chart's plotting area), its top aligned with the plot's.
+pub(super) fn key_chart<'a, 'b>(area: &'a Area<'b>) -> Result<Chart<'a, 'b>, PlotError> {
+    ChartBuilder::on(area)
+        .margin_top(px(18))
+        .build_cartesian_2d(0.0..1.0, 0.0..1.0)
+        .map_err(err)
+}
+
+/// A legend entry of a line (solid or dashed) on a key chart.
+pub(super) fn key_line<'a, 'b: 'a>(
+    key: &mut Chart<'a, 'b>,
+    style: ShapeStyle,
+    dashed: bool,
+    label: String,
+) -> Result<(), PlotError> {
+    let anno = key
+        .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())
+        .map_err(err)?;
+    anno.label(label);
+    match dashed {
+        true => anno.legend(move |(x, y)| {
+            DashedPathElement::new(vec![(x, y), (x + px(28), y)], px(4), px(4), style)
+        }),
+        false => anno.legend(move |(x, y)| PathElement::new(vec![(x, y), (x + px(28), y)], style)),
+    };
+    Ok(())
 }
 
 /// The points (x_i, y_i) of two series of values.
