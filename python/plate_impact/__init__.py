@@ -13,6 +13,8 @@ NumPy arrays out::
     m = plate_impact.sweep("ci-small", refine=True)   # a regime map (dict, file or shipped name)
     m.counts, m.boundaries, m.to_pandas()     # cells per class, refined boundaries, a DataFrame
     plate_impact.plot_map(m)                  # the class map with matplotlib
+    c = plate_impact.compare(m, other)        # classes of map `other` against m's, cell by cell
+    c.status, c.pairs, c.to_svg()             # 0 equal / 1 different, counts, the overlay
 
 Bad input raises :class:`InputError` or :class:`SpecError` (both ``ValueError``) naming the
 field, the value and the allowed range.
@@ -20,6 +22,7 @@ field, the value and the allowed range.
 
 from ._core import (
     CLASS_COLOURS,
+    Comparison,
     FIELDS,
     PRESETS,
     TERMINATIONS,
@@ -29,6 +32,7 @@ from ._core import (
     Sweep,
     SweepError,
     __version__,
+    compare,
     merge,
     run,
     sweep,
@@ -37,7 +41,7 @@ from ._core import (
 from ._plot import plot_map
 
 __all__ = [
-    "run", "Run", "sweep", "Sweep", "sweep_shard", "merge", "plot_map",
+    "run", "Run", "sweep", "Sweep", "sweep_shard", "merge", "plot_map", "compare", "Comparison",
     "InputError", "SpecError", "SweepError",
     "PRESETS", "TERMINATIONS", "CLASS_COLOURS", "FIELDS", "__version__",
 ]

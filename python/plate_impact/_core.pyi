@@ -84,6 +84,18 @@ def merge(
     threads: Optional[int] = None,
 ) -> Sweep: ...
 
+class Comparison:
+    equal: bool
+    status: int  # the CLI's exit status: 0 equal, 1 some cell changes class
+    cells: int
+    labels: tuple[str, str]
+    differences: list[dict[str, Any]]
+    pairs: dict[tuple[str, str], int]
+    summary: list[str]
+    def to_svg(self, labels: bool = False) -> str: ...
+
+def compare(a: Sweep, b: Sweep) -> Comparison: ...
+
 class Run:
     # The JSON's series (read-only, one entry per recorded step).
     t: npt.NDArray[np.float64]

@@ -7,9 +7,11 @@
 //! - [`arrays`]: f64 slices -> NumPy arrays (through `numpy.frombuffer`);
 //! - [`sweep`]: `plate_impact.sweep(spec) -> Sweep`, `sweep_shard`, `merge` (the library's
 //!   sweep driver); [`spec`]: a dict, a path or a shipped name -> validated plan;
-//!   [`map`]: the `Sweep` (the map document); [`interrupt`]: Ctrl-C during a sweep.
+//!   [`map`]: the `Sweep` (the map document); [`interrupt`]: Ctrl-C during a sweep;
+//! - [`compare`]: `plate_impact.compare(a, b) -> Comparison`, the CLI's `compare`.
 
 mod arrays;
+mod compare;
 mod convert;
 mod errors;
 mod inputs;
@@ -30,6 +32,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sweep::sweep_shard, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::merge, m)?)?;
     m.add_class::<map::Sweep>()?;
+    m.add_function(wrap_pyfunction!(compare::compare, m)?)?;
+    m.add_class::<compare::Comparison>()?;
     m.add("InputError", py.get_type::<errors::InputError>())?;
     m.add("SpecError", py.get_type::<errors::SpecError>())?;
     m.add("SweepError", py.get_type::<errors::SweepError>())?;

@@ -31,7 +31,7 @@ use std::path::PathBuf;
 ///   `solves`, `fixed`, `criteria`, ...); `files`: the files written (with `out_dir`).
 #[pyclass(module = "plate_impact", frozen)]
 pub struct Sweep {
-    result: SweepResult,
+    pub(crate) result: SweepResult,
     /// The JSON's fields but `cells` and `boundaries`, in the JSON's order.
     summary: Vec<(String, Json)>,
     files: Vec<PathBuf>,
