@@ -130,7 +130,7 @@ fn draw_axes(
 ) -> Result<Frame, Box<dyn std::error::Error>> {
     let root = SVGBackend::with_string(svg, SIZE).into_drawing_area();
     root.fill(&WHITE)?;
-    let body = root.titled(title, ("sans-serif", 19))?;
+    let body = root.titled(title, ("sans-serif", 21))?;
     let body = body.titled(&case_line(r), ("sans-serif", 14).into_font().color(&GREY))?;
     let (plot, _) = body.split_horizontally(PLOT_W);
     let (hx, hy) = half_cell(r);
@@ -139,8 +139,8 @@ fn draw_axes(
     let y = (ys[0] - hy, ys[ys.len() - 1] + hy);
     let mut chart = ChartBuilder::on(&plot)
         .margin(12)
-        .x_label_area_size(50)
-        .y_label_area_size(72)
+        .x_label_area_size(54)
+        .y_label_area_size(78)
         .build_cartesian_2d(x.0..x.1, y.0..y.1)?;
     let ((kx, tx), (ky, ty)) = (super::units::axis(r.axes[0]), super::units::axis(r.axes[1]));
     let (fx, fy) = (tick_label(x.1 - x.0, kx), tick_label(y.1 - y.0, ky));
@@ -149,8 +149,8 @@ fn draw_axes(
         .disable_mesh()
         .x_desc(tx)
         .y_desc(ty)
-        .axis_desc_style(("sans-serif", 16))
-        .label_style(("sans-serif", 13))
+        .axis_desc_style(("sans-serif", 18))
+        .label_style(("sans-serif", 15))
         .x_label_formatter(&fx)
         .y_label_formatter(&fy)
         .draw()?;
@@ -230,6 +230,9 @@ pub(super) fn cells(r: &SweepResult, f: &Frame, fill: impl Fn(&Cell) -> String) 
         for j in 0..r.grid.y.len() {
             let c = r.cell(i, j);
             let [x, y, w, h] = f.cell(r, i, j);
+            // Half a pixel over the next cell: crisp edges rounded apart once left a white
+            // seam between two columns in a rasterised map.
+            let (w, h) = (w + 0.5, h + 0.5);
             let _ = writeln!(
                 out,
                 "<rect x=\"{x:.2}\" y=\"{y:.2}\" width=\"{w:.2}\" height=\"{h:.2}\" fill=\"{}\"><title>{}</title></rect>",
