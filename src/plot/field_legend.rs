@@ -119,10 +119,27 @@ pub(super) fn legend(
     let x = f.right() + 40.0;
     let mut y = f.top() + 24.0 + BAR.1 + 34.0;
     let mut out = String::from("<g id=\"legend\">\n");
-    let mut row = |swatch: &str, words: String| {
-        out.push_str(&legend_row(x, y, swatch, &words));
+    for (swatch, words) in cell_rows(r, spec, values, scale)
+        .into_iter()
+        .chain(line_rows(r, levels))
+    {
+        out.push_str(&legend_row(x, y, &swatch, &words));
         y += 22.0;
-    };
+    }
+    out.push_str("</g>\n");
+    out
+}
+
+/// The legend's rows of the kinds of cell: failed, not converged, clipped, off a log scale,
+/// cavitating (each only when the map has one).
+fn cell_rows(
+    r: &SweepResult,
+    spec: &MapSpec,
+    values: &[f64],
+    scale: &Scale,
+) -> Vec<(String, String)> {
+    let mut rows: Vec<(String, String)> = Vec::new();
+    let mut row = |swatch: &str, words: String| rows.push((swatch.to_string(), words));
     let failed = r.cells.iter().filter(|c| is_failed(c)).count();
     if failed > 0 {
         let cross = "<path d=\"M4 3L18 13M4 13L18 3\" stroke=\"#000000\" stroke-width=\"1.2\"/>";
@@ -170,29 +187,33 @@ pub(super) fn legend(
             format!("p_amb + p_min < {} kPa", r.criteria.vapour_pressure_kpa),
         );
     }
+    rows
+}
+
+/// The legend's rows of the lines and marks: class boundaries, contours, the sweep's marks.
+fn line_rows(r: &SweepResult, levels: &Levels) -> Vec<(String, String)> {
     let halo = |w: f64, style: &str| {
         format!("<path d=\"M0 8H22\" stroke=\"#ffffff\" stroke-width=\"{w}\"/><path d=\"M0 8H22\" {style}/>")
     };
-    row(
-        &halo(2.5, "stroke=\"#000000\" stroke-width=\"1\""),
-        "class boundary (grid)".into(),
-    );
+    let mut rows = vec![(
+        halo(2.5, "stroke=\"#000000\" stroke-width=\"1\""),
+        "class boundary (grid)".to_string(),
+    )];
     if r.boundaries.is_some() {
-        row(
-            &halo(4.5, "stroke=\"#000000\" stroke-width=\"2\""),
+        rows.push((
+            halo(4.5, "stroke=\"#000000\" stroke-width=\"2\""),
             "class boundary (refined)".into(),
-        );
+        ));
     }
     for (level, style) in levels.styled() {
         let words = match style {
             LIMIT => "stress = yield, contour at 1".to_string(),
             _ => format!("contour at {}", show(level)),
         };
-        row(&halo(5.0, style), words);
+        rows.push((halo(5.0, style), words));
     }
     if !r.spec.marks.is_empty() {
-        row(MARK_SWATCH, "marked case".into());
+        rows.push((MARK_SWATCH.to_string(), "marked case".into()));
     }
-    out.push_str("</g>\n");
-    out
+    rows
 }
