@@ -184,6 +184,12 @@ fn pngs_are_pngs_of_the_width_asked_for() {
         assert_eq!(png_width(&d.join(format!("r/{f}.png"))), 900, "{f}");
         assert!(!read(&d.join(format!("r/{f}.svg"))).contains("paint-order"));
     }
+    // The paper's panel letters only when asked for.
+    assert!(!read(&d.join("r/motion.svg")).contains("(b) Plate position"));
+    ok(&["run", "--plot", "l", "--panel-letters"]);
+    assert!(read(&d.join("l/motion.svg")).contains("(b) Plate position"));
+    assert!(read(&d.join("l/force.svg")).contains("(c) Force per metre span"));
+    assert!(read(&d.join("l/pressure.svg")).contains("(d) Pressure along the plate"));
     // A width out of range: exit 2, nothing written.
     let out = bin()
         .current_dir(d)

@@ -239,6 +239,10 @@ pub struct RunArgs {
     /// pressure.svg, energy.svg ([P] Figure 2(b)-(d)).
     #[arg(long, value_name = "DIR")]
     pub plot: Option<PathBuf>,
+    /// Begin the figures' titles with the paper's panel letters: (b) motion, (c) force, (d)
+    /// pressure (with --plot).
+    #[arg(long)]
+    pub panel_letters: bool,
     #[command(flatten)]
     pub figures: super::png::FigureArgs,
     /// Also solve the same case with 2 modes (rigid plate) and overlay it, dashed, on the force

@@ -25,6 +25,7 @@ impl Solved {
         self.figures.as_ref().map(|data| RunPanel {
             report: &self.report,
             data,
+            letters: false,
         })
     }
 }
@@ -192,8 +193,14 @@ fn write_outputs(
         files.push((p.clone(), main.report.csv().into_bytes(), "--csv"));
     }
     if let (Some(dir), Some(panel)) = (&args.plot, main.panel()) {
-        let rigid_panel = rigid.and_then(|r| r.panel());
-        let other_panel = other.and_then(|r| r.panel());
+        let letters = args.panel_letters;
+        let panel = RunPanel { letters, ..panel };
+        let rigid_panel = rigid
+            .and_then(|r| r.panel())
+            .map(|p| RunPanel { letters, ..p });
+        let other_panel = other
+            .and_then(|r| r.panel())
+            .map(|p| RunPanel { letters, ..p });
         let mut figures: Vec<(PathBuf, Vec<u8>)> =
             plot::render(&panel, rigid_panel.as_ref(), other_panel.as_ref())?
                 .into_iter()

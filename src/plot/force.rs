@@ -29,6 +29,7 @@ pub fn force(run: &RunPanel, rigid: Option<&RunPanel>) -> Result<String, PlotErr
             ),
             None => format!("Force per metre span ({})", run.label()),
         };
+        let title = format!("{}{title}", run.letter('c'));
         let area = titled(&root, &title, r)?;
         let runs: Vec<(&RunPanel, bool)> = std::iter::once((run, false))
             .chain(rigid.map(|g| (g, true)))

@@ -73,9 +73,19 @@ impl PlotError {
 pub struct RunPanel<'a> {
     pub report: &'a RunReport,
     pub data: &'a FigureData,
+    /// The paper's panel letters before the titles ("(b) ", "(c) ", "(d) "): only when asked.
+    pub letters: bool,
 }
 
 impl RunPanel<'_> {
+    /// "(b) " for panel `b` when the letters are asked for, else "".
+    pub fn letter(&self, panel: char) -> String {
+        match self.letters {
+            true => format!("({panel}) "),
+            false => String::new(),
+        }
+    }
+
     /// "elastic, 7 modes" or "rigid, 2 modes".
     pub fn label(&self) -> String {
         let model = ModelLabel(self.report.case.modes).long();

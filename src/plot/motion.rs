@@ -19,7 +19,8 @@ pub fn motion(run: &RunPanel) -> Result<String, PlotError> {
         let area = titled(
             &root,
             &format!(
-                "Plate position and contact point x = t + c at t = {} ({})",
+                "{}Plate position and contact point x = t + c at t = {} ({})",
+                run.letter('b'),
                 times.join(", "),
                 run.label()
             ),

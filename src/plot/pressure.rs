@@ -105,7 +105,7 @@ fn vapour_line<'a, 'b: 'a, 's>(
 
 fn title(run: &RunPanel, rigid: Option<&RunPanel>, el: &[PressureSnapshot]) -> String {
     let times: Vec<String> = el.iter().map(|s| format!("{:.3}", s.t)).collect();
-    match rigid {
+    let text = match rigid {
         Some(_) => format!(
             "Pressure along the plate at t = {}: elastic (thick), rigid (thin dashed)",
             times.join(", ")
@@ -115,7 +115,8 @@ fn title(run: &RunPanel, rigid: Option<&RunPanel>, el: &[PressureSnapshot]) -> S
             times.join(", "),
             run.label()
         ),
-    }
+    };
+    format!("{}{text}", run.letter('d'))
 }
 
 /// The frame: the right end of s and the pressure range.
