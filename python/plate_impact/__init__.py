@@ -14,6 +14,8 @@ NumPy arrays out::
     m.counts, m.boundaries, m.to_pandas()     # cells per class, refined boundaries, a DataFrame
     m.field("t_end")                          # shape (len(m.y), len(m.x)), as pcolormesh wants
     plate_impact.plot_map(m)                  # the class map with matplotlib
+    c = plate_impact.compare(m, other)        # classes of map `other` against m's, cell by cell
+    c.status, c.pairs, c.to_svg()             # 0 equal / 1 different, counts, the overlay
 
 `Run` and `Sweep` pickle, so a process pool or a Dask cluster can return them.
 
@@ -23,6 +25,7 @@ field, the value and the allowed range.
 
 from ._core import (
     CLASS_COLOURS,
+    Comparison,
     FIELD_UNITS,
     FIELDS,
     PRESETS,
@@ -33,6 +36,7 @@ from ._core import (
     Sweep,
     SweepError,
     __version__,
+    compare,
     merge,
     run,
     sweep,
@@ -41,7 +45,7 @@ from ._core import (
 from ._plot import plot_map
 
 __all__ = [
-    "run", "Run", "sweep", "Sweep", "sweep_shard", "merge", "plot_map",
+    "run", "Run", "sweep", "Sweep", "sweep_shard", "merge", "plot_map", "compare", "Comparison",
     "InputError", "SpecError", "SweepError",
     "PRESETS", "TERMINATIONS", "CLASS_COLOURS", "FIELDS", "FIELD_UNITS", "__version__",
 ]

@@ -5,21 +5,29 @@
 //! - One impact (\[P\] Figure 2(b)-(d)), from the [`RunReport`] (force series and pressure
 //!   snapshots, as in the JSON) and the [`FigureData`] of the same run (plate shapes, energies,
 //!   stress): [`motion`], [`force`], [`pressure`], [`energy`]; [`render`] draws all four.
+//! - [`compare`]: map A with map B's class boundaries over it and the differing cells.
 //! - `style`: the toolkit they share (canvas, supersampling, ticks, fonts, colours).
 
 #![deny(clippy::float_cmp)]
 
+mod annotate;
+pub mod compare;
 pub mod contour;
 pub mod cvd;
 pub mod energy;
+mod field_legend;
 pub mod field_map;
 pub mod force;
 mod frame;
 pub mod map;
 pub mod motion;
 pub mod palette;
+#[cfg(feature = "png")]
+pub mod png;
 pub mod pressure;
+mod scale;
 mod style;
+mod units;
 
 use crate::params::Separation;
 use crate::report::{ModelLabel, RunReport};
@@ -43,6 +51,14 @@ impl PlotError {
         }
     }
 
+    /// An error rasterising a figure to PNG.
+    pub fn png(e: impl std::fmt::Display) -> Self {
+        Self {
+            what: "writing the PNG",
+            message: e.to_string(),
+        }
+    }
+
     /// An error drawing a regime map.
     pub fn map(e: impl std::fmt::Display) -> Self {
         Self {
@@ -57,9 +73,19 @@ impl PlotError {
 pub struct RunPanel<'a> {
     pub report: &'a RunReport,
     pub data: &'a FigureData,
+    /// The paper's panel letters before the titles ("(b) ", "(c) ", "(d) "): only when asked.
+    pub letters: bool,
 }
 
 impl RunPanel<'_> {
+    /// "(b) " for panel `b` when the letters are asked for, else "".
+    pub fn letter(&self, panel: char) -> String {
+        match self.letters {
+            true => format!("({panel}) "),
+            false => String::new(),
+        }
+    }
+
     /// "elastic, 7 modes" or "rigid, 2 modes".
     pub fn label(&self) -> String {
         let model = ModelLabel(self.report.case.modes).long();
