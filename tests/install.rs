@@ -243,6 +243,7 @@ fn man_dir_writes_a_page_per_command_that_man_reads_with_its_examples_on_their_l
     pages.sort();
     let commands = [
         "check",
+        "compare",
         "completions",
         "man",
         "merge",
