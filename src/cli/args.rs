@@ -222,10 +222,10 @@ pub struct RunArgs {
     pub case: CaseArgs,
     #[command(flatten)]
     pub numerics: NumericsArgs,
-    /// Write the result as JSON to FILE.
+    /// Write the result as JSON to FILE (`-`: standard output, the summary then on stderr).
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
-    /// Write the time series as CSV to FILE.
+    /// Write the time series as CSV to FILE (`-`: standard output, the summary then on stderr).
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
     /// Write SVG figures of the run into DIR (created if needed): motion.svg, force.svg,

@@ -145,7 +145,14 @@ pub fn plot(args: &PlotArgs) -> Result<i32, CliError> {
     };
     let paths: Vec<PathBuf> = asked.iter().map(|m| beside(m.as_ref())).collect();
     let refs: Vec<&Path> = paths.iter().map(|p| p.as_path()).collect();
-    check_not_input(&args.file, &refs)?;
+    check_not_input(&args.file, &refs).map_err(|e| {
+        CliError::Input(format!(
+            "{e}; plot reads a map's JSON (DIR/<name>.json) and writes its SVGs beside it"
+        ))
+    })?;
+    for p in &refs {
+        crate::io::ensure_regular_output(p)?;
+    }
     let svgs = match explicit {
         true => vec![match &asked[0] {
             None => crate::plot::map::regime_map_svg(&result)?,

@@ -28,6 +28,7 @@ pub mod output;
 mod pool;
 mod progress;
 mod run;
+mod run_outputs;
 pub mod separation;
 mod shard;
 mod signals;

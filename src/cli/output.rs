@@ -18,8 +18,30 @@ fn remember(e: std::io::Error) {
     slot.get_or_insert(e);
 }
 
-/// Writes text to standard output (what `say!` does).
+/// Set when standard output carries data (`run --json -`): the summaries go to stderr then.
+static DIVERTED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Sends what `say!` prints to standard error from now on, leaving standard output to data.
+pub fn divert_to_stderr() {
+    DIVERTED.store(true, std::sync::atomic::Ordering::Relaxed);
+}
+
+/// Writes data (a document asked for with `-`) to standard output; a write error there is
+/// remembered as for [`out`], a closed pipe ends it quietly.
+pub fn data(bytes: &[u8]) {
+    let mut o = std::io::stdout().lock();
+    if let Err(e) = o.write_all(bytes).and_then(|_| o.flush()) {
+        remember(e);
+    }
+}
+
+/// Writes text to standard output (what `say!` does; standard error once diverted).
 pub fn out(text: std::fmt::Arguments) {
+    if DIVERTED.load(std::sync::atomic::Ordering::Relaxed) {
+        let mut e = std::io::stderr().lock();
+        let _ = e.write_fmt(text);
+        return;
+    }
     let mut o = std::io::stdout().lock();
     if let Err(e) = o.write_fmt(text).and_then(|_| o.flush()) {
         remember(e);

@@ -2,26 +2,25 @@
 //! `--compare-rigid` the same case with 2 modes beside it.
 
 use super::args::{RunArgs, RunRequest};
-use super::error::{flag_error, output_error, CliError};
+use super::error::{flag_error, CliError};
+use super::run_outputs::{check_run_outputs, write_outputs};
 use crate::analysis;
-use crate::io::{ensure_writable_dir, ensure_writable_file, parent_dir, write_all_atomic};
 use crate::params::Case;
-use crate::plot::{self, RunPanel, FIGURE_FILES};
+use crate::plot::RunPanel;
 use crate::report::{RigidComparison, RunReport};
 use crate::snapshots::{self, FigureData};
 use crate::termination::Termination;
-use std::path::PathBuf;
 
 /// One solved run with what its outputs need.
-struct Solved {
-    report: RunReport,
+pub(super) struct Solved {
+    pub(super) report: RunReport,
     /// Snapshot times that were dropped, as lines for the summary.
     notes: Vec<String>,
     figures: Option<FigureData>,
 }
 
 impl Solved {
-    fn panel(&self) -> Option<RunPanel<'_>> {
+    pub(super) fn panel(&self) -> Option<RunPanel<'_>> {
         self.figures.as_ref().map(|data| RunPanel {
             report: &self.report,
             data,
@@ -50,50 +49,14 @@ fn solve_case(
     })
 }
 
-/// Checks every output of `run` before solving: distinct paths, directories that exist (or, for
-/// --json and --csv inside the --plot directory, will be created) and can be written. Only
-/// then is the --plot directory created.
-fn check_run_outputs(args: &RunArgs) -> Result<(), CliError> {
-    if let (Some(j), Some(c)) = (&args.json, &args.csv) {
-        if j == c {
-            return Err(CliError::Input(format!(
-                "--json and --csv are the same file {}",
-                j.display()
-            )));
-        }
-    }
-    for (path, f) in [(&args.json, "--json"), (&args.csv, "--csv")] {
-        let Some(p) = path else { continue };
-        if let Some(dir) = &args.plot {
-            if parent_dir(p) == *dir {
-                let clash = p
-                    .file_name()
-                    .is_some_and(|n| FIGURE_FILES.iter().any(|f| n == *f));
-                if clash {
-                    return Err(CliError::Input(format!(
-                        "{f} {}: clashes with a figure that --plot writes",
-                        p.display()
-                    )));
-                }
-                // Its directory is the one --plot creates.
-                continue;
-            }
-        }
-        ensure_writable_file(p).map_err(|e| output_error(f, e))?;
-    }
-    if let Some(dir) = &args.plot {
-        ensure_writable_dir(dir).map_err(|e| CliError::Io(format!("--plot: {e}")))?;
-        for f in FIGURE_FILES {
-            ensure_writable_file(&dir.join(f)).map_err(|e| output_error("--plot", e))?;
-        }
-    }
-    Ok(())
-}
-
 /// `plate-impact run`: returns the exit status.
 pub fn run(args: &RunArgs) -> Result<i32, CliError> {
     let req = args.request()?;
     check_run_outputs(args)?;
+    if super::run_outputs::to_stdout(args) {
+        // The data goes to standard output: the summary and notes go to standard error.
+        super::output::divert_to_stderr();
+    }
     let plot_times = args.plot.as_ref().map(|_| req.motion_times.as_slice());
     let mut main = solve_case(&req, &req.case, req.snapshot_times.as_deref(), plot_times)?;
     super::output::out(format_args!("{}", main.report.summary()));
@@ -173,45 +136,6 @@ fn compare_separation(req: &RunRequest, plot_times: Option<&[f64]>) -> Result<So
         f.t_end
     );
     Ok(r)
-}
-
-/// Writes `--json`, `--csv` and the figures of `--plot` all together or none of them.
-fn write_outputs(
-    args: &RunArgs,
-    main: &Solved,
-    rigid: Option<&Solved>,
-    other: Option<&Solved>,
-) -> Result<(), CliError> {
-    let mut files: Vec<(PathBuf, Vec<u8>, &str)> = Vec::new();
-    if let Some(p) = &args.json {
-        let text = serde_json::to_string_pretty(&main.report).expect("report serialises");
-        files.push((p.clone(), text.into_bytes(), "--json"));
-    }
-    if let Some(p) = &args.csv {
-        files.push((p.clone(), main.report.csv().into_bytes(), "--csv"));
-    }
-    if let (Some(dir), Some(panel)) = (&args.plot, main.panel()) {
-        let rigid_panel = rigid.and_then(|r| r.panel());
-        let other_panel = other.and_then(|r| r.panel());
-        for (name, svg) in plot::render(&panel, rigid_panel.as_ref(), other_panel.as_ref())? {
-            files.push((dir.join(name), svg.into_bytes(), "--plot"));
-        }
-    }
-    let refs: Vec<(&std::path::Path, &[u8])> = files
-        .iter()
-        .map(|(p, b, _)| (p.as_path(), b.as_slice()))
-        .collect();
-    write_all_atomic(&refs).map_err(|e| {
-        let flag = files
-            .iter()
-            .find(|(p, _, _)| p == e.path())
-            .map_or("run", |(_, _, f)| *f);
-        output_error(flag, e)
-    })?;
-    for (p, _, _) in &files {
-        say!("wrote {}", p.display());
-    }
-    Ok(())
 }
 
 /// Flags given that change nothing here, which a user would otherwise take as applied (a

@@ -70,7 +70,12 @@ pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
     let (plan, input) = load_sweep(&args.file)?;
     let shard = parse_shard(args.shard.as_deref())?;
     let pool = thread_pool(args.threads)?;
-    let signals = Signals::install()?;
+    let stem = shard.map_or(plan.file.name.clone(), |s| s.stem(&plan.file.name));
+    let ckpt = crate::sweep::checkpoint::checkpoint_path(&args.out_dir, &stem);
+    let signals = Signals::install(format!(
+        "stopped while waiting; the cells finished are saved in {}; rerun with --resume",
+        ckpt.display()
+    ))?;
     let options = Options {
         out_dir: args.out_dir.clone(),
         shard,
@@ -162,7 +167,7 @@ pub fn merge(args: &MergeArgs) -> Result<i32, CliError> {
     }
     let merged = shard::merge(&shards)?;
     let pool = thread_pool(args.threads)?;
-    let signals = Signals::install()?;
+    let signals = Signals::install("stopped while waiting; nothing written".into())?;
     let refine = Refine::resolve(merged.refine, args.refine, merged.plan.default_refine());
     let started = Instant::now();
     let model = merged.plan.model();

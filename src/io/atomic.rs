@@ -8,8 +8,8 @@
 //!
 //! A rename replaces only a regular file (or creates a new one): a character device such as
 //! `/dev/null` or a FIFO is written straight, after the regular files are in place, and a write
-//! error there (`/dev/full`) is an error like any other. A symbolic link to a regular file is
-//! followed: its target is replaced, the link kept.
+//! error there (`/dev/full`) is an error like any other. A symbolic link is followed: its
+//! target is replaced (or created, for a dangling link), the link kept.
 
 use super::{parent_dir, IoError};
 use std::io::Write;
@@ -25,11 +25,34 @@ pub(super) enum Target {
     Stream(PathBuf),
 }
 
+/// The path a write to `path` replaces or creates: `path` itself, or the file its chain of
+/// symbolic links ends at, whether that exists or not (a dangling link creates its target, as
+/// `>` in a shell does; the link is kept either way).
+pub(crate) fn follow_links(path: &Path) -> Result<PathBuf, IoError> {
+    const MAX_HOPS: usize = 40; // Linux's MAXSYMLINKS
+    let mut p = path.to_path_buf();
+    for _ in 0..MAX_HOPS {
+        let is_link = std::fs::symlink_metadata(&p).is_ok_and(|m| m.file_type().is_symlink());
+        if !is_link {
+            return Ok(p);
+        }
+        let to = std::fs::read_link(&p).map_err(|source| IoError::Write {
+            path: path.into(),
+            source,
+        })?;
+        p = parent_dir(&p).join(to);
+    }
+    Err(IoError::Write {
+        path: path.into(),
+        source: std::io::Error::other("too many levels of symbolic links"),
+    })
+}
+
 /// Classifies `path` without writing: a directory, a block device or a socket is refused.
 pub(super) fn target_of(path: &Path) -> Result<Target, IoError> {
     let meta = match std::fs::metadata(path) {
         Ok(m) => m,
-        Err(_) => return Ok(Target::Regular(path.to_path_buf())),
+        Err(_) => return Ok(Target::Regular(follow_links(path)?)),
     };
     if meta.is_dir() {
         return Err(IoError::IsDir { path: path.into() });
@@ -74,6 +97,16 @@ pub(super) fn temp_builder() -> tempfile::Builder<'static, 'static> {
     b
 }
 
+/// Held while files are written and renamed into place, so that a process ended from another
+/// thread (the command line's signal watchdog) never leaves half of a set of files replaced.
+static COMMIT: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+/// Waits until no write of this crate is under way and keeps others from starting while the
+/// guard lives (take it before ending the process from another thread).
+pub fn commit_guard() -> std::sync::MutexGuard<'static, ()> {
+    COMMIT.lock().unwrap_or_else(|p| p.into_inner())
+}
+
 /// Writes `bytes` to `path` whole or not at all.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), IoError> {
     write_all_atomic(&[(path, bytes)])
@@ -90,6 +123,7 @@ pub fn write_all_atomic(files: &[(&Path, &[u8])]) -> Result<(), IoError> {
         .iter()
         .map(|(p, _)| target_of(p))
         .collect::<Result<Vec<_>, _>>()?;
+    let _writing = commit_guard();
     let mut temps = Vec::new();
     for ((path, bytes), t) in files.iter().zip(&targets) {
         if let Target::Regular(real) = t {
@@ -165,9 +199,19 @@ fn undo(placed: Vec<Placed>) {
     }
 }
 
-/// Writes straight to a character device or FIFO.
+/// Writes straight to a character device or FIFO. The open does not block: a FIFO without a
+/// reader is an error (ENXIO), not a hang.
 fn write_stream(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    let mut f = std::fs::OpenOptions::new().write(true).open(path)?;
+    let mut opts = std::fs::OpenOptions::new();
+    opts.write(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        opts.custom_flags(libc::O_NONBLOCK);
+    }
+    let mut f = opts.open(path)?;
+    #[cfg(unix)]
+    super::policy::blocking(&f)?;
     f.write_all(bytes)?;
     f.flush()
 }
@@ -248,6 +292,22 @@ mod tests {
             .file_type()
             .is_symlink());
         assert_eq!(std::fs::read_to_string(&real).unwrap(), "new");
+    }
+
+    #[test]
+    fn a_dangling_symlink_creates_its_target_and_stays_a_link() {
+        // `run --json link` once replaced a link that `sweep` wrote through (issue 25).
+        let dir = tempfile::tempdir().unwrap();
+        let link = dir.path().join("link.json");
+        std::os::unix::fs::symlink("sub/real.json", &link).unwrap();
+        std::fs::create_dir(dir.path().join("sub")).unwrap();
+        write_atomic(&link, b"new").unwrap();
+        assert!(std::fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink());
+        let real = dir.path().join("sub/real.json");
+        assert_eq!(std::fs::read_to_string(real).unwrap(), "new");
     }
 
     #[test]

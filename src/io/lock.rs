@@ -87,16 +87,18 @@ pub(crate) fn is_unsupported(e: &std::io::Error) -> bool {
 
 impl LockFile {
     pub fn acquire(path: &Path) -> Result<Self, IoError> {
+        // A device, FIFO or directory there is refused, not opened (a FIFO would block the
+        // open) and not removed on release.
+        super::refuse_special(path)?;
         for _ in 0..ATTEMPTS {
-            let file = std::fs::OpenOptions::new()
-                .create(true)
-                .truncate(false)
-                .write(true)
-                .open(path)
-                .map_err(|source| IoError::LockCreate {
+            let mut options = std::fs::OpenOptions::new();
+            options.create(true).truncate(false).write(true);
+            let file = super::open_regular(path, &mut options).map_err(|e| {
+                e.at(path, |source| IoError::LockCreate {
                     path: path.into(),
                     source,
-                })?;
+                })
+            })?;
             let unsupported = match file.try_lock() {
                 Ok(()) => None,
                 Err(std::fs::TryLockError::WouldBlock) => {
@@ -145,7 +147,7 @@ impl Drop for LockFile {
         // Removed while still locked, and only if it is ours: a lock file that replaced ours
         // (its directory deleted and recreated) belongs to another process.
         if self.probe.holds() {
-            let _ = std::fs::remove_file(&self.probe.path);
+            super::remove_regular(&self.probe.path);
         }
     }
 }

@@ -10,9 +10,11 @@
 
 mod atomic;
 mod lock;
+mod policy;
 
-pub use atomic::{write_all_atomic, write_atomic};
+pub use atomic::{commit_guard, write_all_atomic, write_atomic};
 pub use lock::{LockFile, LockProbe};
+pub use policy::{open_regular, refuse_special, remove_regular, OpenError, OutputKey};
 use std::path::{Path, PathBuf};
 use thiserror::Error;
 
@@ -26,6 +28,10 @@ pub enum IoError {
     },
     #[error("{}: cannot read: not a regular file", path.display())]
     NotRegular { path: PathBuf },
+    /// A lock, checkpoint or result path that exists and is not a regular file: refused
+    /// before it is opened, never replaced or removed (docs/files.md).
+    #[error("{}: is a {kind}, not a regular file: refusing to open, replace or remove it", path.display())]
+    NotRegularFile { path: PathBuf, kind: &'static str },
     #[error("output directory {}: cannot create: {source}", dir.display())]
     CreateDir {
         dir: PathBuf,
@@ -89,6 +95,7 @@ impl IoError {
         match self {
             IoError::Read { path, .. }
             | IoError::NotRegular { path }
+            | IoError::NotRegularFile { path, .. }
             | IoError::NoDir { path, .. }
             | IoError::FileDirNotWritable { path, .. }
             | IoError::IsDir { path }
@@ -131,7 +138,8 @@ pub fn parent_dir(path: &Path) -> PathBuf {
     }
 }
 
-/// Reads a regular file (not a directory, FIFO or device: a FIFO would block) as text.
+/// Reads a regular file (not a directory, FIFO or device: a FIFO would block) as text; the
+/// open itself does not block ([`open_regular`]).
 pub fn read_regular_file(path: &Path) -> Result<String, IoError> {
     let not_file = std::fs::metadata(path)
         .map(|m| !m.is_file())
@@ -139,7 +147,35 @@ pub fn read_regular_file(path: &Path) -> Result<String, IoError> {
     if not_file {
         return Err(IoError::NotRegular { path: path.into() });
     }
-    read_text(path)
+    let read = |source| IoError::Read {
+        path: path.into(),
+        source,
+    };
+    let mut f =
+        open_regular(path, std::fs::OpenOptions::new().read(true)).map_err(|e| match e {
+            OpenError::Special(_) => IoError::NotRegular { path: path.into() },
+            OpenError::Io(e) => read(e),
+        })?;
+    let mut text = String::new();
+    std::io::Read::read_to_string(&mut f, &mut text).map_err(read)?;
+    Ok(text)
+}
+
+/// Reads a regular file as bytes, refusing anything else without blocking on it.
+pub fn read_regular_bytes(path: &Path) -> std::io::Result<Vec<u8>> {
+    let mut f =
+        open_regular(path, std::fs::OpenOptions::new().read(true)).map_err(|e| e.into_io(path))?;
+    let mut bytes = Vec::new();
+    std::io::Read::read_to_end(&mut f, &mut bytes)?;
+    Ok(bytes)
+}
+
+/// Checks that `path` can be a result file of a sweep, a merge or `plot`: writable as
+/// [`ensure_writable_file`] checks, and not a stream (a device or FIFO is refused, not
+/// written: only regular files are created or replaced there).
+pub fn ensure_regular_output(path: &Path) -> Result<(), IoError> {
+    refuse_special(path)?;
+    ensure_writable_file(path)
 }
 
 /// Reads a file as text.
@@ -171,7 +207,7 @@ pub fn ensure_writable_dir(dir: &Path) -> Result<(), IoError> {
 /// exists and is writable, and it is not a directory or another special file.
 pub fn ensure_writable_file(path: &Path) -> Result<(), IoError> {
     check_name_length(path)?;
-    let dir = parent_dir(path);
+    let dir = parent_dir(&atomic::follow_links(path)?);
     if !dir.is_dir() {
         return Err(IoError::NoDir {
             path: path.into(),

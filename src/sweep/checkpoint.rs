@@ -113,7 +113,7 @@ fn same_cells(a: &SweepFile, b: &SweepFile) -> bool {
 
 /// The number of cell lines in the checkpoint at `path` (for a message; 0 if unreadable).
 pub fn saved_cells(path: &Path) -> usize {
-    std::fs::read(path)
+    crate::io::read_regular_bytes(path)
         .map(|b| b.iter().filter(|c| **c == b'\n').count().saturating_sub(1))
         .unwrap_or(0)
 }
@@ -186,7 +186,7 @@ pub fn read_checkpoint(
     spec: &SweepFile,
     points: &[At],
 ) -> Result<Checkpoint, CheckpointError> {
-    let bytes = std::fs::read(path).map_err(|source| CheckpointError::Read {
+    let bytes = crate::io::read_regular_bytes(path).map_err(|source| CheckpointError::Read {
         path: path.into(),
         source,
     })?;
@@ -276,14 +276,17 @@ impl CheckpointWriter {
     }
 
     fn truncate_to(path: &Path, len: u64) -> std::io::Result<std::fs::File> {
-        let mut f = std::fs::OpenOptions::new().write(true).open(path)?;
+        let mut f = crate::io::open_regular(path, std::fs::OpenOptions::new().write(true))
+            .map_err(|e| e.into_io(path))?;
         f.set_len(len)?;
         std::io::Seek::seek(&mut f, std::io::SeekFrom::End(0))?;
         Ok(f)
     }
 
     fn create(path: &Path, name: &str, spec: &SweepFile) -> std::io::Result<std::fs::File> {
-        let mut f = std::fs::File::create(path)?;
+        let mut options = std::fs::OpenOptions::new();
+        options.write(true).create(true).truncate(true);
+        let mut f = crate::io::open_regular(path, &mut options).map_err(|e| e.into_io(path))?;
         let h = Header {
             format_version: crate::provenance::FORMAT_VERSION,
             generator: crate::provenance::generator(),

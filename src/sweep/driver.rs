@@ -192,7 +192,7 @@ pub fn execute(
         }
     };
     if lock.probe().holds() {
-        let _ = std::fs::remove_file(&ckpt);
+        io::remove_regular(&ckpt);
     }
     Ok(finished)
 }
@@ -229,10 +229,12 @@ fn prepare_outputs(
         Some(_) => vec![dir.join(format!("{stem}.json"))],
         None => result_paths(dir, plan),
     };
-    io::check_name_length(&checkpoint_path(dir, stem))?;
-    io::check_name_length(&lock_path(dir, stem))?;
+    for p in [checkpoint_path(dir, stem), lock_path(dir, stem)] {
+        io::check_name_length(&p)?;
+        io::refuse_special(&p)?;
+    }
     for t in &targets {
-        io::ensure_writable_file(t)?;
+        io::ensure_regular_output(t)?;
     }
     if let Some(input) = &options.input {
         let refs: Vec<&Path> = targets.iter().map(|p| p.as_path()).collect();
@@ -362,8 +364,9 @@ pub fn merge_map(
     let name = merged.plan.file.name.clone();
     io::ensure_writable_dir(out_dir)?;
     io::check_name_length(&lock_path(out_dir, &name))?;
+    io::refuse_special(&lock_path(out_dir, &name))?;
     for path in result_paths(out_dir, &merged.plan) {
-        io::ensure_writable_file(&path)?;
+        io::ensure_regular_output(&path)?;
     }
     let lock = lock(out_dir, &name, observer)?;
     let ctx = Context {

@@ -281,7 +281,16 @@ fn a_map_s_files_are_written_all_or_none() {
     std::fs::create_dir(&blocked).unwrap();
     let count = Count::default();
     let e = execute(&plan, &plan.model(), &options(dir.path()), &count).unwrap_err();
-    assert!(matches!(e, SweepError::Io(IoError::IsDir { .. })), "{e}");
+    assert!(
+        matches!(
+            e,
+            SweepError::Io(IoError::NotRegularFile {
+                kind: "directory",
+                ..
+            })
+        ),
+        "{e}"
+    );
     assert_eq!(count.solving.load(Ordering::Relaxed), 0, "solved first");
     std::fs::remove_dir(&blocked).unwrap();
     let block = After(|| {
