@@ -12,7 +12,10 @@
 /// converged (`peak_force_converged`, `min_pressure_converged`, `impulse_kn_s_per_m`). Version
 /// 2 was on main with the fixed-step solver, so its checkpoints and shards, whose cells another
 /// integrator computed, are refused rather than mixed into a map of this one.
-pub const FORMAT_VERSION: u32 = 3;
+/// 4 (issue 25): each checkpoint line and each cell of a shard file carries `sha256`, the
+/// digest of its bytes, checked on resume and merge; checkpoints and shards of version 3 have
+/// none and are refused by version rather than as unreadable.
+pub const FORMAT_VERSION: u32 = 4;
 
 /// "plate-impact X.Y.Z", the version of this build.
 pub fn generator() -> String {

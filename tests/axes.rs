@@ -314,7 +314,7 @@ fn a_thickness_pair_resumes_shards_merges_and_refines_to_the_same_bytes() {
         );
     }
     // Resume from a checkpoint holding 5 of the 15 cells (the format of checkpoint.rs: a
-    // header with the spec, then one indexed cell a line), with a torn line at its end.
+    // header with the spec, then one indexed, sealed cell a line), with a torn line at its end.
     let resumed = dir.path().join("resumed");
     std::fs::create_dir_all(&resumed).unwrap();
     let mut ck = serde_json::to_string(&serde_json::json!({
@@ -333,8 +333,12 @@ fn a_thickness_pair_resumes_shards_merges_and_refines_to_the_same_bytes() {
         let mut line = serde_json::Map::new();
         line.insert("i".into(), i.into());
         line.extend(c.as_object().unwrap().clone());
+        // Each line carries the SHA-256 of its bytes (format_version 4).
+        let indexed: plate_impact::sweep::checkpoint::Indexed =
+            serde_json::from_value(Value::Object(line)).unwrap();
+        let sealed = plate_impact::sweep::checkpoint::Sealed::new(indexed);
         ck.push('\n');
-        ck.push_str(&Value::Object(line).to_string());
+        ck.push_str(&serde_json::to_string(&sealed).unwrap());
     }
     ck.push_str("\n{\"i\": 1, \"thickn");
     std::fs::write(resumed.join("th.partial.jsonl"), ck).unwrap();

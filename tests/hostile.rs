@@ -303,6 +303,12 @@ fn merge_refuses_a_shard_cell_that_contradicts_itself() {
         .as_bool()
         .expect("a rigid run knows its cavitation");
     cell["cavitation"] = serde_json::json!(!cav);
+    // Resealed, as by someone who recomputes the digest (issue 25): the consistency check
+    // still refuses it.
+    let sealed: plate_impact::sweep::checkpoint::Sealed =
+        serde_json::from_value(cell.clone()).unwrap();
+    let sealed = plate_impact::sweep::checkpoint::Sealed::new(sealed.indexed);
+    *cell = serde_json::to_value(&sealed).unwrap();
     std::fs::write(&two, serde_json::to_string(&v).unwrap()).unwrap();
     let res = dir.path().join("r");
     let out = run(&[
@@ -315,7 +321,7 @@ fn merge_refuses_a_shard_cell_that_contradicts_itself() {
     let err = stderr(&out);
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(
-        err.contains("th.shard-2-of-2.json: cell 1: field `cavitation` contradicts"),
+        err.contains("th.shard-2-of-2.json: line 1: cell 1: field `cavitation` contradicts"),
         "{err}"
     );
     assert!(!res.join("th.json").exists());

@@ -295,3 +295,199 @@ fn sigterm_keeps_the_finished_cells() {
     assert!(took < Duration::from_millis(1500), "took {took:?}"); // as above
     assert!(lines() >= 5, "cells lost");
 }
+
+/// A sweep of ci-small's inputs named `name`, written to `dir/<file>`.
+fn named_sweep(dir: &Path, file: &str, name: &str) -> std::path::PathBuf {
+    let text =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps/ci-small.json"))
+            .unwrap()
+            .replace("\"ci-small\"", &format!("{name:?}"));
+    let p = dir.join(file);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn a_sweep_name_with_a_dot_cannot_take_another_sweeps_files() {
+    // `x.shard-1-of-2` once overwrote shard 1 of `x`, `x.t_end` its field map.
+    for name in ["x.shard-1-of-2", "x.t_end", "x.partial", "x.lock"] {
+        let dir = tempfile::tempdir().unwrap();
+        let file = named_sweep(dir.path(), "s.json", name);
+        let out = bin()
+            .current_dir(dir.path())
+            .args(["sweep", "s.json", "--out-dir", "o", "-q"])
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(2), "{name}: {}", stderr(&out));
+        assert!(
+            stderr(&out).contains("field `name`") || stderr(&out).contains("name ="),
+            "{name}: {}",
+            stderr(&out)
+        );
+        assert!(stderr(&out).contains("no '.'"), "{}", stderr(&out));
+        assert!(!dir.path().join("o").exists(), "{name}: wrote {file:?}");
+    }
+}
+
+/// An interrupted sweep of ci-small's plate on a grid of about 2,000 cells: its checkpoint
+/// with at least 5 cells (SIGTERM as in `sigterm_keeps_the_finished_cells`).
+fn interrupted(dir: &Path) -> (std::path::PathBuf, std::path::PathBuf) {
+    let text = r#"{"name": "many", "plate": "paper-steel", "u_m_s": 24.0, "modes": 2,
+        "alpha_deg": {"from": 4.0, "to": 12.0, "count": 40}, "v_m_s": {"from": 1.0, "to": 9.0, "count": 50}}"#;
+    let file = dir.join("many.json");
+    std::fs::write(&file, text).unwrap();
+    let mut child = bin()
+        .args(["sweep", "--threads", "1", "-q", "--out-dir"])
+        .arg(dir.join("o"))
+        .arg(&file)
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let ckpt = dir.join("o/many.partial.jsonl");
+    let lines = || std::fs::read_to_string(&ckpt).map_or(0, |t| t.lines().count());
+    while lines() < 6 {
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    kill(&child, "TERM");
+    assert_eq!(
+        ended_within(&mut child, Duration::from_secs(5)).0,
+        Some(143)
+    );
+    (file, ckpt)
+}
+
+/// Line 3 of the checkpoint (the second cell) edited by `edit` on the library's own types.
+fn edit_line(ckpt: &Path, reseal: bool, edit: impl Fn(&mut plate_impact::sweep::cell::Cell)) {
+    use plate_impact::sweep::checkpoint::Sealed;
+    let text = std::fs::read_to_string(ckpt).unwrap();
+    let mut lines: Vec<String> = text.lines().map(String::from).collect();
+    let mut s: Sealed = serde_json::from_str(&lines[2]).unwrap();
+    edit(&mut s.indexed.cell);
+    if reseal {
+        s = Sealed::new(s.indexed);
+    }
+    lines[2] = serde_json::to_string(&s).unwrap();
+    std::fs::write(ckpt, lines.join("\n") + "\n").unwrap();
+}
+
+fn resume(file: &Path, dir: &Path) -> Output {
+    bin()
+        .args(["sweep", "-q", "--resume", "--out-dir"])
+        .arg(dir.join("o"))
+        .arg(file)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn resume_refuses_an_edited_checkpoint_line_by_file_and_line() {
+    use plate_impact::termination::Termination;
+    let dir = tempfile::tempdir().unwrap();
+    let (file, ckpt) = interrupted(dir.path());
+    let original = std::fs::read_to_string(&ckpt).unwrap();
+    // An edit of a number of the right shape, or of the class: the digest no longer holds.
+    edit_line(&ckpt, false, |c| c.t_end = -c.t_end);
+    let out = resume(&file, dir.path());
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    let e = stderr(&out);
+    assert!(e.contains("many.partial.jsonl: line 3: cell"), "{e}");
+    assert!(e.contains("sha256 does not match"), "{e}");
+    std::fs::write(&ckpt, &original).unwrap();
+    // Resealed by someone who recomputes the digest: plot's consistency check still refuses.
+    for (what, edit) in [
+        (
+            "failure",
+            Box::new(|c: &mut plate_impact::sweep::cell::Cell| c.termination = Termination::Failed)
+                as Box<dyn Fn(&mut _)>,
+        ),
+        (
+            "t_end_s",
+            Box::new(|c: &mut plate_impact::sweep::cell::Cell| c.t_end_s *= 2.0),
+        ),
+        (
+            "stress_to_yield",
+            Box::new(|c: &mut plate_impact::sweep::cell::Cell| c.stress_to_yield = Some(0.5)),
+        ),
+    ] {
+        edit_line(&ckpt, true, &edit);
+        let out = resume(&file, dir.path());
+        assert_eq!(out.status.code(), Some(2), "{what}: {}", stderr(&out));
+        let e = stderr(&out);
+        assert!(
+            e.contains("line 3: cell") && e.contains(&format!("field `{what}`")),
+            "{what}: {e}"
+        );
+        assert!(
+            !dir.path().join("o/many.json").exists(),
+            "{what}: a map was written"
+        );
+        std::fs::write(&ckpt, &original).unwrap();
+    }
+    // Untouched again, it resumes.
+    let out = resume(&file, dir.path());
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+}
+
+#[test]
+fn merge_refuses_an_edited_shard_cell_by_file_and_line_and_names_a_sweep_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    for k in ["1/2", "2/2"] {
+        let out = bin()
+            .current_dir(d)
+            .args(["sweep", "ci-small", "--out-dir", "o", "-q", "--shard", k])
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    }
+    let shard = d.join("o/ci-small.shard-1-of-2.json");
+    let text = std::fs::read_to_string(&shard).unwrap();
+    // The first cell's class edited in place (the file is pretty-printed, one field a line).
+    let cells = text.find("\"cells\"").unwrap();
+    let at = cells + text[cells..].find("\"termination\": \"").unwrap();
+    let line = 1 + text[..at].matches('\n').count();
+    let end = at + text[at..].find(",\n").unwrap();
+    let edited = format!("{}\"termination\": \"failed\"{}", &text[..at], &text[end..]);
+    std::fs::write(&shard, edited).unwrap();
+    let merge = |files: &[&str]| {
+        bin()
+            .current_dir(d)
+            .arg("merge")
+            .args(files)
+            .args(["--out-dir", "m", "-q"])
+            .output()
+            .unwrap()
+    };
+    let out = merge(&[
+        "o/ci-small.shard-1-of-2.json",
+        "o/ci-small.shard-2-of-2.json",
+    ]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    let e = stderr(&out);
+    assert!(e.contains("ci-small.shard-1-of-2.json: line "), "{e}");
+    assert!(e.contains("sha256 does not match"), "{e}");
+    // The line named is the one of the edited cell's digest, a few lines below its class.
+    let named: usize = e
+        .split("json: line ")
+        .nth(1)
+        .unwrap()
+        .split(':')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(
+        named > line && named < line + 30,
+        "line {named}, edited {line}"
+    );
+    assert!(!d.join("m").exists() || names(&d.join("m")).is_empty());
+    // A sweep file given to merge is named as one, not as "an earlier version".
+    let spec = named_sweep(d, "spec.json", "ci-small");
+    let out = merge(&[spec.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("a sweep file, not a shard file"),
+        "{}",
+        stderr(&out)
+    );
+}

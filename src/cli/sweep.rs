@@ -111,7 +111,7 @@ fn shard_summary(file: &ShardFile, stem: &str, path: &Path, started: Instant, th
     let failed = file
         .cells
         .iter()
-        .filter(|c| c.cell.termination == Termination::Failed)
+        .filter(|c| c.indexed.cell.termination == Termination::Failed)
         .count();
     say!(
         "{stem}: {} of {} cells in {:.1} s on {}",

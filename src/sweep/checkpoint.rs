@@ -1,9 +1,11 @@
 //! The checkpoint of a running sweep, `DIR/<stem>.partial.jsonl`: a header line naming the sweep,
 //! its spec and the build that wrote it, then one `{"i": index, ...cell}` line per finished
 //! cell, appended and flushed as cells complete. A torn last line (a kill mid-write) is ignored
-//! on resume; every other line must be the cell of the grid point it claims (its coordinates
-//! under the axes' names, bit for bit), and a cell that is not `failed` must have all its
-//! numbers.
+//! on resume; every other line must carry the SHA-256 of its bytes ([`seal`]), be the cell of
+//! the grid point it claims (its coordinates under the axes' names, bit for bit), have all its
+//! numbers unless it is `failed`, and pass the consistency check `plot` runs on a map
+//! ([`crate::sweep::verify`], by the driver through [`Checkpoint::check`]). A line that fails
+//! is an error naming the file and the line, never part of a map.
 
 use super::cell::Cell;
 use super::grid::At;
@@ -13,6 +15,9 @@ use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use thiserror::Error;
+
+mod seal;
+pub use seal::Sealed;
 
 /// A cell with its index in the grid.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
@@ -77,6 +82,21 @@ pub enum CheckpointError {
         line: usize,
         index: usize,
         termination: crate::termination::Termination,
+    },
+    /// A line whose digest is not the one of its bytes: edited or corrupted.
+    #[error("{}: line {line}: cell {index}: its sha256 does not match its contents (edited or corrupted); rerun with --fresh to discard the checkpoint", path.display())]
+    Checksum {
+        path: PathBuf,
+        line: usize,
+        index: usize,
+    },
+    /// A line whose cell contradicts itself or the spec (the check `plot` runs).
+    #[error("{}: line {line}: cell {index}: {why}", path.display())]
+    Contradicts {
+        path: PathBuf,
+        line: usize,
+        index: usize,
+        why: String,
     },
     /// A bad line before the last one (the last one may be torn).
     #[error("{}: line {line}: {source}", path.display())]
@@ -172,9 +192,33 @@ fn check_cell(path: &Path, line: usize, c: &Indexed, points: &[At]) -> Result<()
 #[derive(Debug, Default)]
 pub struct Checkpoint {
     pub cells: BTreeMap<usize, Cell>,
+    /// The line of the file each cell was read from (1-based), for messages.
+    pub lines: BTreeMap<usize, usize>,
     /// Byte length of the header and the complete, valid cell lines; `None` if there is no
     /// valid header (an empty file or a header torn by a kill): start afresh.
     pub valid_len: Option<u64>,
+}
+
+impl Checkpoint {
+    /// Checks every cell read from the checkpoint at `path` with `follows` (the consistency
+    /// check of a map's cells): the first that fails is an error naming its line.
+    pub fn check(
+        &self,
+        path: &Path,
+        follows: impl Fn(&Cell) -> Result<(), String>,
+    ) -> Result<(), CheckpointError> {
+        for (i, c) in &self.cells {
+            if let Err(why) = follows(c) {
+                return Err(CheckpointError::Contradicts {
+                    path: path.into(),
+                    line: self.lines.get(i).copied().unwrap_or(0),
+                    index: *i,
+                    why,
+                });
+            }
+        }
+        Ok(())
+    }
 }
 
 /// Reads a checkpoint of `spec`, whose grid is `points`. A torn last line (a kill in
@@ -226,9 +270,17 @@ pub fn read_checkpoint(
             out.valid_len = Some(offset);
             continue;
         }
-        match serde_json::from_str::<Indexed>(body) {
-            Ok(c) => {
+        match serde_json::from_str::<Sealed>(body) {
+            Ok(s) if !s.holds() => {
+                return Err(CheckpointError::Checksum {
+                    path: path.into(),
+                    line: n + 1,
+                    index: s.indexed.i,
+                })
+            }
+            Ok(Sealed { indexed: c, .. }) => {
                 check_cell(path, n + 1, &c, points)?;
+                out.lines.insert(c.i, n + 1);
                 out.cells.insert(c.i, c.cell);
                 out.valid_len = Some(offset);
             }
@@ -310,10 +362,10 @@ impl CheckpointWriter {
     }
 
     pub fn append(&mut self, i: usize, cell: &Cell) -> Result<(), CheckpointError> {
-        let line = serde_json::to_string(&Indexed {
+        let line = serde_json::to_string(&Sealed::new(Indexed {
             i,
             cell: cell.clone(),
-        })
+        }))
         .expect("cell serialises");
         writeln!(self.file, "{line}")
             .and_then(|_| self.file.flush())

@@ -17,7 +17,7 @@
 use super::cancel::Cancel;
 use super::cell::Cell;
 use super::checkpoint::{self, checkpoint_path, read_checkpoint, Checkpoint, CheckpointError};
-use super::checkpoint::{CheckpointWriter, Indexed};
+use super::checkpoint::{CheckpointWriter, Indexed, Sealed};
 use super::fields::map_files;
 use super::parallel::{missing, owned, solve_grid, solve_points};
 use super::plan::{Refine, SweepPlan};
@@ -135,7 +135,9 @@ pub fn execute(
     let mine = owned(&points, options.shard);
     let found = options.resume && ckpt.exists();
     let prior = if found {
-        read_checkpoint(&ckpt, &plan.file, &points)?
+        let read = read_checkpoint(&ckpt, &plan.file, &points)?;
+        read.check(&ckpt, |c| super::verify::cell_follows(plan, c))?;
+        read
     } else {
         Checkpoint::default()
     };
@@ -176,8 +178,9 @@ pub fn execute(
                 refine: options.refine,
                 cells: have
                     .into_iter()
-                    .map(|(i, cell)| Indexed { i, cell })
+                    .map(|(i, cell)| Sealed::new(Indexed { i, cell }))
                     .collect(),
+                lines: Vec::new(),
             };
             write_shard(file, &targets[0], stem, &ctx.lock)?
         }

@@ -3,15 +3,16 @@
 //! shards come from one spec and cover its grid exactly once.
 
 use super::cell::Cell;
-use super::checkpoint::Indexed;
+use super::checkpoint::Sealed;
 use super::plan::{Refine, SweepPlan};
-use super::spec::{self, SpecError, SweepFile};
+use super::spec::{self, SweepFile};
 use crate::error::InputError;
-use crate::io::IoError;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
-use thiserror::Error;
+use std::path::Path;
+
+mod errors;
+pub use errors::MergeError;
 
 /// Which share of the grid a run computes: shard k of n (1-based). Read back from a shard
 /// file it is checked like the command line's `K/N` (an edited `"n": 0` once divided by zero).
@@ -98,115 +99,24 @@ pub struct ShardFile {
     /// grid).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub refine: Option<Refine>,
-    pub cells: Vec<Indexed>,
-}
-
-/// Shards that cannot be merged. Each message names the shard file (the `name` it was given).
-#[derive(Debug, Error)]
-pub enum MergeError {
-    #[error(transparent)]
-    Read(#[from] IoError),
-    #[error("{}: a whole sweep result, not a shard file (merge takes DIR/<name>.shard-K-of-N.json)", path.display())]
-    WholeResult { path: PathBuf },
-    #[error("{}: not a shard file: {source}", path.display())]
-    NotShard {
-        path: PathBuf,
-        source: serde_json::Error,
-    },
-    #[error("merge: no shard files given")]
-    NoShards,
-    #[error("{name}: foreign shard: it is of sweep `{sweep}`, {first} of `{first_sweep}`")]
-    ForeignName {
-        name: String,
-        sweep: String,
-        first: String,
-        first_sweep: String,
-    },
-    #[error("{name}: foreign shard: sweep `{sweep}` with a spec that differs from {first}'s")]
-    ForeignSpec {
-        name: String,
-        sweep: String,
-        first: String,
-    },
-    #[error("{name}: shard {}/{} does not belong to a split in {n}", shard.k, shard.n)]
-    OtherSplit {
-        name: String,
-        shard: Shard,
-        n: usize,
-    },
-    #[error("shard {k}/{n} given twice: {first} and {name}")]
-    Twice {
-        k: usize,
-        n: usize,
-        first: String,
-        name: String,
-    },
-    #[error("missing shard(s) {}", missing.iter().map(|k| format!("{k}/{n}")).collect::<Vec<_>>().join(", "))]
-    Missing { missing: Vec<usize>, n: usize },
-    #[error("{name}: cell {i} does not belong to shard {}/{}", shard.k, shard.n)]
-    NotOwned {
-        name: String,
-        i: usize,
-        shard: Shard,
-    },
-    #[error("{name}: cell {i} appears twice")]
-    CellTwice { name: String, i: usize },
-    #[error("shards leave {count} cell(s) of the grid uncovered (first: index {first})")]
-    Uncovered { count: usize, first: usize },
-    #[error(transparent)]
-    Spec(#[from] SpecError),
-    #[error("{name}: the shards hold {cells} cells but their spec's grid has {points}")]
-    GridSize {
-        name: String,
-        cells: usize,
-        points: usize,
-    },
-    #[error("{name}: cell {i} is at {at} but the spec's grid point is {point}")]
-    GridPoint {
-        name: String,
-        i: usize,
-        at: String,
-        point: String,
-    },
-    /// The shards were run with different refinement settings.
-    #[error("{name}: its refinement setting differs from {first}'s")]
-    RefineDiffers { name: String, first: String },
-    /// A shard written by another build or layout: its cells may differ.
-    #[error("{name}: written by {found}, not by this {ours}; rerun that shard")]
-    OtherGenerator {
-        name: String,
-        found: String,
-        ours: String,
-    },
-    #[error("{name}: field `total` = {total}, but the spec's grid has {points} cells")]
-    Total {
-        name: String,
-        total: usize,
-        points: usize,
-    },
-    #[error("{name}: field `name` = {found:?}, but its spec is of sweep {spec:?}")]
-    NameDiffers {
-        name: String,
-        found: String,
-        spec: String,
-    },
-    #[error("{name}: cell {i} ends `{termination}` but has null values")]
-    NullValues {
-        name: String,
-        i: usize,
-        termination: crate::termination::Termination,
-    },
+    /// The cells, each with the SHA-256 of its bytes (checked on merge).
+    pub cells: Vec<Sealed>,
+    /// The line of the file each cell starts on, when read from one (for messages).
+    #[serde(skip)]
+    #[schemars(skip)]
+    pub lines: Vec<usize>,
 }
 
 /// Reads a shard file; a whole sweep result given by mistake is named as such, and a shard of
 /// another layout (`format_version`) as that, before its cells are read.
 pub fn read(path: &Path) -> Result<ShardFile, MergeError> {
     let text = crate::io::read_regular_file(path)?;
-    serde_json::from_str(&text).map_err(|source| {
+    let mut file: ShardFile = serde_json::from_str(&text).map_err(|source| {
         match serde_json::from_str::<serde_json::Value>(&text) {
             Ok(v) if v.get("cells").is_some() && v.get("shard").is_none() => {
                 MergeError::WholeResult { path: path.into() }
             }
+            Ok(v) if is_sweep_file(&v) => MergeError::SweepFile { path: path.into() },
             Ok(v) if crate::provenance::other_layout(&v).is_some() => MergeError::OtherGenerator {
                 name: path.display().to_string(),
                 found: crate::provenance::other_layout(&v).unwrap_or_default(),
@@ -217,7 +127,33 @@ pub fn read(path: &Path) -> Result<ShardFile, MergeError> {
                 source,
             },
         }
-    })
+    })?;
+    file.lines = cell_lines(&text, file.cells.len());
+    Ok(file)
+}
+
+/// A sweep file (what `sweep` reads), by its shape: no layout, no cells, a plate and modes.
+fn is_sweep_file(v: &serde_json::Value) -> bool {
+    let has = |k: &str| v.get(k).is_some();
+    !has("format_version") && !has("cells") && has("plate") && has("modes")
+}
+
+/// The line each of the `n` cells of a shard's text ends its digest on: the lines of the
+/// `"sha256"` keys after `"cells"` (each cell has one, nothing else in a cell has that key).
+fn cell_lines(text: &str, n: usize) -> Vec<usize> {
+    let Some(start) = text.find("\"cells\"") else {
+        return Vec::new();
+    };
+    let mut line = 1 + text[..start].matches('\n').count();
+    let mut out = Vec::with_capacity(n);
+    let mut rest = &text[start..];
+    while let Some(k) = rest.find("\"sha256\"") {
+        line += rest[..k].matches('\n').count();
+        out.push(line);
+        rest = &rest[k + 1..];
+    }
+    out.truncate(n);
+    out
 }
 
 /// Merged shards: the plan of their spec, its cells in grid order, and the refinement the
@@ -250,7 +186,16 @@ pub fn merge(shards: &[(String, ShardFile)]) -> Result<Merged, MergeError> {
     check_grid(&plan, &cells, first)?;
     super::verify::cells_follow(&plan, &cells).map_err(|(i, why)| {
         let owner = shards.iter().find(|(_, s)| s.shard.owns(i));
-        SpecError::invalid(owner.map_or(first, |(n, _)| n), format!("cell {i}: {why}"))
+        let line = owner.and_then(|(_, s)| {
+            let k = s.cells.iter().position(|c| c.indexed.i == i)?;
+            s.lines.get(k).copied()
+        });
+        MergeError::Contradicts {
+            name: owner.map_or(first, |(n, _)| n).clone(),
+            line: line.unwrap_or(0),
+            i,
+            why,
+        }
     })?;
     let refine = shards[0].1.refine;
     if let Some((name, _)) = shards.iter().find(|(_, s)| s.refine != refine) {
@@ -358,7 +303,15 @@ fn merge_cells(shards: &[(String, ShardFile)]) -> Result<Vec<Cell>, MergeError> 
     let first = &shards[0].1;
     let mut cells: Vec<Option<Cell>> = vec![None; first.total];
     for (name, s) in shards {
-        for c in &s.cells {
+        for (k, sealed) in s.cells.iter().enumerate() {
+            let c = &sealed.indexed;
+            if !sealed.holds() {
+                return Err(MergeError::Checksum {
+                    name: name.clone(),
+                    line: s.lines.get(k).copied().unwrap_or(0),
+                    i: c.i,
+                });
+            }
             if c.i >= first.total || !s.shard.owns(c.i) {
                 return Err(MergeError::NotOwned {
                     name: name.clone(),

@@ -154,6 +154,12 @@ pub(super) fn cells_follow(plan: &SweepPlan, cells: &[Cell]) -> Result<(), (usiz
     }
 }
 
+/// Whether one cell (read from a checkpoint) follows from its own values and the spec, as
+/// [`verify`] checks each cell of a map: why not, naming the field.
+pub(super) fn cell_follows(plan: &SweepPlan, c: &Cell) -> Result<(), String> {
+    derived(c, plan).map_err(|f| format!("field `{f}` {CONTRADICTS}"))
+}
+
 /// Whether `a` and `b` are the same number as written by one computation (both NaN, or equal
 /// to 1e-12: a later build may round a product differently).
 fn same(a: f64, b: f64) -> bool {

@@ -65,7 +65,7 @@ fn written(tail: &str) -> (tempfile::TempDir, PathBuf) {
 
 /// A line as the writer writes it, for cell `c` claiming index `i`.
 fn line(i: usize, c: &Cell) -> String {
-    let text = serde_json::to_string(&Indexed { i, cell: c.clone() }).unwrap();
+    let text = serde_json::to_string(&Sealed::new(Indexed { i, cell: c.clone() })).unwrap();
     format!("{text}\n")
 }
 

@@ -65,7 +65,10 @@ fn the_shards_partition_the_grid() {
     else {
         panic!("not a shard")
     };
-    assert_eq!(file.cells.iter().map(|c| c.i).collect::<Vec<_>>(), vec![1]);
+    assert_eq!(
+        file.cells.iter().map(|c| c.indexed.i).collect::<Vec<_>>(),
+        vec![1]
+    );
     assert_eq!(file.total, 4);
     assert!(path.ends_with("d.shard-2-of-3.json") && path.exists());
 }
@@ -74,10 +77,13 @@ fn the_shards_partition_the_grid() {
 fn resume_solves_only_the_cells_the_checkpoint_lacks() {
     let dir = tempfile::tempdir().unwrap();
     let plan = plan();
-    // A checkpoint holding cell 1 with values no solve gives.
+    // A checkpoint holding cell 1 with a class no solve gives, consistent otherwise (a resume
+    // runs plot's consistency check on each line).
     let mut mark = solve_cell_at(&plan, 1);
     mark.termination = Termination::TimeLimit;
-    mark.t_end = 123.0;
+    mark.cavitation = plan
+        .criteria
+        .cavitation(mark.min_pressure_kpa, Termination::TimeLimit);
     let ckpt = checkpoint_path(dir.path(), "d");
     let mut w = CheckpointWriter::open(&ckpt, "d", &plan.file, None).unwrap();
     w.append(1, &mark).unwrap();

@@ -108,20 +108,23 @@ pub(super) fn validate(raw: SweepFile, file: &str) -> Result<SweepPlan, SpecErro
     Ok(plan)
 }
 
-/// The name becomes a file name: letters, digits, '-', '_' and '.', not starting with '.'.
+/// The name becomes the stem of every file the sweep writes: letters, digits, '-' and '_'.
+/// No '.': the program writes `<name>.json`, `<name>.<field>.svg`, `<name>.csv`,
+/// `<name>.shard-K-of-N.json`, `<name>.partial.jsonl` and `<name>.lock`, and with a dot in the
+/// name one sweep's file could be another's (`x.shard-1-of-2` was shard 1 of `x`, issue 25);
+/// without one, a file's sweep is the part of its name before the first dot.
 fn check_name(name: &str) -> Result<(), InputError> {
     let ok = !name.is_empty()
         && name
             .chars()
-            .all(|c| c.is_ascii_alphanumeric() || "-_.".contains(c))
-        && !name.starts_with('.');
+            .all(|c| c.is_ascii_alphanumeric() || "-_".contains(c));
     if ok {
         Ok(())
     } else {
         Err(InputError::new(
             "name",
             format!("{name:?}"),
-            "must be a non-empty file name of letters, digits, '-', '_' and '.'",
+            "must be a non-empty name of letters, digits, '-' and '_' (no '.': the files <name>.json, <name>.shard-K-of-N.json, <name>.<field>.svg, <name>.partial.jsonl and <name>.lock of two sweeps must differ)",
         ))
     }
 }
