@@ -298,18 +298,35 @@ fn shard_auto_reads_slurm_and_named_variables_and_says_when_they_are_absent() {
             "SLURM_ARRAY_TASK_ID",
             "SLURM_ARRAY_TASK_COUNT",
             "SLURM_ARRAY_TASK_MIN",
+            "SLURM_ARRAY_TASK_STEP",
         ] {
             c.env_remove(k);
         }
         c.envs(vars.iter().copied()).output().unwrap()
     };
     // (--shard, environment, exit status, text in stderr or the shard file written)
-    let slurm = |id| vec![("SLURM_ARRAY_TASK_ID", id), ("SLURM_ARRAY_TASK_COUNT", "3")];
+    let slurm = |id| {
+        vec![
+            ("SLURM_ARRAY_TASK_ID", id),
+            ("SLURM_ARRAY_TASK_COUNT", "3"),
+            ("SLURM_ARRAY_TASK_MIN", "1"),
+        ]
+    };
     type Row<'a> = (&'a str, Vec<(&'a str, &'a str)>, i32, &'a str);
     let table: Vec<Row> = vec![
         ("auto", vec![], 2, "SLURM_ARRAY_TASK_ID is not set"),
         ("auto", slurm("2"), 0, "a.shard-2-of-3.json"),
         ("auto", slurm("4"), 2, "is not one of 3 tasks"),
+        // Issue 25: a 0-based array cannot be told from a 1-based one without the minimum.
+        (
+            "auto",
+            vec![
+                ("SLURM_ARRAY_TASK_ID", "1"),
+                ("SLURM_ARRAY_TASK_COUNT", "3"),
+            ],
+            2,
+            "SLURM_ARRAY_TASK_MIN is not set",
+        ),
         // HTCondor: $(Process) counts from 0.
         (
             "auto0:PROC/NPROC",

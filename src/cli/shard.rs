@@ -1,7 +1,8 @@
 //! `--shard`: `K/N`, or K and N from the environment of a batch system, so that a job array
-//! needs no shell arithmetic: `auto` reads Slurm's SLURM_ARRAY_TASK_ID and
-//! SLURM_ARRAY_TASK_COUNT (an array 1-N, or 0-(N-1), or any evenly stepped range: K counts from
-//! SLURM_ARRAY_TASK_MIN in steps of SLURM_ARRAY_TASK_STEP); `auto:ID/COUNT` reads the two named
+//! needs no shell arithmetic: `auto` reads Slurm's SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_COUNT
+//! and SLURM_ARRAY_TASK_MIN, which Slurm sets in every array task (an array 1-N, or 0-(N-1), or
+//! any evenly stepped range: K counts from SLURM_ARRAY_TASK_MIN in steps of
+//! SLURM_ARRAY_TASK_STEP, at least 1); `auto:ID/COUNT` reads the two named
 //! variables with K from 1; `auto0:ID/COUNT` with K from 0 (HTCondor's `$(Process)`).
 
 use super::error::{flag_error, CliError};
@@ -45,8 +46,20 @@ fn slurm(env: &dyn Fn(&str) -> Option<String>) -> Result<Shard, CliError> {
     const ID: &str = "SLURM_ARRAY_TASK_ID";
     let id = number("auto", ID, env)?;
     let n = number("auto", "SLURM_ARRAY_TASK_COUNT", env)?;
-    let min = optional("SLURM_ARRAY_TASK_MIN", env)?.unwrap_or(1.min(id));
-    let step = optional("SLURM_ARRAY_TASK_STEP", env)?.unwrap_or(1).max(1);
+    // Without the array's first id, task 0 of a 0-based array and task 1 of a 1-based one
+    // look alike (both once became shard 1, and shard N was never computed): required.
+    let Some(min) = optional("SLURM_ARRAY_TASK_MIN", env)? else {
+        return Err(CliError::Input(format!(
+            "--shard auto: SLURM_ARRAY_TASK_MIN is not set, so {ID} = {id} could be of an array from 0 or from 1; \
+             use --shard auto:{ID}/SLURM_ARRAY_TASK_COUNT (ids from 1) or auto0:{ID}/SLURM_ARRAY_TASK_COUNT (from 0)"
+        )));
+    };
+    let step = optional("SLURM_ARRAY_TASK_STEP", env)?.unwrap_or(1);
+    if step == 0 {
+        return Err(CliError::Input(
+            "--shard auto: SLURM_ARRAY_TASK_STEP = 0: must be an integer >= 1".into(),
+        ));
+    }
     let offset = id.checked_sub(min).filter(|d| d % step == 0);
     let k = offset.map(|d| d / step + 1);
     match k.map(|k| shard("auto", k, n)) {
@@ -118,7 +131,14 @@ mod tests {
             with(&v, "auto")
         };
         assert_eq!(s("3", Some("1"), None), Ok(Shard { k: 3, n: 4 }));
-        assert_eq!(s("3", None, None), Ok(Shard { k: 3, n: 4 }));
+        // Issue 25: without the array's first id, 0 and 1 both became shard 1.
+        for id in ["0", "1", "3"] {
+            let e = s(id, None, None).unwrap_err();
+            assert!(e.contains("SLURM_ARRAY_TASK_MIN is not set"), "{e}");
+        }
+        let e = s("3", Some("1"), Some("0")).unwrap_err();
+        assert!(e.contains("SLURM_ARRAY_TASK_STEP = 0: must be"), "{e}");
+        assert_eq!(s("3", Some("0"), Some("1")), Ok(Shard { k: 4, n: 4 }));
         assert_eq!(s("0", Some("0"), None), Ok(Shard { k: 1, n: 4 }));
         assert_eq!(s("3", Some("0"), None), Ok(Shard { k: 4, n: 4 }));
         assert_eq!(s("15", Some("10"), Some("5")), Ok(Shard { k: 2, n: 4 }));
