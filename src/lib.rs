@@ -42,6 +42,7 @@ pub mod criteria;
 pub mod dynamics;
 pub mod error;
 pub mod fluid;
+pub mod inputs;
 pub mod io;
 pub mod material;
 pub mod model;

@@ -491,3 +491,21 @@ fn merge_refuses_an_edited_shard_cell_by_file_and_line_and_names_a_sweep_file() 
         stderr(&out)
     );
 }
+
+#[test]
+fn a_sweep_file_with_dt_and_tolerance_is_refused_as_the_cli_refuses_both_flags() {
+    let dir = tempfile::tempdir().unwrap();
+    let text =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps/ci-small.json"))
+            .unwrap()
+            .replacen('{', r#"{"numerics": {"dt": 1e-3, "tolerance": 1e-6},"#, 1);
+    std::fs::write(dir.path().join("s.json"), text).unwrap();
+    let out = bin()
+        .current_dir(dir.path())
+        .args(["sweep", "s.json", "--out-dir", "o", "-q"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("field `numerics.dt` = 0.001: cannot be given with tolerance"));
+    assert!(!dir.path().join("o").exists());
+}

@@ -26,6 +26,8 @@ def plot_map(sweep, field=None, ax=None, log=False):
     refined boundaries (`sweep.boundaries`) are drawn as white-edged points. `log`: the field's
     colour scale in powers of ten (values <= 0 left grey). Needs matplotlib.
     """
+    from ._validate import check_map  # the CLI's `plot --field --log` rules (issue 25)
+    field = check_map(sweep, field, log)
     try:
         import matplotlib.pyplot as plt
         from matplotlib.colors import ListedColormap, LogNorm

@@ -5,9 +5,9 @@
 use crate::errors::{bad, input_error};
 use plate_impact::params::{Environment, MODES_MAX};
 use plate_impact::{Case, Numerics, Plate};
-use pyo3::exceptions::PyTypeError;
+use pyo3::exceptions::{PyOverflowError, PyTypeError};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyString};
+use pyo3::types::{PyBool, PyBytes, PyDict, PyFloat, PyInt, PyString};
 
 /// The four fields of a plate object, as in a sweep file.
 const PLATE_FIELDS: [&str; 4] = ["length_m", "thickness_m", "density_kg_m3", "rigidity_n_m"];
@@ -81,9 +81,7 @@ fn base_plate(py: Python<'_>, plate: &Bound<'_, PyAny>) -> PyResult<Plate> {
         let x = d
             .get_item(f)?
             .ok_or_else(|| bad(py, "plate", "{...}", format!("missing field `{f}`")))?;
-        *slot = x
-            .extract::<f64>()
-            .map_err(|_| PyTypeError::new_err(format!("plate[{f:?}]: expected a number")))?;
+        *slot = named(real_of(&x), &format!("plate[{f:?}]"))?;
     }
     Ok(Plate {
         length_m: v[0],
@@ -180,4 +178,207 @@ pub fn snapshot_times(py: Python<'_>, times: Vec<f64>) -> PyResult<Vec<f64>> {
     out.sort_by(f64::total_cmp);
     out.dedup();
     Ok(out)
+}
+
+/// A real number from Python: an int or a float (NumPy scalars too), never a bool (`True` is
+/// no angle) or a str. An int too large for a float becomes +-inf, which the field's range
+/// check then refuses by name and range (`alpha_deg = inf: must be in (0, 20]`), instead of an
+/// OverflowError that names nothing. A wrong type is kept, not raised, by the extraction (which
+/// does not know the argument's name): [`Real::get`] raises it as a TypeError naming the field.
+#[derive(Debug, Clone)]
+pub struct Real(Result<f64, String>);
+
+/// An integer from Python: an int, never a bool or a float (`modes=2.0`); one beyond 64 bits is
+/// refused naming its size. Raised, by name, by [`Int::get`].
+#[derive(Debug, Clone)]
+pub struct Int(Result<i64, String>);
+
+/// Times from Python: a list or tuple (or array) of real numbers, never a str ("0.1,0.2" is
+/// the CLI's spelling, not Python's). Raised, by name, by [`Times::get`].
+#[derive(Debug, Clone)]
+pub struct Times(Result<Vec<f64>, String>);
+
+/// The value, or a TypeError "field: expected ..., got ...".
+fn named<T>(r: Result<T, String>, field: &str) -> PyResult<T> {
+    r.map_err(|why| PyTypeError::new_err(format!("{field}: {why}")))
+}
+
+impl Real {
+    pub const fn of(x: f64) -> Self {
+        Real(Ok(x))
+    }
+    pub fn get(self, field: &str) -> PyResult<f64> {
+        named(self.0, field)
+    }
+    /// An optional real: None stays None.
+    pub fn opt(x: Option<Real>, field: &str) -> PyResult<Option<f64>> {
+        x.map(|r| r.get(field)).transpose()
+    }
+}
+
+impl Int {
+    pub const fn of(n: i64) -> Self {
+        Int(Ok(n))
+    }
+    pub fn get(self, field: &str) -> PyResult<i64> {
+        named(self.0, field)
+    }
+    pub fn opt(x: Option<Int>, field: &str) -> PyResult<Option<i64>> {
+        x.map(|r| r.get(field)).transpose()
+    }
+}
+
+impl Times {
+    pub fn get(self, field: &str) -> PyResult<Vec<f64>> {
+        named(self.0, field)
+    }
+}
+
+/// "str '8.6'", "bool True": what was given instead, for a TypeError.
+fn given(obj: &Bound<'_, PyAny>) -> String {
+    let ty = obj
+        .get_type()
+        .name()
+        .map_or("object".to_string(), |n| n.to_string());
+    let repr = obj.repr().map_or(String::new(), |r| r.to_string());
+    let repr: String = match repr.chars().count() > 40 {
+        true => repr.chars().take(37).collect::<String>() + "...",
+        false => repr,
+    };
+    format!("{ty} {repr}")
+}
+
+/// The f64 of a Python number (see [`Real`]).
+fn real_of(obj: &Bound<'_, PyAny>) -> Result<f64, String> {
+    let wrong = || format!("expected a real number (int or float), got {}", given(obj));
+    if obj.is_instance_of::<PyBool>()
+        || obj.is_instance_of::<PyString>()
+        || obj.is_instance_of::<PyBytes>()
+    {
+        return Err(wrong());
+    }
+    if obj.is_instance_of::<PyInt>() {
+        return match obj.extract::<f64>() {
+            Ok(x) => Ok(x),
+            Err(e) if e.is_instance_of::<PyOverflowError>(obj.py()) => {
+                Ok(match obj.lt(0).unwrap_or(false) {
+                    true => f64::NEG_INFINITY,
+                    false => f64::INFINITY,
+                })
+            }
+            Err(_) => Err(wrong()),
+        };
+    }
+    obj.extract::<f64>().map_err(|_| wrong())
+}
+
+/// The i64 of a Python int (see [`Int`]).
+fn int_of(obj: &Bound<'_, PyAny>) -> Result<i64, String> {
+    let wrong = || format!("expected an integer, got {}", given(obj));
+    if obj.is_instance_of::<PyBool>() || obj.is_instance_of::<PyFloat>() {
+        return Err(wrong());
+    }
+    // An int, or what indexes like one (NumPy integers).
+    let index = match obj.is_instance_of::<PyInt>() {
+        true => obj.clone(),
+        false => obj.call_method0("__index__").map_err(|_| wrong())?,
+    };
+    index.extract::<i64>().map_err(|_| {
+        let digits = index
+            .str()
+            .map_or(0, |s| s.to_string().trim_start_matches('-').len());
+        format!("expected an integer, got an int of {digits} digits, beyond every allowed range")
+    })
+}
+
+/// The times of a Python sequence (see [`Times`]).
+fn times_of(obj: &Bound<'_, PyAny>) -> Result<Vec<f64>, String> {
+    let wrong = |why: String| {
+        format!("expected a list of times (real numbers, units L/U), e.g. [0.45, 0.48], got {why}")
+    };
+    if obj.is_instance_of::<PyString>() || obj.is_instance_of::<PyBytes>() {
+        return Err(wrong(given(obj)));
+    }
+    let items = obj.try_iter().map_err(|_| wrong(given(obj)))?;
+    let mut out = Vec::new();
+    for x in items {
+        let x = x.map_err(|e| wrong(e.to_string()))?;
+        out.push(real_of(&x).map_err(|_| wrong(format!("an item {}", given(&x))))?);
+    }
+    Ok(out)
+}
+
+impl<'py> FromPyObject<'_, 'py> for Real {
+    type Error = PyErr;
+    fn extract(obj: pyo3::Borrowed<'_, 'py, PyAny>) -> PyResult<Self> {
+        Ok(Real(real_of(&obj.to_owned())))
+    }
+}
+
+impl<'py> FromPyObject<'_, 'py> for Int {
+    type Error = PyErr;
+    fn extract(obj: pyo3::Borrowed<'_, 'py, PyAny>) -> PyResult<Self> {
+        Ok(Int(int_of(&obj.to_owned())))
+    }
+}
+
+impl<'py> FromPyObject<'_, 'py> for Times {
+    type Error = PyErr;
+    fn extract(obj: pyo3::Borrowed<'_, 'py, PyAny>) -> PyResult<Self> {
+        Ok(Times(times_of(&obj.to_owned())))
+    }
+}
+
+/// The CLI's refusal of `--dt` with `--tolerance`, shared with the sweep file's `numerics`
+/// ([`plate_impact::inputs::fixed_step_or_tolerance`]).
+pub fn dt_or_tolerance(py: Python<'_>, dt: Option<f64>, tolerance: Option<f64>) -> PyResult<()> {
+    plate_impact::inputs::fixed_step_or_tolerance(dt, tolerance.is_some())
+        .map_err(|e| input_error(py, &e))
+}
+
+/// `plot_map`'s `field` and `log` checked as the CLI's `plot --field --log` checks them, for
+/// the map `sweep_json` (a `Sweep.to_json()`): returns the field to draw, None for the class
+/// map (`None` or "termination"); a field this map cannot draw, or a log scale it cannot take,
+/// is a ValueError naming `field` or `log` and what is allowed.
+#[pyfunction]
+#[pyo3(name = "_check_map", signature = (sweep_json, field, log))]
+pub fn check_map(
+    py: Python<'_>,
+    sweep_json: &str,
+    field: Option<String>,
+    log: &Bound<'_, PyAny>,
+) -> PyResult<Option<String>> {
+    use plate_impact::sweep::fields::{Field, CLASS_MAP};
+    let Ok(log) = log.cast::<PyBool>().map(|b| b.is_true()) else {
+        return Err(PyTypeError::new_err(format!(
+            "log: expected True or False, got {}",
+            given(log)
+        )));
+    };
+    let r: plate_impact::sweep::result::SweepResult = serde_json::from_str(sweep_json)
+        .map_err(|e| PyTypeError::new_err(format!("sweep: not a map document: {e}")))?;
+    let name = field.as_deref().unwrap_or(CLASS_MAP);
+    if name == CLASS_MAP {
+        if log {
+            return Err(bad(
+                py,
+                "log",
+                "True",
+                "the class map (field None or \"termination\") takes no log scale: give a field",
+            ));
+        }
+        return Ok(None);
+    }
+    let f = Field::from_name(name).ok_or_else(|| {
+        bad(
+            py,
+            "field",
+            format!("'{name}'"),
+            format!("must be None or one of {}", Field::map_names()),
+        )
+    })?;
+    let has_yield = r.criteria.yield_stress_pa.is_some();
+    f.unavailable(has_yield, r.plate.is_none(), r.modes, log)
+        .map_err(|why| bad(py, "field", format!("'{name}'"), why))?;
+    Ok(Some(name.to_string()))
 }

@@ -29,6 +29,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sweep::sweep, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_shard, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::merge, m)?)?;
+    m.add_function(wrap_pyfunction!(inputs::check_map, m)?)?;
     m.add_class::<map::Sweep>()?;
     m.add("InputError", py.get_type::<errors::InputError>())?;
     m.add("SpecError", py.get_type::<errors::SpecError>())?;

@@ -4,7 +4,7 @@
 use crate::arrays::{array1, from_json, Access};
 use crate::convert::{to_py, Json};
 use crate::errors::{bad, input_error};
-use crate::inputs::{snapshot_times, CaseKw, NumericsKw};
+use crate::inputs::{dt_or_tolerance, snapshot_times, CaseKw, Int, NumericsKw, Real, Times};
 use plate_impact::analysis::{self, Analysis};
 use plate_impact::criteria::Criteria;
 use plate_impact::material::MaterialInputs;
@@ -262,7 +262,8 @@ impl Run {
 ///   (m, m, kg/m3, N m).
 /// - `water_density_kg_m3`: rho_F, kg/m3. `gravity_m_s2`: g, m/s2 (acts on the plate only).
 /// - `tolerance`: local error tolerance of the error-controlled time stepping, in [1e-9, 1e-3]
-///   (every reported number is converged at the default 2e-6). `dt`: a fixed time step, units
+///   (None: the default 2e-6, at which every reported number is converged; not with `dt`, as
+///   the CLI). `dt`: a fixed time step, units
 ///   L/U, in [1e-7, 0.01], for convergence studies (None: error control). `t_max`: largest
 ///   time, units L/U, in [1e-4, 100]. `quadrature`: Gauss-Legendre points. `sine_terms`: sine terms (None:
 ///   ceil(lambda_max) + 16).
@@ -278,11 +279,11 @@ impl Run {
 #[pyfunction]
 #[pyo3(signature = (
     *,
-    alpha_deg = 8.6,
-    v_m_s = 6.0,
+    alpha_deg = Real::of(8.6),
+    v_m_s = Real::of(6.0),
     plate = None,
-    modes = 7,
-    u_m_s = 24.0,
+    modes = Int::of(7),
+    u_m_s = Real::of(24.0),
     length_m = None,
     thickness_m = None,
     density_kg_m3 = None,
@@ -291,14 +292,14 @@ impl Run {
     youngs_modulus_pa = None,
     poisson_ratio = None,
     yield_stress_pa = None,
-    ambient_pressure_kpa = plate_impact::criteria::AMBIENT_PRESSURE_KPA,
-    vapour_pressure_kpa = plate_impact::criteria::VAPOUR_PRESSURE_KPA,
-    water_density_kg_m3 = 1000.0,
-    gravity_m_s2 = 9.81,
-    tolerance = plate_impact::Numerics::TOLERANCE,
+    ambient_pressure_kpa = Real::of(plate_impact::criteria::AMBIENT_PRESSURE_KPA),
+    vapour_pressure_kpa = Real::of(plate_impact::criteria::VAPOUR_PRESSURE_KPA),
+    water_density_kg_m3 = Real::of(1000.0),
+    gravity_m_s2 = Real::of(9.81),
+    tolerance = None,
     dt = None,
-    t_max = 3.0,
-    quadrature = 128,
+    t_max = Real::of(3.0),
+    quadrature = Int::of(128),
     sine_terms = None,
     snapshots = None,
     separation = None,
@@ -307,37 +308,66 @@ text_signature = "(*, alpha_deg=8.6, v_m_s=6.0, plate='paper-steel', modes=7, u_
     length_m=None, thickness_m=None, density_kg_m3=None, rigidity_n_m=None, \
     material=None, youngs_modulus_pa=None, poisson_ratio=None, yield_stress_pa=None, \
     ambient_pressure_kpa=101.325, vapour_pressure_kpa=2.34, \
-    water_density_kg_m3=1000.0, gravity_m_s2=9.81, tolerance=2e-06, \
+    water_density_kg_m3=1000.0, gravity_m_s2=9.81, tolerance=None, \
     dt=None, t_max=3.0, quadrature=128, \
     sine_terms=None, snapshots=None, separation=None)")]
 #[allow(clippy::too_many_arguments)]
 pub fn run<'py>(
     py: Python<'py>,
-    alpha_deg: f64,
-    v_m_s: f64,
+    alpha_deg: Real,
+    v_m_s: Real,
     plate: Option<Bound<'py, PyAny>>,
-    modes: i64,
-    u_m_s: f64,
-    length_m: Option<f64>,
-    thickness_m: Option<f64>,
-    density_kg_m3: Option<f64>,
-    rigidity_n_m: Option<f64>,
+    modes: Int,
+    u_m_s: Real,
+    length_m: Option<Real>,
+    thickness_m: Option<Real>,
+    density_kg_m3: Option<Real>,
+    rigidity_n_m: Option<Real>,
     material: Option<String>,
-    youngs_modulus_pa: Option<f64>,
-    poisson_ratio: Option<f64>,
-    yield_stress_pa: Option<f64>,
-    ambient_pressure_kpa: f64,
-    vapour_pressure_kpa: f64,
-    water_density_kg_m3: f64,
-    gravity_m_s2: f64,
-    tolerance: f64,
-    dt: Option<f64>,
-    t_max: f64,
-    quadrature: i64,
-    sine_terms: Option<i64>,
-    snapshots: Option<Vec<f64>>,
+    youngs_modulus_pa: Option<Real>,
+    poisson_ratio: Option<Real>,
+    yield_stress_pa: Option<Real>,
+    ambient_pressure_kpa: Real,
+    vapour_pressure_kpa: Real,
+    water_density_kg_m3: Real,
+    gravity_m_s2: Real,
+    tolerance: Option<Real>,
+    dt: Option<Real>,
+    t_max: Real,
+    quadrature: Int,
+    sine_terms: Option<Int>,
+    snapshots: Option<Times>,
     separation: Option<String>,
 ) -> PyResult<Run> {
+    // Numbers checked for their type by `Real` and `Int` (bool and str refused, by name).
+    let real = Real::opt;
+    let alpha_deg = alpha_deg.get("alpha_deg")?;
+    let (v_m_s, u_m_s, modes) = (
+        v_m_s.get("v_m_s")?,
+        u_m_s.get("u_m_s")?,
+        modes.get("modes")?,
+    );
+    let (length_m, thickness_m) = (
+        real(length_m, "length_m")?,
+        real(thickness_m, "thickness_m")?,
+    );
+    let density_kg_m3 = real(density_kg_m3, "density_kg_m3")?;
+    let rigidity_n_m = real(rigidity_n_m, "rigidity_n_m")?;
+    let youngs_modulus_pa = real(youngs_modulus_pa, "youngs_modulus_pa")?;
+    let poisson_ratio = real(poisson_ratio, "poisson_ratio")?;
+    let yield_stress_pa = real(yield_stress_pa, "yield_stress_pa")?;
+    let ambient_pressure_kpa = ambient_pressure_kpa.get("ambient_pressure_kpa")?;
+    let vapour_pressure_kpa = vapour_pressure_kpa.get("vapour_pressure_kpa")?;
+    let water_density_kg_m3 = water_density_kg_m3.get("water_density_kg_m3")?;
+    let gravity_m_s2 = gravity_m_s2.get("gravity_m_s2")?;
+    let (dt, t_max) = (real(dt, "dt")?, t_max.get("t_max")?);
+    let quadrature = quadrature.get("quadrature")?;
+    let sine_terms = Int::opt(sine_terms, "sine_terms")?;
+    let tolerance = real(tolerance, "tolerance")?;
+    // As the CLI refuses --dt with --tolerance.
+    dt_or_tolerance(py, dt, tolerance)?;
+    let tolerance = tolerance.unwrap_or(plate_impact::Numerics::TOLERANCE);
+    let snapshots = snapshots.map(|t| t.get("snapshots")).transpose()?;
     let plate = match plate {
         Some(p) => p,
         None => pyo3::types::PyString::new(py, "paper-steel").into_any(),

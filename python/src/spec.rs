@@ -129,6 +129,21 @@ fn to_json(py: Python<'_>, v: &Bound<'_, PyAny>, at: &str) -> PyResult<Value> {
         if let Ok(u) = v.extract::<u64>() {
             return Ok(Value::from(u));
         }
+        if v.is_instance_of::<pyo3::types::PyInt>() && v.extract::<f64>().is_err() {
+            // Beyond a float (10**400): named by its size, not printed whole.
+            let digits = v
+                .str()
+                .map_or(0, |s| s.to_string().trim_start_matches('-').len());
+            return Err(spec_error(
+                py,
+                &spec::SpecError::Invalid {
+                    file: DICT_NAME.to_string(),
+                    message: format!(
+                        "field `{at}` = an integer of {digits} digits: must be a finite number (at most about 1.8e308)"
+                    ),
+                },
+            ));
+        }
     }
     let Ok(x) = v.extract::<f64>() else {
         return Err(PyTypeError::new_err(format!(

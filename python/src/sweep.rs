@@ -4,6 +4,7 @@
 //! flag ([`crate::interrupt`]).
 
 use crate::errors::{bad, SweepError as PySweepError};
+use crate::inputs::Int;
 use crate::interrupt::interruptible;
 use crate::map::Sweep;
 use crate::spec;
@@ -16,9 +17,9 @@ use pyo3::prelude::*;
 use std::path::PathBuf;
 
 /// A rayon pool of `threads` (None: one per core, as the CLI without `--threads`).
-fn pool(py: Python<'_>, threads: Option<i64>) -> PyResult<rayon::ThreadPool> {
+fn pool(py: Python<'_>, threads: Option<Int>) -> PyResult<rayon::ThreadPool> {
     let mut b = rayon::ThreadPoolBuilder::new();
-    if let Some(n) = threads {
+    if let Some(n) = Int::opt(threads, "threads")? {
         if !(1..=1024).contains(&n) {
             return Err(bad(py, "threads", n, "must be an integer in [1, 1024]"));
         }
@@ -111,7 +112,7 @@ fn options(
 pub fn sweep(
     py: Python<'_>,
     spec: &Bound<'_, PyAny>,
-    threads: Option<i64>,
+    threads: Option<Int>,
     refine: bool,
     out_dir: Option<PathBuf>,
     resume: bool,
@@ -153,7 +154,7 @@ pub fn sweep_shard(
     spec: &Bound<'_, PyAny>,
     shard: &str,
     out_dir: PathBuf,
-    threads: Option<i64>,
+    threads: Option<Int>,
     resume: bool,
     fresh: bool,
 ) -> PyResult<PathBuf> {
@@ -189,7 +190,7 @@ pub fn merge(
     shards: Vec<PathBuf>,
     out_dir: Option<PathBuf>,
     refine: bool,
-    threads: Option<i64>,
+    threads: Option<Int>,
 ) -> PyResult<Sweep> {
     let mut files = Vec::new();
     for p in &shards {

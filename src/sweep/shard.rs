@@ -173,7 +173,7 @@ pub fn merge(shards: &[(String, ShardFile)]) -> Result<Merged, MergeError> {
     check_shards(shards)?;
     let (first, file) = &shards[0];
     let text = serde_json::to_string(&file.spec).expect("spec serialises");
-    let plan = spec::parse(&text, first)?;
+    let plan = spec::reparse(&text, first)?;
     let points = plan.grid.len();
     if file.total != points {
         return Err(MergeError::Total {

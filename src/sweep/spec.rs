@@ -315,12 +315,35 @@ pub fn load(path: &Path) -> Result<SweepPlan, SpecError> {
     parse(&text, &path.display().to_string())
 }
 
+mod words;
+use words::serde_message;
+
 /// The byte-order mark some editors put at the start of a UTF-8 file.
 const BOM: char = '\u{feff}';
 
 /// Parses and validates the text of a sweep file named `file` (for messages). A UTF-8
-/// byte-order mark at the start is skipped, and the plan's notes say so.
+/// byte-order mark at the start is skipped, and the plan's notes say so. `numerics` may give
+/// `dt` or `tolerance`, not both (as the command line's `--dt` and `--tolerance`).
 pub fn parse(text: &str, file: &str) -> Result<SweepPlan, SpecError> {
+    let body = text.strip_prefix(BOM).unwrap_or(text);
+    if let Ok(v) = serde_json::from_str::<serde_json::Value>(body) {
+        let n = v.get("numerics");
+        let dt = n.and_then(|n| n.get("dt")).and_then(|d| d.as_f64());
+        let tolerance = n.is_some_and(|n| n.get("tolerance").is_some());
+        crate::inputs::fixed_step_or_tolerance(dt, tolerance).map_err(|e| {
+            SpecError::invalid(
+                file,
+                format!("field `numerics.{}` = {}: {}", e.field, e.value, e.allowed),
+            )
+        })?;
+    }
+    reparse(text, file)
+}
+
+/// [`parse`] of a spec this program wrote (the `spec` of a map or a shard, which spells out
+/// every numerical setting, `tolerance` beside `dt`): the same validation, without the check
+/// that a person gave only one of them.
+pub fn reparse(text: &str, file: &str) -> Result<SweepPlan, SpecError> {
     let (text, bom) = match text.strip_prefix(BOM) {
         Some(rest) => (rest, true),
         None => (text, false),
@@ -362,27 +385,4 @@ pub fn parse(text: &str, file: &str) -> Result<SweepPlan, SpecError> {
         ));
     }
     Ok(plan)
-}
-
-/// A serde error in words: malformed JSON, not a sweep at all, or a bad field (with its path).
-fn serde_message(e: serde_path_to_error::Error<serde_json::Error>) -> String {
-    let path = e.path().to_string();
-    let inner = e.into_inner();
-    let syntax = matches!(
-        inner.classify(),
-        serde_json::error::Category::Syntax | serde_json::error::Category::Eof
-    );
-    let top = path == "." || path.is_empty();
-    if syntax {
-        let at = if top {
-            String::new()
-        } else {
-            format!(" in field `{path}`")
-        };
-        format!("malformed JSON{at}: {inner}")
-    } else if top {
-        format!("not a sweep file: {inner}")
-    } else {
-        format!("field `{path}`: {inner}")
-    }
 }

@@ -39,7 +39,7 @@ pub fn verify(r: &SweepResult, file: &str) -> Result<(), SpecError> {
         )));
     }
     let text = serde_json::to_string(&r.spec).expect("spec serialises");
-    let plan = spec::parse(&text, file)
+    let plan = spec::reparse(&text, file)
         .map_err(|e| bad(format!("field `spec` is not a valid sweep: {e}")))?;
     for (got, want) in [(&r.grid.x, &plan.grid.x), (&r.grid.y, &plan.grid.y)] {
         check_axis(got, want).map_err(bad)?;
