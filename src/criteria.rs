@@ -59,7 +59,7 @@ impl Criteria {
                 self.vapour_pressure_kpa,
                 format!(
                     "must be below ambient_pressure_kpa = {} (water boiling at rest)",
-                    self.ambient_pressure_kpa
+                    crate::error::show(self.ambient_pressure_kpa)
                 ),
             ));
         }

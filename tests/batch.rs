@@ -267,7 +267,7 @@ fn progress_lines_in_a_log_and_quiet() {
     assert!(grid[0].contains(" cells/s, "), "{err}");
     assert!(err
         .lines()
-        .any(|l| l.starts_with("p refinement: ") && l.contains(" boundaries")));
+        .any(|l| l.starts_with("p refinement: ") && l.contains(" brackets")));
     let r = run(&["--quiet"]);
     assert_eq!(r.status.code(), Some(0));
     assert!(stderr(&r).is_empty(), "{}", stderr(&r));

@@ -509,3 +509,94 @@ fn a_sweep_file_with_dt_and_tolerance_is_refused_as_the_cli_refuses_both_flags()
     assert!(stderr(&out).contains("field `numerics.dt` = 0.001: cannot be given with tolerance"));
     assert!(!dir.path().join("o").exists());
 }
+
+/// A sweep file `text` checked: the message on stderr (exit 2).
+fn refused(text: &str) -> String {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("s.json"), text).unwrap();
+    let out = bin()
+        .current_dir(dir.path())
+        .args(["check", "s.json"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    stderr(&out)
+}
+
+#[test]
+fn the_messages_of_the_issue_say_what_is_wrong() {
+    let ci =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps/ci-small.json"))
+            .unwrap();
+    // "separation": 1 was "malformed JSON".
+    let e = refused(&ci.replace("\"modes\": 2,", "\"modes\": 2, \"separation\": 1,"));
+    assert!(
+        e.contains("field `separation` = 1: must be \"trailing_edge\" or \"brillouin_villat\""),
+        "{e}"
+    );
+    // A truncated file named a field `?`.
+    let e = refused(&ci[..100]);
+    assert!(
+        e.contains("malformed JSON: the text ends early") && !e.contains(".?`"),
+        "{e}"
+    );
+    // `[]` was "SweepFile with 17 elements".
+    let e = refused("[]");
+    assert!(
+        e.contains("not a sweep file: the text is a JSON array") && !e.contains("17"),
+        "{e}"
+    );
+    // The refine bound as written: 9e-9 accepted, printed as 9e-9.
+    let e = refused(&ci.replace("\"tolerance_m_s\": 0.01", "\"tolerance_m_s\": 8e-9"));
+    assert!(e.contains("must be in [9e-9, 9] m/s"), "{e}");
+    let dir = tempfile::tempdir().unwrap();
+    let ok = ci.replace("\"tolerance_m_s\": 0.01", "\"tolerance_m_s\": 9e-9");
+    std::fs::write(dir.path().join("s.json"), ok).unwrap();
+    let out = bin()
+        .current_dir(dir.path())
+        .args(["check", "s.json", "-q"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    // A thickness axis too thin names the rigidity it gives, not the rigidity's range as its own.
+    let th = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("sweeps/thickness-steel.json"),
+    )
+    .unwrap();
+    let e = refused(&th.replace("\"from\": 0.01", "\"from\": 1e-300"));
+    assert!(
+        e.contains("= 1e-300: gives rigidity_n_m = 0 at the grid point"),
+        "{e}"
+    );
+    // The ambient pressure printed to its digits, not with 300 zeros.
+    let out = bin()
+        .args(QUICK)
+        .args(["--ambient-pressure-kpa", "1e-300"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("ambient_pressure_kpa = 1e-300"),
+        "{}",
+        stderr(&out)
+    );
+}
+
+#[test]
+fn quiet_hides_the_resuming_lines_and_a_resume_says_its_time_is_this_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let (file, _) = interrupted(dir.path());
+    let out = bin()
+        .args(["sweep", "-q", "--resume", "--out-dir"])
+        .arg(dir.path().join("o"))
+        .arg(&file)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let said = stdout(&out);
+    assert!(!said.contains("resuming"), "{said}");
+    assert!(
+        said.contains("of them from the checkpoint, solved earlier"),
+        "{said}"
+    );
+}

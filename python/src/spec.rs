@@ -130,19 +130,7 @@ fn to_json(py: Python<'_>, v: &Bound<'_, PyAny>, at: &str) -> PyResult<Value> {
             return Ok(Value::from(u));
         }
         if v.is_instance_of::<pyo3::types::PyInt>() && v.extract::<f64>().is_err() {
-            // Beyond a float (10**400): named by its size, not printed whole.
-            let digits = v
-                .str()
-                .map_or(0, |s| s.to_string().trim_start_matches('-').len());
-            return Err(spec_error(
-                py,
-                &spec::SpecError::Invalid {
-                    file: DICT_NAME.to_string(),
-                    message: format!(
-                        "field `{at}` = an integer of {digits} digits: must be a finite number (at most about 1.8e308)"
-                    ),
-                },
-            ));
+            return Err(huge_int(py, v, at));
         }
     }
     let Ok(x) = v.extract::<f64>() else {
@@ -164,4 +152,20 @@ fn to_json(py: Python<'_>, v: &Bound<'_, PyAny>, at: &str) -> PyResult<Value> {
                 },
             )
         })
+}
+
+/// An int beyond a float (10**400) in a spec dict: named by its size, not printed whole.
+fn huge_int(py: Python<'_>, v: &Bound<'_, PyAny>, at: &str) -> PyErr {
+    let digits = v
+        .str()
+        .map_or(0, |s| s.to_string().trim_start_matches('-').len());
+    spec_error(
+        py,
+        &spec::SpecError::Invalid {
+            file: DICT_NAME.to_string(),
+            message: format!(
+                "field `{at}` = an integer of {digits} digits: must be a finite number (at most about 1.8e308)"
+            ),
+        },
+    )
 }

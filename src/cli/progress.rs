@@ -35,6 +35,8 @@ pub struct Progress {
     name: String,
     mode: Mode,
     stage: Mutex<Option<Stage>>,
+    /// Cells a resume found in the checkpoint (solved in an earlier run), for the summary.
+    resumed: std::sync::atomic::AtomicUsize,
 }
 
 /// "12 s", "4 min", "2.5 h".
@@ -71,6 +73,11 @@ impl Stage {
 }
 
 impl Progress {
+    /// Cells a resume took from the checkpoint (0 without one).
+    pub fn resumed_cells(&self) -> usize {
+        self.resumed.load(std::sync::atomic::Ordering::Relaxed)
+    }
+
     pub fn new(name: &str, quiet: bool) -> Self {
         use std::io::IsTerminal;
         let mode = match (quiet, std::io::stderr().is_terminal()) {
@@ -82,6 +89,7 @@ impl Progress {
             name: name.to_string(),
             mode,
             stage: Mutex::new(None),
+            resumed: std::sync::atomic::AtomicUsize::new(0),
         }
     }
 
@@ -142,6 +150,11 @@ impl Progress {
 
 impl Observer for Progress {
     fn resumed(&self, checkpoint: &Path, done: usize, mine: usize) {
+        self.resumed
+            .store(done, std::sync::atomic::Ordering::Relaxed);
+        if self.mode == Mode::Quiet {
+            return;
+        }
         say!(
             "resuming {}: {} of {} cells already done",
             checkpoint.display(),
@@ -151,6 +164,7 @@ impl Observer for Progress {
     }
 
     fn nothing_to_resume(&self, checkpoint: &Path) {
+        // Said under --quiet too: like a warning, it reports what the user did not expect.
         say!(
             "no checkpoint {} to resume: solving every cell",
             checkpoint.display()
@@ -170,7 +184,9 @@ impl Observer for Progress {
     }
 
     fn refining(&self, boundaries: usize) {
-        self.start("refinement", "boundaries", boundaries);
+        // Brackets (a change of class between neighbouring cells), not boundaries: one bracket
+        // may hold a third class and give two (the summary counts boundaries).
+        self.start("refinement", "brackets", boundaries);
     }
 
     fn refined(&self) {

@@ -92,7 +92,7 @@ pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
     progress.end();
     let threads = pool.current_num_threads();
     match finished {
-        Ok(Finished::Map(map)) => map_summary(&map, started, threads),
+        Ok(Finished::Map(map)) => map_summary(&map, started, threads, progress.resumed_cells()),
         Ok(Finished::Shard { file, path, stem }) => {
             shard_summary(&file, &stem, &path, started, threads)
         }
@@ -126,15 +126,20 @@ fn shard_summary(file: &ShardFile, stem: &str, path: &Path, started: Instant, th
     say!("wrote {}", path.display());
 }
 
-fn map_summary(map: &MapWritten, started: Instant, threads: usize) {
+fn map_summary(map: &MapWritten, started: Instant, threads: usize, resumed: usize) {
     let result = &map.result;
     let counts: Vec<String> = result
         .counts
         .iter()
         .map(|(t, n)| format!("{t} {n}"))
         .collect();
+    // A resume's time is this run's: the cells from the checkpoint took theirs before.
+    let earlier = match resumed {
+        0 => String::new(),
+        n => format!(" ({n} of them from the checkpoint, solved earlier)"),
+    };
     say!(
-        "{}: {} cells ({}) in {:.1} s on {}",
+        "{}: {} cells ({}) in {:.1} s on {}{earlier}",
         result.name,
         result.cells.len(),
         counts.join(", "),
@@ -176,7 +181,7 @@ pub fn merge(args: &MergeArgs) -> Result<i32, CliError> {
     let map = pool.install(|| driver::merge_map(merged, &model, refine, &args.out_dir, observed));
     progress.end();
     match map {
-        Ok(map) => map_summary(&map, started, pool.current_num_threads()),
+        Ok(map) => map_summary(&map, started, pool.current_num_threads(), 0),
         Err(e) => {
             if let Some((text, code)) = stopped(&e, &signals) {
                 tell!("{text}");

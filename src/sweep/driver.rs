@@ -134,12 +134,9 @@ pub fn execute(
     let points = plan.grid.points();
     let mine = owned(&points, options.shard);
     let found = options.resume && ckpt.exists();
-    let prior = if found {
-        let read = read_checkpoint(&ckpt, &plan.file, &points)?;
-        read.check(&ckpt, |c| super::verify::cell_follows(plan, c))?;
-        read
-    } else {
-        Checkpoint::default()
+    let prior = match found {
+        true => resume_from(&ckpt, plan, &points)?,
+        false => Checkpoint::default(),
     };
     let mut have = prior.cells;
     have.retain(|i, _| options.shard.is_none_or(|s| s.owns(*i)));
@@ -198,6 +195,18 @@ pub fn execute(
         io::remove_regular(&ckpt);
     }
     Ok(finished)
+}
+
+/// The checkpoint at `ckpt` read for a resume: every line's digest and grid point checked,
+/// and every cell by the consistency check `plot` runs on a map.
+fn resume_from(
+    ckpt: &Path,
+    plan: &SweepPlan,
+    points: &[super::grid::At],
+) -> Result<Checkpoint, SweepError> {
+    let read = read_checkpoint(ckpt, &plan.file, points)?;
+    read.check(ckpt, |c| super::verify::cell_follows(plan, c))?;
+    Ok(read)
 }
 
 /// Writes a shard file, if the lock still holds.

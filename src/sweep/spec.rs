@@ -354,7 +354,7 @@ pub fn reparse(text: &str, file: &str) -> Result<SweepPlan, SpecError> {
         match v.get("cells").is_some() && v.get("format_version").is_some() {
             // Once "field `format_version`: unknown field".
             true => SpecError::invalid(file, "a result of plate-impact (a map or a shard), not a sweep file: give the sweep file it was made from (its field `spec`)".into()),
-            false => SpecError::invalid(file, serde_message(e)),
+            false => SpecError::invalid(file, serde_message(e, text)),
         }
     })?;
     de.end().map_err(|e| {

@@ -45,7 +45,11 @@ pub(super) fn refine(plan: &SweepPlan) -> Result<Option<Refine>, InputError> {
         ));
     }
     let top = y.values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let least = RESOLUTION * top;
+    // The bound as a person computes it (9e-9, not the product's 9.000000000000001e-9): to
+    // 12 significant digits, so that the limit given in the message is accepted as written.
+    let least: f64 = format!("{:.11e}", RESOLUTION * top)
+        .parse()
+        .unwrap_or(RESOLUTION * top);
     if !(v.is_finite() && *v >= least && *v <= top) {
         return Err(InputError::new(
             format!("refine.{k}"),

@@ -293,10 +293,17 @@ fn check_corners(plan: &SweepPlan, axes: &[Named; 2]) -> Result<(), InputError> 
         case.validate().map_err(|e| {
             let ends = [end(i, xs.len()), end(j, ys.len())];
             match field_path(plan, axes, &e.field, ends) {
-                (field, Some(k)) => InputError {
+                // The axis's own input, or one derived from it (D from E and h, V from v0):
+                // then the range is the derived input's, said as such.
+                (field, Some(k)) if axes[k].input.name() == e.field => InputError {
                     field,
                     value: show([xs[i], ys[j]][k]),
                     allowed: format!("{} ({} = {} {at})", e.allowed, e.field, e.value),
+                },
+                (field, Some(k)) => InputError {
+                    field,
+                    value: show([xs[i], ys[j]][k]),
+                    allowed: format!("gives {} = {} {at}, which {}", e.field, e.value, e.allowed),
                 },
                 (field, None) => InputError { field, ..e },
             }
