@@ -124,6 +124,10 @@ pub struct RunReport {
     /// The same case with 2 modes (`run --compare-rigid`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub rigid_comparison: Option<RigidComparison>,
+    /// With `--compare-separation`: the same case under the other separation model (issue
+    /// 25: only the summary line had it).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub separation_comparison: Option<SeparationComparison>,
     /// Largest |residual of [P] eq. (11)| over the run: a drift monitor.
     pub wagner_residual_max: f64,
     /// Accepted steps and rejected attempts.
@@ -155,6 +159,15 @@ pub struct RigidComparison {
     pub min_pressure_t: f64,
     pub min_pressure_s: f64,
     pub cavitation: Option<bool>,
+}
+
+/// The run of the other separation model beside this one: the model, its class, peak and
+/// lowest pressure.
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
+pub struct SeparationComparison {
+    pub separation: crate::params::Separation,
+    #[serde(flatten)]
+    pub run: RigidComparison,
 }
 
 impl RigidComparison {
@@ -231,6 +244,7 @@ impl RunReport {
             criteria: Criteria::default(),
             material: None,
             rigid_comparison: None,
+            separation_comparison: None,
             wagner_residual_max: s.wagner_residual_max,
             steps: s.steps,
             rejected_steps: s.rejected,

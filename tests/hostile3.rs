@@ -600,3 +600,16 @@ fn quiet_hides_the_resuming_lines_and_a_resume_says_its_time_is_this_runs() {
         "{said}"
     );
 }
+
+#[test]
+fn compare_separation_is_in_the_run_json_as_compare_rigid_is() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = run_in(dir.path(), &["--compare-separation", "--json", "r.json"]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("r.json")).unwrap()).unwrap();
+    let c = &v["separation_comparison"];
+    assert_eq!(c["separation"], "brillouin_villat", "{c}");
+    assert!(c["peak_force_kn_per_m"].as_f64().is_some(), "{c}");
+    common::validate_output(&dir.path().join("r.json"));
+}

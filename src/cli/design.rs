@@ -55,13 +55,20 @@ impl CaseArgs {
 /// repeats.
 pub fn parse_values(text: &str, flag: &str) -> Result<Vec<f64>, CliError> {
     let mut out = Vec::new();
-    for part in text.split(',') {
+    for (k, part) in text.split(',').enumerate() {
         let v = part.trim();
         match v.parse::<f64>() {
             Ok(x) if x.is_finite() => out.push(x),
+            // An empty item (`1,,2`) once read `--contour = :`: the whole value, and which item.
+            _ if v.is_empty() => {
+                return Err(CliError::Input(format!(
+                    "{flag} = {text}: item {} is empty; must be comma-separated finite numbers, e.g. 0.5,1",
+                    k + 1
+                )))
+            }
             _ => {
                 return Err(CliError::Input(format!(
-                    "{flag} = {v}: must be comma-separated finite numbers, e.g. 0.5,1"
+                    "{flag} = {text}: {v:?} is not a finite number; must be comma-separated finite numbers, e.g. 0.5,1"
                 )))
             }
         }

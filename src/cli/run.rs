@@ -7,7 +7,7 @@ use super::run_outputs::{check_run_outputs, write_outputs};
 use crate::analysis;
 use crate::params::Case;
 use crate::plot::RunPanel;
-use crate::report::{RigidComparison, RunReport};
+use crate::report::{RigidComparison, RunReport, SeparationComparison};
 use crate::snapshots::{self, FigureData};
 use crate::termination::Termination;
 
@@ -75,6 +75,10 @@ pub fn run(args: &RunArgs) -> Result<i32, CliError> {
         true => Some(compare_separation(&req, plot_times)?),
         false => None,
     };
+    main.report.separation_comparison = other.as_ref().map(|r| SeparationComparison {
+        separation: r.report.case.separation,
+        run: RigidComparison::of(&r.report),
+    });
     write_outputs(args, &main, rigid.as_ref(), other.as_ref())?;
     Ok(if main.report.termination == Termination::Failed {
         1
