@@ -308,6 +308,12 @@ fn edited_checkpoints_and_shard_headers_are_refused_with_exit_2() {
     let out = dir.path().join("out");
     std::fs::create_dir_all(&out).unwrap();
     let ckpt = out.join("e.partial.jsonl");
+    fn seal(mut c: serde_json::Value, i: usize) -> String {
+        c["i"] = i.into();
+        c.as_object_mut().unwrap().remove("sha256"); // a shard cell's digest: resealed here
+        let indexed: plate_impact::sweep::checkpoint::Indexed = serde_json::from_value(c).unwrap();
+        serde_json::to_string(&plate_impact::sweep::checkpoint::Sealed::new(indexed)).unwrap()
+    }
     let header_and_cells = |cell1: &str| {
         let v: serde_json::Value =
             serde_json::from_str(&text.replace("\"n\": 0", "\"n\": 1")).unwrap();
@@ -319,15 +325,19 @@ fn edited_checkpoints_and_shard_headers_are_refused_with_exit_2() {
         for (k, x) in v["cells"][0].as_object().unwrap() {
             c0[k] = x.clone();
         }
+        // Each line sealed with its SHA-256 (format_version 4), so that what is refused is
+        // the edit itself, not a missing digest.
+        let c0 = seal(c0, 0);
         format!("{header}\n{c0}\n{cell1}\n{c0}\n")
     };
+
     let v: serde_json::Value = serde_json::from_str(&text).unwrap();
     let mut c1 = v["cells"][1].clone();
     c1["alpha_deg"] = 99.0.into();
     let mut c1n = v["cells"][1].clone();
     c1n["t_end"] = serde_json::Value::Null;
     for (cell, needle) in [(c1, "is at alpha = 99 deg"), (c1n, "has null values")] {
-        std::fs::write(&ckpt, header_and_cells(&cell.to_string())).unwrap();
+        std::fs::write(&ckpt, header_and_cells(&seal(cell, 1))).unwrap();
         let r = bin()
             .arg("sweep")
             .arg(&f)

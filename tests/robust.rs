@@ -370,16 +370,20 @@ fn shards_keep_refine_and_merge_checks_the_grid() {
 #[test]
 fn outputs_are_named_after_the_whole_name_and_written_as_a_pair() {
     let dir = tempfile::tempdir().unwrap();
-    // A dot in the name once cut it: "small.v2" wrote small.json.
+    // A dot in the name once cut it: "small.v2" wrote small.json. Since issue 25 a name has
+    // no dot (one sweep's files could be another's), so the whole name is "small-v2".
     let file = dir.path().join("d.json");
     std::fs::write(&file, sweep_text("small.v2", 2, 2, "")).unwrap();
+    let r = bin().arg("sweep").arg(&file).output().unwrap();
+    assert_eq!(r.status.code(), Some(2));
+    std::fs::write(&file, sweep_text("small-v2", 2, 2, "")).unwrap();
     let out = dir.path().join("out");
     run_ok(&["sweep", &file.display().to_string()], &out);
-    assert!(out.join("small.v2.json").exists() && out.join("small.v2.svg").exists());
+    assert!(out.join("small-v2.json").exists() && out.join("small-v2.svg").exists());
     assert!(!out.join("small.json").exists());
     // A failure on the second file of the pair once left the first one written.
     let out2 = dir.path().join("out2");
-    std::fs::create_dir_all(out2.join("small.v2.svg")).unwrap();
+    std::fs::create_dir_all(out2.join("small-v2.svg")).unwrap();
     let r = bin()
         .arg("sweep")
         .arg(&file)
@@ -388,7 +392,7 @@ fn outputs_are_named_after_the_whole_name_and_written_as_a_pair() {
         .output()
         .unwrap();
     assert_eq!(r.status.code(), Some(2));
-    assert!(!out2.join("small.v2.json").exists());
+    assert!(!out2.join("small-v2.json").exists());
     let leftovers: Vec<_> = std::fs::read_dir(&out2)
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
