@@ -42,8 +42,9 @@ pub struct SweepArgs {
     pub fresh: bool,
     /// Compute only shard K of N (cells with index % N == K - 1) into
     /// DIR/<name>.shard-K-of-N.json; combine the shards with `merge`. `auto` takes K and N
-    /// from SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_COUNT and SLURM_ARRAY_TASK_MIN; `auto:ID/COUNT` from the
-    /// environment variables ID and COUNT (K from 1); `auto0:ID/COUNT` with K from 0
+    /// from SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_COUNT and SLURM_ARRAY_TASK_MIN;
+    /// `auto:ID/COUNT` from the environment variables ID and COUNT (K from 1);
+    /// `auto0:ID/COUNT` with K from 0
     /// (HTCondor's $(Process)).
     #[arg(long, value_name = "K/N|auto|auto:ID/COUNT|auto0:ID/COUNT")]
     pub shard: Option<String>,
