@@ -45,6 +45,7 @@ pub mod criteria;
 pub mod dynamics;
 pub mod error;
 pub mod fluid;
+pub mod inputs;
 pub mod io;
 pub mod material;
 pub mod model;

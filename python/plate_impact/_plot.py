@@ -54,6 +54,8 @@ def plot_map(sweep, field=None, ax=None, log=False, contours=None, hatch=True, b
     The refined boundaries (`sweep.boundaries`) are drawn as white-edged points. Needs
     matplotlib.
     """
+    from ._validate import check_map  # the CLI's `plot --field --log` rules (issue 25)
+    field = check_map(sweep, field, log)
     try:
         import matplotlib.pyplot as plt
         from matplotlib.collections import LineCollection, PatchCollection

@@ -33,6 +33,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sweep::sweep, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_shard, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::merge, m)?)?;
+    m.add_function(wrap_pyfunction!(inputs::check_map, m)?)?;
     m.add_class::<map::Sweep>()?;
     m.add_function(wrap_pyfunction!(compare::compare, m)?)?;
     m.add_class::<compare::Comparison>()?;

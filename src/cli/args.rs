@@ -46,8 +46,9 @@ pub struct SweepArgs {
     pub fresh: bool,
     /// Compute only shard K of N (cells with index % N == K - 1) into
     /// DIR/<name>.shard-K-of-N.json; combine the shards with `merge`. `auto` takes K and N
-    /// from SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT; `auto:ID/COUNT` from the
-    /// environment variables ID and COUNT (K from 1); `auto0:ID/COUNT` with K from 0
+    /// from SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_COUNT and SLURM_ARRAY_TASK_MIN;
+    /// `auto:ID/COUNT` from the environment variables ID and COUNT (K from 1);
+    /// `auto0:ID/COUNT` with K from 0
     /// (HTCondor's $(Process)).
     #[arg(long, value_name = "K/N|auto|auto:ID/COUNT|auto0:ID/COUNT")]
     pub shard: Option<String>,
@@ -237,10 +238,10 @@ pub struct RunArgs {
     pub case: CaseArgs,
     #[command(flatten)]
     pub numerics: NumericsArgs,
-    /// Write the result as JSON to FILE.
+    /// Write the result as JSON to FILE (`-`: standard output, the summary then on stderr).
     #[arg(long, value_name = "FILE")]
     pub json: Option<PathBuf>,
-    /// Write the time series as CSV to FILE.
+    /// Write the time series as CSV to FILE (`-`: standard output, the summary then on stderr).
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
     /// Write SVG figures of the run into DIR (created if needed): motion.svg, force.svg,

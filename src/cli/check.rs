@@ -147,7 +147,14 @@ pub fn plot(args: &PlotArgs) -> Result<i32, CliError> {
     let paths: Vec<PathBuf> = asked.iter().map(|m| beside(m.as_ref())).collect();
     let pngs = args.figures.png_paths(&paths);
     let refs: Vec<&Path> = paths.iter().chain(&pngs).map(|p| p.as_path()).collect();
-    check_not_input(&args.file, &refs)?;
+    check_not_input(&args.file, &refs).map_err(|e| {
+        CliError::Input(format!(
+            "{e}; plot reads a map's JSON (DIR/<name>.json) and writes its SVGs beside it"
+        ))
+    })?;
+    for p in &refs {
+        crate::io::ensure_regular_output(p)?;
+    }
     let options = crate::plot::map::MapOptions {
         labels: args.labels,
     };

@@ -30,6 +30,7 @@ mod png;
 mod pool;
 mod progress;
 mod run;
+mod run_outputs;
 pub mod separation;
 mod shard;
 mod signals;

@@ -71,7 +71,12 @@ pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
     let (plan, input) = load_sweep(&args.file)?;
     let shard = parse_shard(args.shard.as_deref())?;
     let pool = thread_pool(args.threads)?;
-    let signals = Signals::install()?;
+    let stem = shard.map_or(plan.file.name.clone(), |s| s.stem(&plan.file.name));
+    let ckpt = crate::sweep::checkpoint::checkpoint_path(&args.out_dir, &stem);
+    let signals = Signals::install(format!(
+        "stopped while waiting; the cells finished are saved in {}; rerun with --resume",
+        ckpt.display()
+    ))?;
     let options = Options {
         out_dir: args.out_dir.clone(),
         shard,
@@ -89,7 +94,7 @@ pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
     let threads = pool.current_num_threads();
     match finished {
         Ok(Finished::Map(map)) => {
-            map_summary(&map, started, threads);
+            map_summary(&map, started, threads, progress.resumed_cells());
             super::png::pngs_of_written(&args.figures, &map.files)?;
         }
         Ok(Finished::Shard { file, path, stem }) => {
@@ -110,7 +115,7 @@ fn shard_summary(file: &ShardFile, stem: &str, path: &Path, started: Instant, th
     let failed = file
         .cells
         .iter()
-        .filter(|c| c.cell.termination == Termination::Failed)
+        .filter(|c| c.indexed.cell.termination == Termination::Failed)
         .count();
     say!(
         "{stem}: {} of {} cells in {:.1} s on {}",
@@ -125,15 +130,20 @@ fn shard_summary(file: &ShardFile, stem: &str, path: &Path, started: Instant, th
     say!("wrote {}", path.display());
 }
 
-fn map_summary(map: &MapWritten, started: Instant, threads: usize) {
+fn map_summary(map: &MapWritten, started: Instant, threads: usize, resumed: usize) {
     let result = &map.result;
     let counts: Vec<String> = result
         .counts
         .iter()
         .map(|(t, n)| format!("{t} {n}"))
         .collect();
+    // A resume's time is this run's: the cells from the checkpoint took theirs before.
+    let earlier = match resumed {
+        0 => String::new(),
+        n => format!(" ({n} of them from the checkpoint, solved earlier)"),
+    };
     say!(
-        "{}: {} cells ({}) in {:.1} s on {}",
+        "{}: {} cells ({}) in {:.1} s on {}{earlier}",
         result.name,
         result.cells.len(),
         counts.join(", "),
@@ -166,7 +176,7 @@ pub fn merge(args: &MergeArgs) -> Result<i32, CliError> {
     }
     let merged = shard::merge(&shards)?;
     let pool = thread_pool(args.threads)?;
-    let signals = Signals::install()?;
+    let signals = Signals::install("stopped while waiting; nothing written".into())?;
     let refine = Refine::resolve(merged.refine, args.refine, merged.plan.default_refine());
     let started = Instant::now();
     let model = merged.plan.model();
@@ -175,7 +185,7 @@ pub fn merge(args: &MergeArgs) -> Result<i32, CliError> {
     let map = pool.install(|| driver::merge_map(merged, &model, refine, &args.out_dir, observed));
     progress.end();
     match map {
-        Ok(map) => map_summary(&map, started, pool.current_num_threads()),
+        Ok(map) => map_summary(&map, started, pool.current_num_threads(), 0),
         Err(e) => {
             if let Some((text, code)) = stopped(&e, &signals) {
                 tell!("{text}");

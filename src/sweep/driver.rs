@@ -17,7 +17,7 @@
 use super::cancel::Cancel;
 use super::cell::Cell;
 use super::checkpoint::{self, checkpoint_path, read_checkpoint, Checkpoint, CheckpointError};
-use super::checkpoint::{CheckpointWriter, Indexed};
+use super::checkpoint::{CheckpointWriter, Indexed, Sealed};
 use super::fields::map_files;
 use super::parallel::{missing, owned, solve_grid, solve_points};
 use super::plan::{Refine, SweepPlan};
@@ -134,10 +134,9 @@ pub fn execute(
     let points = plan.grid.points();
     let mine = owned(&points, options.shard);
     let found = options.resume && ckpt.exists();
-    let prior = if found {
-        read_checkpoint(&ckpt, &plan.file, &points)?
-    } else {
-        Checkpoint::default()
+    let prior = match found {
+        true => resume_from(&ckpt, plan, &points)?,
+        false => Checkpoint::default(),
     };
     let mut have = prior.cells;
     have.retain(|i, _| options.shard.is_none_or(|s| s.owns(*i)));
@@ -176,8 +175,9 @@ pub fn execute(
                 refine: options.refine,
                 cells: have
                     .into_iter()
-                    .map(|(i, cell)| Indexed { i, cell })
+                    .map(|(i, cell)| Sealed::new(Indexed { i, cell }))
                     .collect(),
+                lines: Vec::new(),
             };
             write_shard(file, &targets[0], stem, &ctx.lock)?
         }
@@ -192,9 +192,21 @@ pub fn execute(
         }
     };
     if lock.probe().holds() {
-        let _ = std::fs::remove_file(&ckpt);
+        io::remove_regular(&ckpt);
     }
     Ok(finished)
+}
+
+/// The checkpoint at `ckpt` read for a resume: every line's digest and grid point checked,
+/// and every cell by the consistency check `plot` runs on a map.
+fn resume_from(
+    ckpt: &Path,
+    plan: &SweepPlan,
+    points: &[super::grid::At],
+) -> Result<Checkpoint, SweepError> {
+    let read = read_checkpoint(ckpt, &plan.file, points)?;
+    read.check(ckpt, |c| super::verify::cell_follows(plan, c))?;
+    Ok(read)
 }
 
 /// Writes a shard file, if the lock still holds.
@@ -229,10 +241,12 @@ fn prepare_outputs(
         Some(_) => vec![dir.join(format!("{stem}.json"))],
         None => result_paths(dir, plan),
     };
-    io::check_name_length(&checkpoint_path(dir, stem))?;
-    io::check_name_length(&lock_path(dir, stem))?;
+    for p in [checkpoint_path(dir, stem), lock_path(dir, stem)] {
+        io::check_name_length(&p)?;
+        io::refuse_special(&p)?;
+    }
     for t in &targets {
-        io::ensure_writable_file(t)?;
+        io::ensure_regular_output(t)?;
     }
     if let Some(input) = &options.input {
         let refs: Vec<&Path> = targets.iter().map(|p| p.as_path()).collect();
@@ -362,8 +376,9 @@ pub fn merge_map(
     let name = merged.plan.file.name.clone();
     io::ensure_writable_dir(out_dir)?;
     io::check_name_length(&lock_path(out_dir, &name))?;
+    io::refuse_special(&lock_path(out_dir, &name))?;
     for path in result_paths(out_dir, &merged.plan) {
-        io::ensure_writable_file(&path)?;
+        io::ensure_regular_output(&path)?;
     }
     let lock = lock(out_dir, &name, observer)?;
     let ctx = Context {

@@ -39,7 +39,7 @@ pub fn verify(r: &SweepResult, file: &str) -> Result<(), SpecError> {
         )));
     }
     let text = serde_json::to_string(&r.spec).expect("spec serialises");
-    let plan = spec::parse(&text, file)
+    let plan = spec::reparse(&text, file)
         .map_err(|e| bad(format!("field `spec` is not a valid sweep: {e}")))?;
     for (got, want) in [(&r.grid.x, &plan.grid.x), (&r.grid.y, &plan.grid.y)] {
         check_axis(got, want).map_err(bad)?;
@@ -152,6 +152,12 @@ pub(super) fn cells_follow(plan: &SweepPlan, cells: &[Cell]) -> Result<(), (usiz
         Some((i, f)) => Err((i, format!("field `{f}` {CONTRADICTS}"))),
         None => Ok(()),
     }
+}
+
+/// Whether one cell (read from a checkpoint) follows from its own values and the spec, as
+/// [`verify`] checks each cell of a map: why not, naming the field.
+pub(super) fn cell_follows(plan: &SweepPlan, c: &Cell) -> Result<(), String> {
+    derived(c, plan).map_err(|f| format!("field `{f}` {CONTRADICTS}"))
 }
 
 /// Whether `a` and `b` are the same number as written by one computation (both NaN, or equal
