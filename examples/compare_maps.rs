@@ -8,6 +8,13 @@
 //!
 //! Exit status 1 if the agreement is below MIN_AGREEMENT (default 0.995, issue 9's acceptance)
 //! or a differing cell is away from every boundary; 2 for unreadable or mismatched files.
+//!
+//! `... -- DEFAULT.json TIGHT.json --fields`: the same map at two tolerances (e.g. the default
+//! and `"tolerance": 2e-9` in a copy of the sweep file), field by field: every peak force, lowest
+//! pressure and bending stress that DEFAULT flags converged against the same cell of TIGHT, the
+//! count within 0.5 %, between 0.5 % and 2 % and beyond, and each cell off by more than 0.5 %
+//! (issue 22's acceptance: at most 0.5 % of the values between 0.5 % and 2 %, none beyond;
+//! exit 1 otherwise, or where a class differs).
 
 use serde_json::Value;
 use std::process::ExitCode;
@@ -19,6 +26,8 @@ struct Map {
     alpha: Vec<f64>,
     v: Vec<f64>,
     class: Vec<String>,
+    /// The cells themselves, in the same order.
+    cells: Vec<Value>,
 }
 
 impl Map {
@@ -49,6 +58,7 @@ impl Map {
             .as_array()
             .ok_or_else(|| format!("{path}: no `cells`"))?;
         let mut class = vec![String::new(); alpha.len() * v.len()];
+        let mut all = vec![Value::Null; alpha.len() * v.len()];
         for c in cells {
             let (a, w) = (c[&names[0]].as_f64(), c[&names[1]].as_f64());
             let (Some(a), Some(w)) = (a, w) else {
@@ -58,12 +68,14 @@ impl Map {
             let i = nearest(&alpha, a).ok_or_else(|| off(&names[0], a))?;
             let j = nearest(&v, w).ok_or_else(|| off(&names[1], w))?;
             class[i * v.len() + j] = c["termination"].as_str().unwrap_or("?").to_string();
+            all[i * v.len() + j] = c.clone();
         }
         Ok(Self {
             names,
             alpha,
             v,
             class,
+            cells: all,
         })
     }
 
@@ -98,6 +110,7 @@ fn main() -> ExitCode {
         eprintln!("usage: compare_maps OLD.json NEW.json [MIN_AGREEMENT]");
         return ExitCode::from(2);
     }
+    let fields = args.iter().any(|a| a == "--fields");
     let min: f64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(0.995);
     let (old, new) = match (Map::read(&args[0]), Map::read(&args[1])) {
         (Ok(o), Ok(n)) => (o, n),
@@ -109,6 +122,9 @@ fn main() -> ExitCode {
     if old.names != new.names || old.alpha.len() != new.alpha.len() || old.v.len() != new.v.len() {
         eprintln!("error: the grids differ");
         return ExitCode::from(2);
+    }
+    if fields {
+        return compare_fields(&old, &new);
     }
     let (mut differ, mut inland) = (0usize, 0usize);
     println!(
@@ -148,4 +164,78 @@ fn main() -> ExitCode {
         return ExitCode::from(1);
     }
     ExitCode::SUCCESS
+}
+
+/// The fields compared, each with the flag that says it is converged (none: always).
+const FIELDS: [(&str, Option<&str>); 3] = [
+    ("peak_force_kn_per_m", Some("peak_force_converged")),
+    ("min_pressure_kpa", Some("min_pressure_converged")),
+    ("max_bending_stress_mpa", None),
+];
+
+/// The default map against the tight one, field by field (`--fields`).
+fn compare_fields(def: &Map, tight: &Map) -> ExitCode {
+    let mut failed = false;
+    let classes = (0..def.class.len())
+        .filter(|&k| def.class[k] != tight.class[k])
+        .count();
+    println!("classes: {classes} of {} cells differ", def.class.len());
+    failed |= classes > 0;
+    for (field, flag) in FIELDS {
+        let (mut n, mut mid, mut far, mut unflagged) = (0usize, 0usize, 0usize, 0usize);
+        let mut worst = (0.0f64, String::new());
+        for k in 0..def.cells.len() {
+            let (a, b) = (&def.cells[k], &tight.cells[k]);
+            let (Some(x), Some(y)) = (a[field].as_f64(), b[field].as_f64()) else {
+                continue;
+            };
+            if flag.is_some_and(|f| a[f].as_bool() != Some(true)) {
+                unflagged += 1;
+                continue;
+            }
+            if y.abs() <= 0.0 {
+                continue;
+            }
+            n += 1;
+            let rel = (x / y - 1.0).abs();
+            let (i, j) = (k / def.v.len(), k % def.v.len());
+            if rel > 5e-3 {
+                println!(
+                    "  {field} at {} {}, {} {}: {x:.6e} against {y:.6e} ({:+.3} %, {})",
+                    def.names[0],
+                    def.alpha[i],
+                    def.names[1],
+                    def.v[j],
+                    100.0 * (x / y - 1.0),
+                    def.class[k]
+                );
+                if rel > 2e-2 {
+                    far += 1;
+                } else {
+                    mid += 1;
+                }
+            }
+            if rel > worst.0 {
+                worst = (
+                    rel,
+                    format!(
+                        "{} {}, {} {}",
+                        def.names[0], def.alpha[i], def.names[1], def.v[j]
+                    ),
+                );
+            }
+        }
+        println!(
+            "{field}: {n} flagged converged ({unflagged} not), {} within 0.5 %, {mid} between 0.5 and 2 %, {far} beyond; worst {:.3} % at {}",
+            n - mid - far,
+            100.0 * worst.0,
+            worst.1
+        );
+        failed |= far > 0 || (mid as f64) > 5e-3 * n as f64;
+    }
+    if failed {
+        ExitCode::from(1)
+    } else {
+        ExitCode::SUCCESS
+    }
 }

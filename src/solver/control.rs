@@ -9,6 +9,9 @@ use super::point::Point;
 use super::step::Integrator;
 use crate::params::Groups;
 
+pub mod extremes;
+use extremes::ForceResolution;
+
 /// Tolerance factor of the elastic (curvature-energy) group: the bending stress is reported
 /// to 0.5 %, and 30 tol keeps it within 0.1 % in the convergence study.
 const ELASTIC_FACTOR: f64 = 30.0;
@@ -68,6 +71,8 @@ pub struct Control {
     /// velocities of a run are of its order; 1 alone would be an absolute threshold where
     /// v0 >> 1).
     v_ref: f64,
+    /// The force near its peaks, as the user reads it ([`extremes`]).
+    force: ForceResolution,
 }
 
 impl Control {
@@ -97,6 +102,7 @@ impl Control {
             phi_end: 0.0,
             phi_ref: 1.0,
             v_ref: groups.v0.max(1.0),
+            force: ForceResolution::new(groups.mu, groups.kappa),
         }
     }
 
@@ -130,7 +136,7 @@ impl Control {
     /// predictor st to the corrector out: t, c and the rigid modes mixed absolute/relative;
     /// the elastic modes as one curvature-energy norm relative to the run's curvature scale.
     pub fn state_error(&self, int: &Integrator, st: &Point, out: &Point) -> f64 {
-        let m = int.milne();
+        let m = int.stencil().milne();
         let tol = self.tol;
         let sc = |x: f64, y: f64| tol * x.abs().max(y.abs()).max(1.0);
         let (a, b) = (&out.y, &st.y);
@@ -168,7 +174,7 @@ impl Control {
         last: Option<LastCell>,
         cell: f64,
     ) -> f64 {
-        let (tol, milne) = (self.tol, int.milne());
+        let (tol, milne) = (self.tol, int.stencil().milne());
         let f_ref = out.dv[0]
             .abs()
             .max(st.dv[0].abs())
@@ -177,6 +183,7 @@ impl Control {
         let ef = (milne * (out.dv[0] - st.dv[0]) / (tol * FORCE_FACTOR * f_ref)).abs();
         let ec = (milne * (out.dc - st.dc) / (tol * out.dc.abs().max(1.0))).abs();
         let mut side = self.wake_error(out, last, cell);
+        side = side.max(self.guarded(self.force.error(int.stencil(), out, tol)));
         if out.rear.d > 0.0 || st.rear.d > 0.0 {
             // The separation variant (issue 13): its predictor takes the extrapolated rear point,
             // the end point the root, so their difference is the step's error in d, O(h^2);
@@ -257,6 +264,7 @@ impl Control {
         self.c_max = p.width();
         self.phi_end = p.sp.g1_open * p.y.t;
         self.phi_ref = self.phi_end.abs().max(1.0);
+        self.force.push(p);
     }
 
     /// Updates the run's scales with the accepted point p (its wake cell frozen, of length
@@ -266,6 +274,7 @@ impl Control {
         self.c_max = self.c_max.max(p.width());
         self.phi_end += last.map_or(0.0, |l| l.g.0) * cell;
         self.phi_ref = self.phi_end.abs().max(1.0);
+        self.force.push(p);
         let a = &p.y.a;
         if a.len() > 2 {
             let k2: f64 = (2..a.len()).map(|i| (self.wa[i] * a[i]).powi(2)).sum();

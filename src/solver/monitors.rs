@@ -9,6 +9,35 @@ use crate::model::Model;
 use crate::params::Groups;
 use serde::Serialize;
 
+mod track;
+pub use track::{Located, Track};
+
+/// The largest error estimate of a located extremum, relative to its value, that is flagged
+/// converged: a fifth of the 0.5 % the convergence study allows (docs/numerics.md,
+/// "Convergence"), so that the location's error is a small part of it.
+pub const LOCATED_REL: f64 = 1e-3;
+
+/// How the error of a load near a missed wetting jump grows with the spray-root speed: there
+/// the force and the pressure's singular part go like 1 + c_dot = -H/B (model.md 2.6) with the
+/// bracket B a small difference of O(1) terms, so their relative error is the state's, ~tol,
+/// times 1 + c_dot. Measured on steel h 10 mm, V 5.5 m/s (`sweeps/thickness-steel.json`, the
+/// peak at 1 + c_dot = 1.4e3): the peak force's error against tolerance 2e-9 is 3.5 tol (1 +
+/// c_dot) at 2e-6 and 2 tol (1 + c_dot) at 2e-7; 4 bounds both.
+pub const SPEED_CONDITION: f64 = 4.0;
+/// The largest error of a load from its conditioning ([`SPEED_CONDITION`]) that is flagged
+/// converged: half the 0.5 % the convergence study allows (the other half for the location
+/// and the rest of the state's error).
+pub const CONDITIONED_REL: f64 = 2.5e-3;
+
+/// Whether a located extremum is converged at tolerance `tol`: its location's error estimate
+/// within [`LOCATED_REL`] of its value, and, under error control (`tol` not NaN), its
+/// conditioning by the spray-root speed within [`CONDITIONED_REL`].
+pub fn resolved(l: &Located, tol: f64) -> bool {
+    let condition = SPEED_CONDITION * tol * l.speed.abs();
+    let conditioned = condition.is_nan() || condition <= CONDITIONED_REL;
+    l.error <= LOCATED_REL * l.v.abs() && conditioned
+}
+
 /// The largest force and when it happened (force in units alpha rho U^2 L).
 #[derive(Debug, Clone, Copy, Default, Serialize)]
 pub struct Peak {
@@ -101,61 +130,6 @@ pub fn refine_max(x: &[f64], y: &[f64]) -> (f64, f64) {
     parabola_vertex(x[j - 1], y[j - 1], x[j], y[j], x[j + 1], y[j + 1])
 }
 
-/// A maximum over the accepted points, refined by the parabola in t through the largest sample
-/// and its neighbours; the third component (c at the force peak, s at a pressure or stress
-/// extremum) is interpolated linearly to the refined time.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct Track {
-    best: Option<(f64, f64, f64)>,
-    before: Option<(f64, f64, f64)>,
-    after: Option<(f64, f64, f64)>,
-    last: Option<(f64, f64, f64)>,
-    best_is_last: bool,
-}
-
-impl Track {
-    /// Takes the value v at time t (with its third component s); non-finite values are skipped.
-    pub fn sample(&mut self, t: f64, v: f64, s: f64) {
-        if !v.is_finite() {
-            return;
-        }
-        if self.best.is_none_or(|b| v > b.1) {
-            self.before = self.last;
-            self.after = None;
-            self.best = Some((t, v, s));
-            self.best_is_last = true;
-        } else if self.best_is_last {
-            self.after = Some((t, v, s));
-            self.best_is_last = false;
-        }
-        self.last = Some((t, v, s));
-    }
-
-    /// Whether the largest sample is the last one (still rising at the end).
-    pub fn at_end(&self) -> bool {
-        self.best_is_last
-    }
-
-    /// (t, value, s) of the maximum; NaN if nothing was sampled.
-    pub fn value(&self) -> (f64, f64, f64) {
-        let Some((t1, f1, s1)) = self.best else {
-            return (f64::NAN, f64::NAN, f64::NAN);
-        };
-        let (Some((t0, f0, s0)), Some((t2, f2, s2))) = (self.before, self.after) else {
-            return (t1, f1, s1);
-        };
-        let (tv, fv) = parabola_vertex(t0, f0, t1, f1, t2, f2);
-        let sv = if tv < t1 {
-            s1 + (s0 - s1) * (tv - t1) / (t0 - t1)
-        } else if tv > t1 {
-            s1 + (s2 - s1) * (tv - t1) / (t2 - t1)
-        } else {
-            s1
-        };
-        (tv, fv, sv)
-    }
-}
-
 /// The monitors of the accepted points, with their preallocated scratch.
 #[derive(Debug, Clone)]
 pub struct Monitors {
@@ -164,6 +138,9 @@ pub struct Monitors {
     suction: Track,
     curvature: Track,
     pub wagner_residual_max: f64,
+    /// The run's arc length at the last observed point, and its (t, c) there.
+    x: f64,
+    last_tc: (f64, f64),
     pressure: Vec<f64>,
     kappa: Vec<f64>,
 }
@@ -172,12 +149,14 @@ impl Monitors {
     /// Empty monitors; the force starts from F = 0 at t = 0.
     pub fn new(model: &Model) -> Self {
         let mut force = Track::default();
-        force.sample(0.0, 0.0, 0.0);
+        force.sample(0.0, 0.0, 0.0, 0.0, 1.0);
         Self {
             force,
             suction: Track::default(),
             curvature: Track::default(),
             wagner_residual_max: 0.0,
+            x: 0.0,
+            last_tc: (0.0, 0.0),
             pressure: vec![0.0; model.pressure_grid.len()],
             kappa: vec![0.0; model.stress_s.len()],
         }
@@ -186,7 +165,13 @@ impl Monitors {
     /// Observes the accepted point p.
     pub fn observe<F: Flow>(&mut self, p: &Point, groups: &Groups, model: &Model, flow: &mut F) {
         let t = p.y.t;
-        self.force.sample(t, p.force(groups), p.y.c);
+        // The chord of the spray-root path (t, t + c): the arc length s to second order.
+        let (dt, dc) = (t - self.last_tc.0, p.y.c - self.last_tc.1);
+        self.x += dt.hypot(dt + dc);
+        self.last_tc = (t, p.y.c);
+        let x = self.x;
+        let speed = p.one_plus_c_dot();
+        self.force.sample(x, t, p.force(groups), p.y.c, speed);
         self.wagner_residual_max = self.wagner_residual_max.max(p.sp.wagner_residual.abs());
         if model.n_modes() > 2 {
             model.curvature_into(p.y.a.as_slice(), &mut self.kappa);
@@ -194,7 +179,7 @@ impl Monitors {
                 *k = k.abs();
             }
             let (s, v) = refine_max(&model.stress_s, &self.kappa);
-            self.curvature.sample(t, v, s);
+            self.curvature.sample(x, t, v, s, speed);
         }
         if p.tau > 0.0 {
             flow.pressure_profile(p, &mut self.pressure);
@@ -205,7 +190,7 @@ impl Monitors {
             let (th, v) = refine_max(&grid.theta, &self.pressure);
             // On the wetted part d < s < c (d = 0 in the base model; issue 13).
             let s = p.rear.d + 0.5 * (1.0 - th.cos()) * p.width();
-            self.suction.sample(t, v, s);
+            self.suction.sample(x, t, v, s, speed);
         }
     }
 
@@ -214,13 +199,15 @@ impl Monitors {
     /// is singular at the jump (model.md 2.6), so the largest force over the run grows without
     /// bound as the last step nears the jump, whether or not the largest sample is the last
     /// (alpha 2 deg, V 8.7 m/s: 30 725 kN/m at tolerance 2e-6, 2.6e6 at 2e-7).
-    pub fn peak(&self, singular: bool) -> Peak {
-        let (t, force, c) = self.force.value();
+    /// Nor where the spike is narrower than the steps around it or conditioned by a near-miss
+    /// of a wetting jump at tolerance `tol` (NaN with a fixed step) ([`resolved`]).
+    pub fn peak(&self, singular: bool, tol: f64) -> Peak {
+        let l = self.force.value();
         Peak {
-            force,
-            t,
-            c,
-            converged: !singular,
+            force: l.v,
+            t: l.t,
+            c: l.s,
+            converged: !singular && resolved(&l, tol),
         }
     }
 
@@ -232,14 +219,27 @@ impl Monitors {
 
     /// The lowest pressure (NaN if no point was observed).
     pub fn min_pressure(&self) -> Extremum {
-        let (t, v, s) = self.suction.value();
-        Extremum { value: -v, t, s }
+        let l = self.suction.value();
+        Extremum {
+            value: -l.v,
+            t: l.t,
+            s: l.s,
+        }
+    }
+
+    /// Whether the lowest pressure is converged at tolerance `tol` ([`resolved`]).
+    pub fn min_pressure_resolved(&self, tol: f64) -> bool {
+        resolved(&self.suction.value(), tol)
     }
 
     /// The largest curvature |zeta_ss| (0 for a rigid plate).
     pub fn max_curvature(&self) -> Extremum {
         match self.curvature.value() {
-            (t, v, s) if v.is_finite() => Extremum { value: v, t, s },
+            l if l.v.is_finite() => Extremum {
+                value: l.v,
+                t: l.t,
+                s: l.s,
+            },
             _ => Extremum::default(),
         }
     }
@@ -296,21 +296,6 @@ mod tests {
     use super::*;
 
     #[test]
-    fn peak_of_a_sampled_parabola_is_its_vertex() {
-        // F = 2 - (t - 0.43)^2 / 0.01 sampled every 0.02: the vertex lies between samples, and a
-        // parabola through three samples of a parabola is exact (to round-off).
-        let mut p = Track::default();
-        let f = |t: f64| 2.0 - (t - 0.43) * (t - 0.43) / 0.01;
-        for i in 0..40 {
-            let t = 0.02 * i as f64;
-            p.sample(t, f(t), t);
-        }
-        let (t, v, s) = p.value();
-        assert!((t - 0.43).abs() < 1e-12 && (v - 2.0).abs() < 1e-12 && (s - 0.43).abs() < 1e-12);
-        assert!(!p.at_end());
-    }
-
-    #[test]
     fn refine_max_takes_the_first_largest_sample_and_skips_nan() {
         // Samples of 1 - (x - 0.37)^2 on 0, 0.1, .., 1 (11: two full lanes and a remainder of 3)
         // with NaN at 0.5: the largest sample is at 0.4, its parabola's vertex the exact
@@ -339,18 +324,6 @@ mod tests {
         // All NaN: the first sample, as before the lanes.
         let (_, v) = refine_max(&[0.0, 1.0], &[f64::NAN, f64::NAN]);
         assert!(v.is_nan());
-    }
-
-    #[test]
-    fn a_maximum_at_the_last_sample_is_not_extrapolated() {
-        // Still rising at the end (a wetting-jump spike): the last sample is the maximum.
-        let mut p = Track::default();
-        for i in 0..10 {
-            let t = 0.1 * i as f64;
-            p.sample(t, t * t, 0.5);
-        }
-        let (t, v, _) = p.value();
-        assert!((t - 0.9).abs() < 1e-15 && (v - 0.81).abs() < 1e-15 && p.at_end());
     }
 
     #[test]

@@ -73,6 +73,11 @@ impl<F: Flow> Run<'_, F> {
         let spike =
             ending.class == Termination::FullyWetted && self.p.one_plus_c_dot() > NEAR_JUMP_SPEED;
         let (force_at_end, suction_at_end) = self.monitors.extrema_at_end();
+        // The tolerance the loads' conditioning is judged at (none with a fixed step).
+        let tol = match self.numerics.dt {
+            Some(_) => f64::NAN,
+            None => self.numerics.tolerance,
+        };
         let p = &self.p.y;
         let plate_final = self.sys.plate_energy(&p.a, &p.a_dot);
         let wanted = self.record != Record::Regime && ending.class != Termination::Failed;
@@ -93,9 +98,10 @@ impl<F: Flow> Run<'_, F> {
             rejected: self.rejected,
             evaluations: self.evaluations,
             c_dot_initial: self.lambda,
-            peak: self.monitors.peak(singular || (spike && force_at_end)),
+            peak: self.monitors.peak(singular || (spike && force_at_end), tol),
             min_pressure: self.monitors.min_pressure(),
-            min_pressure_converged: !(singular || (spike && suction_at_end)),
+            min_pressure_converged: !(singular || (spike && suction_at_end))
+                && self.monitors.min_pressure_resolved(tol),
             max_curvature: self.monitors.max_curvature(),
             impulse,
             energy,

@@ -116,9 +116,9 @@ impl Integrator {
                 .build(p.sp.mass.as_slice(), &self.stiffness, None)
     }
 
-    /// Milne's factor of the attempt ([`Stencil::milne`]).
-    pub fn milne(&self) -> f64 {
-        self.stencil.milne()
+    /// The attempt's stencil (its Milne factor, [`Stencil::milne`]).
+    pub(crate) fn stencil(&self) -> &Stencil {
+        &self.stencil
     }
 
     /// The exponent of the step rule for the attempt's order ([`Stencil::exponent`]).

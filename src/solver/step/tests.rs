@@ -44,7 +44,7 @@ fn free_oscillation_is_propagated_exactly_at_any_omega_h() {
     int.correct(&p0, &st, sigma, &mut out);
     assert!((out.y.a[2] - exact.y.a[2]).abs() < 1e-12);
     assert!((out.y.a_dot[2] - exact.y.a_dot[2]).abs() < 1e-9 * w);
-    assert!(int.ea.amax() < 1e-12 && (int.milne() - 1.0 / 6.0).abs() < 1e-15);
+    assert!(int.ea.amax() < 1e-12 && (int.stencil().milne() - 1.0 / 6.0).abs() < 1e-15);
 }
 
 #[test]
@@ -106,7 +106,9 @@ fn third_order_integrates_a_quartic_fall_exactly() {
         let e_corr = (out.y.a[0] - exact.y.a[0]).abs() + (out.y.a_dot[0] - exact.y.a_dot[0]).abs();
         if third {
             assert!(e_pred < bound && e_corr < bound, "{e_pred} {e_corr}");
-            assert!((int.milne() - Stencil::new(0.15, 0.2, Some(0.1)).milne()).abs() < 1e-16);
+            assert!(
+                (int.stencil().milne() - Stencil::new(0.15, 0.2, Some(0.1)).milne()).abs() < 1e-16
+            );
         } else {
             assert!(
                 e_pred > bound,
