@@ -5,7 +5,10 @@
 //! `cargo run --release --example convergence [-- --dts 1e-3,1e-4,1e-5,1e-6 --max-fixed-steps N]`
 //!
 //! Criteria (issue 9): the same class; t_end within 1e-4; peak force, minimum pressure and
-//! largest bending stress within 0.5 %. The force and pressure of a wetting jump are singular
+//! largest bending stress within 0.5 %. `--corners` adds the design maps' corners (issue 22:
+//! thin steel, the aluminium panel's worst cells, thin aluminium at U 30 m/s, a floppy and a
+//! stiff plate), and `--tight TOL` sets the reference tolerance (issue 22's table: 2e-9); a
+//! load its default run flags not converged is shown `(n.c.)` and not compared. The force and pressure of a wetting jump are singular
 //! at the jump (model.md 2.6) and are not compared (the run JSON flags them
 //! `peak_force_converged: false`); their impulse and the stress are. A fixed-step run that
 //! would take more than `--max-fixed-steps` (default 1 000 000; the wake sum is O(log n) per
@@ -64,6 +67,55 @@ fn cases() -> Vec<(&'static str, Case)> {
     ]
 }
 
+/// The design maps' corners (issue 22): `sweeps/thickness-steel.json`'s thinnest plate at V 5.5
+/// and 10 m/s, `sweeps/aluminium-panel.json`'s worst cells, a 4 mm aluminium plate at U 30 m/s,
+/// a floppy (D = 1e4 N m) and a stiff (D = 1e12 N m) paper plate.
+fn corners() -> Vec<(&'static str, Case)> {
+    use plate_impact::material::Material;
+    let p = Case::paper();
+    let plate = |m: Material, l: f64, h: f64, alpha: f64, u: f64, v: f64| Case {
+        plate: m.plate(l, h),
+        alpha_deg: alpha,
+        u_m_s: u,
+        v_m_s: v,
+        ..p
+    };
+    let (steel, alu) = (Material::STEEL, Material::ALUMINIUM);
+    vec![
+        ("steel 10 mm V 5.5", plate(steel, 2.4, 0.01, 8.6, 24.0, 5.5)),
+        ("steel 10 mm V 10", plate(steel, 2.4, 0.01, 8.6, 24.0, 10.0)),
+        (
+            "alu panel 14 deg 3.5",
+            plate(alu, 1.2, 0.012, 14.0, 24.0, 3.5),
+        ),
+        (
+            "alu panel 12.5 deg 3",
+            plate(alu, 1.2, 0.012, 12.5, 24.0, 3.0),
+        ),
+        ("alu 4 mm U 30", plate(alu, 1.2, 0.004, 8.6, 30.0, 6.0)),
+        (
+            "D = 1e4 N m",
+            Case {
+                plate: plate_impact::Plate {
+                    rigidity_n_m: 1e4,
+                    ..p.plate
+                },
+                ..p
+            },
+        ),
+        (
+            "D = 1e12 N m",
+            Case {
+                plate: plate_impact::Plate {
+                    rigidity_n_m: 1e12,
+                    ..p.plate
+                },
+                ..p
+            },
+        ),
+    ]
+}
+
 /// Relative difference in %, or 0 when both are 0 (a rigid plate's stress).
 fn rel(a: f64, b: f64) -> f64 {
     if a.abs().max(b.abs()) <= 0.0 {
@@ -78,10 +130,10 @@ fn solve(case: &Case, n: &Numerics) -> Solution {
 }
 
 /// One row of the default-against-tight table; whether it passes.
-fn compare(name: &str, case: &Case) -> bool {
+fn compare(name: &str, case: &Case, tight_tol: f64) -> bool {
     let d = solve(case, &Numerics::default());
     let tight = Numerics {
-        tolerance: Numerics::TOLERANCE / 100.0,
+        tolerance: tight_tol,
         ..Numerics::default()
     };
     let t = solve(case, &tight);
@@ -91,15 +143,18 @@ fn compare(name: &str, case: &Case) -> bool {
     let dk = rel(d.max_curvature.value, t.max_curvature.value);
     let di = rel(d.impulse, t.impulse);
     let dt_end = d.t_end - t.t_end;
-    let loads_ok = jump || (df.abs() < 0.5 && dp.abs() < 0.5);
+    let (fc, pc) = (d.peak.converged, d.min_pressure_converged);
+    let loads_ok = jump || ((!fc || df.abs() < 0.5) && (!pc || dp.abs() < 0.5));
     let ok = d.termination == t.termination
         && dt_end.abs() < 1e-4
         && loads_ok
         && dk.abs() < 0.5
         && di.abs() < 0.5;
-    let spike = |x: f64| {
+    let spike = |x: f64, converged: bool| {
         if jump {
             "(spike)".to_string()
+        } else if !converged {
+            format!("({x:.3} n.c.)")
         } else {
             format!("{x:.3}")
         }
@@ -113,8 +168,8 @@ fn compare(name: &str, case: &Case) -> bool {
         "| {name} | {} | {:.1e} | {} | {} | {stress} | {di:.3} | {} | {} | {:.1e} | {} |",
         d.termination.name(),
         dt_end,
-        spike(df),
-        spike(dp),
+        spike(df, fc),
+        spike(dp, pc),
         d.steps,
         d.evaluations,
         d.energy.residual_rel,
@@ -173,19 +228,26 @@ fn main() -> std::process::ExitCode {
     let max_steps: f64 = arg(&args, "--max-fixed-steps").map_or(1_000_000.0, |s| {
         s.parse().expect("--max-fixed-steps: a number")
     });
+    let tight: f64 = arg(&args, "--tight").map_or(Numerics::TOLERANCE / 100.0, |s| {
+        s.parse().expect("--tight: a tolerance")
+    });
+    let mut all = cases();
+    if args.iter().any(|a| a == "--corners") {
+        all.extend(corners());
+    }
     let mut ok = true;
-    println!("Default (tolerance 2e-6) against 100x tighter (2e-8); differences default - tight, in %:\n");
+    println!("Default (tolerance 2e-6) against tolerance {tight:e}; differences default - tight, in %:\n");
     println!("| case | class | dt_end | dF % | dp_min % | dstress % | dimpulse % | steps | evaluations | energy residual | |");
     println!("|---|---|---|---|---|---|---|---|---|---|---|");
-    for (name, case) in cases() {
-        ok &= compare(name, &case);
+    for (name, case) in &all {
+        ok &= compare(name, case, tight);
     }
     let head: Vec<String> = dts.iter().map(|d| format!("dt = {d:e}")).collect();
     println!("\nClass and t_end at fixed steps ((!): t_end more than 1e-3 from the error-controlled run):\n");
     println!("| case | error control | {} |", head.join(" | "));
     println!("|---|---|{}", "---|".repeat(dts.len()));
-    for (name, case) in cases() {
-        ok &= fixed(name, &case, &dts, max_steps);
+    for (name, case) in &all {
+        ok &= fixed(name, case, &dts, max_steps);
     }
     if ok {
         std::process::ExitCode::SUCCESS

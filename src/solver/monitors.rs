@@ -1,6 +1,6 @@
 //! What a run watches at every accepted point: the peak force, the lowest pressure on the wetted
 //! part (model.md 2.7), the largest bending curvature |zeta_ss|, each refined by a parabola in
-//! space and in time; the residual of [P] eq. (11) (a drift monitor); and the work integrals of
+//! space and located in time ([`track`]); the residual of [P] eq. (11) (a drift monitor); and the work integrals of
 //! the energy budget (model.md 2.11) by the parabola through the last three points.
 
 use super::flow::Flow;
@@ -28,6 +28,15 @@ pub const SPEED_CONDITION: f64 = 4.0;
 /// converged: half the 0.5 % the convergence study allows (the other half for the location
 /// and the rest of the state's error).
 pub const CONDITIONED_REL: f64 = 2.5e-3;
+
+/// A lowest pressure below this times the tolerance times the run's largest |p| sampled is a
+/// small difference of the pressure's terms, whose relative digits the tolerance does not earn.
+/// Measured on `sweeps/thickness-steel.json` (exit runs at V 1-2 m/s, whose lowest pressure is
+/// near 0): the lowest pressures 0.5-1.3 % off the run at 2e-9 are 3.5e-6 to 4.5e-4 of the
+/// largest (absolute errors up to 3e-6 of it); the paper case's is 3.5e-3 of it (0.24 % off).
+/// At the default tolerance 2e-6 the bound is 1e-3; it falls with the tolerance like the
+/// absolute error.
+pub const SMALL_PRESSURE_FACTOR: f64 = 500.0;
 
 /// Whether a located extremum is converged at tolerance `tol`: its location's error estimate
 /// within [`LOCATED_REL`] of its value, and, under error control (`tol` not NaN), its
@@ -142,6 +151,8 @@ pub struct Monitors {
     x: f64,
     last_tc: (f64, f64),
     pressure: Vec<f64>,
+    /// The largest |p| sampled over the run (the pressure's scale).
+    pressure_scale: f64,
     kappa: Vec<f64>,
 }
 
@@ -158,6 +169,7 @@ impl Monitors {
             x: 0.0,
             last_tc: (0.0, 0.0),
             pressure: vec![0.0; model.pressure_grid.len()],
+            pressure_scale: 0.0,
             kappa: vec![0.0; model.stress_s.len()],
         }
     }
@@ -183,9 +195,12 @@ impl Monitors {
         }
         if p.tau > 0.0 {
             flow.pressure_profile(p, &mut self.pressure);
+            let mut scale = self.pressure_scale;
             for x in self.pressure.iter_mut() {
                 *x = -*x;
+                scale = scale.max(x.abs());
             }
+            self.pressure_scale = scale;
             let grid = &model.pressure_grid;
             let (th, v) = refine_max(&grid.theta, &self.pressure);
             // On the wetted part d < s < c (d = 0 in the base model; issue 13).
@@ -227,9 +242,12 @@ impl Monitors {
         }
     }
 
-    /// Whether the lowest pressure is converged at tolerance `tol` ([`resolved`]).
+    /// Whether the lowest pressure is converged at tolerance `tol` ([`resolved`]) and not a
+    /// small difference ([`SMALL_PRESSURE_FACTOR`]).
     pub fn min_pressure_resolved(&self, tol: f64) -> bool {
-        resolved(&self.suction.value(), tol)
+        let l = self.suction.value();
+        let small = l.v.abs() < SMALL_PRESSURE_FACTOR * tol * self.pressure_scale;
+        resolved(&l, tol) && !small
     }
 
     /// The largest curvature |zeta_ss| (0 for a rigid plate).

@@ -62,16 +62,26 @@ pub struct Solution {
 /// paper's runs stay below until the last 1 % of c.
 pub const NEAR_JUMP_SPEED: f64 = super::control::FIXED_SPEED;
 
+/// The spray-root speed at a zero-angle end above which a load still growing there is the
+/// spike of an approaching wetting jump, not converged: steel h 10 mm, V 10 m/s
+/// (`sweeps/thickness-steel.json`) ends at 1 + c_dot = 52 with its peak force 1.7 % and its
+/// lowest pressure 1.9 % off the run at tolerance 2e-9; the rigid 8 deg, 4 m/s plate's steep
+/// rise as a_1 -> 0 ends at 15 and is converged (469.38 kN/m, 469.45 at 2e-8).
+pub const ZERO_ANGLE_JUMP_SPEED: f64 = 30.0;
+
 impl<F: Flow> Run<'_, F> {
     /// The solution: the energy budget at the end point, the monitors' values.
     pub(super) fn finish(mut self, ending: Ending) -> Solution {
         // A wetting jump's loads are singular; a failed run's are no answer at all.
         let singular = matches!(ending.class, Termination::WettingJump | Termination::Failed);
         // The end spike of an approaching jump: a load still growing as c reaches 1 at a fast
-        // spray root. Not at a zero-angle end, whose steep rise as a_1 -> 0 is located and
-        // converged (rigid 8 deg 4 m/s: 469.38 kN/m at 1 + c_dot = 15, 469.45 at 2e-8).
-        let spike =
-            ending.class == Termination::FullyWetted && self.p.one_plus_c_dot() > NEAR_JUMP_SPEED;
+        // spray root; or as a_1 reaches 0 at a faster one ([`ZERO_ANGLE_JUMP_SPEED`]).
+        let speed = self.p.one_plus_c_dot();
+        let spike = match ending.class {
+            Termination::FullyWetted => speed > NEAR_JUMP_SPEED,
+            Termination::ZeroAngle => speed > ZERO_ANGLE_JUMP_SPEED,
+            _ => false,
+        };
         let (force_at_end, suction_at_end) = self.monitors.extrema_at_end();
         // The tolerance the loads' conditioning is judged at (none with a fixed step).
         let tol = match self.numerics.dt {

@@ -30,14 +30,18 @@ pub struct Cell {
     #[serde(with = "nan_as_null")]
     #[schemars(with = "Option<f64>")]
     pub peak_force_kn_per_m: f64,
-    /// False when the peak is the singular spike of a wetting jump (model.md 2.6), or the run
-    /// failed: then the number depends on the numerics and is no load to design for.
+    /// False when the peak is the singular spike of a wetting jump (model.md 2.6), the run
+    /// failed, or the tolerance does not resolve it (a spike narrower than the steps, or one
+    /// conditioned by a near-miss of a jump; docs/numerics.md, "Located extremes"): then the
+    /// number depends on the numerics and is no load to design for.
     pub peak_force_converged: bool,
     /// Lowest gauge pressure on the wetted part over the run.
     #[serde(with = "nan_as_null")]
     #[schemars(with = "Option<f64>")]
     pub min_pressure_kpa: f64,
-    /// False when the lowest pressure is the singular end of a wetting jump, or the run failed.
+    /// False when the lowest pressure is the singular end of a wetting jump, the run failed,
+    /// the tolerance does not resolve it, or it is a small difference (below 500 tol of the
+    /// run's largest |p|) whose relative digits are not earned.
     pub min_pressure_converged: bool,
     /// Largest bending stress 6 D |zeta_ss| alpha / (h^2 L) over the run (0 for a rigid plate).
     #[serde(with = "nan_as_null")]
