@@ -21,6 +21,17 @@ pub const FORCE_RESOLUTION_FACTOR: f64 = 2000.0;
 /// Only where the force is at least this share of the run's largest so far is the indicator
 /// applied ("near the extremes"): the rest of the run is held by the state's error norm.
 pub const NEAR_PEAK: f64 = 0.25;
+/// Nor where the force changes over the step by less than (2000 tol)^(2/3) of the run's
+/// largest (2.5e-2 at the default, 1.2e-3 at 2e-8): no spike is straddled there (near a
+/// maximum a change d per step leaves the parabola's vertex ~ d^(3/2) off, the indicator's own
+/// bound), and the rest is the stiff modes' vibration in F, which no step resolves relative to
+/// the peak. Without this bound the D = 1e12 N m paper plate crawled to the step bound at
+/// tolerance 2e-8 (29 453 steps to t = 0.37); with it, 5700 steps to the end (5114 without the
+/// indicator; 5125 with a fixed 1e-2, which left the top of a resolved spike 1.4e-4 off at
+/// 1e-9). D = 1e10 N m at the default: 764 steps without the bound, 522 with it and before.
+pub fn step_change(tol: f64) -> f64 {
+    (FORCE_RESOLUTION_FACTOR * tol).powf(2.0 / 3.0)
+}
 /// Below this dt/ds the spray root is at a wetting jump, where F grows without bound like 1/tau
 /// (model.md 2.6) and no step resolves it: the indicator would shrink the steps geometrically
 /// towards the singularity instead of letting the event be found. 1e-4 is 1 + c_dot = 1e4,
@@ -88,7 +99,8 @@ impl ForceResolution {
         }
         let (b, c) = fit.extrapolated(self.f[0], self.f[1], self.f[2]);
         let scale = f_new.abs().max(self.f_max).max(f64::MIN_POSITIVE);
-        if f_new.abs() < NEAR_PEAK * self.f_max {
+        let change = (f_new - self.f[0]).abs();
+        if f_new.abs() < NEAR_PEAK * self.f_max || change < step_change(tol) * self.f_max {
             return 0.0;
         }
         extrapolation_error(
