@@ -262,7 +262,8 @@ fn the_summary_prints_only_digits_a_100x_tighter_run_confirms() {
     }
     // The issue's figures keep the digits they earn: fully wetted at 0.4818, 433 kN/m (432.6 at
     // the default, 432.7 converged: the fourth figure is not earned over the study's cases), at
-    // t = 0.455 (0.45550 at the default, 0.45556 converged: one unit of the last digit); the
+    // t = 0.456 (located by the cubic through four samples, issue 22: 0.45555 at the default,
+    // 0.45556 converged; sampled before, 0.45550 printed 0.455); the
     // lowest pressure's time to 0.01 (its bound, 4e-3 of t_end, is set by a flat minimum of
     // the study: src/report/digits.rs).
     let elastic = summary(&[], "2e-6");
@@ -271,7 +272,7 @@ fn the_summary_prints_only_digits_a_100x_tighter_run_confirms() {
         "{elastic}"
     );
     assert!(
-        elastic.contains("peak force 433 kN/m at t = 0.455"),
+        elastic.contains("peak force 433 kN/m at t = 0.456"),
         "{elastic}"
     );
     assert!(
@@ -282,9 +283,11 @@ fn the_summary_prints_only_digits_a_100x_tighter_run_confirms() {
         elastic.contains("energy at t = 0.4818 (units 74.75 kJ/m): plate 0.2690"),
         "{elastic}"
     );
+    // The stiff plate's lowest pressure is at the end, t = 0.48690 at 2e-8; located, 0.48682 at
+    // the default (sampled before, 0.47719, printed 0.48).
     let stiff = summary(&["--rigidity-n-m", "1e9"], "2e-6");
     assert!(
-        stiff.contains("min pressure -70 kPa at t = 0.48, s = 0.6;")
+        stiff.contains("min pressure -70 kPa at t = 0.49, s = 0.6;")
             && stiff.contains("note: a stiff plate (gamma = 126 >= 10)"),
         "{stiff}"
     );
