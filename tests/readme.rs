@@ -11,8 +11,6 @@ use common::{bin, stderr, stdout};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-/// Pages that other work adds; a link to them is allowed to dangle until it lands.
-const PENDING: [&str; 2] = ["docs/files.md", "docs/figures.md"];
 
 fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -245,11 +243,7 @@ fn every_link_in_readme_and_docs_resolves_from_a_clone() {
                 .canonicalize()
                 .ok()
                 .and_then(|p| p.strip_prefix(root()).ok().map(Path::to_path_buf));
-            let pending = PENDING
-                .iter()
-                .any(|p| dir.join(file).ends_with(p) || root().join(p) == dir.join(file));
             match rel {
-                None if pending => {}
                 None => broken.push(format!("{}: {target}", page.display())),
                 Some(p) if !anchor.is_empty() => {
                     let linked = std::fs::read_to_string(root().join(&p)).unwrap_or_default();

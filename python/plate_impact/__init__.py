@@ -6,7 +6,7 @@ NumPy arrays out::
 
     import plate_impact
     r = plate_impact.run(alpha_deg=8.6, v_m_s=6.0, plate="paper-steel", modes=7)
-    r.termination, r.peak_force_kn_per_m      # ('fully_wetted', 432.61...)
+    r.termination, r.peak_force_kn_per_m      # ('fully_wetted', 432.72...)
     r.t, r.force_kn_per_m, r.a                # time series (a: steps x modes); r.to_pandas()
     s, p_kpa = r.pressure(0.3)                # pressure along the wetted part at t = 0.3 L/U
 

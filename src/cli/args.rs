@@ -70,24 +70,6 @@ Examples:
   plate-impact sweep fig2a-elastic --refine --out-dir maps
   plate-impact sweep my.json --shard auto --resume  # one task of a Slurm job array";
 
-/// `completions SHELL`.
-#[derive(Debug, Clone, Args)]
-pub struct CompletionsArgs {
-    /// The shell to complete for.
-    pub shell: clap_complete::Shell,
-}
-
-/// `man [COMMAND]`.
-#[derive(Debug, Clone, Args)]
-pub struct ManArgs {
-    /// A subcommand's page (`plate-impact man sweep`); the main page without it.
-    pub command: Option<String>,
-    /// Write every page into DIR instead (plate-impact.1 and plate-impact-COMMAND.1 for each
-    /// command), e.g. a directory on MANPATH such as ~/.local/share/man/man1.
-    #[arg(long, value_name = "DIR", conflicts_with = "command")]
-    pub dir: Option<PathBuf>,
-}
-
 #[derive(Debug, Clone, Args)]
 pub struct MergeArgs {
     /// Shard files DIR/<name>.shard-K-of-N.json, all N of them.

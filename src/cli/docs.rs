@@ -2,12 +2,30 @@
 //! (clap_complete) and `man [COMMAND] [--dir DIR]` (clap_mangen's sections, with EXAMPLES and
 //! EXIT STATUS sections of our own in no-fill mode, so that each example keeps its line).
 
-use super::args::{CompletionsArgs, ManArgs};
 use super::error::CliError;
 use super::{Cli, EXIT_STATUS};
 use crate::sweep::{shipped, spec};
-use clap::CommandFactory;
+use clap::{Args, CommandFactory};
 use roff::{roman, Roff};
+use std::path::PathBuf;
+
+/// `completions SHELL`.
+#[derive(Debug, Clone, Args)]
+pub struct CompletionsArgs {
+    /// The shell to complete for.
+    pub shell: clap_complete::Shell,
+}
+
+/// `man [COMMAND]`.
+#[derive(Debug, Clone, Args)]
+pub struct ManArgs {
+    /// A subcommand's page (`plate-impact man sweep`); the main page without it.
+    pub command: Option<String>,
+    /// Write every page into DIR instead (plate-impact.1 and plate-impact-COMMAND.1 for each
+    /// command), e.g. a directory on MANPATH such as ~/.local/share/man/man1.
+    #[arg(long, value_name = "DIR", conflicts_with = "command")]
+    pub dir: Option<PathBuf>,
+}
 
 /// `plate-impact sweeps`: name, grid and what each shipped sweep maps.
 pub fn sweeps() -> Result<i32, CliError> {

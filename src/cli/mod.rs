@@ -36,8 +36,9 @@ mod shard;
 mod signals;
 mod sweep;
 
-use args::{CheckArgs, CompletionsArgs, ManArgs, MergeArgs, PlotArgs, RunArgs, SweepArgs};
+use args::{CheckArgs, MergeArgs, PlotArgs, RunArgs, SweepArgs};
 use clap::{Parser, Subcommand};
+use docs::{CompletionsArgs, ManArgs};
 pub use error::CliError;
 
 /// The exit statuses, as `--help` and the README give them.

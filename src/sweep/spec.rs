@@ -277,18 +277,9 @@ pub struct SweepFile {
     pub maps: Option<Vec<MapEntry>>,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub expect: Vec<ExpectEntry>,
-    /// Points drawn on the maps with their labels (issue 23).
+    /// Points drawn on the maps with their labels.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub marks: Vec<Mark>,
-}
-
-/// A point marked on the maps: `{"<x name>": x, "<y name>": y, "label": "[P] case"}`, the
-/// coordinates under the axes' names (checked in `validate/extras.rs`).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
-pub struct Mark {
-    #[serde(flatten)]
-    pub at: BTreeMap<String, f64>,
-    pub label: String,
 }
 
 fn default_rho() -> f64 {
@@ -331,7 +322,9 @@ pub fn load(path: &Path) -> Result<SweepPlan, SpecError> {
     parse(&text, &path.display().to_string())
 }
 
+mod mark;
 mod words;
+pub use mark::Mark;
 use words::serde_message;
 
 /// The byte-order mark some editors put at the start of a UTF-8 file.
