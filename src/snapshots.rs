@@ -22,7 +22,7 @@ mod patch;
 
 pub use energy::{energy_series, EnergySeries};
 
-/// The times of [P] Figure 2(b) (plate and contact point positions).
+/// The times of \[P\] Figure 2(b) (plate and contact point positions).
 pub const PAPER_MOTION_TIMES: [f64; 6] = [0.0, 0.10, 0.19, 0.29, 0.39, 0.48];
 
 /// Points of a pressure snapshot on 0 < s < c: theta midpoints, s = c (1 - cos theta)/2, which

@@ -330,3 +330,19 @@ fn bad_snapshots_and_plot_dir_exit_2_before_solving() {
         "solved before failing"
     );
 }
+
+/// A rigid map's hover text says the plate does not bend, instead of a stress of 0 MPa that
+/// reads as a computed value (issue 24's hostile reading of the maps).
+#[test]
+fn rigid_map_hover_text_has_no_bending_stress() {
+    let dir = tempfile::tempdir().unwrap();
+    let r = bin()
+        .args(["sweep", "ci-small", "-q", "--out-dir"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(0));
+    let svg = std::fs::read_to_string(dir.path().join("ci-small.svg")).unwrap();
+    assert!(svg.contains("largest bending stress: none (a rigid plate does not bend)"));
+    assert!(!svg.contains("bending stress 0 MPa"));
+}

@@ -11,7 +11,6 @@ use common::{bin, stderr, stdout};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-
 fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
 }

@@ -5,9 +5,9 @@
 //! (pi/4) sum_n n phi_n^2, with phi_n the sine coefficients of phi(v) on (0, pi) (from
 //! ln|cos v - cos v'| = -ln 2 - 2 sum cos(nv) cos(nv')/n). phi is known everywhere on (0, b):
 //!
-//! - on the wake 0 < x < t, phi = phi~(x) = int_0^x g1 ([P] eq. (4));
+//! - on the wake 0 < x < t, phi = phi~(x) = int_0^x g1 (\[P\] eq. (4));
 //! - on the wetted part, model.md 2.4 evaluated with Glauert's integral: the stream-function term
-//!   is sum_n (c / 2n) C_n[W] sin(n theta) in the local variable s = c (1 - cos theta)/2, and the
+//!   is sum_n (c / 2n) C_n\[W\] sin(n theta) in the local variable s = c (1 - cos theta)/2, and the
 //!   wake term -(R/pi) int_0^t phi~(xi) dxi / (sqrt((t-xi)(b-xi)) (xi - x)) is split into its
 //!   constant part phi~(t), integrated in closed form, plus a smooth remainder by Gauss-Legendre
 //!   in w = sqrt(t - xi).

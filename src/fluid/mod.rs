@@ -1,4 +1,4 @@
-//! The fluid: linearised planing flow under the plate, [P] eqs. (1)-(5), (9)-(12); model.md 2.
+//! The fluid: linearised planing flow under the plate, \[P\] eqs. (1)-(5), (9)-(12); model.md 2.
 //!
 //! - [`quadrature`]: the theta substitution on the wetted interval (model.md 2.9).
 //! - [`modal`]: modal integrals over the wetted length as functions of c (model.md 2.2-2.8).

@@ -1,11 +1,11 @@
 //! Modal integrals over the wetted length 0 < u < c, as functions of c; model.md 2.2-2.9.
 //!
-//! - P_k(c) = int_0^c sqrt((c-u)/u) psi_k du and P'_k(c) (with psi_k'): Kutta, [P] eq. (9),
-//!   and Wagner, [P] eq. (10).
-//! - I_k(c) = int_0^c sqrt(u/(c-u)) psi_k du, J_k (with psi_k') and dI_k/dc: [P] eq. (11) and its
+//! - P_k(c) = int_0^c sqrt((c-u)/u) psi_k du and P'_k(c) (with psi_k'): Kutta, \[P\] eq. (9),
+//!   and Wagner, \[P\] eq. (10).
+//! - I_k(c) = int_0^c sqrt(u/(c-u)) psi_k du, J_k (with psi_k') and dI_k/dc: \[P\] eq. (11) and its
 //!   time derivative (model.md 2.6).
-//! - The bilinear form B_c(f, g) = int int f G_c g = (pi c^2 / 8) sum_n C_n[f] C_n[g] / n with
-//!   C_n[f] = (2/pi) int_0^pi f(s(theta)) sin(theta) sin(n theta) d theta (model.md 2.8) gives the
+//! - The bilinear form B_c(f, g) = int int f G_c g = (pi c^2 / 8) sum_n C_n\[f\] C_n\[g\] / n with
+//!   C_n\[f\] = (2/pi) int_0^pi f(s(theta)) sin(theta) sin(n theta) d theta (model.md 2.8) gives the
 //!   added mass m_jk = B_c(psi_j, psi_k), n_jk = B_c(psi_j, psi_k'), r_jk = B_c(psi_j, psi_k''),
 //!   and for the towing power q_jk = B_c(psi_j', psi_k'), w_jk = B_c(psi_j', psi_k'').
 //! - The coefficients C_n of psi_k, psi_k', psi_k'' themselves, for the pressure (model.md 2.7).

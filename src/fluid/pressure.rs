@@ -1,10 +1,10 @@
-//! Pressure on the wetted part 0 < s < c, model.md 2.7 (the "explicit pressure formula" of [P]).
+//! Pressure on the wetted part 0 < s < c, model.md 2.7 (the "explicit pressure formula" of \[P\]).
 //!
 //! p(s, t) = p_0(s, t) - beta H sqrt(s / (c - s)),  beta = (1 + c_dot) / (pi c),
 //!
 //! where H = sum (a_dot_k I_k - a_k J_k) + Q (model.md 2.5) and the bounded part
 //! p_0 = -(c/2) sum_{n>=1} (A_n / n) sin(n theta), s = c (1 - cos theta)/2, with
-//! A_n = C_n[A] = sum_k (a_ddot_k C_n[psi_k] - 2 a_dot_k C_n[psi_k'] + a_k C_n[psi_k'']),
+//! A_n = C_n\[A\] = sum_k (a_ddot_k C_n\[psi_k\] - 2 a_dot_k C_n[psi_k'] + a_k C_n[psi_k'']),
 //! the sine coefficients of A = zeta_tt - 2 zeta_st + zeta_ss. Nondimensional (scale alpha rho U^2).
 
 use super::modal::ModalValues;

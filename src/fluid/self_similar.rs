@@ -1,7 +1,7 @@
 //! The self-similar start at t -> 0, model.md 2.10.
 //!
 //! For small t the plate keeps its initial velocity and the flow is self-similar: c = lambda t,
-//! g1 = A_s, g2 = B_s x. With sigma = (t - xi)/t the wake integrals of [P] eqs. (9)-(11) reduce
+//! g1 = A_s, g2 = B_s x. With sigma = (t - xi)/t the wake integrals of \[P\] eqs. (9)-(11) reduce
 //! to integrals over 0 < sigma < 1 (the kernels of [`super::wake::kernels`] with d = lambda):
 //!
 //! - (9):  A_s J1(lambda) = -(1 + v0) pi lambda / 2, J1 = int sqrt((lambda+sigma)/sigma);

@@ -1,11 +1,11 @@
-//! The frozen wake 0 < x < t and its kernel integrals: Kutta, [P] eq. (9); Wagner, [P] eqs.
+//! The frozen wake 0 < x < t and its kernel integrals: Kutta, \[P\] eq. (9); Wagner, \[P\] eqs.
 //! (10)-(12); model.md 2.3, 2.5, 2.6, 3.2.
 //!
 //! The wake functions g1 = phi~_x(x) and g2 = Phi_x(x, 0, x) are continuous and piecewise
 //! linear between nodes x_0 = 0 < x_1 < ... < x_n, the time levels (second order in the step;
 //! docs/numerics.md, "Wake"). With u = t - xi and d = c, the kernel integrals over a linear
 //! piece are closed-form in the antiderivatives K and second antiderivatives KK of
-//! [`antiderivatives`]: by parts, for a node function G with slopes s_i on [x_{i-1}, x_i],
+//! `antiderivatives`: by parts, for a node function G with slopes s_i on [x_{i-1}, x_i],
 //!
 //!   int_0^{x_n} G(xi) k(t - xi) dxi = G_0 K(t) - G_n K(t - x_n) + sum_b KK(t - x_b) ds_b,
 //!
@@ -171,7 +171,7 @@ impl Wake {
     }
 
     /// The wake integrals at time t >= end() and wetted length c > 0 (no allocation): blocks
-    /// of old nodes far from t by their multipole expansions ([`far`], relative truncation
+    /// of old nodes far from t by their multipole expansions (`far`, relative truncation
     /// below 1e-11 of the sums' scale), the rest exactly; O(log n) blocks per evaluation.
     pub fn sums(&self, t: f64, c: f64) -> WakeSums {
         let mut acc = [0.0f64; 5];
@@ -362,7 +362,7 @@ impl Wake {
         base + dx * (self.node(i).0 + 0.5 * self.s1[i] * dx)
     }
 
-    /// phi~(x) = int_0^x g1, the wake potential of [P] eq. (4) (for post-processing).
+    /// phi~(x) = int_0^x g1, the wake potential of \[P\] eq. (4) (for post-processing).
     pub fn potential(&self, x: f64) -> f64 {
         self.potential_from(&self.potential_table(), x)
     }

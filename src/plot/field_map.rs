@@ -1,5 +1,5 @@
 //! A field map: one continuous field of the cells as a heatmap (viridis, linear or log; a ratio
-//! to a limit on a diverging scale centred on 1, [`super::scale`]), with a labelled colour bar,
+//! to a limit on a diverging scale centred on 1, `super::scale`), with a labelled colour bar,
 //! the class boundaries (refined where present) over it, contour lines (for `stress_to_yield`
 //! always the one at 1, where the stress reaches yield), cavitating cells hatched, failed,
 //! unconverged and clipped cells marked apart, and the sweep file's marks.

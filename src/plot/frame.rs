@@ -209,10 +209,14 @@ pub(super) fn hover(r: &SweepResult, c: &Cell) -> String {
         .stress_to_yield
         .map(|s| format!(" ({} of yield)", sig(s, 3)))
         .unwrap_or_default();
-    lines.push(format!(
-        "largest bending stress {} MPa{ratio}",
-        sig(c.max_bending_stress_mpa, 4)
-    ));
+    // A rigid plate (2 modes) does not bend: its stress is none, not 0 MPa.
+    lines.push(match r.modes {
+        2 => "largest bending stress: none (a rigid plate does not bend)".to_string(),
+        _ => format!(
+            "largest bending stress {} MPa{ratio}",
+            sig(c.max_bending_stress_mpa, 4)
+        ),
+    });
     if let (Some(d), Some(m)) = (c.plate_rigidity_n_m, c.plate_mass_kg_m2) {
         lines.push(format!(
             "D = {} kN m, mass {} kg/m2",

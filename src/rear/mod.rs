@@ -5,7 +5,7 @@
 //!
 //! | Law | Rear point | Module |
 //! |---|---|---|
-//! | trailing edge ([P], model.md 2) | d = 0, Kutta at s = 0 | [`trailing_edge`] |
+//! | trailing edge (\[P\], model.md 2) | d = 0, Kutta at s = 0 | [`trailing_edge`] |
 //! | Brillouin-Villat (model-bv.md, issue 13) | P1(d) = 0 (BV3, BV6), or d = 0 while P1(0) >= 0 | [`brillouin_villat`] |
 //!
 //! A law's events are sign changes of functions it writes into [`Rear::events`] at each

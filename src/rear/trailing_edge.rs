@@ -1,4 +1,4 @@
-//! The trailing-edge law of [P] eqs. (9)-(13), model.md 2: the flow leaves the trailing edge
+//! The trailing-edge law of \[P\] eqs. (9)-(13), model.md 2: the flow leaves the trailing edge
 //! (Kutta at s = 0, d = 0), the wake is 0 < x < t with one piecewise-linear cell per accepted
 //! step; it adds no event.
 
@@ -11,7 +11,7 @@ use crate::params::Separation;
 use crate::solver::point::Point;
 use crate::solver::step::State;
 
-/// The flow leaves the trailing edge: [P] eqs. (9)-(13), model.md 2.
+/// The flow leaves the trailing edge: \[P\] eqs. (9)-(13), model.md 2.
 pub struct TrailingEdge<'m> {
     sys: System<'m>,
     wake: Wake,

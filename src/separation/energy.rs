@@ -8,7 +8,7 @@
 //! - on the wake 0 < x < a: phi~(x) = int_0^x g1 (the panels of [`super::panels`]);
 //! - on the patch a < x < b, sigma = x - a, theta its angle on (0, l): model.md 2.4 with the wake
 //!   length a and the wetted width l, i.e. the sum of
-//!   - sum_n (l/2n) C_n[W] sin(n theta) (the stream function),
+//!   - sum_n (l/2n) C_n\[W\] sin(n theta) (the stream function),
 //!   - (2/pi) phi~(a) arctan(sqrt(a (l - sigma))/sqrt(sigma (a + l))) (the wake's constant part),
 //!   - and -(R/pi) int_0^sqrt(a) 2 (phi~(a - w^2) - phi~(a)) / (sqrt(l + w^2) (-(w^2 + sigma))) dw,
 //!     R = sqrt(sigma (l - sigma)) (its remainder, Gauss-Legendre in w = sqrt(a - xi)).

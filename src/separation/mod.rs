@@ -1,6 +1,7 @@
 //! The second separation model: early water detachment with a Brillouin-Villat rear point,
 //! after Reinhard, Korobkin & Cooker (Hydroelasticity in Marine Technology 2012); the
-//! formulation is `shared/docs/model-bv.md` (model-bv.md BVn), the design `docs/separation.md`.
+//! formulation is summarised in `docs/model.md` section 5 (its derivation's sections cited as
+//! model-bv.md BVn), the design `docs/separation.md`.
 //!
 //! The wetted patch is d < s < c (width l = c - d); the rear point x = t + d leaves the plate
 //! tangentially and is set by P1 = 0 (pressure O((s - d)^(3/2)) there), or stays at the trailing

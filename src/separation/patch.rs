@@ -7,7 +7,7 @@
 //! - dI_k/dc = I_k/l + (1/l) int sqrt((s-d)/(c-s)) (s-d) psi_k' ds and dI_k/dd = J_k - dI_k/dc
 //!   (BV4: (d_d + d_c) I_k = J_k);
 //! - Z_k = int psi_k ds / sqrt((s-d)(c-s)) (BV4, BV6: P_k + I_k = l Z_k);
-//! - the bilinear form B(f, g) = (pi l^2/8) sum_n C_n[f] C_n[g]/n on the theta grid of (d, c):
+//! - the bilinear form B(f, g) = (pi l^2/8) sum_n C_n\[f\] C_n\[g\]/n on the theta grid of (d, c):
 //!   m = B(psi, psi), n = B(psi, psi'), r = B(psi, psi'') (the forces, BV5), q = B(psi', psi'),
 //!   w = B(psi', psi'') (the towing power, BV8);
 //! - the sine coefficients C_n[psi_k^(m)], m = 0, 1, 2, for the pressure (BV5).

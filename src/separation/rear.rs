@@ -3,7 +3,7 @@
 //!
 //! p = p0 + C_b sqrt((s-d)/(c-s)) + C_a sqrt((c-s)/(s-d)) on d < s < c, with
 //!
-//! - p0 = -(l/2) sum_n (A_n/n) sin(n theta), s = d + l (1 - cos theta)/2, A_n = C_n[A],
+//! - p0 = -(l/2) sum_n (A_n/n) sin(n theta), s = d + l (1 - cos theta)/2, A_n = C_n\[A\],
 //!   A = sum (a_ddot_k psi_k - 2 a_dot_k psi_k' + a_k psi_k'');
 //! - C_b = -(1 + c_dot) H/(pi l), H = sum (a_dot_k I_k - a_k J_k) + Q (the spray root);
 //! - C_a = -(1 + d_dot) Res9/(pi l) (the rear point; 0 in TE and BV, where (9') holds).
@@ -65,7 +65,7 @@ pub fn pressure_at(l: f64, an: &[f64], sin_n: &[f64], theta: f64, c_b: f64, c_a:
     p0 + c_b * half.tan() + c_a / half.tan()
 }
 
-/// A_n/n = C_n[A]/n, n = 1..N_c, into `out`; `v` holds the spectral entries at (d, c).
+/// A_n/n = C_n\[A\]/n, n = 1..N_c, into `out`; `v` holds the spectral entries at (d, c).
 pub fn sine_coefficients(
     v: &PatchValues,
     a: &[f64],

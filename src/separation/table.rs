@@ -5,8 +5,8 @@
 //! on (d, c) is a sum over bases of a coefficient (a function of d or c) times an integral of a
 //! basis function over (0, l) (a function of l). Two kinds of Chebyshev table therefore suffice:
 //!
-//! - in l on (0, c_hi), for every basis b: P[E_b]/l, I[E_b]/l, Z[E_b], C2[E_b]/l^2 (C2 the weight
-//!   of dI/dc), the sine coefficients C_n[E_b], and for every pair b <= b' the bilinear form
+//! - in l on (0, c_hi), for every basis b: P\[E_b\]/l, I\[E_b\]/l, Z\[E_b\], C2\[E_b\]/l^2 (C2 the weight
+//!   of dI/dc), the sine coefficients C_n\[E_b\], and for every pair b <= b' the bilinear form
 //!   B(E_b, E_b')/l^2 (so that m, n, r, q, w cost N^2 small products, not N^2 N_c);
 //! - in s on (0, c_hi), for every coefficient alpha_kb, evaluated at d (or at c for e^(lambda(x-l))).
 //!

@@ -1,6 +1,6 @@
-//! Every way a run ends, physical or numerical, as an [`Ending`]: the regimes of [P] Figure
+//! Every way a run ends, physical or numerical, as an [`Ending`]: the regimes of \[P\] Figure
 //! 2(a), the two failures of 1 + c_dot > 0 (model.md 2.6) and the rear-point law's own events
-//! (`crate::rear`) as sign changes of event functions between accepted points, located by [`super::locate`] so that the last step lands
+//! (`crate::rear`) as sign changes of event functions between accepted points, located by `super::locate` so that the last step lands
 //! on the event; numerical failure as a typed [`Failure`] that carries its time.
 
 use super::point::Point;

@@ -1,16 +1,16 @@
 //! The time loop of one impact (docs/numerics.md): an exponential predictor-corrector with
 //! error control in the arc length of the spray-root path, alternating with the integral
-//! equations (9)-(10) for the wake as [P] section 3 does, from the self-similar start (model.md
+//! equations (9)-(10) for the wake as \[P\] section 3 does, from the self-similar start (model.md
 //! 2.10) to the event that ends the run, located so that the last step lands on it.
 //!
-//! The loop owner [`Run`] does set-up, the first point, steps (attempt, reject or accept, or
+//! The loop owner `Run` does set-up, the first point, steps (attempt, reject or accept, or
 //! land on an event) and the finish; the algorithm lives in the submodules:
 //! - [`start`]: the initial state and the self-similar first point;
 //! - [`point`]: an evaluated point and the independent variable;
 //! - `crate::rear`: the rear-point law behind each evaluation ([`RearLaw`]), its events;
 //! - [`oscillator`], [`step`]: the exponential predictor-corrector;
 //! - [`control`]: the error norm and the step size;
-//! - [`events`], [`locate`]: every way a run ends ([`Ending`], [`Failure`]) and the landing;
+//! - [`events`], `locate`: every way a run ends ([`Ending`], [`Failure`]) and the landing;
 //! - [`monitors`]: peak force, minimum pressure, curvature, Wagner residual, energy work;
 //! - [`history`]: what a run records ([`Record`], [`History`]).
 //!

@@ -1,6 +1,6 @@
 //! What a run watches at every accepted point: the peak force, the lowest pressure on the wetted
 //! part (model.md 2.7), the largest bending curvature |zeta_ss|, each refined by a parabola in
-//! space and located in time ([`track`]); the residual of [P] eq. (11) (a drift monitor); and the work integrals of
+//! space and located in time (`track`); the residual of \[P\] eq. (11) (a drift monitor); and the work integrals of
 //! the energy budget (model.md 2.11) by the parabola through the last three points.
 
 use super::point::Point;

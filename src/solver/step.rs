@@ -1,7 +1,7 @@
 //! One attempted step of the exponential predictor-corrector (docs/numerics.md, "Time
 //! stepping"): the structural oscillator M a'' + K a is propagated exactly for a mass matrix
 //! frozen over the step, everything else (hydrodynamics, gravity, the rest of M(c)) enters as a
-//! forcing polynomial in s ([`adams`](super::adams)).
+//! forcing polynomial in s (`adams`).
 //!
 //! From point n (previous points n-1, n-2, step ratio r = sigma / sigma_prev):
 //! - operator: M_bar and tau_bar extrapolated to the step's midpoint from n-1 and n;
@@ -71,7 +71,7 @@ pub struct Integrator {
     /// The predictor's modal velocity, the corrector's at the predicted point (it is not
     /// taken back from a_dot: that round trip only adds rounding).
     vs: Modal,
-    /// Corrector minus predictor of a and a_dot (not yet times [`Integrator::milne`]).
+    /// Corrector minus predictor of a and a_dot (not yet times the stencil's Milne factor, `Stencil::milne`).
     pub ea: DVector<f64>,
     pub ev: DVector<f64>,
 }
@@ -121,7 +121,7 @@ impl Integrator {
         &self.stencil
     }
 
-    /// The exponent of the step rule for the attempt's order ([`Stencil::exponent`]).
+    /// The exponent of the step rule for the attempt's order (`Stencil::exponent`).
     pub fn exponent(&self) -> f64 {
         self.stencil.exponent()
     }

@@ -14,7 +14,7 @@ use std::f64::consts::PI;
 /// The interval is cut into `pieces` equal pieces with a low-degree interpolant on each, so an
 /// evaluation costs `degree` multiply-adds per entry (a global interpolant needs 30 + 1.05
 /// lambda_max terms for the same accuracy). Each piece evaluates per block of entries only the
-/// terms above round-off of the entry's group ([`Terms`]; a rigid plate's entries are
+/// terms above round-off of the entry's group (`Terms`; a rigid plate's entries are
 /// polynomials of degree <= 4 in c, and a low mode's converge faster than the top mode's).
 #[derive(Debug, Clone)]
 pub struct ModalTable {

@@ -93,7 +93,7 @@ impl PanelSums {
     }
 }
 
-/// The frozen wake: panel j ends at xi[j], reached by the rear point at time t[j].
+/// The frozen wake: panel j ends at xi\[j\], reached by the rear point at time t\[j\].
 #[derive(Debug, Clone, Default)]
 pub struct PanelWake {
     pub xi: Vec<f64>,
