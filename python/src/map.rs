@@ -107,20 +107,10 @@ impl Sweep {
     /// The axes' units ("deg", "m/s", ...; "" for v0).
     #[getter]
     fn axis_units(&self) -> Vec<String> {
-        use plate_impact::sweep::input::Unit;
-        let unit = |u: Unit| match u {
-            Unit::Deg => "deg",
-            Unit::MetrePerSecond => "m/s",
-            Unit::Metre => "m",
-            Unit::KgPerM3 => "kg/m3",
-            Unit::NewtonMetre => "N m",
-            Unit::Pascal => "Pa",
-            Unit::One => "",
-        };
         self.result
             .axes
             .iter()
-            .map(|a| unit(a.unit()).into())
+            .map(|a| a.unit().text().into())
             .collect()
     }
 
