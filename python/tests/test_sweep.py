@@ -306,3 +306,8 @@ def test_plot_map_shows_failed_cells_black_and_a_log_field():
     failed = [[c == "failed" for c in row] for row in m.classes]
     assert masked.tolist() == failed
     plt.close(ax.figure)
+
+
+def test_axis_units_are_the_cli_s(ci_small):
+    # ci-small maps alpha (deg) against V (m/s): the units the CSV header and the SVG axes print.
+    assert ci_small.axis_units == ["deg", "m/s"]
