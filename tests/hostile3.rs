@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{bin, stderr, stdout};
+use common::{assert_refused, bin, stderr, stdout};
 use std::path::Path;
 use std::process::Output;
 use std::time::{Duration, Instant};
@@ -63,12 +63,7 @@ fn run_outputs_spelt_differently_are_the_same_file() {
     let dir = tempfile::tempdir().unwrap();
     std::fs::create_dir(dir.path().join("d")).unwrap();
     let out = run_in(dir.path(), &["--json", "./d/a.json", "--csv", "d/a.json"]);
-    assert_eq!(out.status.code(), Some(2));
-    assert!(
-        stderr(&out).contains("are the same file"),
-        "{}",
-        stderr(&out)
-    );
+    assert_refused(&out, "are the same file");
     let out = run_in(dir.path(), &["--plot", "d", "--json", "./d/force.svg"]);
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("--plot d/force.svg are the same file"));
@@ -484,12 +479,7 @@ fn merge_refuses_an_edited_shard_cell_by_file_and_line_and_names_a_sweep_file() 
     // A sweep file given to merge is named as one, not as "an earlier version".
     let spec = named_sweep(d, "spec.json", "ci-small");
     let out = merge(&[spec.to_str().unwrap()]);
-    assert_eq!(out.status.code(), Some(2));
-    assert!(
-        stderr(&out).contains("a sweep file, not a shard file"),
-        "{}",
-        stderr(&out)
-    );
+    assert_refused(&out, "a sweep file, not a shard file");
 }
 
 #[test]
@@ -574,12 +564,7 @@ fn the_messages_of_the_issue_say_what_is_wrong() {
         .args(["--ambient-pressure-kpa", "1e-300"])
         .output()
         .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    assert!(
-        stderr(&out).contains("ambient_pressure_kpa = 1e-300"),
-        "{}",
-        stderr(&out)
-    );
+    assert_refused(&out, "ambient_pressure_kpa = 1e-300");
 }
 
 #[test]

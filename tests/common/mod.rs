@@ -16,6 +16,12 @@ pub fn stderr(out: &Output) -> String {
 }
 
 /// Standard output as text.
+/// Asserts a refusal of bad input: exit status 2 and `needle` in the message on stderr.
+pub fn assert_refused(out: &Output, needle: &str) {
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(out));
+    assert!(stderr(out).contains(needle), "{}", stderr(out));
+}
+
 pub fn stdout(out: &Output) -> String {
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
