@@ -598,3 +598,19 @@ fn compare_separation_is_in_the_run_json_as_compare_rigid_is() {
     assert!(c["peak_force_kn_per_m"].as_f64().is_some(), "{c}");
     common::validate_output(&dir.path().join("r.json"));
 }
+
+/// `sweep --format png` checks its PNG paths before solving: a directory where a PNG goes is
+/// refused at once (exit 2), not after the sweep has written its JSON, SVG and CSV.
+#[test]
+fn a_directory_at_a_png_path_is_refused_before_the_sweep() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("o");
+    std::fs::create_dir_all(out.join("ci-small.png")).unwrap();
+    let r = bin()
+        .args(["sweep", "ci-small", "-q", "--format", "png", "--out-dir"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert_refused(&r, "ci-small.png: is a directory");
+    assert_eq!(names(&out), vec!["ci-small.png".to_string()]);
+}

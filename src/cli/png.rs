@@ -66,6 +66,23 @@ impl FigureArgs {
     }
 }
 
+/// Before a sweep: with `--format png`, a font to draw with and, at the PNG beside each SVG
+/// of `results`, nothing that is not a regular file, so that a sweep does not run to fail
+/// only at its pictures.
+pub fn preflight(figures: &FigureArgs, results: &[PathBuf]) -> Result<(), CliError> {
+    if figures.format == Format::Svg {
+        return Ok(());
+    }
+    crate::plot::png::can_rasterise()?;
+    for svg in results
+        .iter()
+        .filter(|p| p.extension().is_some_and(|e| e == "svg"))
+    {
+        crate::io::refuse_special(&svg.with_extension("png"))?;
+    }
+    Ok(())
+}
+
 /// The pairs of `files` as the all-or-none writer takes them.
 pub fn as_refs(files: &[(PathBuf, Vec<u8>)]) -> Vec<(&Path, &[u8])> {
     files

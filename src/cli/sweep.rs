@@ -86,6 +86,10 @@ pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
         input,
         cancel: signals.cancel.clone(),
     };
+    if shard.is_none() {
+        let results = driver::result_paths(&args.out_dir, &plan);
+        super::png::preflight(&args.figures, &results)?;
+    }
     let started = Instant::now();
     let model = plan.model();
     let progress = Progress::new(&plan.file.name, args.quiet);

@@ -169,13 +169,12 @@ struct Placed {
     old: Option<TempPath>,
 }
 
-/// Keeps the old file at `real` as a hard link, then renames `temp` over it.
+/// Keeps the old file at `real` (a hard link, or a copy where the file system makes no link),
+/// then renames `temp` over it. If the old file cannot be kept, it is not replaced: an undo
+/// must never remove a file the write did not create.
 fn place(temp: NamedTempFile, real: &Path) -> std::io::Result<Placed> {
     let old = match real.exists() {
-        true => temp_builder()
-            .make_in(parent_dir(real), |p| std::fs::hard_link(real, p))
-            .ok()
-            .map(NamedTempFile::into_temp_path),
+        true => Some(keep_old(real)?),
         false => None,
     };
     temp.persist(real).map_err(|e| e.error)?;
@@ -183,6 +182,18 @@ fn place(temp: NamedTempFile, real: &Path) -> std::io::Result<Placed> {
         path: real.to_path_buf(),
         old,
     })
+}
+
+/// The old file at `real` kept beside it: a hard link, else a copy (FAT, some network and
+/// FUSE file systems, or no free inode for the link).
+fn keep_old(real: &Path) -> std::io::Result<TempPath> {
+    let dir = parent_dir(real);
+    if let Ok(link) = temp_builder().make_in(&dir, |p| std::fs::hard_link(real, p)) {
+        return Ok(link.into_temp_path());
+    }
+    let copy = temp_builder().tempfile_in(&dir)?;
+    std::fs::copy(real, copy.path())?;
+    Ok(copy.into_temp_path())
 }
 
 /// Puts back what `placed` replaced: the old file where there was one, else nothing.

@@ -40,16 +40,23 @@ fn fonts() -> &'static Arc<resvg::usvg::fontdb::Database> {
     })
 }
 
+/// Whether a PNG can be drawn here (a font for its text), asked before a long sweep rather
+/// than after it.
+pub fn can_rasterise() -> Result<(), PlotError> {
+    match fonts().is_empty() {
+        true => Err(PlotError::png(
+            "no font found on this system: the PNG would have no text",
+        )),
+        false => Ok(()),
+    }
+}
+
 /// The SVG text `svg` as PNG bytes, `width` pixels wide (default: twice the SVG's width), the
 /// height in proportion.
 pub fn svg_to_png(svg: &str, width: Option<u32>) -> Result<Vec<u8>, PlotError> {
     use resvg::{tiny_skia, usvg};
+    can_rasterise()?;
     let db = fonts();
-    if db.is_empty() {
-        return Err(PlotError::png(
-            "no font found on this system: the PNG would have no text",
-        ));
-    }
     let resolver = usvg::FontdbResolver::new({
         let db = Arc::clone(db);
         move || db

@@ -1,7 +1,7 @@
 //! The checkpoint of a running sweep, `DIR/<stem>.partial.jsonl`: a header line naming the sweep,
 //! its spec and the build that wrote it, then one `{"i": index, ...cell}` line per finished
 //! cell, appended and flushed as cells complete. A torn last line (a kill mid-write) is ignored
-//! on resume; every other line must carry the SHA-256 of its bytes (`seal`), be the cell of
+//! on resume; every other line must carry the SHA-256 of its re-serialised cell (`seal`), be the cell of
 //! the grid point it claims (its coordinates under the axes' names, bit for bit), have all its
 //! numbers unless it is `failed`, and pass the consistency check `plot` runs on a map
 //! ([`crate::sweep::verify`], by the driver through [`Checkpoint::check`]). A line that fails

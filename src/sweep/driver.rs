@@ -256,7 +256,7 @@ fn prepare_outputs(
 }
 
 /// The files of the map of `plan` in `dir`, in the order of [`map_files`].
-fn result_paths(dir: &Path, plan: &SweepPlan) -> Vec<PathBuf> {
+pub fn result_paths(dir: &Path, plan: &SweepPlan) -> Vec<PathBuf> {
     map_files(&plan.file.name, &plan.maps)
         .iter()
         .map(|f| dir.join(f))

@@ -99,7 +99,7 @@ pub struct ShardFile {
     /// grid).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub refine: Option<Refine>,
-    /// The cells, each with the SHA-256 of its bytes (checked on merge).
+    /// The cells, each with the SHA-256 of its compact re-serialisation (checked on merge).
     pub cells: Vec<Sealed>,
     /// The line of the file each cell starts on, when read from one (for messages).
     #[serde(skip)]

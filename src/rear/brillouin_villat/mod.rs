@@ -214,8 +214,13 @@ impl<'m> BrillouinVillat<'m> {
 
     /// d_dot at (t, d): the derivative at t of the parabola through the accepted (t, d) before
     /// the last, the last and (t, d); the chord from the last where it is the only one.
+    /// At (or within round-off of) the last accepted time, as a landing's trial near a wetting
+    /// jump can be, the last point's own panel speed, not a 0/0.
     fn rear_speed_slope(&self, t: f64, d: f64) -> f64 {
         let (t1, d1) = (self.last.t, self.last.d);
+        if (t - t1).abs() <= 1e-12 * t.abs().max(1.0) {
+            return self.last.speed - 1.0;
+        }
         match self.before {
             Some((t0, d0)) => {
                 d0 * (t - t1) / ((t0 - t1) * (t0 - t))

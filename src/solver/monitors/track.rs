@@ -116,13 +116,21 @@ impl Track {
         let xs = pts.map(|q| q.x);
         let cubic = Newton::through(&pts);
         let xc = cubic.maximum(xv, p0.x, p2.x);
+        // Never below the largest sample: where the cubic dips under it (a fourth point from
+        // an unresolved vibration), the parabola's vertex, which is at least b.v, stands.
+        let (xc, vc) = match cubic.value(xc) {
+            vc if vc >= b.v => (xc, vc),
+            _ => (xv, v),
+        };
         let w = lagrange(&xs, xc);
         let at = |f: fn(&Sample) -> f64| (0..4).map(|i| w[i] * f(&pts[i])).sum::<f64>();
+        // The error of the value reported: the cubic against the parabola, at both vertices.
+        let error = (cubic.value(xv) - v).abs().max((vc - v).abs());
         Located {
             t: at(|q| q.t),
-            v: cubic.value(xc),
+            v: vc,
             s: at(|q| q.s),
-            error: (cubic.value(xv) - v).abs(),
+            error,
             speed: b.speed,
         }
     }
@@ -247,5 +255,33 @@ mod tests {
             l.v < 0.2 && l.error > 10.0 * crate::solver::monitors::LOCATED_REL * l.v,
             "{l:?}"
         );
+    }
+
+    #[test]
+    fn the_located_maximum_is_never_below_the_largest_sample() {
+        // Uneven steps (ratios 1/25 to 4, as rejections leave them) over a peak with a
+        // vibration the steps do not resolve: the cubic through four samples can dip below the
+        // largest one (0.8 % of such sets before the guard, a review's count); the value
+        // reported may not. A fixed linear congruential sequence keeps the test repeatable.
+        let mut seed = 12345_u64;
+        let mut uniform = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..5000 {
+            let mut p = Track::default();
+            let (mut x, mut largest) = (0.0, f64::NEG_INFINITY);
+            let phase = uniform() * 6.0;
+            for _ in 0..12 {
+                x += 0.01 * (1.0 / 25.0 + uniform() * 4.0);
+                let v = 1.0 / (1.0 + ((x - 0.06) / 0.02).powi(2)) + 0.3 * (x * 900.0 + phase).sin();
+                largest = largest.max(v);
+                p.sample(x, x, v, 0.0, 1.0);
+            }
+            let l = p.value();
+            assert!(l.v >= largest, "{} below the largest sample {largest}", l.v);
+        }
     }
 }
