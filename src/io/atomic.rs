@@ -7,8 +7,9 @@
 //! one). On failure no result file and no temporary file remain.
 //!
 //! A rename replaces only a regular file (or creates a new one): a character device such as
-//! `/dev/null` or a FIFO is written straight, after the regular files are in place, and a write
-//! error there (`/dev/full`) is an error like any other. A symbolic link is followed: its
+//! `/dev/null` or a FIFO is written straight, before the regular files are touched and outside
+//! the commit guard (a stalled reader cannot hold off a signal's stop), and a write error
+//! there (`/dev/full`) is an error like any other, with every regular file left as it was. A symbolic link is followed: its
 //! target is replaced (or created, for a dangling link), the link kept.
 
 use super::{parent_dir, IoError};
@@ -123,6 +124,14 @@ pub fn write_all_atomic(files: &[(&Path, &[u8])]) -> Result<(), IoError> {
         .iter()
         .map(|(p, _)| target_of(p))
         .collect::<Result<Vec<_>, _>>()?;
+    // Streams (devices, FIFOs) first and outside the commit guard: they cannot be taken back,
+    // and a reader that stops reading must not hold off a signal's stop. A stream that fails
+    // leaves every regular file as it was.
+    for ((path, bytes), t) in files.iter().zip(&targets) {
+        if let Target::Stream(p) = t {
+            write_stream(p, bytes).map_err(failed(path))?;
+        }
+    }
     let _writing = commit_guard();
     let mut temps = Vec::new();
     for ((path, bytes), t) in files.iter().zip(&targets) {
@@ -135,14 +144,6 @@ pub fn write_all_atomic(files: &[(&Path, &[u8])]) -> Result<(), IoError> {
         match place(temp, real) {
             Ok(p) => placed.push(p),
             Err(e) => {
-                undo(placed);
-                return Err(failed(path)(e));
-            }
-        }
-    }
-    for ((path, bytes), t) in files.iter().zip(&targets) {
-        if let Target::Stream(p) = t {
-            if let Err(e) = write_stream(p, bytes) {
                 undo(placed);
                 return Err(failed(path)(e));
             }
