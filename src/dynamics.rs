@@ -111,7 +111,7 @@ pub struct Split {
     /// Residual of (11), left minus right side.
     pub wagner_residual: f64,
     /// Generalised force without the spray-root term and the structural stiffness:
-    /// r0 = 2 n a_dot - r a - mu kappa e_0.
+    /// r0 = 2 n a_dot - r a - mu kappa e_0 - C a_dot (C: the damping, `Groups::damping`).
     pub r0: DVector<f64>,
     /// I_k(c): the spray-root term of the generalised force is -beta H I.
     pub i: DVector<f64>,
@@ -178,6 +178,8 @@ pub struct System<'m> {
     pub groups: Groups,
     /// gamma lambda_k^4.
     pub stiffness: Vec<f64>,
+    /// 2 zeta mu omega_k (empty when undamped; [`Groups::damping`]).
+    pub damping: Vec<f64>,
 }
 
 fn dot(x: &[f64], y: &[f64]) -> f64 {
@@ -186,11 +188,12 @@ fn dot(x: &[f64], y: &[f64]) -> f64 {
 
 impl<'m> System<'m> {
     pub fn new(model: &'m Model, groups: Groups) -> Self {
-        let stiffness = (0..model.n_modes())
+        let stiffness: Vec<f64> = (0..model.n_modes())
             .map(|k| groups.gamma * model.modes.lambda(k).powi(4))
             .collect();
         Self {
             model,
+            damping: groups.damping(&stiffness),
             groups,
             stiffness,
         }
@@ -275,6 +278,7 @@ impl<'m> System<'m> {
         out.r0.gemv(2.0, &v.n(), a_dot, 0.0);
         out.r0.gemv(-1.0, &v.r(), a, 1.0);
         out.r0[0] -= g.mu * g.kappa;
+        crate::params::damp(&self.damping, ad_s, out.r0.as_mut_slice());
         out.i.copy_from_slice(v.i());
         out.j.copy_from_slice(v.j());
         out.h = h;

@@ -123,6 +123,23 @@ pub struct Case {
     /// The separation model (default trailing edge; absent from the JSON then).
     #[serde(default, skip_serializing_if = "Separation::is_trailing_edge")]
     pub separation: Separation,
+    /// zeta, modal structural damping of the elastic modes k >= 2 as a fraction of critical
+    /// (model-bv-retreat.md R6; default 0, \[P\]'s undamped plate; absent from the JSON then).
+    #[serde(default, skip_serializing_if = "is_undamped")]
+    pub damping_ratio: f64,
+}
+
+/// Largest damping ratio accepted. The damping force enters the time stepper with the rest of
+/// the forcing (docs/numerics.md, "Structural damping"), which is stable while 2 zeta times
+/// the stiffest mode's turn per step stays moderate: measured (7-12 modes, tolerance 2e-6) every
+/// run of D = 2.86e6 to 1e15 N m ends in its class at zeta 0.2 and D = 1e12 at 0.3, but
+/// D = 1e12 at 0.5 and D = 1e10 at 1 need 14 000 to 50 000 steps (the step bound). Plates'
+/// structural damping is 0.5-5 % of critical.
+pub const DAMPING_RATIO_MAX: f64 = 0.2;
+
+/// Whether a damping ratio is the undamped default (its field is then left out of the JSON).
+pub fn is_undamped(zeta: &f64) -> bool {
+    *zeta == 0.0
 }
 
 impl Case {
@@ -136,6 +153,7 @@ impl Case {
             environment: Environment::default(),
             modes: 7,
             separation: Separation::TrailingEdge,
+            damping_ratio: 0.0,
         }
     }
 
@@ -171,6 +189,7 @@ impl Case {
         )?;
         check_closed("gravity_m_s2", self.environment.gravity_m_s2, 0.0, 1e3)?;
         check_count("modes", self.modes, 2, MODES_MAX)?;
+        check_closed("damping_ratio", self.damping_ratio, 0.0, DAMPING_RATIO_MAX)?;
         Ok(())
     }
 
@@ -196,6 +215,7 @@ impl Case {
             gamma: p.rigidity_n_m / (rho * l.powi(3) * u * u),
             kappa: self.environment.gravity_m_s2 * l / (a * u * u),
             v0: self.v_m_s / (a * u),
+            damping_ratio: self.damping_ratio,
         }
     }
 
@@ -222,6 +242,39 @@ pub struct Groups {
     pub gamma: f64,
     pub kappa: f64,
     pub v0: f64,
+    /// zeta: the elastic modes' damping, 2 zeta mu omega_k with omega_k = lambda_k^2
+    /// sqrt(gamma/mu) (model-bv-retreat.md R6; 0 and absent from the JSON by default).
+    #[serde(default, skip_serializing_if = "is_undamped")]
+    pub damping_ratio: f64,
+}
+
+impl Groups {
+    /// The modal damping coefficients 2 zeta mu omega_k = 2 zeta sqrt(mu gamma lambda_k^4) of
+    /// the modes with stiffness gamma lambda_k^4 (0 for the rigid modes k = 0, 1); empty when
+    /// undamped, so that [`damp`] leaves the undamped model's arithmetic untouched.
+    pub fn damping(&self, stiffness: &[f64]) -> Vec<f64> {
+        let z = self.damping_ratio;
+        if is_undamped(&z) {
+            return Vec::new();
+        }
+        stiffness
+            .iter()
+            .map(|k| 2.0 * z * (self.mu * k).sqrt())
+            .collect()
+    }
+}
+
+/// Subtracts the structural damping force c_k a_dot_k from the generalised force `r0`
+/// (`damping` from [`Groups::damping`]; nothing when it is empty).
+pub fn damp(damping: &[f64], a_dot: &[f64], r0: &mut [f64]) {
+    for ((r, c), v) in r0.iter_mut().zip(damping).zip(a_dot) {
+        *r -= c * v;
+    }
+}
+
+/// The dissipated power sum_k c_k a_dot_k^2 (model-bv-retreat.md R6; 0 when undamped).
+pub fn dissipation(damping: &[f64], a_dot: &[f64]) -> f64 {
+    damping.iter().zip(a_dot).map(|(c, v)| c * v * v).sum()
 }
 
 /// SI values of the nondimensional units (model.md 1.2).

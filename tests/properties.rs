@@ -184,6 +184,7 @@ fn steady_planing_limit_model_5() {
         gamma: 0.0,
         kappa: 0.0,
         v0: 1.0,
+        damping_ratio: 0.0,
     };
     let sys = System::new(&model, groups);
     let mut ws = Workspace::new(&model);

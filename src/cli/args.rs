@@ -258,6 +258,15 @@ pub struct RunArgs {
     /// force.svg (its peak and class in the summary)
     #[arg(long)]
     pub compare_separation: bool,
+    /// Modal structural damping of the elastic modes, fraction of critical, in [0, 0.2]
+    /// (model-bv-retreat.md R6; 0: the paper's undamped plate)
+    #[arg(
+        long,
+        value_name = "ZETA",
+        default_value_t = 0.0,
+        allow_hyphen_values = true
+    )]
+    pub damping_ratio: f64,
 }
 
 impl CaseArgs {
@@ -292,6 +301,7 @@ impl CaseArgs {
             },
             modes: self.modes as usize,
             separation: crate::params::Separation::TrailingEdge,
+            damping_ratio: 0.0,
         };
         case.validate().map_err(flag_error)?;
         Ok(case)
@@ -357,6 +367,8 @@ impl RunArgs {
     pub fn request(&self) -> Result<RunRequest, CliError> {
         let (mut case, material) = self.case.to_case_and_material()?;
         case.separation = self.separation.into();
+        case.damping_ratio = self.damping_ratio;
+        case.validate().map_err(flag_error)?;
         let criteria = self.case.to_criteria(material.as_ref())?;
         let numerics = self.numerics.to_numerics()?;
         let snapshot_times = match &self.snapshots {

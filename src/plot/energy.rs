@@ -14,10 +14,14 @@ pub fn energy(run: &RunPanel) -> Result<String, PlotError> {
     let mut svg = String::new();
     {
         let root = canvas(&mut svg, SIZE);
+        let damping = match run.data.energy.damped() {
+            true => " + damping",
+            false => "",
+        };
         let area = titled(
             &root,
             &format!(
-                "Energy budget and bending stress ({}): plate + towing work = jet + fluid + plate",
+                "Energy budget and bending stress ({}): plate + towing work = jet + fluid + plate{damping}",
                 run.label()
             ),
             r,
@@ -43,7 +47,7 @@ fn energies(area: &Area<'_>, run: &RunPanel) -> Result<(), PlotError> {
     if e.t.is_empty() {
         return no_energies(area);
     }
-    let curves: [(&str, &Vec<f64>, RGBColor); 4] = [
+    let mut curves: Vec<(&str, &Vec<f64>, RGBColor)> = vec![
         (
             "plate energy (kinetic + elastic + gravity)",
             &e.plate,
@@ -53,9 +57,25 @@ fn energies(area: &Area<'_>, run: &RunPanel) -> Result<(), PlotError> {
         ("jet energy (cumulative flux)", &e.jet, PALETTE[3]),
         ("bulk fluid kinetic energy", &e.fluid, PALETTE[2]),
     ];
+    let damped = e.damped();
+    if damped {
+        // model-bv-retreat.md R6: the structural damping's work leaves the plate.
+        curves.push((
+            "structural damping (cumulative work)",
+            &e.dissipated,
+            PALETTE[5],
+        ));
+    }
     let balance: Vec<f64> = (0..e.t.len())
-        .map(|i| e.jet[i] + e.fluid[i] + e.plate[i] - e.towing[i])
+        .map(|i| match damped {
+            true => e.jet[i] + e.fluid[i] + e.plate[i] + e.dissipated[i] - e.towing[i],
+            false => e.jet[i] + e.fluid[i] + e.plate[i] - e.towing[i],
+        })
         .collect();
+    let conserved = match damped {
+        true => "jet + fluid + plate + damping - towing",
+        false => "jet + fluid + plate - towing",
+    };
     let (y_lo, y_hi) = min_max(curves.iter().flat_map(|c| c.1.iter()).chain(&balance));
     let (t_lo, t_hi) = min_max(e.t.iter());
     // Headroom for the five-line legend above the curves.
@@ -86,7 +106,7 @@ fn energies(area: &Area<'_>, run: &RunPanel) -> Result<(), PlotError> {
         GREY.stroke_width(sw(2)),
         true,
         Some(format!(
-            "jet + fluid + plate - towing (conserved; residual {:.1e} at the end)",
+            "{conserved} (conserved; residual {:.1e} at the end)",
             r.energy.budget.residual_rel
         )),
     )?;

@@ -107,6 +107,7 @@ pub(super) fn case_line(r: &SweepResult) -> String {
         Input::AlphaDeg,
         Input::VMS,
         Input::V0,
+        Input::DampingRatio,
     ];
     for input in order {
         if let Some(v) = r.fixed.get(input.name()) {

@@ -86,8 +86,12 @@ impl RunReport {
             Some(p) => at_place(x, p),
             None => format!("{x}"),
         };
+        let damped = match b.dissipated {
+            0.0 => String::new(),
+            d => format!(" + damping {}", term(d)),
+        };
         format!(
-            "energy at t = {} (units {} kJ/m): plate {} + towing {} -> jet {} + fluid {} + plate {}; residual {:.1e}\n",
+            "energy at t = {} (units {} kJ/m): plate {} + towing {} -> jet {} + fluid {} + plate {}{damped}; residual {:.1e}\n",
             e.t_end.show(b.t, self.t_end),
             // The unit is exact: four figures (relative 1e-4), as the paper's 74.75.
             Bound::relative(1e-4).show(unit, 0.0),

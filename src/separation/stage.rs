@@ -99,6 +99,8 @@ pub struct BvSystem<'m> {
     pub groups: Groups,
     /// gamma lambda_k^4.
     pub stiffness: Vec<f64>,
+    /// 2 zeta mu omega_k (empty when undamped; [`Groups::damping`]).
+    pub damping: Vec<f64>,
 }
 
 fn dot(x: &[f64], y: &DVector<f64>) -> f64 {
@@ -107,11 +109,12 @@ fn dot(x: &[f64], y: &DVector<f64>) -> f64 {
 
 impl<'m> BvSystem<'m> {
     pub fn new(table: &'m PatchTable, modes: &Modes, groups: Groups) -> Self {
-        let stiffness = (0..modes.len())
+        let stiffness: Vec<f64> = (0..modes.len())
             .map(|k| groups.gamma * modes.lambda(k).powi(4))
             .collect();
         Self {
             table,
+            damping: groups.damping(&stiffness),
             groups,
             stiffness,
         }
@@ -182,7 +185,8 @@ impl<'m> BvSystem<'m> {
         Ok(())
     }
 
-    /// Solves (mu 1 + m) a_ddot = 2 n a_dot - r a - K a - beta H I - mu kappa e_0 into ws.rhs.
+    /// Solves (mu 1 + m) a_ddot = 2 n a_dot - r a - K a - C a_dot - beta H I - mu kappa e_0
+    /// into ws.rhs (C the structural damping, model-bv-retreat.md R6).
     fn accelerations(
         &self,
         a: &DVector<f64>,
@@ -202,6 +206,7 @@ impl<'m> BvSystem<'m> {
             *r += -self.stiffness[k] * a[k] - beta_h * v.i()[k];
         }
         ws.rhs[0] -= g.mu * g.kappa;
+        crate::params::damp(&self.damping, a_dot.as_slice(), ws.rhs.as_mut_slice());
         let mass = std::mem::replace(&mut ws.mass, DMatrix::zeros(0, 0));
         match nalgebra::linalg::Cholesky::new(mass) {
             Some(ch) => {

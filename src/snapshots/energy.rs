@@ -23,6 +23,15 @@ pub struct EnergySeries {
     pub jet: Vec<f64>,
     /// Bulk kinetic energy of the flow.
     pub fluid: Vec<f64>,
+    /// Cumulative work of the structural damping (model-bv-retreat.md R6; all 0 undamped).
+    pub dissipated: Vec<f64>,
+}
+
+impl EnergySeries {
+    /// Whether the plate is damped (some dissipated work): the figure then draws it.
+    pub fn damped(&self) -> bool {
+        self.dissipated.iter().any(|&x| x != 0.0)
+    }
 }
 
 /// The frozen wake of a run: the base model's cells or the variant's panels.
@@ -98,19 +107,21 @@ pub fn energy_series(
     let kj = scales.energy_j_per_m / 1e3;
     let e = &solution.energy;
     let mut out = EnergySeries::default();
-    let mut push = |t: f64, plate: f64, towing: f64, jet: f64, fluid: f64| {
+    let mut push = |t: f64, plate: f64, towing: f64, jet: f64, fluid: f64, damped: f64| {
         out.t.push(t);
         out.plate.push(plate * kj);
         out.towing.push(towing * kj);
         out.jet.push(jet * kj);
         out.fluid.push(fluid * kj);
+        out.dissipated.push(damped * kj);
     };
-    push(0.0, e.plate_initial, 0.0, 0.0, 0.0);
+    push(0.0, e.plate_initial, 0.0, 0.0, 0.0, 0.0);
     for (&i, f) in idx.iter().zip(&fluid) {
-        push(h.t[i], h.plate_energy[i], h.towing[i], h.jet[i], *f);
+        let d = h.dissipated[i];
+        push(h.t[i], h.plate_energy[i], h.towing[i], h.jet[i], *f, d);
     }
     if e.fluid.is_finite() {
-        push(e.t, e.plate_final, e.towing, e.jet, e.fluid);
+        push(e.t, e.plate_final, e.towing, e.jet, e.fluid, e.dissipated);
     }
     out
 }

@@ -35,6 +35,8 @@ pub struct History {
     /// Cumulative towing work and jet energy.
     pub towing: Vec<f64>,
     pub jet: Vec<f64>,
+    /// Cumulative work of the structural damping (0 undamped).
+    pub dissipated: Vec<f64>,
     /// Number of frozen wake cells at each step.
     pub wake_len: Vec<usize>,
     /// The rear end of the wetted part d (0 at the trailing edge; issue 13).
@@ -47,6 +49,7 @@ pub struct Energies {
     pub plate: f64,
     pub towing: f64,
     pub jet: f64,
+    pub dissipated: f64,
 }
 
 impl History {
@@ -65,6 +68,7 @@ impl History {
             plate_energy: Vec::with_capacity(cap),
             towing: Vec::with_capacity(cap),
             jet: Vec::with_capacity(cap),
+            dissipated: Vec::with_capacity(cap),
             wake_len: Vec::with_capacity(cap),
             d: Vec::with_capacity(cap),
         }
@@ -124,6 +128,7 @@ impl History {
         self.plate_energy.push(e.plate);
         self.towing.push(e.towing);
         self.jet.push(e.jet);
+        self.dissipated.push(e.dissipated);
         self.wake_len.push(wake_len);
     }
 }

@@ -292,6 +292,7 @@ impl<'m, F: RearLaw> Run<'m, F> {
         let powers = (
             self.flow.towing_power_scaled(&self.nx),
             self.nx.jet_power_scaled(),
+            self.dissipation_scaled(&self.nx),
         );
         self.work.advance(sigma, powers);
         std::mem::swap(&mut self.prev2, &mut self.prev);
@@ -329,15 +330,22 @@ impl<'m, F: RearLaw> Run<'m, F> {
             plate,
             towing: self.work.towing,
             jet: self.work.jet,
+            dissipated: self.work.dissipated,
         }
     }
 
-    /// The scaled towing and jet powers at p.
-    fn powers_at_p(&mut self) -> (f64, f64) {
+    /// The scaled towing, jet and damping powers at p.
+    fn powers_at_p(&mut self) -> (f64, f64, f64) {
         (
             self.flow.towing_power_scaled(&self.p),
             self.p.jet_power_scaled(),
+            self.dissipation_scaled(&self.p),
         )
+    }
+
+    /// tau times the power the structural damping takes from the plate at q (0 undamped).
+    fn dissipation_scaled(&self, q: &Point) -> f64 {
+        q.tau * crate::params::dissipation(&self.sys.damping, q.y.a_dot.as_slice())
     }
 
     fn event_values(&self, q: &Point, evaluated: bool) -> [f64; N_EVENTS] {

@@ -67,7 +67,8 @@ pub struct Extremum {
 }
 
 /// Energy budget (model.md 2.11), units rho alpha^2 U^2 L^2, at time `t`. The residual is
-/// |(plate_initial + towing) - (jet + fluid + plate_final)| / (plate_initial + towing).
+/// |(plate_initial + towing) - (jet + fluid + plate_final + dissipated)| / (plate_initial +
+/// towing).
 #[derive(Debug, Clone, Copy, Default, Serialize, schemars::JsonSchema)]
 pub struct EnergyBudget {
     /// Time at which the budget is evaluated (the end of the run).
@@ -77,6 +78,10 @@ pub struct EnergyBudget {
     pub jet: f64,
     pub fluid: f64,
     pub plate_final: f64,
+    /// The work of the structural damping, int sum_k 2 zeta mu omega_k a_dot_k^2 dt
+    /// (model-bv-retreat.md R6); absent (0) when the plate is undamped.
+    #[serde(default, skip_serializing_if = "crate::params::is_undamped")]
+    pub dissipated: f64,
     pub residual_rel: f64,
 }
 
@@ -84,6 +89,10 @@ impl EnergyBudget {
     /// The budget from its terms; the residual follows.
     pub fn new(t: f64, plate_initial: f64, work: &Work, fluid: f64, plate_final: f64) -> Self {
         let input = plate_initial + work.towing;
+        let mut output = work.jet + fluid + plate_final;
+        if work.dissipated != 0.0 {
+            output += work.dissipated;
+        }
         Self {
             t,
             plate_initial,
@@ -91,7 +100,8 @@ impl EnergyBudget {
             jet: work.jet,
             fluid,
             plate_final,
-            residual_rel: ((input - (work.jet + fluid + plate_final)) / input).abs(),
+            dissipated: work.dissipated,
+            residual_rel: ((input - output) / input).abs(),
         }
     }
 }
@@ -274,35 +284,41 @@ pub fn quad3(h0: f64, h1: f64, f0: f64, f1: f64, f2: f64) -> f64 {
     trap - a * h1 * h1 * h1 / 6.0
 }
 
-/// The work integrals of model.md 2.11 in s: towing work int tau P_tow ds and jet energy
-/// int tau P_jet ds, by [`quad3`] over the accepted points.
+/// The work integrals of model.md 2.11 in s: towing work int tau P_tow ds, jet energy
+/// int tau P_jet ds and the structural damping's int tau P_d ds (model-bv-retreat.md R6), by
+/// [`quad3`] over the accepted points.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Work {
     /// Scaled powers at the previous and the last accepted point, and the step between them.
-    prev: (f64, f64),
-    last: (f64, f64),
+    prev: (f64, f64, f64),
+    last: (f64, f64, f64),
     h_prev: f64,
     pub towing: f64,
     pub jet: f64,
+    pub dissipated: f64,
 }
 
 impl Work {
     /// The work from t = 0 (both powers vanish there) to the first point at t1 with its scaled
     /// powers, dt/ds = tau there; the start segment is h0 long in s.
-    pub fn start(t1: f64, tau: f64, powers: (f64, f64), h0: f64) -> Self {
+    pub fn start(t1: f64, tau: f64, powers: (f64, f64, f64), h0: f64) -> Self {
         Self {
-            prev: (0.0, 0.0),
+            prev: (0.0, 0.0, 0.0),
             last: powers,
             h_prev: h0,
             towing: 0.5 * t1 * powers.0 / tau,
             jet: 0.5 * t1 * powers.1 / tau,
+            dissipated: 0.5 * t1 * powers.2 / tau,
         }
     }
 
     /// Adds a step of length h in s ending with the scaled powers `powers`.
-    pub fn advance(&mut self, h: f64, powers: (f64, f64)) {
+    pub fn advance(&mut self, h: f64, powers: (f64, f64, f64)) {
         self.towing += quad3(self.h_prev, h, self.prev.0, self.last.0, powers.0);
         self.jet += quad3(self.h_prev, h, self.prev.1, self.last.1, powers.1);
+        if powers.2 != 0.0 || self.last.2 != 0.0 {
+            self.dissipated += quad3(self.h_prev, h, self.prev.2, self.last.2, powers.2);
+        }
         self.prev = self.last;
         self.last = powers;
         self.h_prev = h;
@@ -350,14 +366,14 @@ mod tests {
         let pw = |s: f64| 1.0 + 2.0 * s - 3.0 * s * s;
         let prim = |s: f64| s + s * s - s * s * s;
         let (s0, h0) = (0.1, 0.1);
-        let mut w = Work::start(s0, 1.0, (pw(s0), 0.0), h0);
-        w.prev = (pw(s0 - h0), 0.0);
+        let mut w = Work::start(s0, 1.0, (pw(s0), 0.0, 0.0), h0);
+        w.prev = (pw(s0 - h0), 0.0, 0.0);
         let mut s = s0;
         let mut exact = 0.5 * s0 * pw(s0);
         for h in [0.05, 0.2, 0.01, 0.14] {
             exact += prim(s + h) - prim(s);
             s += h;
-            w.advance(h, (pw(s), 0.0));
+            w.advance(h, (pw(s), 0.0, 0.0));
         }
         assert!((w.towing - exact).abs() < 1e-14, "{} vs {exact}", w.towing);
     }

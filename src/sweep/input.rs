@@ -80,10 +80,13 @@ pub enum Input {
     YoungsModulusPa,
     /// v0 = V / (alpha U): sweeping it sets V.
     V0,
+    /// zeta, the elastic modes' structural damping as a fraction of critical
+    /// (model-bv-retreat.md R6).
+    DampingRatio,
 }
 
 impl Input {
-    pub const ALL: [Input; 9] = [
+    pub const ALL: [Input; 10] = [
         Input::AlphaDeg,
         Input::VMS,
         Input::UMS,
@@ -93,6 +96,7 @@ impl Input {
         Input::RigidityNM,
         Input::YoungsModulusPa,
         Input::V0,
+        Input::DampingRatio,
     ];
 
     /// The name in sweep files, cells and the CSV header.
@@ -107,6 +111,7 @@ impl Input {
             Input::RigidityNM => "rigidity_n_m",
             Input::YoungsModulusPa => "youngs_modulus_pa",
             Input::V0 => "v0",
+            Input::DampingRatio => "damping_ratio",
         }
     }
 
@@ -127,7 +132,7 @@ impl Input {
             Input::DensityKgM3 => Unit::KgPerM3,
             Input::RigidityNM => Unit::NewtonMetre,
             Input::YoungsModulusPa => Unit::Pascal,
-            Input::V0 => Unit::One,
+            Input::V0 | Input::DampingRatio => Unit::One,
         }
     }
 
@@ -143,6 +148,7 @@ impl Input {
             Input::RigidityNM => "D",
             Input::YoungsModulusPa => "E",
             Input::V0 => "v0",
+            Input::DampingRatio => "zeta",
         }
     }
 
@@ -158,6 +164,7 @@ impl Input {
             Input::RigidityNM => "flexural rigidity D (N m)",
             Input::YoungsModulusPa => "Young's modulus E (Pa)",
             Input::V0 => "v0 = V/(αU)",
+            Input::DampingRatio => "structural damping ζ (fraction of critical)",
         }
     }
 
@@ -187,7 +194,8 @@ impl Input {
         )
     }
 
-    /// The allowed values (lo, hi], as the checks of a single run.
+    /// The allowed values (lo, hi] ([lo, hi] where [`Input::closed_below`]), as the checks of
+    /// a single run.
     pub fn range(self) -> (f64, f64) {
         match self {
             Input::AlphaDeg => (0.0, crate::params::ALPHA_MAX_DEG),
@@ -195,7 +203,13 @@ impl Input {
             Input::DensityKgM3 => (0.0, 1e5),
             Input::RigidityNM => (0.0, 1e15),
             Input::YoungsModulusPa => (0.0, 1e13),
+            Input::DampingRatio => (0.0, crate::params::DAMPING_RATIO_MAX),
         }
+    }
+
+    /// Whether the lower end of [`Input::range`] is allowed (zeta = 0: the undamped plate).
+    pub fn closed_below(self) -> bool {
+        self == Input::DampingRatio
     }
 }
 

@@ -191,6 +191,7 @@ impl SweepPlan {
                     }
                 }
                 Input::V0 => v0 = Some(value),
+                Input::DampingRatio => c.damping_ratio = value,
             }
         }
         if let Some(m) = material {

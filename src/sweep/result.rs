@@ -152,6 +152,9 @@ impl SweepResult {
             }
             None => None,
         };
+        if t.damping_ratio != 0.0 && !axes.contains(&Input::DampingRatio) {
+            fixed.insert(Input::DampingRatio.name().to_string(), t.damping_ratio);
+        }
         if plan.plate_varies() {
             let p = &t.plate;
             let mut plate = vec![

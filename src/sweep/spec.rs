@@ -7,7 +7,6 @@
 //! input not on an axis a number at the top level or in `plate`.
 
 pub use super::grid::{Axis, AxisEntry};
-use super::input::Input;
 pub use super::plan::{Expect, Refine, SweepPlan};
 use crate::error::InputError;
 use crate::io::IoError;
@@ -173,6 +172,8 @@ pub struct ExpectEntry {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub v0: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub damping_ratio: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub termination: Option<String>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub boundary: Option<[String; 2]>,
@@ -194,38 +195,8 @@ pub struct ExpectEntry {
     pub youngs_modulus_pa_within: Option<[f64; 2]>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub v0_within: Option<[f64; 2]>,
-}
-
-impl ExpectEntry {
-    /// The coordinate given for `input`.
-    pub fn value(&self, input: Input) -> Option<f64> {
-        match input {
-            Input::AlphaDeg => self.alpha_deg,
-            Input::VMS => self.v_m_s,
-            Input::UMS => self.u_m_s,
-            Input::LengthM => self.length_m,
-            Input::ThicknessM => self.thickness_m,
-            Input::DensityKgM3 => self.density_kg_m3,
-            Input::RigidityNM => self.rigidity_n_m,
-            Input::YoungsModulusPa => self.youngs_modulus_pa,
-            Input::V0 => self.v0,
-        }
-    }
-
-    /// The bracket `<input>_within` given for `input`.
-    pub fn within(&self, input: Input) -> Option<[f64; 2]> {
-        match input {
-            Input::AlphaDeg => self.alpha_deg_within,
-            Input::VMS => self.v_m_s_within,
-            Input::UMS => self.u_m_s_within,
-            Input::LengthM => self.length_m_within,
-            Input::ThicknessM => self.thickness_m_within,
-            Input::DensityKgM3 => self.density_kg_m3_within,
-            Input::RigidityNM => self.rigidity_n_m_within,
-            Input::YoungsModulusPa => self.youngs_modulus_pa_within,
-            Input::V0 => self.v0_within,
-        }
-    }
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub damping_ratio_within: Option<[f64; 2]>,
 }
 
 /// The sweep file as written. Fields are serialised in this order, and the optional ones only
@@ -256,6 +227,10 @@ pub struct SweepFile {
     /// V / (alpha U), instead of v_m_s.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub v0: Option<f64>,
+    /// Structural damping of the elastic modes, fraction of critical, in [0, 0.2]
+    /// (model-bv-retreat.md R6); absent: 0, the undamped plate. A number, or an axis in `axes`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub damping_ratio: Option<f64>,
     #[serde(default = "default_rho")]
     pub water_density_kg_m3: f64,
     #[serde(default = "default_g")]
@@ -322,6 +297,7 @@ pub fn load(path: &Path) -> Result<SweepPlan, SpecError> {
     parse(&text, &path.display().to_string())
 }
 
+mod expect;
 mod mark;
 mod words;
 pub use mark::Mark;

@@ -166,6 +166,7 @@ impl<'m> BrillouinVillat<'m> {
         out.r0.gemv(2.0, &v.n(), &y.a_dot, 0.0);
         out.r0.gemv(-1.0, &v.r(), &y.a, 1.0);
         out.r0[0] -= g.mu * g.kappa;
+        crate::params::damp(&self.sys.damping, y.a_dot.as_slice(), out.r0.as_mut_slice());
         out.i.as_mut_slice().copy_from_slice(v.i());
         out.j.as_mut_slice().copy_from_slice(v.j());
         out.mass.copy_from(&v.added_mass());

@@ -2,7 +2,7 @@
 //! checked against its input's range and the resolution, and the grid's size.
 
 use super::{Named, RESOLUTION};
-use crate::error::{check_count, check_open_closed, show, InputError};
+use crate::error::{check_closed, check_count, check_open_closed, show, InputError};
 use crate::sweep::input::Input;
 use crate::sweep::spec::{SweepFile, ValueOrAxis, MAX_CELLS};
 
@@ -69,8 +69,12 @@ pub(super) fn axes_of(raw: &SweepFile) -> Result<[Named; 2], InputError> {
 pub(super) fn check_axis(a: &Named) -> Result<(), InputError> {
     let (p, ax) = (&a.path, &a.axis);
     let (lo, hi) = a.input.range();
-    check_open_closed(&format!("{p}.from"), ax.from, lo, hi)?;
-    check_open_closed(&format!("{p}.to"), ax.to, lo, hi)?;
+    let check = match a.input.closed_below() {
+        true => check_closed,
+        false => check_open_closed,
+    };
+    check(&format!("{p}.from"), ax.from, lo, hi)?;
+    check(&format!("{p}.to"), ax.to, lo, hi)?;
     check_count(&format!("{p}.count"), ax.count, 1, 10_000)?;
     if ax.from > ax.to {
         return Err(InputError::new(
@@ -79,7 +83,7 @@ pub(super) fn check_axis(a: &Named) -> Result<(), InputError> {
             format!("must be <= {p}.to = {}", show(ax.to)),
         ));
     }
-    // Both ends are finite and positive here, so equal bits are equal values: the ends as
+    // Both ends are finite and non-negative here (zeta may be 0), so equal bits are equal values: the ends as
     // written, not within a tolerance.
     let same = ax.to.to_bits() == ax.from.to_bits();
     if ax.count > 1 && same {

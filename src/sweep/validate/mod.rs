@@ -12,7 +12,7 @@ use super::input::Input;
 use super::plan::SweepPlan;
 use super::spec::{SpecError, SweepFile, ValueOrAxis};
 use crate::criteria::Criteria;
-use crate::error::{check_open_closed, show, InputError};
+use crate::error::{check_closed, check_open_closed, show, InputError};
 use crate::params::{Case, Environment};
 
 /// Grid spacing and refinement tolerances below this fraction of an axis' largest value are
@@ -85,6 +85,7 @@ pub(super) fn validate(raw: SweepFile, file: &str) -> Result<SweepPlan, SpecErro
         },
         modes: raw.modes,
         separation: raw.separation,
+        damping_ratio: s.damping_ratio,
     };
     let mut plan = SweepPlan {
         template,
@@ -136,6 +137,7 @@ struct Scalars {
     v_m_s: f64,
     v0: Option<f64>,
     u_m_s: f64,
+    damping_ratio: f64,
 }
 
 /// `name` given as a number in the file and on an axis: refused.
@@ -232,7 +234,22 @@ fn scalars(raw: &SweepFile, axes: &[Named; 2]) -> Result<Scalars, InputError> {
         v_m_s,
         v0: raw.v0,
         u_m_s,
+        damping_ratio: damping_ratio(raw, axes)?,
     })
+}
+
+/// `damping_ratio`: a number in [0, 1], absent (0), or on an axis (NaN: the grid gives it).
+fn damping_ratio(raw: &SweepFile, axes: &[Named; 2]) -> Result<f64, InputError> {
+    match (on_axis(axes, Input::DampingRatio), raw.damping_ratio) {
+        (Some(a), Some(_)) => Err(twice("damping_ratio", a)),
+        (Some(_), None) => Ok(f64::NAN),
+        (None, Some(z)) => {
+            let (lo, hi) = Input::DampingRatio.range();
+            check_closed("damping_ratio", z, lo, hi)?;
+            Ok(z)
+        }
+        (None, None) => Ok(0.0),
+    }
 }
 
 /// The path in the file of a canonical field that failed at the grid point whose ends are
