@@ -274,7 +274,10 @@ pub fn damp(damping: &[f64], a_dot: &[f64], r0: &mut [f64]) {
 
 /// The dissipated power sum_k c_k a_dot_k^2 (model-bv-retreat.md R6; 0 when undamped).
 pub fn dissipation(damping: &[f64], a_dot: &[f64]) -> f64 {
-    damping.iter().zip(a_dot).map(|(c, v)| c * v * v).sum()
+    damping
+        .iter()
+        .zip(a_dot)
+        .fold(0.0, |sum, (c, v)| sum + c * v * v)
 }
 
 /// SI values of the nondimensional units (model.md 1.2).

@@ -44,3 +44,37 @@ fn separation_loop_allocations_do_not_grow_with_steps() {
         );
     }
 }
+
+/// The damped elastic variant (issue 26): past the separation at 0.146 to 0.2 and to 0.34 (its
+/// reversal at 2 % is at 0.3466), the same allocations.
+#[test]
+fn damped_elastic_separation_loop_allocations_do_not_grow_with_steps() {
+    let num = Numerics::default();
+    let model = Model::new(7, &num).expect("valid model");
+    model.patch_table();
+    let case = Case {
+        damping_ratio: 0.02,
+        ..Case::paper()
+    };
+    let run = |t_max: f64, record: Record| {
+        let num = Numerics { t_max, ..num };
+        let before = allocated();
+        let s = solve_with(
+            case.groups(),
+            Separation::BrillouinVillat,
+            &model,
+            &num,
+            record,
+        );
+        assert_eq!(s.termination, plate_impact::Termination::TimeLimit);
+        (allocated() - before, s.steps)
+    };
+    for record in [Record::Regime, Record::Full] {
+        let ((a1, s1), (a2, s2)) = (run(0.2, record), run(0.34, record));
+        assert!(s2 > s1 + 50, "{s1} vs {s2} steps");
+        assert_eq!(
+            a1, a2,
+            "{record:?}: {a1} allocations for {s1} steps, {a2} for {s2}"
+        );
+    }
+}

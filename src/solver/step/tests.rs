@@ -153,3 +153,82 @@ fn a_vibrating_mode_under_a_quadratic_load_is_propagated_exactly() {
     assert!((out.y.a[2] - exact.y.a[2]).abs() < 1e-12);
     assert!((out.y.a_dot[2] - exact.y.a_dot[2]).abs() < 1e-12 * w);
 }
+
+/// The damped free vibration mu a'' + c a' + k a = 0 of one elastic mode, c = 2 zeta mu w
+/// (model-bv-retreat.md R6), from a(0) = 1, a'(0) = 0: (a, a') at t.
+fn damped(t: f64, zeta: f64, w: f64) -> (f64, f64) {
+    let wd = w * (1.0 - zeta * zeta).sqrt();
+    let (s, c) = (wd * t).sin_cos();
+    let e = (-zeta * w * t).exp();
+    let a = e * (c + zeta * w / wd * s);
+    (a, -e * w * w / wd * s)
+}
+
+/// A point of the damped oscillator whose state is (a, a') and dv = -(c a' + k a) / mu, the
+/// damping a forcing as the solver evaluates it (`params::damp` in r0).
+fn damped_point(t: f64, (a, v): (f64, f64), k: f64, mu: f64, c: f64) -> Point {
+    let mut p = Point::new(3);
+    (p.y.t, p.y.c, p.tau) = (t, 0.5, 1.0);
+    (p.y.a[2], p.y.a_dot[2]) = (a, v);
+    p.dv[2] = -(c * v + k * a) / mu;
+    p.sp.mass.fill_diagonal(mu);
+    p
+}
+
+/// The relative error at t = 3 periods of the damped vibration stepped at omega sigma = `ws`
+/// by the pair's predictor, evaluation, corrector, evaluation (the solver's loop).
+fn damped_error(zeta: f64, ws: f64) -> (f64, f64) {
+    let (mu, w) = (0.2, 50.0);
+    let (k, c) = (mu * w * w, 2.0 * zeta * mu * w);
+    let sigma = ws / w;
+    let stiffness = [0.0, 0.0, k];
+    let mut int = Integrator::new(&stiffness);
+    let at = |t: f64| damped_point(t, damped(t, zeta, w), k, mu, c);
+    let (mut pmm, mut pm, mut p0) = (at(-2.0 * sigma), at(-sigma), at(0.0));
+    assert!(int.start(&p0));
+    let steps = (3.0 * std::f64::consts::TAU / ws).round() as usize;
+    let (mut st, mut out) = (Point::new(3), Point::new(3));
+    for _ in 0..steps {
+        int.predict(&p0, &pm, Some((&pmm, sigma)), sigma, sigma, &mut st)
+            .expect("attempt");
+        st = damped_point(st.y.t, (st.y.a[2], st.y.a_dot[2]), k, mu, c);
+        int.correct(&p0, &st, sigma, &mut out);
+        let next = damped_point(out.y.t, (out.y.a[2], out.y.a_dot[2]), k, mu, c);
+        int.accept();
+        (pmm, pm, p0) = (pm, p0, next);
+    }
+    let t = p0.y.t;
+    let (a, v) = damped(t, zeta, w);
+    // The error against the size of the state (a, a'/w), which has decayed by exp(-zeta w t).
+    let size = (a * a + v * v / (w * w)).sqrt();
+    let err = ((p0.y.a[2] - a).powi(2) + ((p0.y.a_dot[2] - v) / w).powi(2)).sqrt();
+    (err / size, (-zeta * w * t).exp())
+}
+
+#[test]
+fn a_damped_free_vibration_decays_like_exp_minus_zeta_omega_t() {
+    // Three periods at zeta 5 %: the amplitude falls to exp(-zeta w t) = exp(-0.94) (the
+    // envelope; the closed form adds the damped frequency w sqrt(1 - zeta^2)). The damping is
+    // forcing of the third-order pair: its local error per step is the corrector's constant
+    // 1/24 times sigma^4 times the third derivative of -2 zeta w p, 2 zeta w^4 sigma^4 |p| / 24,
+    // so over 3 periods (w t = 6 pi, w t / (w sigma) steps) the relative error is at most
+    // zeta (w sigma)^3 w t / 12: 5e-4 at w sigma = 0.2.
+    let zeta = 0.05;
+    for ws in [0.2, 0.1] {
+        let (rel, envelope) = damped_error(zeta, ws);
+        let bound = zeta * ws.powi(3) * 6.0 * std::f64::consts::PI / 12.0;
+        assert!(
+            rel <= bound,
+            "w sigma {ws}: error {rel:e} of the state, bound {bound:e}"
+        );
+        // Three periods to within half a step (w t = 6 pi +- w sigma / 2): the envelope
+        // exp(-6 pi zeta) to within a factor exp(+-zeta w sigma / 2).
+        let ratio = envelope / (-0.3 * std::f64::consts::PI).exp();
+        assert!((ratio.ln()).abs() <= 0.5 * zeta * ws, "{ratio}");
+    }
+    // Third order: halving the step divides the error by about 8 (at least 6).
+    let (coarse, fine) = (damped_error(zeta, 0.2).0, damped_error(zeta, 0.1).0);
+    assert!(coarse / fine > 6.0, "{coarse:e} / {fine:e}");
+    // Undamped, the pair is exact (the oscillator's propagation): round-off.
+    assert!(damped_error(0.0, 0.2).0 < 1e-10);
+}
