@@ -134,6 +134,7 @@ impl CaseKw<'_> {
             },
             modes: count(self.modes),
             separation: plate_impact::Separation::TrailingEdge,
+            damping_ratio: 0.0,
         };
         case.validate().map_err(|e| input_error(py, &e))?;
         Ok(case)

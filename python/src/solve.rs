@@ -49,6 +49,8 @@ macro_rules! keywords {
 ///   (the rear point d set free by the Brillouin-Villat condition, as the CLI's `--separation
 ///   brillouin-villat`, which spelling is accepted too; its snapshots lie on the wetted patch
 ///   d < s < c; tolerance at most 1e-4).
+/// - `damping_ratio`: modal structural damping of the elastic modes, fraction of critical, in
+///   [0, 0.2] (as the CLI's `--damping-ratio`; 0, the default: [P]'s undamped plate).
 ///
 /// A fixed `dt`, or a `tolerance` looser than the default, warns (UserWarning) as `sweep`
 /// does: the convergence study checks the default only. The `Run` pickles, so
@@ -84,6 +86,7 @@ macro_rules! keywords {
     sine_terms = None,
     snapshots = None,
     separation = None,
+    damping_ratio = Real::of(0.0),
 ),
 text_signature = "(*, alpha_deg=8.6, v_m_s=6.0, plate='paper-steel', modes=7, u_m_s=24.0, \
     length_m=None, thickness_m=None, density_kg_m3=None, rigidity_n_m=None, \
@@ -91,7 +94,7 @@ text_signature = "(*, alpha_deg=8.6, v_m_s=6.0, plate='paper-steel', modes=7, u_
     ambient_pressure_kpa=101.325, vapour_pressure_kpa=2.34, \
     water_density_kg_m3=1000.0, gravity_m_s2=9.81, tolerance=None, \
     dt=None, t_max=3.0, quadrature=128, \
-    sine_terms=None, snapshots=None, separation=None)")]
+    sine_terms=None, snapshots=None, separation=None, damping_ratio=0.0)")]
 #[allow(clippy::too_many_arguments)]
 pub fn run<'py>(
     py: Python<'py>,
@@ -119,6 +122,7 @@ pub fn run<'py>(
     sine_terms: Option<Int>,
     snapshots: Option<Times>,
     separation: Option<String>,
+    damping_ratio: Real,
 ) -> PyResult<Run> {
     // Numbers checked for their type by `Real` and `Int` (bool and str refused, by name).
     let real = Real::opt;
@@ -148,11 +152,13 @@ pub fn run<'py>(
     // As the CLI refuses --dt with --tolerance.
     dt_or_tolerance(py, dt, tolerance)?;
     let snapshots = snapshots.map(|t| t.get("snapshots")).transpose()?;
+    let damping_ratio = damping_ratio.get("damping_ratio")?;
     // The keywords as checked, for pickling the `Run` and solving it again.
     let kwargs = keywords!(py; alpha_deg, v_m_s, plate, modes, u_m_s, length_m, thickness_m,
         density_kg_m3, rigidity_n_m, material, youngs_modulus_pa, poisson_ratio,
         yield_stress_pa, ambient_pressure_kpa, vapour_pressure_kpa, water_density_kg_m3,
-        gravity_m_s2, tolerance, dt, t_max, quadrature, sine_terms, snapshots, separation);
+        gravity_m_s2, tolerance, dt, t_max, quadrature, sine_terms, snapshots, separation,
+        damping_ratio);
     let tolerance = tolerance.unwrap_or(plate_impact::Numerics::TOLERANCE);
     let plate = match plate {
         Some(p) => p,
@@ -201,8 +207,10 @@ pub fn run<'py>(
     criteria.validate().map_err(|e| input_error(py, &e))?;
     let case = plate_impact::Case {
         separation: separation_of(py, separation.as_deref())?,
+        damping_ratio,
         ..case
     };
+    case.validate().map_err(|e| input_error(py, &e))?;
     let numerics = NumericsKw {
         tolerance,
         dt,
