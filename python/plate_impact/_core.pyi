@@ -164,4 +164,5 @@ def run(
     sine_terms: Optional[int] = None,
     snapshots: Optional[Sequence[float]] = None,
     separation: Optional[Literal["trailing_edge", "brillouin_villat"]] = None,
+    damping_ratio: float = 0.0,
 ) -> Run: ...

@@ -131,7 +131,14 @@ impl RunReport {
             show(c.plate.thickness_m),
             show(c.plate.density_kg_m3),
             significant(c.plate.rigidity_n_m),
-            ModelLabel(c.modes).short(),
+            match c.damping_ratio {
+                0.0 => ModelLabel(c.modes).short(),
+                z => format!(
+                    "{}, damping {} of critical",
+                    ModelLabel(c.modes).short(),
+                    show(z)
+                ),
+            },
             show(c.u_m_s),
             show(c.alpha_deg),
             show(c.v_m_s),
