@@ -3,6 +3,7 @@ model-bv-retreat.md R6): the same JSON and CSV byte for byte, 0 the undamped run
 refused by name, and damping_ratio as a sweep spec's axis."""
 
 import json
+import pickle
 
 import pytest
 
@@ -18,6 +19,8 @@ def test_a_damped_run_is_byte_identical_to_the_cli(cli, sep):
     j = json.loads(text)
     assert j["case"]["damping_ratio"] == 0.02
     assert j["energy"]["dissipated"] > 0
+    # The Run pickles with its damping (solved again from its keywords).
+    assert pickle.loads(pickle.dumps(r)).to_json() == text
 
 
 def test_zero_damping_is_the_undamped_run(paper, paper_cli):

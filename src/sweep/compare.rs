@@ -168,7 +168,7 @@ fn same_axis(a: &GridAxis, b: &GridAxis) -> Result<(), NotComparable> {
 
 /// The words that tell the two maps apart: the plate model ("rigid" / "elastic, 7 modes") when
 /// it differs, else the separation model ("trailing edge" / "Brillouin-Villat"), else the
-/// sweeps' names.
+/// structural damping ("zeta = 0" / "zeta = 0.02"), else the sweeps' names.
 pub fn labels(a: &SweepResult, b: &SweepResult) -> [String; 2] {
     let sep = |r: &SweepResult| match r.spec.separation.is_trailing_edge() {
         true => "trailing edge".to_string(),
@@ -178,6 +178,9 @@ pub fn labels(a: &SweepResult, b: &SweepResult) -> [String; 2] {
         [a.kind(), b.kind()]
     } else if a.spec.separation != b.spec.separation {
         [sep(a), sep(b)]
+    } else if a.spec.damping_ratio != b.spec.damping_ratio {
+        let zeta = |r: &SweepResult| format!("zeta = {}", r.spec.damping_ratio.unwrap_or(0.0));
+        [zeta(a), zeta(b)]
     } else if a.name != b.name {
         [a.name.clone(), b.name.clone()]
     } else {
