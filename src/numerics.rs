@@ -67,8 +67,9 @@ impl Numerics {
     /// Tightest and loosest tolerance accepted: below 1e-9 the table's round-off (1e-13
     /// relative) and the error estimate meet; above 1e-3 no reported digit would be earned.
     pub const TOLERANCE_RANGE: (f64, f64) = (1e-9, 1e-3);
-    /// Loosest tolerance accepted with the Brillouin-Villat separation ([`Numerics::validate_for`]).
-    pub const BV_TOLERANCE_MAX: f64 = 1e-4;
+    /// Loosest tolerance accepted with the Brillouin-Villat separation ([`Numerics::validate_for`]):
+    /// the default.
+    pub const BV_TOLERANCE_MAX: f64 = 2e-6;
     /// Shortest and longest fixed step accepted: dt = 1e-7 already takes ~5e6 steps for the
     /// paper's case (hours); beyond 0.01 the start of the run is not resolved.
     pub const DT_RANGE: (f64, f64) = (1e-7, 0.01);
@@ -116,10 +117,13 @@ impl Numerics {
     }
 
     /// [`Numerics::validate`], and the tolerance the separation model resolves: the
-    /// Brillouin-Villat rear point moves at 1 + d_dot up to ~16; its reversal is a located
-    /// event of the law (`crate::rear::brillouin_villat`), so that the elastic paper case ends
-    /// `rear_reversal` at 0.178-0.179 from 1e-4 to 7e-4 (0.1774 at the default), but at 1e-3
-    /// its 28 steps step over the reversal (0.30), so the bound stays.
+    /// Brillouin-Villat rear point's reversal is a located event of the law
+    /// (`crate::rear::brillouin_villat`), but an event on a derived quantity (its speed, from
+    /// the accepted rear points), and on the second-order wake the steps are few: on an elastic
+    /// map of the paper plate (alpha 3-13 deg x V 1-9 m/s, 54 cells) against tolerance 2e-8,
+    /// the default keeps every class and t_end within 7e-4, while 5e-6 steps over two
+    /// reversals (t_end 0.04 late) and 1e-5 over nine (docs/separation.md). So the bound is
+    /// the default until the reversal is the start of a retreat (model-bv-retreat.md).
     pub fn validate_for(&self, separation: Separation) -> Result<(), InputError> {
         self.validate()?;
         if separation == Separation::BrillouinVillat && self.dt.is_none() {

@@ -2,7 +2,7 @@
 //! figures, plate shapes, the energy budget in time and the bending stress along the plate.
 //!
 //! Everything here runs after the solve, from the [`History`] and the frozen wake (the base
-//! model's cells, or the variant's panels: `snapshots/patch.rs`); nothing is evaluated inside
+//! model's cells, or the variant's moving wake: `snapshots/patch.rs`); nothing is evaluated inside
 //! the time loop. A state between two recorded steps is interpolated linearly in time (c, d, a,
 //! a_dot, a_ddot, beta H and the force); the steps are error-controlled
 //! (`Numerics::tolerance`), so the interpolation error is second order in the step.

@@ -233,12 +233,13 @@ fn figures_mark_the_patch_and_compare_the_models() {
         force.contains("Brillouin-Villat separation (solid) and rigid, 2 modes, trailing-edge separation (dashed)"),
         "force title"
     );
-    assert!(force.contains("peak 423.7 kN/m") && force.contains("peak 217.7 kN/m"));
+    assert!(force.contains("peak 423.8 kN/m") && force.contains("peak 217.7 kN/m"));
 }
 
-/// Above 1e-4 the elastic paper case's rear reversal comes out at 0.219 (3e-4) or 0.295 (1e-3)
-/// against the converged 0.1774, with exit status 0: such a tolerance is refused for the
-/// variant, on `run` and in a sweep file, naming the field and the range.
+/// Above the default the variant steps over elastic reversals (the elastic paper case at 1e-4:
+/// 0.2207 against the converged 0.1774; alpha 4 deg, V 4 m/s at 1e-5: 0.2665 against 0.1693),
+/// with exit status 0: such a tolerance is refused for the variant, on `run` and in a sweep
+/// file, naming the field and the range.
 #[test]
 fn a_tolerance_that_does_not_resolve_the_rear_point_is_refused() {
     let out = bin()
@@ -253,7 +254,7 @@ fn a_tolerance_that_does_not_resolve_the_rear_point_is_refused() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2), "{}", stdout(&out));
     let e = stderr(&out);
-    assert!(e.contains("--tolerance") && e.contains("0.0001"), "{e}");
+    assert!(e.contains("--tolerance") && e.contains("2e-6"), "{e}");
     // The base model keeps its range, and a fixed step is not bound by it (a tolerance
     // beside --dt is refused in any model: fixed steps do not use it, tests/cli.rs).
     for args in [

@@ -49,22 +49,21 @@ fn pressure_snapshots_lie_on_the_patch_and_vanish_like_the_three_halves_power() 
             // BV12: p >= -1e-6 of the pressure scale on the patch (the bound).
             let p_min = s.p_kpa.iter().fold(f64::INFINITY, |m, p| m.min(*p)) / kpa;
             assert!(p_min >= -1e-6, "{modes} modes, t = {}: min p {p_min}", s.t);
-            // p ~ P3 (s - d)^(3/2) at the rear point (P1 = 0): p/(s - d)^(3/2) at the first
-            // four points ((s - d)/l = 1e-5 .. 1.2e-4) varies by the next term, O((s - d)/l)
-            // relative (measured 3.8e-4 at recorded points), plus P1/(P3 (s - d)) where the
-            // state is interpolated between two steps (the rigid peak time): P1 = O(h^2) there,
-            // largest mid-step (~ w (1 - w) h^2 at the weight w): at the first point 1.4 % with
-            // the second-order pair's steps, 8 % with the third-order pair's (the variant's
-            // panels set both step sequences, 601 and 599 steps; the peak time falls elsewhere
-            // in its step). 12 % bounds both.
+            // p ~ P3 (s - d)^(3/2) at the rear point (P1 = 0): p/(s - d)^(3/2) at the points
+            // 10..13 ((s - d)/l = 1.0e-3 .. 1.7e-3) varies by the next term, O((s - d)/l)
+            // relative (3.8 (s - d)/l measured at recorded points: <= 0.7 %), plus P1/(P3 (s -
+            // d)) where the state is interpolated between two steps (the peak time): P1 = O(h^2)
+            // there, largest mid-step; on the second-order wake's 214 steps it is 60 % at the
+            // first point ((s - d)/l = 9.4e-6) and falls like 1/(s - d), to <= 0.6 % here. 3 %
+            // bounds both. (The first points, nearer d, resolve the interpolation, not the law.)
             // Attached (d = 0): p ~ P1 s^(1/2), P1 >= 0, the same test with the power 1/2.
             let power = if d > 0.0 { 1.5 } else { 0.5 };
-            let ratio: Vec<f64> = (0..4)
+            let ratio: Vec<f64> = (10..14)
                 .map(|j| s.p_kpa[j] / kpa / (s.s[j] - d).powf(power))
                 .collect();
             for r in &ratio {
                 assert!(
-                    *r > 0.0 && (r / ratio[3] - 1.0).abs() < 0.12,
+                    *r > 0.0 && (r / ratio[3] - 1.0).abs() < 0.03,
                     "{modes}: {ratio:?}"
                 );
             }

@@ -21,6 +21,7 @@
 //! model.md 2.6 is int (g1 k5 + g2 k4).
 
 pub(crate) mod antiderivatives;
+pub mod moving;
 mod normalized;
 mod sums;
 
@@ -33,14 +34,19 @@ pub use sums::WakeSums;
 /// Lanes of the exact sums.
 const LANES: usize = 4;
 
+/// The sums of one evaluation: kutta, wagner10, wagner11, q, e ([`WakeSums`]) and e_g1, the
+/// part of E a moving rear point shifts ([`moving`]).
+pub(crate) const SUMS: usize = 6;
+
 /// Adds node weights g1, g2 against the normalised second antiderivatives k into lane l.
 #[inline(always)]
-fn add_lane(acc: &mut [[f64; LANES]; 5], l: usize, k: &[f64; 6], g1: f64, g2: f64) {
+fn add_lane(acc: &mut [[f64; LANES]; SUMS], l: usize, k: &[f64; 6], g1: f64, g2: f64) {
     acc[0][l] += k[0] * g1;
     acc[1][l] += k[2] * g1 + k[0] * g2;
     acc[2][l] += k[5] * g1 + k[1] * g2;
     acc[3][l] += k[1] * g1;
     acc[4][l] += k[4] * g1 + k[3] * g2;
+    acc[5][l] += k[3] * g1;
 }
 
 /// Piecewise-linear wake: node values g1, g2 at x_0 = 0 (`start`) and at the cell ends xi_i.
@@ -174,8 +180,8 @@ impl Wake {
     /// of old nodes far from t by their multipole expansions (`far`, relative truncation
     /// below 1e-11 of the sums' scale), the rest exactly; O(log n) blocks per evaluation.
     pub fn sums(&self, t: f64, c: f64) -> WakeSums {
-        let mut acc = [0.0f64; 5];
-        let mut exact = |lo: usize, hi: usize, acc: &mut [f64; 5]| {
+        let mut acc = [0.0f64; SUMS];
+        let mut exact = |lo: usize, hi: usize, acc: &mut [f64; SUMS]| {
             let r = self.exact_range(lo, hi, t, c);
             for (a, r) in acc.iter_mut().zip(r) {
                 *a += r;
@@ -195,13 +201,14 @@ impl Wake {
     /// The by-parts sums acc = [kutta, wagner10, wagner11, q, e] of sum KK~ ds, with the end
     /// terms G_0 K~(t) - G_n B and the open weights (module docs; sum KK ds = sum KK~ ds +
     /// K(0) (G_n - G_0), so G_0 K(t) - G_n (K(0) + B) + sum KK ds is this).
-    fn finish(&self, acc: [f64; 5], t: f64, c: f64) -> WakeSums {
+    fn finish(&self, acc: [f64; SUMS], t: f64, c: f64) -> WakeSums {
         let mut s = WakeSums {
             kutta: acc[0],
             wagner10: acc[1],
             wagner11: acc[2],
             q: acc[3],
             e: acc[4],
+            e_g1: acc[5],
             open: [0.0; 6],
             open2: [0.0; 6],
         };
@@ -225,7 +232,7 @@ impl Wake {
     }
 
     /// Exact sums over the nodes lo..hi, dispatched to AVX2 where the CPU has it.
-    fn exact_range(&self, lo: usize, hi: usize, t: f64, c: f64) -> [f64; 5] {
+    fn exact_range(&self, lo: usize, hi: usize, t: f64, c: f64) -> [f64; SUMS] {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU has AVX2 (checked above).
@@ -238,20 +245,21 @@ impl Wake {
     /// operations in the same order, so the result is bit-identical to the baseline build.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    unsafe fn exact_range_avx2(&self, lo: usize, hi: usize, t: f64, c: f64) -> [f64; 5] {
+    unsafe fn exact_range_avx2(&self, lo: usize, hi: usize, t: f64, c: f64) -> [f64; SUMS] {
         self.exact_range_base(lo, hi, t, c)
     }
 
     /// Accumulators: kutta = sum KK~1 ds1; wagner10 = sum KK~3 ds1 + KK~1 ds2; wagner11 =
-    /// sum KK~6 ds1 + KK~2 ds2; q = sum KK~2 ds1; e = sum KK~5 ds1 + KK~4 ds2; the nodes at
+    /// sum KK~6 ds1 + KK~2 ds2; q = sum KK~2 ds1; e = sum KK~5 ds1 + KK~4 ds2; e_g1 = sum KK~4
+    /// ds1; the nodes at
     /// u = t - x_b >= SERIES_X c by the closed forms, the newer ones by the series
     /// ([`normalized`]). Four independent lanes (a fixed summation order, so the result does
     /// not depend on the machine), which lets the compiler vectorise the kernels.
     #[inline(always)]
-    fn exact_range_base(&self, lo: usize, hi: usize, t: f64, c: f64) -> [f64; 5] {
+    fn exact_range_base(&self, lo: usize, hi: usize, t: f64, c: f64) -> [f64; SUMS] {
         let (k0, kk0) = origin(c);
         let split = lo + self.xb[lo..hi].partition_point(|&x| t - x >= SERIES_X * c);
-        let mut acc = [[0.0f64; LANES]; 5];
+        let mut acc = [[0.0f64; LANES]; SUMS];
         let (xb, d1, d2) = (
             &self.xb[lo..split],
             &self.ds1[lo..split],
@@ -279,13 +287,7 @@ impl Wake {
             add_lane(&mut acc, b % LANES, &k, self.ds1[b], self.ds2[b]);
         }
         let total = |a: &[f64; LANES]| (a[0] + a[1]) + (a[2] + a[3]);
-        [
-            total(&acc[0]),
-            total(&acc[1]),
-            total(&acc[2]),
-            total(&acc[3]),
-            total(&acc[4]),
-        ]
+        std::array::from_fn(|i| total(&acc[i]))
     }
 
     /// The wake integrals cell by cell with `f64::ln` (the reference that [`Wake::sums`] is

@@ -20,11 +20,11 @@ pub use brillouin_villat::{BrillouinVillat, SeparationSummary};
 pub use trailing_edge::TrailingEdge;
 
 use crate::dynamics::{EvalError, Split, System};
+use crate::fluid::wake::moving::MovingWake;
 use crate::fluid::wake::Wake;
 use crate::model::Model;
 use crate::numerics::Numerics;
 use crate::params::{Groups, Separation};
-use crate::separation::panels::PanelWake;
 use crate::solver::point::Point;
 use crate::solver::step::State;
 use crate::solver::{integrate, Record, Solution};
@@ -69,7 +69,7 @@ pub struct Rear {
     pub p1: f64,
     /// P1 at d = 0 where the root search evaluated it (the TE/BV decision), else NaN.
     pub p1_edge: f64,
-    /// 1 + d_dot of the open panel [wake end, t + d] (1 at the trailing edge).
+    /// 1 + d_dot of the open cell [wake end, t + d] (1 at the trailing edge).
     pub speed: f64,
     /// The law's event functions, each an event where it changes from < 0 to >= 0 between
     /// accepted points (NaN: none).
@@ -112,10 +112,10 @@ pub trait RearLaw {
     fn into_wake(self) -> Option<Wake>
     where
         Self: Sized;
-    /// The Brillouin-Villat law's frozen panel wake, taken out at the end of the run (None for
+    /// The Brillouin-Villat law's frozen moving wake, taken out at the end of the run (None for
     /// the trailing edge, whose wake is [`RearLaw::into_wake`]'s); the figures' energy series
     /// reads it.
-    fn take_panels(&mut self) -> Option<PanelWake> {
+    fn take_panels(&mut self) -> Option<MovingWake> {
         None
     }
     /// Which law this is.
@@ -133,6 +133,12 @@ pub trait RearLaw {
     /// The bulk kinetic energy of the flow at the state y (model.md 2.11), the wake frozen up
     /// to y.t.
     fn bulk_energy(&mut self, y: &State) -> f64;
+    /// The longest next step (in the arc length s) from the accepted point p that the law's own
+    /// events allow: an event function approaching zero is not to be stepped across
+    /// (unbounded by default).
+    fn step_bound(&self, _p: &Point) -> f64 {
+        f64::INFINITY
+    }
     /// Observes the accepted point p with hydrodynamic force `force` (the law's summary).
     fn observe(&mut self, _p: &Point, _force: f64) {}
     /// What the run reports of its rear point (None at the trailing edge).
@@ -147,6 +153,6 @@ pub struct LastCell {
     /// g1, g2 at its end (the newest node, or the cell's constant value).
     pub g: (f64, f64),
     /// The slopes of g1, g2 on it for a piecewise-linear wake; None for a piecewise-constant
-    /// one (the Brillouin-Villat panels).
+    /// one.
     pub slope: Option<(f64, f64)>,
 }

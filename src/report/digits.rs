@@ -229,8 +229,11 @@ const SEPARATION: SeparationEarned = SeparationEarned {
     t_leave: Bound::of_scale(3e-5),
     d_max: Bound::of_scale(2e-5),
     t_d_max: Bound::of_scale(4e-3),
-    width: Bound::of_scale(4e-4),
-    d_at_peak: Bound::of_scale(8e-4),
+    // The second-order wake (issue 27) takes 214 steps for the rigid paper case where the
+    // panels took 599, and the rear point runs at 1 + d_dot ~ 16 near the peak: d and the
+    // width there are read between steps, 3.1e-3 and 9.7e-4 off at the default against 2e-8.
+    width: Bound::of_scale(1.5e-3),
+    d_at_peak: Bound::of_scale(4e-3),
 };
 
 /// A Brillouin-Villat run that ends in a rear reversal (10 of the 18 cases) converges more
@@ -260,7 +263,7 @@ pub const REAR_REVERSAL: Earned = Earned {
         t_leave: Bound::of_scale(2e-3),
         d_max: Bound::of_scale(2e-4),
         t_d_max: Bound::of_scale(4e-3),
-        width: Bound::of_scale(9e-4),
+        width: Bound::of_scale(1.5e-3),
         ..SEPARATION
     },
     ..BRILLOUIN_VILLAT

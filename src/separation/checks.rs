@@ -2,10 +2,10 @@
 //! pressure with a moving rear point against a brute-force -phi_t of the potential, the T_d
 //! identity of BV4, and d = 0 of the stage evaluation against the base model's.
 
-use super::panels::PanelWake;
 use super::patch::PatchValues;
 use super::rear::{pressure_at, sine_coefficients, spray_strength};
 use crate::fluid::quadrature::{gauss_legendre, ThetaRule};
+use crate::fluid::wake::moving::MovingWake;
 use crate::plate::Modes;
 use std::f64::consts::PI;
 
@@ -197,15 +197,29 @@ fn pressure_with_a_moving_rear_point_matches_brute_force() {
 }
 
 /// A wake whose rear point moved at varying speed, ending at xi = 0.29 at t = 0.3.
-fn moving_wake() -> PanelWake {
-    let mut w = PanelWake::default();
+fn moving_wake() -> MovingWake {
+    let mut w = MovingWake::default();
     let (mut xi, mut t) = (0.0, 0.0);
     for j in 0..30 {
         t += 0.01;
         xi += 0.01 * (1.0 + 0.6 * (0.4 * j as f64).cos()) * 0.29 / 0.3145;
-        w.push(xi, t, -3.0 + (3.0 * xi).sin(), -0.2 + 0.5 * xi);
+        w.push(t, xi - t, -3.0 + (3.0 * xi).sin(), -0.2 + 0.5 * xi);
     }
     w
+}
+
+/// The sums at (t, d, l) with the open cell continuing the last node's values (so that the
+/// wake as a function of xi does not depend on d: Phi_x = (t - xi) g1 + g3 there too).
+fn sums_continued(
+    wake: &MovingWake,
+    t: f64,
+    d: f64,
+    l: f64,
+) -> crate::fluid::wake::moving::MovingSums {
+    let ((g1, g3), _) = wake.last_node().expect("nodes");
+    let mut s = wake.sums(t, d, l);
+    s.cells.close_open_cell(g1, g3);
+    s
 }
 
 /// BV4 (BV12 item 4): T_d = S0/2 + sum a_k dI_k/dd vanishes identically when (10') and (11')
@@ -217,19 +231,20 @@ fn t_d_vanishes_when_10_and_11_hold() {
     let rule = ThetaRule::new(128);
     let wake = moving_wake();
     let (t, d, c) = (0.305, 0.29 - 0.305 + 0.004, 0.62);
-    let (a_pt, l) = (t + d, c - d);
+    let l = c - d;
     let v = PatchValues::direct(&modes, &rule, 24, d, c);
-    let mut s = wake.sums(t, a_pt, l);
-    s.close_open_panel(-2.9, -0.05);
+    let mut s = wake.sums(t, d, l);
+    s.cells.close_open_cell(-2.9, -0.05);
     // a . P = wagner10 and a . I = -wagner11.
     let (p, i) = (v.p(), v.i());
+    let (w10, w11, s0) = (s.wagner10(), s.wagner11(), s.s0());
     let det = p[0] * i[1] - p[1] * i[0];
     let a = [
-        (s.wagner10 * i[1] + s.wagner11 * p[1]) / det,
-        (-s.wagner11 * p[0] - s.wagner10 * i[0]) / det,
+        (w10 * i[1] + w11 * p[1]) / det,
+        (-w11 * p[0] - w10 * i[0]) / det,
     ];
-    let t_d = 0.5 * s.s0 + a[0] * v.di_dd()[0] + a[1] * v.di_dd()[1];
-    let scale = (0.5 * s.s0).abs() + (a[0] * v.di_dd()[0]).abs() + (a[1] * v.di_dd()[1]).abs();
+    let t_d = 0.5 * s0 + a[0] * v.di_dd()[0] + a[1] * v.di_dd()[1];
+    let scale = (0.5 * s0).abs() + (a[0] * v.di_dd()[0]).abs() + (a[1] * v.di_dd()[1]).abs();
     assert!(
         t_d.abs() < 1e-13 * scale,
         "T_d = {t_d} against terms of {scale}"
@@ -237,7 +252,8 @@ fn t_d_vanishes_when_10_and_11_hold() {
 }
 
 /// T_d is the d-derivative of (11') at fixed t, c and frozen wake (the kernel's dependence on
-/// the rear point a = t + d only): central differences, step 1e-6 (error ~1e-10).
+/// the rear point a = t + d only; the open cell continues the last node, so the wake does not
+/// move with d): central differences, step 1e-6 (error ~1e-10).
 #[test]
 fn t_d_is_the_rear_derivative_of_11() {
     let modes = Modes::new(3);
@@ -247,13 +263,13 @@ fn t_d_is_the_rear_derivative_of_11() {
     let a = [0.12, 0.1, 0.003];
     let f = |d: f64| -> f64 {
         let v = PatchValues::direct(&modes, &rule, 24, d, c);
-        let s = wake.sums(t, t + d, c - d);
-        s.wagner11 + a.iter().zip(v.i()).map(|(a, i)| a * i).sum::<f64>()
+        let s = sums_continued(&wake, t, d, c - d);
+        s.wagner11() + a.iter().zip(v.i()).map(|(a, i)| a * i).sum::<f64>()
     };
     let (d, h) = (0.02, 1e-6);
     let v = PatchValues::direct(&modes, &rule, 24, d, c);
-    let s = wake.sums(t, t + d, c - d);
-    let t_d = 0.5 * s.s0 + a.iter().zip(v.di_dd()).map(|(a, i)| a * i).sum::<f64>();
+    let s = sums_continued(&wake, t, d, c - d);
+    let t_d = 0.5 * s.s0() + a.iter().zip(v.di_dd()).map(|(a, i)| a * i).sum::<f64>();
     let fd = (f(d + h) - f(d - h)) / (2.0 * h);
     assert!(
         (fd - t_d).abs() < 1e-8 * t_d.abs().max(1.0),
@@ -261,8 +277,9 @@ fn t_d_is_the_rear_derivative_of_11() {
     );
 }
 
-/// BV12 item 1 at one stage: with d = 0 the variant's evaluation is the base model's
-/// (`dynamics::System::evaluate`), to the accuracy of the two tables (~1e-13 each).
+/// BV12 item 1 at one stage: with d = 0 the variant's evaluation on the moving wake is the base
+/// model's (`dynamics::System::evaluate`) on the same cells, to the accuracy of the two tables
+/// (~1e-13 each): the wake sums are the same numbers.
 #[test]
 fn attached_stage_is_the_base_evaluation() {
     use super::stage::{BvRates, BvSystem};
@@ -280,17 +297,13 @@ fn attached_stage_is_the_base_evaluation() {
             System::new(&model, groups),
             BvSystem::new(&table, &model.modes, groups),
         );
-        // g1 constant and g2 = 0: the wake that the base's piecewise-linear cells and the
-        // panels' piecewise-constant ones both represent exactly (the base's first cell has
-        // g2 linear from g2(0) = 0). The open cells differ in shape (linear from the last node
-        // against constant), so they are compared where the open cell's share vanishes: an
-        // open cell of 1e-12, whose weights in (11), (13) and E are O(delta) of those in (9),
-        // (10). Its new node values then differ by the shapes' ratio and are not compared.
-        let (mut w, mut pw) = (Wake::default(), PanelWake::default());
+        // The same nodes at the time levels (d = 0): xi_j = t_j.
+        let (mut w, mut pw) = (Wake::default(), MovingWake::default());
         for j in 1..=50 {
             let x = 0.005 * j as f64;
-            w.push(x, -3.0, 0.0);
-            pw.push(x, x, -3.0, 0.0);
+            let (g1, g2) = (-3.0 + (3.0 * x).sin(), -0.2 + 0.5 * x);
+            w.push(x, g1, g2);
+            pw.push(x, 0.0, g1, g2);
         }
         let mut a = DVector::zeros(n);
         let mut ad = DVector::zeros(n);
@@ -298,7 +311,7 @@ fn attached_stage_is_the_base_evaluation() {
             a[k] = [0.2, 0.18, -0.004, 0.001][k.min(3)] / (1 + k / 3) as f64;
             ad[k] = [-1.1, -0.3, 0.05, -0.02][k.min(3)];
         }
-        let (t, c) = (0.25 + 1e-12, 0.41);
+        let (t, c) = (0.253, 0.41);
         let (mut ws, mut r) = (Workspace::new(&model), Rates::zeros(n));
         sys.evaluate(t, c, &a, &ad, &w, &mut ws, &mut r).unwrap();
         let (mut bws, mut br) = (bv.workspace(), BvRates::zeros(n));
@@ -311,18 +324,17 @@ fn attached_stage_is_the_base_evaluation() {
             (br.force, r.force),
             (br.wagner_residual, r.wagner_residual),
         ];
-        // 1e-10: the panels' open weight K1(delta) - K1(0) is a difference of O(1) values
-        // (absolute round-off ~1e-16 on 1.3e-6 at delta = 1e-12, so 1e-10 relative) where the
-        // base's is a quadrature; the rest agrees to the tables' ~1e-13 (2.3e-11 measured).
+        // 1e-11: the wake sums are bit-identical; the two tables (the c-only one and the (d, c)
+        // patch table) agree to ~1e-13 each, amplified by the solves.
         for (i, (x, y)) in pairs.iter().enumerate() {
             assert!(
-                (x - y).abs() < 1e-10 * y.abs().max(1.0),
+                (x - y).abs() < 1e-11 * y.abs().max(1.0),
                 "n={n} quantity {i}: {x} vs {y}"
             );
         }
         for k in 0..n {
             assert!(
-                (br.a_ddot[k] - r.a_ddot[k]).abs() < 1e-10 * r.a_ddot.amax(),
+                (br.a_ddot[k] - r.a_ddot[k]).abs() < 1e-11 * r.a_ddot.amax(),
                 "n={n} a_ddot[{k}]"
             );
         }
@@ -345,8 +357,8 @@ fn stage_refuses_impossible_patches() {
         DVector::from_vec(vec![0.2, 0.18]),
         DVector::from_vec(vec![-1.1, -0.3]),
     );
-    let mut wake = PanelWake::default();
-    wake.push(0.3, 0.25, 0.1, 0.0);
+    let mut wake = MovingWake::default();
+    wake.push(0.25, 0.05, 0.1, 0.0);
     let mut eval = |t: f64, c: f64, d: f64| bv.evaluate(t, c, d, &a, &ad, &wake, &mut ws, &mut r);
     for (c, d) in [
         (0.4, 0.4),

@@ -5,7 +5,7 @@
 //! is (pi/4) sum_n n phi_n^2, phi_n the sine coefficients of phi(v) (as model.md 2.11). phi is
 //! known on all of (0, b):
 //!
-//! - on the wake 0 < x < a: phi~(x) = int_0^x g1 (the panels of [`super::panels`]);
+//! - on the wake 0 < x < a: phi~(x) = int_0^x g1 (the cells of [`MovingWake`]);
 //! - on the patch a < x < b, sigma = x - a, theta its angle on (0, l): model.md 2.4 with the wake
 //!   length a and the wetted width l, i.e. the sum of
 //!   - sum_n (l/2n) C_n\[W\] sin(n theta) (the stream function),
@@ -14,18 +14,18 @@
 //!     R = sqrt(sigma (l - sigma)) (its remainder, Gauss-Legendre in w = sqrt(a - xi)).
 //!
 //! This is [`crate::fluid::energy::bulk_energy`] with the interval (d, c) in place of (0, c);
-//! for d = 0 it is the same computation (tested). The two should become one when the base
-//! model is written as d = 0 of the variant (phase B).
+//! for d = 0 it is the same computation (tested). The two are still two (issue 27: the fast
+//! one generalised to the rear point at t + d is what remains).
 
-use super::panels::PanelWake;
 use super::patch::PatchValues;
 use crate::fluid::energy::EnergyResolution;
 use crate::fluid::quadrature::gauss_legendre;
+use crate::fluid::wake::moving::MovingWake;
 use std::f64::consts::PI;
 
 /// The wake potential and its quadrature rule, shared by the points of one evaluation.
 struct WakePotential<'w> {
-    wake: &'w PanelWake,
+    wake: &'w MovingWake,
     table: Vec<f64>,
     open_g1: f64,
     gl: (Vec<f64>, Vec<f64>),
@@ -70,7 +70,7 @@ fn patch_potential(sigma: f64, a: f64, l: f64, cw: &[f64], wp: &WakePotential) -
 #[allow(clippy::too_many_arguments)] // the state spelt out as in BV8
 pub fn bulk_energy(
     vals: &PatchValues,
-    wake: &PanelWake,
+    wake: &MovingWake,
     open_g1: f64,
     t: f64,
     a: &[f64],
@@ -143,13 +143,13 @@ mod tests {
         let modes = Modes::new(3);
         let rule = ThetaRule::new(128);
         let (t, c) = (0.3, 0.45);
-        let (mut pw, mut w) = (PanelWake::default(), Wake::default());
-        // g1 constant, g2 = 0: both wakes represent it exactly (the base's cells are
-        // piecewise linear, the panels piecewise constant).
+        let (mut pw, mut w) = (MovingWake::default(), Wake::default());
+        // The same nodes at the time levels (d = 0: xi_j = t_j, g3 = g2).
         for j in 1..=30 {
             let x = 0.01 * j as f64;
-            pw.push(x, x, -2.0, 0.0);
-            w.push(x, -2.0, 0.0);
+            let g1 = -2.0 + (3.0 * x).sin();
+            pw.push(x, 0.0, g1, 0.1 * x);
+            w.push(x, g1, 0.1 * x);
         }
         let (a, ad) = ([0.2, 0.18, 0.004], [-1.1, -0.3, 0.05]);
         let res = EnergyResolution::default();

@@ -10,20 +10,15 @@
 //!
 //! | What | model-bv.md | Module |
 //! |------|-------------|--------|
-//! | wake kernels K0..K9 with u-moments | BV2, BV4, BV10 | [`kernels`] |
-//! | wake with a moving rear point: (9'), (10'), (11'), Q, E, S0 | BV2 (12'), BV10 | [`panels`] |
-//! | multipole far field of the panel wake | - | [`far`] |
+//! | wake with a moving rear point: (9'), (10'), (11'), Q, E, S0 | BV2 (12'), BV10 | [`crate::fluid::wake::moving`] |
 //! | psi_k(d + x) as bases in x times coefficients in d, c | BV5 | [`shift`] |
 //! | P, P', P'', I, J, dI/dc, dI/dd, Z, m, n, r, q, w, C_n on (d, c): reference | BV2-BV5 | [`patch`] |
 //! | the same from one-dimensional Chebyshev tables | BV5 | [`table`] |
 //! | pressure, C_b, C_a, P1 (modal and rigid closed forms) | BV3, BV5 | [`rear`] |
-//! | one stage: open panel, c_dot, a_ddot, P1, T_d | BV4, BV5, BV10 | [`stage`] |
+//! | one stage: open cell, c_dot, a_ddot, P1, T_d | BV4, BV5, BV10 | [`stage`] |
 //! | bulk energy with the rear point at t + d | BV8 | [`energy`] |
 
 pub mod energy;
-pub mod far;
-pub mod kernels;
-pub mod panels;
 pub mod patch;
 pub mod rear;
 pub mod shift;

@@ -2,7 +2,7 @@
 //! BV10 steps 1-6 (TE and BV modes, where (9') holds and C_a = 0):
 //!
 //! 1. the modal integrals on (d, c) ([`super::table`]);
-//! 2. the open panel [wake end, t + d] from (9') and (10') ([`super::panels`]);
+//! 2. the open cell [wake end, t + d] from (9') and (10') ([`MovingWake`]);
 //! 3. Q, E and H;
 //! 4. 1 + c_dot from BV4: (1 + c_dot) [sum a_k dI_k/dc - E/2] = -H (d_dot does not enter);
 //! 5. a_ddot from the modal equations (M(c, d) = mu 1 + m): M a_ddot = 2 n a_dot - r a
@@ -12,19 +12,19 @@
 //! By-products: the residual of (11') (a drift monitor), T_d of BV4 (zero when (10') and (11')
 //! hold), the force F_0 = mu (a_ddot_0 + kappa). Nothing here allocates.
 
-use super::panels::PanelWake;
 use super::patch::PatchValues;
 use super::rear;
 use super::table::{Part, PatchTable, TableScratch};
 use crate::dynamics::Rates;
+use crate::fluid::wake::moving::MovingWake;
 use crate::params::Groups;
 use crate::plate::Modes;
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
 
 /// The rates and by-products of one evaluation on the patch: the trailing edge's [`Rates`]
-/// (with l = c - d: beta = (1 + c_dot)/(pi l), C_b = -beta H; g1, g2 those of the open panel;
-/// the residual that of (11')), and what the rear point adds.
+/// (with l = c - d: beta = (1 + c_dot)/(pi l), C_b = -beta H; g1, g2 the open cell's new node
+/// values g1, g3 of [`MovingWake`]; the residual that of (11')), and what the rear point adds.
 #[derive(Debug, Clone)]
 pub struct BvRates {
     pub base: Rates,
@@ -32,7 +32,7 @@ pub struct BvRates {
     pub d: f64,
     /// The Brillouin-Villat coefficient P1 (BV3).
     pub p1: f64,
-    /// beta = 1/(1 + d_dot) of the open panel.
+    /// beta = 1/(1 + d_dot) of the open cell.
     pub open_beta: f64,
     /// T_d of BV4 (the factor of 1 + d_dot in d/dt of (11')).
     pub t_d: f64,
@@ -61,7 +61,7 @@ impl BvRates {
 pub enum StageError {
     /// The patch is not 0 <= d < c <= c_hi.
     PatchOutOfRange { d: f64, c: f64 },
-    /// The rear point is not beyond the frozen wake: the newest panel would have 1 + d_dot <= 0.
+    /// The rear point is not beyond the frozen wake: the newest cell would have 1 + d_dot <= 0.
     RearBehindWake { a: f64, wake_end: f64 },
     /// mu 1 + m is not positive definite.
     MassNotPositive,
@@ -128,8 +128,9 @@ impl<'m> BvSystem<'m> {
         }
     }
 
-    /// Evaluates the rates at (t, c, d, a, a_dot) with the frozen `wake`; the open panel
-    /// [wake end, t + d] is solved into `out.g1_open`, `out.g2_open` (frozen by the caller).
+    /// Evaluates the rates at (t, c, d, a, a_dot) with the frozen `wake`; the open cell
+    /// [wake end, t + d] is solved into `out.g1_open`, `out.g2_open` (its g1, g3; frozen by the
+    /// caller).
     #[allow(clippy::too_many_arguments)] // the state (t, c, d, a, a_dot) spelt out as in BV10
     pub fn evaluate(
         &self,
@@ -138,7 +139,7 @@ impl<'m> BvSystem<'m> {
         d: f64,
         a: &DVector<f64>,
         a_dot: &DVector<f64>,
-        wake: &PanelWake,
+        wake: &MovingWake,
         ws: &mut BvWorkspace,
         out: &mut BvRates,
     ) -> Result<(), StageError> {
@@ -153,11 +154,11 @@ impl<'m> BvSystem<'m> {
         self.table
             .eval_into(d, c, Part::Core, &mut ws.vals, &mut ws.scratch);
         let v = &ws.vals;
-        let mut sums = wake.sums(t, a_pt, l);
+        let mut sums = wake.sums(t, d, l);
         let r9 = dot(v.p(), a_dot) - dot(v.p_prime(), a);
-        let (g1, g2) = sums.solve_open_panel(r9, dot(v.p(), a));
-        let h = dot(v.i(), a_dot) - dot(v.j(), a) + sums.q;
-        let bracket = dot(v.di_dc(), a) - 0.5 * sums.e;
+        let (g1, g3) = sums.solve_open_cell(r9, dot(v.p(), a));
+        let h = dot(v.i(), a_dot) - dot(v.j(), a) + sums.q();
+        let bracket = dot(v.di_dc(), a) - 0.5 * sums.e();
         let one_plus_c_dot = -h / bracket;
         if !(one_plus_c_dot.is_finite() && h.is_finite()) {
             return Err(StageError::NonFinite("contact-point speed 1 + c_dot"));
@@ -173,12 +174,12 @@ impl<'m> BvSystem<'m> {
         let (sa, sad, sadd) = (a.as_slice(), a_dot.as_slice(), r.a_ddot.as_slice());
         out.p1 = rear::p1(v, sa, sad, sadd, one_plus_c_dot, h);
         r.c_dot = one_plus_c_dot - 1.0;
-        (r.h, r.bracket, r.beta, r.q) = (h, bracket, beta, sums.q);
+        (r.h, r.bracket, r.beta, r.q) = (h, bracket, beta, sums.q());
         r.force = self.groups.mu * (r.a_ddot[0] + self.groups.kappa);
-        (r.g1_open, r.g2_open) = (g1, g2);
-        r.wagner_residual = sums.wagner11 + dot(v.i(), a);
+        (r.g1_open, r.g2_open) = (g1, g3);
+        r.wagner_residual = sums.wagner11() + dot(v.i(), a);
         (out.d, out.open_beta) = (d, sums.open_beta);
-        out.t_d = 0.5 * sums.s0 + dot(v.di_dd(), a);
+        out.t_d = 0.5 * sums.s0() + dot(v.di_dd(), a);
         Ok(())
     }
 

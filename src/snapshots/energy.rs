@@ -25,11 +25,11 @@ pub struct EnergySeries {
     pub fluid: Vec<f64>,
 }
 
-/// The frozen wake of a run: the base model's cells or the variant's panels.
+/// The frozen wake of a run: the base model's cells or the variant's moving wake.
 #[derive(Clone, Copy)]
 enum Frozen<'a> {
     Cells(&'a Wake),
-    Panels(&'a crate::separation::panels::PanelWake),
+    Moving(&'a crate::fluid::wake::moving::MovingWake),
 }
 
 impl Frozen<'_> {
@@ -41,7 +41,7 @@ impl Frozen<'_> {
                 let n = h.wake_len[i];
                 n > 0 && (wake.xi[n - 1] - h.t[i]).abs() <= 1e-12 * h.t[i].max(1.0)
             }
-            Frozen::Panels(panels) => patch::accepted(h, panels, i),
+            Frozen::Moving(w) => patch::accepted(h, w, i),
         }
     }
 
@@ -62,14 +62,14 @@ impl Frozen<'_> {
                     EnergyResolution::default(),
                 )
             }
-            Frozen::Panels(panels) => patch::fluid_energy(model, h, panels, i),
+            Frozen::Moving(w) => patch::fluid_energy(model, h, w, i),
         }
     }
 }
 
 /// The energies at about `samples` recorded steps spread evenly over the run, plus t = 0 and the
 /// solver's own budget at its end. The bulk fluid energy at step i uses the wake as it was then
-/// (its first `wake_len[i]` cells or panels), so each sample is the budget a run ending there
+/// (its first `wake_len[i]` cells), so each sample is the budget a run ending there
 /// would report. A Brillouin-Villat run's fluid energy has the rear point at t + d (BV8).
 pub fn energy_series(
     model: &Model,
@@ -77,9 +77,9 @@ pub fn energy_series(
     scales: &Scales,
     samples: usize,
 ) -> EnergySeries {
-    let frozen = match (&solution.wake, &solution.panels) {
+    let frozen = match (&solution.wake, &solution.moving_wake) {
         (Some(w), _) => Frozen::Cells(w),
-        (None, Some(p)) => Frozen::Panels(p),
+        (None, Some(p)) => Frozen::Moving(p),
         (None, None) => return EnergySeries::default(),
     };
     let Some(h) = solution.history.as_ref().filter(|h| !h.is_empty()) else {

@@ -1,14 +1,14 @@
 //! The snapshots and energies of a Brillouin-Villat run (issue 13, model-bv.md BV3, BV8): the
 //! pressure on the wetted patch d < s < c only (the dry part s < d carries none and is not
 //! sampled) and the bulk fluid energy with the rear point at t + d, from the run's history and
-//! its frozen panel wake, as [`super`] does for the base model.
+//! its frozen moving wake, as [`super`] does for the base model.
 
 use super::{StateAt, SNAPSHOT_POINTS};
 use crate::fluid::energy::EnergyResolution;
 use crate::fluid::pressure::PressureGrid;
+use crate::fluid::wake::moving::MovingWake;
 use crate::model::Model;
 use crate::separation::energy::bulk_energy;
-use crate::separation::panels::PanelWake;
 use crate::separation::rear::sine_coefficients;
 use crate::separation::table::Part;
 use crate::solver::History;
@@ -33,26 +33,26 @@ pub(super) fn patch_pressure(model: &Model, st: &StateAt) -> (Vec<f64>, Vec<f64>
 }
 
 /// Whether step i of `h` is an accepted point whose wake ends at its own rear point: its panel
-/// count's last panel ends at (t_i + d_i, t_i) (not the interpolated end point, whose open
+/// count's last node is at (t_i + d_i, t_i) (not the interpolated end point, whose open
 /// panel was never frozen).
-pub(super) fn accepted(h: &History, wake: &PanelWake, i: usize) -> bool {
+pub(super) fn accepted(h: &History, wake: &MovingWake, i: usize) -> bool {
     let n = h.wake_len[i];
     let tol = 1e-12 * h.t[i].max(1.0);
     n > 0
         && n <= wake.len()
-        && (wake.t[n - 1] - h.t[i]).abs() <= tol
-        && (wake.xi[n - 1] - (h.t[i] + h.d[i])).abs() <= tol
+        && (wake.times()[n - 1] - h.t[i]).abs() <= tol
+        && (wake.xi()[n - 1] - (h.t[i] + h.d[i])).abs() <= tol
 }
 
-/// The bulk fluid energy at step i (BV8) with the panels frozen up to it (units rho alpha^2
+/// The bulk fluid energy at step i (BV8) with the cells frozen up to it (units rho alpha^2
 /// U^2 L^2).
-pub(super) fn fluid_energy(model: &Model, h: &History, wake: &PanelWake, i: usize) -> f64 {
+pub(super) fn fluid_energy(model: &Model, h: &History, wake: &MovingWake, i: usize) -> f64 {
     let table = model.patch_table();
     let (mut vals, mut scratch) = table.values();
     table.eval_into(h.d[i], h.c[i], Part::Spectral, &mut vals, &mut scratch);
     let mut w = wake.clone();
     w.truncate(h.wake_len[i]);
-    // The wake ends at the rear point t_i + d_i: no open panel.
+    // The wake ends at the rear point t_i + d_i: no open cell.
     bulk_energy(
         &vals,
         &w,

@@ -55,11 +55,17 @@ impl<F: RearLaw> Run<'_, F> {
     }
 
     /// The step length in (0, xb] at which event i (value ga at 0, gb >= 0 at xb) vanishes;
-    /// leaves the attempt of that length, evaluated, in `nx`.
+    /// leaves the attempt of that length, evaluated, in `nx`. Where the trials that fail (an
+    /// evaluation that cannot be made) close the bracket onto the accepted point, the shortest
+    /// trial past the event is the landing: a rear-point law's event function may jump where
+    /// a step starts (its value at the accepted point is its last step's, while past it the
+    /// rear point's root says the event has happened), and the event is then at the point
+    /// itself, within the trials' resolution.
     fn root(&mut self, i: usize, ga: f64, xb: f64, gb: f64) -> f64 {
         let (mut xa, mut fa, mut xb, mut fb) = (0.0, ga, xb, gb);
         let mut side = 0i32;
         let mut x = xb;
+        let mut past = xb;
         for _ in 0..TRIALS {
             x = if fb.is_finite() {
                 (xa * fb - xb * fa) / (fb - fa)
@@ -82,6 +88,7 @@ impl<F: RearLaw> Run<'_, F> {
                 side = -1;
             } else {
                 (xb, fb) = (x, fx);
+                past = x;
                 if side == 1 {
                     fa *= 0.5;
                 }
@@ -93,9 +100,12 @@ impl<F: RearLaw> Run<'_, F> {
                 break;
             }
         }
-        if x.to_bits() != xb.to_bits() {
+        if x.to_bits() != xb.to_bits() || !self.nx_ok {
             x = xb;
-            self.trial(x, i);
+            if !self.trial(x, i).is_finite() && past.to_bits() != x.to_bits() {
+                x = past;
+                self.trial(x, i);
+            }
         }
         x
     }

@@ -276,7 +276,8 @@ impl<'m, F: RearLaw> Run<'m, F> {
         if let Some(e) = events::instability(e_p, supplied, &self.p) {
             return Some(e);
         }
-        self.sigma = self.control.limited(next, &self.p);
+        let bound = self.flow.step_bound(&self.p);
+        self.sigma = self.control.limited(next, &self.p).min(bound);
         let cell = self.p.y.t + self.p.rear.d - (self.prev.y.t + self.prev.rear.d);
         self.control.observe(&self.p, self.flow.last_cell(), cell);
         None

@@ -3,10 +3,10 @@
 
 use super::monitors::{EnergyBudget, Extremum, Peak};
 use super::{Ending, Failure, History, Record, Run};
+use crate::fluid::wake::moving::MovingWake;
 use crate::fluid::wake::Wake;
 use crate::rear::RearLaw;
 use crate::rear::SeparationSummary;
-use crate::separation::panels::PanelWake;
 use crate::termination::Termination;
 
 /// The result of one run, nondimensional (see [`crate::params::Scales`]).
@@ -44,8 +44,8 @@ pub struct Solution {
     pub history: Option<History>,
     /// The frozen wake up to the end (Record::Full; the base model only).
     pub wake: Option<Wake>,
-    /// The frozen panel wake up to the end (Record::Full; the Brillouin-Villat variant only).
-    pub panels: Option<PanelWake>,
+    /// The frozen moving wake up to the end (Record::Full; the Brillouin-Villat variant only).
+    pub moving_wake: Option<MovingWake>,
     /// The separation point (the Brillouin-Villat variant only).
     pub separation: Option<SeparationSummary>,
 }
@@ -119,7 +119,7 @@ impl<F: RearLaw> Run<'_, F> {
             wagner_residual_max: self.monitors.wagner_residual_max,
             history: self.history,
             separation: self.flow.summary(),
-            panels: (self.record == Record::Full)
+            moving_wake: (self.record == Record::Full)
                 .then(|| self.flow.take_panels())
                 .flatten(),
             wake: (self.record == Record::Full)

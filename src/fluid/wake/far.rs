@@ -31,6 +31,7 @@
 //! 2.4 % fewer instructions per run.)
 
 use super::normalized::{first_normalized, origin, second_normalized};
+use super::SUMS;
 
 /// Boundaries per leaf block.
 pub const LEAF: usize = 32;
@@ -116,7 +117,7 @@ struct Batch<'a> {
 const LANES: usize = 4;
 
 impl<'a> Batch<'a> {
-    fn push(&mut self, b: &'a Block, t: f64, c: f64, out: &mut [f64; 5]) {
+    fn push(&mut self, b: &'a Block, t: f64, c: f64, out: &mut [f64; SUMS]) {
         self.blocks[self.len] = Some(b);
         self.len += 1;
         if self.len == LANES {
@@ -126,7 +127,7 @@ impl<'a> Batch<'a> {
 
     /// Evaluates the pending blocks (a partial batch is padded with copies of its first block
     /// of weight 0).
-    fn flush(&mut self, t: f64, c: f64, out: &mut [f64; 5]) {
+    fn flush(&mut self, t: f64, c: f64, out: &mut [f64; SUMS]) {
         let Some(first) = self.blocks[0] else {
             return;
         };
@@ -142,9 +143,9 @@ impl<'a> Batch<'a> {
     }
 }
 
-/// Adds the blocks' shares of the five wake sums (kutta, wagner10, wagner11, q, e) to `out`,
+/// Adds the blocks' shares of the wake sums (kutta, wagner10, wagner11, q, e, e_g1) to `out`,
 /// on AVX2 where the CPU has it (the lanes are independent blocks).
-fn add_lanes(b: &[&Block; LANES], weight: &[f64; LANES], t: f64, c: f64, out: &mut [f64; 5]) {
+fn add_lanes(b: &[&Block; LANES], weight: &[f64; LANES], t: f64, c: f64, out: &mut [f64; SUMS]) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU has AVX2 (checked above).
@@ -160,13 +161,19 @@ unsafe fn add_lanes_avx2(
     weight: &[f64; LANES],
     t: f64,
     c: f64,
-    out: &mut [f64; 5],
+    out: &mut [f64; SUMS],
 ) {
     add_lanes_base(b, weight, t, c, out)
 }
 
 #[inline(always)]
-fn add_lanes_base(b: &[&Block; LANES], weight: &[f64; LANES], t: f64, c: f64, out: &mut [f64; 5]) {
+fn add_lanes_base(
+    b: &[&Block; LANES],
+    weight: &[f64; LANES],
+    t: f64,
+    c: f64,
+    out: &mut [f64; SUMS],
+) {
     const L: usize = LANES;
     let mut u0 = [0.0; L];
     let (mut alpha, mut beta, mut ab, mut apb) = ([0.0; L], [0.0; L], [0.0; L], [0.0; L]);
@@ -226,6 +233,7 @@ fn add_lanes_base(b: &[&Block; LANES], weight: &[f64; LANES], t: f64, c: f64, ou
         out[2] += g * ((s[4] - c * s[2]) + s[3]);
         out[3] += g * s[2];
         out[4] += g * ((s[2] - c * s[6]) + s[7]);
+        out[5] += g * s[6];
     }
 }
 
@@ -284,8 +292,8 @@ impl Tree {
         &self,
         t: f64,
         c: f64,
-        s: &mut [f64; 5],
-        exact: &mut impl FnMut(usize, usize, &mut [f64; 5]),
+        s: &mut [f64; SUMS],
+        exact: &mut impl FnMut(usize, usize, &mut [f64; SUMS]),
     ) {
         let n = self.leaves();
         let mut pending = (0usize, 0usize);
@@ -315,10 +323,10 @@ impl Tree {
         l: usize,
         j: usize,
         (t, c): (f64, f64),
-        s: &mut [f64; 5],
+        s: &mut [f64; SUMS],
         batch: &mut Batch<'a>,
         pending: &mut (usize, usize),
-        exact: &mut impl FnMut(usize, usize, &mut [f64; 5]),
+        exact: &mut impl FnMut(usize, usize, &mut [f64; SUMS]),
     ) {
         let b = &self.levels[l][j];
         if b.accepts(t) {

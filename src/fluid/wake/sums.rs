@@ -17,6 +17,9 @@ pub struct WakeSums {
     pub q: f64,
     /// E = int (t-xi)^1/2 (t+c-xi)^-3/2 Phi_x (model.md 2.6).
     pub e: f64,
+    /// int (t-xi)^1/2 (t+c-xi)^-3/2 g1: the part of E that a rear point off the trailing edge
+    /// shifts (Phi_x = u g1 + g3 - d g1 there, [`super::moving`]).
+    pub e_g1: f64,
     /// Weights of the new node value of g1 for K1..K6: B of [`open_weights`] (on the first
     /// cell, where g1 is constant, K(t) - K(0)).
     pub open: [f64; 6],
@@ -33,6 +36,7 @@ impl WakeSums {
         self.wagner11 += g1 * w1[5] + g2 * w2[1];
         self.q += g1 * w1[1];
         self.e += g1 * w1[4] + g2 * w2[3];
+        self.e_g1 += g1 * w1[3];
     }
 
     /// The five sums as [kutta, wagner10, wagner11, q, e].

@@ -5,10 +5,10 @@
 //!
 //! At every evaluation (predictor and end point of each attempt, and every trial of an event's
 //! root) the rear point is solved from the state by [`solve_rear`] (docs/separation.md 4.2):
-//! the guess is the last accepted d moved on at its panel's speed 1 + d_dot, the first secant
+//! the guess is the last accepted d moved on at its cell's speed 1 + d_dot, the first secant
 //! slope the previous root's dP1/dd. The modal integrals on (d, c) come from the model's
 //! [`crate::separation::table::PatchTable`] (built once per mode count), the wake is the
-//! panels of [`PanelWake`], whose ends move with the rear point x = t + d. The evaluation is
+//! piecewise-linear cells of [`MovingWake`], whose ends move with the rear point x = t + d. The evaluation is
 //! handed to the stepper as the trailing edge's [`Split`] on the patch (H, B, r0, I, J, M), so
 //! that the exponential integrator's structural part is unchanged.
 //!
@@ -16,27 +16,26 @@
 //! search). Rear reversal (BV10, BV11) is the law's event: its function is the margin
 //! `REAR_MARGIN` less 1 + d_dot, the rear point's speed from its last accepted positions, and
 //! the loop locates its sign change like its own events; where P1 >= 0 already at the lowest forward position
-//! (the wake's end with 1 + d_dot = `REAR_MARGIN` on the open panel) the evaluation holds d
+//! (the wake's end with 1 + d_dot = `REAR_MARGIN` on the open cell) the evaluation holds d
 //! there, so that every trial of the landing is an evaluation (model-bv-retreat.md R4 starts
 //! its retreat from that state).
 
 mod brent;
 mod errors;
+mod loads;
 pub mod root;
+mod speed;
 mod summary;
 
 pub use summary::SeparationSummary;
 
 use super::{LastCell, Rear, RearLaw};
-use crate::dynamics::{EvalError, Split};
-use crate::fluid::energy::EnergyResolution;
+use crate::dynamics::{EvalError, Split, System, Workspace};
 use crate::fluid::pressure::PressureGrid;
+use crate::fluid::wake::moving::MovingWake;
 use crate::fluid::wake::Wake;
 use crate::model::Model;
 use crate::params::{Groups, Separation};
-use crate::separation::energy::bulk_energy;
-use crate::separation::panels::PanelWake;
-use crate::separation::rear::sine_coefficients;
 use crate::separation::stage::{BvRates, BvSystem, BvWorkspace};
 use crate::separation::table::Part;
 use crate::solver::point::Point;
@@ -58,13 +57,19 @@ const CONTACT_GAP: f64 = 1e-4;
 /// evaluations of the wake sums per separated root where 1e-12 takes 3.6).
 const P1_TOL: f64 = 1e-10;
 
-/// What the last accepted point hands to the next root: its time, d, 1 + d_dot of its panel,
+/// The shortest step (in t) the approach to a reversal asks for: d is within 1e-10/|dP1/dd|
+/// (~1e-11) of its root, so a speed over 1e-5 carries ~1e-6 of noise.
+const APPROACH_MIN: f64 = 1e-5;
+
+/// What the last accepted point hands to the next root: its time, d, 1 + d_dot of its cell,
 /// and whether it was at the trailing edge.
 #[derive(Debug, Clone, Copy)]
 struct Accepted {
     t: f64,
     d: f64,
     speed: f64,
+    /// d_dot as the reversal function reported it there.
+    rate: f64,
     attached: bool,
 }
 
@@ -72,18 +77,25 @@ const START: Accepted = Accepted {
     t: 0.0,
     d: 0.0,
     speed: 1.0,
+    rate: 0.0,
     attached: true,
 };
 
-/// The Brillouin-Villat variant: the system on the patch, the panel wake and the scratch.
+/// The Brillouin-Villat variant: the system on the patch, the moving wake and the scratch.
 pub struct BrillouinVillat<'m> {
     sys: BvSystem<'m>,
-    wake: PanelWake,
+    /// The trailing edge's evaluation (and its scratch), which the law hands the loop while
+    /// the flow leaves the trailing edge: the base model's arithmetic there, bit for bit.
+    edge: System<'m>,
+    edge_ws: Workspace,
+    wake: MovingWake,
     ws: BvWorkspace,
     rates: BvRates,
     last: Accepted,
-    /// (t, d) of the accepted point before `last` (the reversal function's parabola).
+    /// (t, d) of the accepted point before `last` (the reversal function's parabola), and of
+    /// the one before that (the approach bound).
     before: Option<(f64, f64)>,
+    before2: Option<(f64, f64)>,
     /// dP1/dd of the last root (the next root's first secant slope).
     slope: Option<f64>,
     /// Evaluating a predictor: the extrapolated d, no root, where it is admissible.
@@ -100,16 +112,19 @@ pub struct BrillouinVillat<'m> {
 
 impl<'m> BrillouinVillat<'m> {
     /// The model for `groups` on `model` (its patch table built here if it is not yet), with
-    /// room for `cells` wake panels.
+    /// room for `cells` wake cells.
     pub fn new(model: &'m Model, groups: Groups, cells: usize) -> Self {
         let sys = BvSystem::new(model.patch_table(), &model.modes, groups);
         let n = model.n_modes();
         Self {
+            edge: System::new(model, groups),
+            edge_ws: Workspace::new(model),
             ws: sys.workspace(),
             rates: BvRates::zeros(n),
-            wake: PanelWake::with_capacity(cells),
+            wake: MovingWake::with_capacity(cells),
             last: START,
             before: None,
+            before2: None,
             slope: None,
             loose: false,
             refined: None,
@@ -185,7 +200,7 @@ impl<'m> BrillouinVillat<'m> {
     }
 
     /// The lowest forward position of the rear point at the state y, unclamped at 0: the wake's
-    /// end with 1 + d_dot = `REAR_MARGIN` on the open panel (BV10).
+    /// end with 1 + d_dot = `REAR_MARGIN` on the open cell (BV10).
     fn lowest_forward(&self, y: &State) -> f64 {
         let (xi_end, t_end) = self.wake.end();
         xi_end - y.t + REAR_MARGIN * (y.t - t_end)
@@ -194,7 +209,7 @@ impl<'m> BrillouinVillat<'m> {
     /// The rear point d of the last stage at the state y, with its reversal function
     /// `REAR_MARGIN` - (1 + d_dot): 1 + d_dot at y from the parabola through the last two
     /// accepted rear points and this one (the chord where only one is known), so that it tends
-    /// to the accepted point's own speed as the step goes to 0 (the open panel's mean speed
+    /// to the accepted point's own speed as the step goes to 0 (the open cell's mean speed
     /// would jump there); at the trailing edge 1 + d_dot = 1.
     fn rear(&self, y: &State, d: f64, attached: bool, p1_edge: f64) -> Rear {
         let reversal = if attached {
@@ -212,29 +227,10 @@ impl<'m> BrillouinVillat<'m> {
         }
     }
 
-    /// d_dot at (t, d): the derivative at t of the parabola through the accepted (t, d) before
-    /// the last, the last and (t, d); the chord from the last where it is the only one.
-    /// At (or within round-off of) the last accepted time, as a landing's trial near a wetting
-    /// jump can be, the last point's own panel speed, not a 0/0.
-    fn rear_speed_slope(&self, t: f64, d: f64) -> f64 {
-        let (t1, d1) = (self.last.t, self.last.d);
-        if (t - t1).abs() <= 1e-12 * t.abs().max(1.0) {
-            return self.last.speed - 1.0;
-        }
-        match self.before {
-            Some((t0, d0)) => {
-                d0 * (t - t1) / ((t0 - t1) * (t0 - t))
-                    + d1 * (t - t0) / ((t1 - t0) * (t1 - t))
-                    + d * (2.0 * t - t0 - t1) / ((t - t0) * (t - t1))
-            }
-            None => (d - d1) / (t - t1),
-        }
-    }
-
     /// Past a rear reversal (P1 >= 0 at the lowest forward position lo > 0): the stage held at
-    /// d = lo (the open panel's mean speed is `REAR_MARGIN`), so that the landing's trials are
+    /// d = lo (the open cell's mean speed is `REAR_MARGIN`), so that the landing's trials are
     /// evaluations. Its reversal function is at least P1(lo)/(k h) >= 0, the speed the root
-    /// lacks (k = dP1/dd, h the open panel's time), so that a held point is past the event even
+    /// lacks (k = dP1/dd, h the open cell's time), so that a held point is past the event even
     /// where the parabola through an accelerating rear point says otherwise.
     fn held(&mut self, y: &State, lo: f64, out: &mut Split) -> Result<Rear, EvalError> {
         self.stage(y, lo)?;
@@ -281,19 +277,28 @@ impl RearLaw for BrillouinVillat<'_> {
             self.stage(y, found.d)?;
         }
         self.slope = found.slope.or(self.slope);
-        self.split(y, out);
+        if found.attached {
+            // d = 0: the trailing edge's evaluation on the same cells (u = t - xi there), so
+            // that a run that never leaves the trailing edge is the base run.
+            let (sys, wake) = (&self.edge, self.wake.cells());
+            sys.evaluate_split(y.t, y.c, &y.a, &y.a_dot, wake, &mut self.edge_ws, out)?;
+        } else {
+            self.split(y, out);
+        }
         let p1_edge = found.p1_edge.unwrap_or(f64::NAN);
         Ok(self.rear(y, found.d, found.attached, p1_edge))
     }
 
     fn freeze(&mut self, p: &Point) {
         let (t, r) = (p.y.t, p.rear);
-        self.wake.push(t + r.d, t, p.sp.g1_open, p.sp.g2_open);
+        self.wake.push(t, r.d, p.sp.g1_open, p.sp.g2_open);
+        self.before2 = self.before;
         self.before = (self.wake.len() > 1).then_some((self.last.t, self.last.d));
         self.last = Accepted {
             t,
             d: r.d,
             speed: r.speed,
+            rate: REAR_MARGIN - 1.0 - r.events[0],
             attached: r.attached,
         };
     }
@@ -303,14 +308,16 @@ impl RearLaw for BrillouinVillat<'_> {
         self.track = Track::new();
         self.last = START;
         self.before = None;
+        self.before2 = None;
         self.slope = None;
         self.refined = None;
     }
 
     fn last_cell(&self) -> Option<LastCell> {
+        let (g, slope) = self.wake.last_node()?;
         Some(LastCell {
-            g: (*self.wake.g1.last()?, *self.wake.g2.last()?),
-            slope: None,
+            g,
+            slope: Some(slope),
         })
     }
 
@@ -322,7 +329,7 @@ impl RearLaw for BrillouinVillat<'_> {
         None
     }
 
-    fn take_panels(&mut self) -> Option<PanelWake> {
+    fn take_panels(&mut self) -> Option<MovingWake> {
         Some(std::mem::take(&mut self.wake))
     }
 
@@ -334,6 +341,10 @@ impl RearLaw for BrillouinVillat<'_> {
         self.loose = on;
     }
 
+    fn step_bound(&self, p: &Point) -> f64 {
+        self.approach_bound(p)
+    }
+
     fn observe(&mut self, p: &Point, force: f64) {
         self.track.observe(p, force);
     }
@@ -342,55 +353,15 @@ impl RearLaw for BrillouinVillat<'_> {
         Some(self.track.summary())
     }
 
-    /// dt/ds P_tow = sum_k a_k tau G_k, tau G_k = -(n^T dv)_k + tau (2 q a_dot - w a)_k - tau
-    /// beta H J_k (BV8, C_a = 0), on the patch of p.
     fn towing_power_scaled(&mut self, p: &Point) -> f64 {
-        let (a, a_dot, tau) = (p.y.a.as_slice(), p.y.a_dot.as_slice(), p.tau);
-        self.entries_at(p.rear.d, p.y.c, Part::Core);
-        let v = &self.ws.vals;
-        let (nm, qm, wm) = (v.n(), v.q(), v.w());
-        let bh = p.tb * p.sp.h;
-        let mut power = 0.0;
-        for k in 0..a.len() {
-            let mut gk = -bh * v.j()[k];
-            for j in 0..a.len() {
-                gk +=
-                    -nm[(j, k)] * p.dv[j] + tau * (2.0 * qm[(k, j)] * a_dot[j] - wm[(k, j)] * a[j]);
-            }
-            power += a[k] * gk;
-        }
-        power
+        self.towing(p)
     }
 
-    /// The pressure at the model's grid in theta on the patch, s = d + l (1 - cos theta)/2
-    /// (BV3, C_b = -beta H, C_a = 0).
     fn pressure_profile(&mut self, p: &Point, out: &mut [f64]) {
-        self.entries_at(p.rear.d, p.y.c, Part::Spectral);
-        for (o, d) in self.acc.iter_mut().zip(p.dv.iter()) {
-            *o = d / p.tau;
-        }
-        let (a, a_dot) = (p.y.a.as_slice(), p.y.a_dot.as_slice());
-        sine_coefficients(&self.ws.vals, a, a_dot, &self.acc, &mut self.an);
-        self.grid.sine_series(p.width(), &self.an, -p.beta_h(), out);
+        self.pressure(p, out)
     }
 
-    /// The bulk energy with the rear point of the last frozen panel (BV8).
     fn bulk_energy(&mut self, y: &State) -> f64 {
-        let d = if self.last.t.to_bits() == y.t.to_bits() {
-            self.last.d
-        } else {
-            (self.wake.end().0 - y.t).max(0.0)
-        };
-        self.entries_at(d, y.c, Part::Spectral);
-        let open_g1 = self.wake.g1.last().copied().unwrap_or(0.0);
-        bulk_energy(
-            &self.ws.vals,
-            &self.wake,
-            open_g1,
-            y.t,
-            y.a.as_slice(),
-            y.a_dot.as_slice(),
-            EnergyResolution::default(),
-        )
+        self.energy(y)
     }
 }

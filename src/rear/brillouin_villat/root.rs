@@ -2,7 +2,7 @@
 //! BV10, BV11.
 //!
 //! Given the state (t, c, a, a_dot, wake), P1 is a function of d alone (BV6). With
-//! lo = max(0, wake end - t + 1e-3 dt) (the newest panel must have 1 + d_dot > 0):
+//! lo = max(0, wake end - t + 1e-3 dt) (the newest cell must have 1 + d_dot > 0):
 //!
 //! - P1(0) >= 0 with lo = 0: the flow stays at the trailing edge (TE), d = 0;
 //! - otherwise the root of P1 above lo, on the branch that continues from the previous d (a
