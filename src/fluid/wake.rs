@@ -21,6 +21,7 @@
 //! model.md 2.6 is int (g1 k5 + g2 k4).
 
 pub(crate) mod antiderivatives;
+mod direct;
 pub mod moving;
 mod normalized;
 mod sums;
@@ -34,19 +35,24 @@ pub use sums::WakeSums;
 /// Lanes of the exact sums.
 const LANES: usize = 4;
 
-/// The sums of one evaluation: kutta, wagner10, wagner11, q, e ([`WakeSums`]) and e_g1, the
-/// part of E a moving rear point shifts ([`moving`]).
-pub(crate) const SUMS: usize = 6;
+/// The sums of one evaluation: kutta, wagner10, wagner11, q, e ([`WakeSums`]), and with a
+/// moving rear point ([`moving`]) e_g1, the part of E it shifts. The count is a const
+/// parameter of the summation, so that the trailing edge's loops carry five accumulators (a
+/// sixth in them costs its runs ~50 %: measured on the rigid map).
+pub(crate) const SUMS_EDGE: usize = 5;
+pub(crate) const SUMS_MOVING: usize = 6;
 
 /// Adds node weights g1, g2 against the normalised second antiderivatives k into lane l.
 #[inline(always)]
-fn add_lane(acc: &mut [[f64; LANES]; SUMS], l: usize, k: &[f64; 6], g1: f64, g2: f64) {
+fn add_lane<const S: usize>(acc: &mut [[f64; LANES]; S], l: usize, k: &[f64; 6], g1: f64, g2: f64) {
     acc[0][l] += k[0] * g1;
     acc[1][l] += k[2] * g1 + k[0] * g2;
     acc[2][l] += k[5] * g1 + k[1] * g2;
     acc[3][l] += k[1] * g1;
     acc[4][l] += k[4] * g1 + k[3] * g2;
-    acc[5][l] += k[3] * g1;
+    if let Some(row) = acc.get_mut(5) {
+        row[l] += k[3] * g1;
+    }
 }
 
 /// Piecewise-linear wake: node values g1, g2 at x_0 = 0 (`start`) and at the cell ends xi_i.
@@ -180,9 +186,18 @@ impl Wake {
     /// of old nodes far from t by their multipole expansions (`far`, relative truncation
     /// below 1e-11 of the sums' scale), the rest exactly; O(log n) blocks per evaluation.
     pub fn sums(&self, t: f64, c: f64) -> WakeSums {
-        let mut acc = [0.0f64; SUMS];
-        let mut exact = |lo: usize, hi: usize, acc: &mut [f64; SUMS]| {
-            let r = self.exact_range(lo, hi, t, c);
+        self.sums_n::<SUMS_EDGE>(t, c)
+    }
+
+    /// [`Wake::sums`] with e_g1 too (the moving rear point's, [`moving`]).
+    pub(crate) fn sums_moving(&self, t: f64, c: f64) -> WakeSums {
+        self.sums_n::<SUMS_MOVING>(t, c)
+    }
+
+    fn sums_n<const S: usize>(&self, t: f64, c: f64) -> WakeSums {
+        let mut acc = [0.0f64; S];
+        let mut exact = |lo: usize, hi: usize, acc: &mut [f64; S]| {
+            let r = self.exact_range::<S>(lo, hi, t, c);
             for (a, r) in acc.iter_mut().zip(r) {
                 *a += r;
             }
@@ -194,21 +209,21 @@ impl Wake {
 
     /// The exact O(n) sums over every node (the reference for [`Wake::sums`]).
     pub fn sums_exact(&self, t: f64, c: f64) -> WakeSums {
-        let acc = self.exact_range(0, self.xb.len(), t, c);
+        let acc = self.exact_range::<SUMS_MOVING>(0, self.xb.len(), t, c);
         self.finish(acc, t, c)
     }
 
     /// The by-parts sums acc = [kutta, wagner10, wagner11, q, e] of sum KK~ ds, with the end
     /// terms G_0 K~(t) - G_n B and the open weights (module docs; sum KK ds = sum KK~ ds +
     /// K(0) (G_n - G_0), so G_0 K(t) - G_n (K(0) + B) + sum KK ds is this).
-    fn finish(&self, acc: [f64; SUMS], t: f64, c: f64) -> WakeSums {
+    fn finish<const S: usize>(&self, acc: [f64; S], t: f64, c: f64) -> WakeSums {
         let mut s = WakeSums {
             kutta: acc[0],
             wagner10: acc[1],
             wagner11: acc[2],
             q: acc[3],
             e: acc[4],
-            e_g1: acc[5],
+            e_g1: acc.get(5).copied().unwrap_or(0.0),
             open: [0.0; 6],
             open2: [0.0; 6],
         };
@@ -232,21 +247,27 @@ impl Wake {
     }
 
     /// Exact sums over the nodes lo..hi, dispatched to AVX2 where the CPU has it.
-    fn exact_range(&self, lo: usize, hi: usize, t: f64, c: f64) -> [f64; SUMS] {
+    fn exact_range<const S: usize>(&self, lo: usize, hi: usize, t: f64, c: f64) -> [f64; S] {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU has AVX2 (checked above).
-            return unsafe { self.exact_range_avx2(lo, hi, t, c) };
+            return unsafe { self.exact_range_avx2::<S>(lo, hi, t, c) };
         }
-        self.exact_range_base(lo, hi, t, c)
+        self.exact_range_base::<S>(lo, hi, t, c)
     }
 
     /// [`Wake::exact_range_base`] compiled for AVX2 (4 lanes). Without FMA and with the same
     /// operations in the same order, so the result is bit-identical to the baseline build.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    unsafe fn exact_range_avx2(&self, lo: usize, hi: usize, t: f64, c: f64) -> [f64; SUMS] {
-        self.exact_range_base(lo, hi, t, c)
+    unsafe fn exact_range_avx2<const S: usize>(
+        &self,
+        lo: usize,
+        hi: usize,
+        t: f64,
+        c: f64,
+    ) -> [f64; S] {
+        self.exact_range_base::<S>(lo, hi, t, c)
     }
 
     /// Accumulators: kutta = sum KK~1 ds1; wagner10 = sum KK~3 ds1 + KK~1 ds2; wagner11 =
@@ -256,10 +277,10 @@ impl Wake {
     /// ([`normalized`]). Four independent lanes (a fixed summation order, so the result does
     /// not depend on the machine), which lets the compiler vectorise the kernels.
     #[inline(always)]
-    fn exact_range_base(&self, lo: usize, hi: usize, t: f64, c: f64) -> [f64; SUMS] {
+    fn exact_range_base<const S: usize>(&self, lo: usize, hi: usize, t: f64, c: f64) -> [f64; S] {
         let (k0, kk0) = origin(c);
         let split = lo + self.xb[lo..hi].partition_point(|&x| t - x >= SERIES_X * c);
-        let mut acc = [[0.0f64; LANES]; SUMS];
+        let mut acc = [[0.0f64; LANES]; S];
         let (xb, d1, d2) = (
             &self.xb[lo..split],
             &self.ds1[lo..split],
@@ -288,52 +309,6 @@ impl Wake {
         }
         let total = |a: &[f64; LANES]| (a[0] + a[1]) + (a[2] + a[3]);
         std::array::from_fn(|i| total(&acc[i]))
-    }
-
-    /// The wake integrals cell by cell with `f64::ln` (the reference that [`Wake::sums`] is
-    /// tested against): on [a, b] with values G_a, G_b and slope s, int G k = G_a K(t - a) -
-    /// G_b K(t - b) + s (KK(t - a) - KK(t - b)); the open cell's share of the last node is G_n
-    /// (K(delta) - K(0) - B).
-    pub fn sums_direct(&self, t: f64, c: f64) -> WakeSums {
-        let mut s = WakeSums::default();
-        let (mut k_a, mut kk_a) = (kernels(t, c), second_kernels(t, c));
-        for i in 0..self.len() {
-            let (ga, gb) = (self.node(i), self.node(i + 1));
-            let u = t - self.xi[i];
-            let (k_b, kk_b) = (kernels(u, c), second_kernels(u, c));
-            let (mut w1, mut w2) = ([0.0; 6], [0.0; 6]);
-            for j in 0..6 {
-                let dkk = kk_a[j] - kk_b[j];
-                w1[j] = self.s1[i] * dkk;
-                w2[j] = self.s2[i] * dkk;
-            }
-            s.add(1.0, &w1, 1.0, &w2);
-            s.add(ga.0, &k_a, ga.1, &k_a);
-            s.add(-gb.0, &k_b, -gb.1, &k_b);
-            (k_a, kk_a) = (k_b, kk_b);
-        }
-        let delta = t - self.end();
-        let k0 = kernels(0.0, c);
-        let b = if delta > 0.0 {
-            open_weights(delta, c)
-        } else {
-            [0.0; 6]
-        };
-        if self.is_empty() {
-            for j in 0..6 {
-                s.open[j] = k_a[j] - k0[j];
-            }
-        } else {
-            let gn = self.node(self.len());
-            let mut a = [0.0; 6];
-            for j in 0..6 {
-                a[j] = k_a[j] - k0[j] - b[j];
-            }
-            s.add(gn.0, &a, gn.1, &a);
-            s.open = b;
-        }
-        s.open2 = b;
-        s
     }
 
     /// phi~ at the nodes xi_i: the running integral of g1 (for post-processing).

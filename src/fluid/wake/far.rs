@@ -31,7 +31,6 @@
 //! 2.4 % fewer instructions per run.)
 
 use super::normalized::{first_normalized, origin, second_normalized};
-use super::SUMS;
 
 /// Boundaries per leaf block.
 pub const LEAF: usize = 32;
@@ -117,7 +116,7 @@ struct Batch<'a> {
 const LANES: usize = 4;
 
 impl<'a> Batch<'a> {
-    fn push(&mut self, b: &'a Block, t: f64, c: f64, out: &mut [f64; SUMS]) {
+    fn push<const S: usize>(&mut self, b: &'a Block, t: f64, c: f64, out: &mut [f64; S]) {
         self.blocks[self.len] = Some(b);
         self.len += 1;
         if self.len == LANES {
@@ -127,7 +126,7 @@ impl<'a> Batch<'a> {
 
     /// Evaluates the pending blocks (a partial batch is padded with copies of its first block
     /// of weight 0).
-    fn flush(&mut self, t: f64, c: f64, out: &mut [f64; SUMS]) {
+    fn flush<const S: usize>(&mut self, t: f64, c: f64, out: &mut [f64; S]) {
         let Some(first) = self.blocks[0] else {
             return;
         };
@@ -145,7 +144,13 @@ impl<'a> Batch<'a> {
 
 /// Adds the blocks' shares of the wake sums (kutta, wagner10, wagner11, q, e, e_g1) to `out`,
 /// on AVX2 where the CPU has it (the lanes are independent blocks).
-fn add_lanes(b: &[&Block; LANES], weight: &[f64; LANES], t: f64, c: f64, out: &mut [f64; SUMS]) {
+fn add_lanes<const S: usize>(
+    b: &[&Block; LANES],
+    weight: &[f64; LANES],
+    t: f64,
+    c: f64,
+    out: &mut [f64; S],
+) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU has AVX2 (checked above).
@@ -156,23 +161,23 @@ fn add_lanes(b: &[&Block; LANES], weight: &[f64; LANES], t: f64, c: f64, out: &m
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn add_lanes_avx2(
+unsafe fn add_lanes_avx2<const S: usize>(
     b: &[&Block; LANES],
     weight: &[f64; LANES],
     t: f64,
     c: f64,
-    out: &mut [f64; SUMS],
+    out: &mut [f64; S],
 ) {
     add_lanes_base(b, weight, t, c, out)
 }
 
 #[inline(always)]
-fn add_lanes_base(
+fn add_lanes_base<const S: usize>(
     b: &[&Block; LANES],
     weight: &[f64; LANES],
     t: f64,
     c: f64,
-    out: &mut [f64; SUMS],
+    out: &mut [f64; S],
 ) {
     const L: usize = LANES;
     let mut u0 = [0.0; L];
@@ -233,7 +238,9 @@ fn add_lanes_base(
         out[2] += g * ((s[4] - c * s[2]) + s[3]);
         out[3] += g * s[2];
         out[4] += g * ((s[2] - c * s[6]) + s[7]);
-        out[5] += g * s[6];
+        if let Some(o) = out.get_mut(5) {
+            *o += g * s[6];
+        }
     }
 }
 
@@ -288,12 +295,12 @@ impl Tree {
 
     /// Visits the complete leaves in order: accepted blocks are added into `s`, the boundary
     /// ranges of rejected leaves are passed to `exact` (merged when contiguous).
-    pub fn visit(
+    pub fn visit<const S: usize>(
         &self,
         t: f64,
         c: f64,
-        s: &mut [f64; SUMS],
-        exact: &mut impl FnMut(usize, usize, &mut [f64; SUMS]),
+        s: &mut [f64; S],
+        exact: &mut impl FnMut(usize, usize, &mut [f64; S]),
     ) {
         let n = self.leaves();
         let mut pending = (0usize, 0usize);
@@ -318,15 +325,15 @@ impl Tree {
     }
 
     #[allow(clippy::too_many_arguments)]
-    fn descend<'a>(
+    fn descend<'a, const S: usize>(
         &'a self,
         l: usize,
         j: usize,
         (t, c): (f64, f64),
-        s: &mut [f64; SUMS],
+        s: &mut [f64; S],
         batch: &mut Batch<'a>,
         pending: &mut (usize, usize),
-        exact: &mut impl FnMut(usize, usize, &mut [f64; SUMS]),
+        exact: &mut impl FnMut(usize, usize, &mut [f64; S]),
     ) {
         let b = &self.levels[l][j];
         if b.accepts(t) {

@@ -148,7 +148,7 @@ impl MovingWake {
         let a = t + d;
         let (xi_end, t_end) = self.end();
         MovingSums {
-            cells: self.cells.sums(a, l),
+            cells: self.cells.sums_moving(a, l),
             d,
             l,
             open_beta: (t - t_end) / (a - xi_end),
