@@ -49,6 +49,7 @@ pub mod inputs;
 pub mod io;
 pub mod material;
 pub mod model;
+pub mod modes_rule;
 pub mod nan_serde;
 pub mod numerics;
 pub mod params;

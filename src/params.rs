@@ -14,8 +14,15 @@ use serde::{Deserialize, Serialize};
 /// Largest angle of attack accepted, degrees: the theory is linear in alpha (alpha << 1).
 pub const ALPHA_MAX_DEG: f64 = 20.0;
 /// Largest number of modes accepted. The paper's peak has settled by 6-9 modes (model.md 4.2);
-/// psi_11 has lambda ~ 33.0 and needs dt ~ 1.6e-4 already.
-pub const MODES_MAX: usize = 12;
+/// 16 lets `modes: "auto"` (at most [`crate::modes_rule::AUTO_MAX`] = 12) be checked against
+/// N + 4 (docs/convergence.md, "Mode count").
+pub const MODES_MAX: usize = 16;
+
+/// Largest deflection scale over thickness, alpha L / h (docs/model.md 1.2, "Validity in h"):
+/// the measured elastic deflection is at least ~1 % of alpha L on the thin plates that reach
+/// the bound (1 mm steel, 2.4 m: 0.9-1.2 %), so at alpha L = 1000 h it is ~10 h or more, an
+/// order of magnitude past the small-deflection theory's w << h.
+pub const DEFLECTION_PER_THICKNESS_MAX: f64 = 1000.0;
 
 /// The plate's material and size.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
@@ -162,6 +169,7 @@ impl Case {
         check_open_closed("rigidity_n_m", p.rigidity_n_m, 0.0, 1e15)?;
         check_open_closed("u_m_s", self.u_m_s, 0.0, 1e3)?;
         check_open_closed("alpha_deg", self.alpha_deg, 0.0, ALPHA_MAX_DEG)?;
+        self.check_deflection_scale()?;
         check_open_closed("v_m_s", self.v_m_s, 0.0, 1e3)?;
         check_open_closed(
             "water_density_kg_m3",
@@ -172,6 +180,33 @@ impl Case {
         check_closed("gravity_m_s2", self.environment.gravity_m_s2, 0.0, 1e3)?;
         check_count("modes", self.modes, 2, MODES_MAX)?;
         Ok(())
+    }
+
+    /// The thinnest plate of the model: h >= alpha L / [`DEFLECTION_PER_THICKNESS_MAX`]
+    /// (docs/model.md 1.2, "Validity in h"). The deflection's scale is alpha L; below the bound
+    /// a deflection of a thousandth of that scale is already more than the thickness, far
+    /// outside the small-deflection (linear) plate theory of \[P\] eq. (3).
+    fn check_deflection_scale(&self) -> Result<(), InputError> {
+        let p = &self.plate;
+        let h_min = self.alpha() * p.length_m / DEFLECTION_PER_THICKNESS_MAX;
+        if p.thickness_m >= h_min {
+            return Ok(());
+        }
+        Err(InputError::new(
+            "thickness_m",
+            p.thickness_m,
+            format!(
+                "must be in [alpha length_m / {} = {}, 0.2 length_m = {}] (linear deflection: \
+                 the deflection scale alpha L must not exceed {} h, docs/model.md 1.2; \
+                 alpha_deg = {}, length_m = {})",
+                crate::error::show(DEFLECTION_PER_THICKNESS_MAX),
+                crate::error::show(h_min),
+                crate::error::show(p.length_m / 5.0),
+                crate::error::show(DEFLECTION_PER_THICKNESS_MAX),
+                crate::error::show(self.alpha_deg),
+                crate::error::show(p.length_m)
+            ),
+        ))
     }
 
     /// Highest dry natural frequency sqrt(gamma/mu) lambda_max^2 (units U/L; 0 for a rigid

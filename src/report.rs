@@ -134,6 +134,10 @@ pub struct RunReport {
     pub rejected_steps: usize,
     /// The fixed time step (`--dt`), units L/U; null under error control (`--tolerance`).
     pub dt: Option<f64>,
+    /// With `modes: "auto"`: the mode counts tried and whether the chosen one (`case.modes`)
+    /// is converged ([`crate::modes_rule`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub modes_auto: Option<crate::modes_rule::ModesChoice>,
     pub case: Case,
     pub numerics: Numerics,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -248,6 +252,7 @@ impl RunReport {
             steps: s.steps,
             rejected_steps: s.rejected,
             dt: s.dt,
+            modes_auto: None,
             case: *case,
             numerics: *numerics,
             separation: s.separation.map(|p| SeparationReport::new(case, &p)),

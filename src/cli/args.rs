@@ -177,9 +177,30 @@ pub struct CaseArgs {
     /// Gravity g, m/s2 (acts on the plate only).
     #[arg(long, default_value_t = 9.81, allow_hyphen_values = true)]
     pub gravity_m_s2: f64,
-    /// Number of dry modes, 2 = rigid plate, up to 12 (the paper: 7).
-    #[arg(long, default_value_t = 7, allow_hyphen_values = true)]
-    pub modes: i64,
+    /// Number of dry modes, 2 = rigid plate, up to 16 (the paper: 7); `auto`: the smallest
+    /// count from 7 to 12 whose last mode carries at most 0.8 % of the curvature, said converged
+    /// or not in the summary (docs/convergence.md, "Mode count").
+    #[arg(long, default_value = "7", value_parser = parse_modes, allow_hyphen_values = true)]
+    pub modes: ModesArg,
+}
+
+/// `--modes`: a count, or `auto` ([`crate::modes_rule`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ModesArg {
+    Count(i64),
+    Auto,
+}
+
+fn parse_modes(s: &str) -> Result<ModesArg, String> {
+    if s == "auto" {
+        return Ok(ModesArg::Auto);
+    }
+    s.parse::<i64>().map(ModesArg::Count).map_err(|_| {
+        format!(
+            "must be an integer in [2, {}] or `auto`",
+            crate::params::MODES_MAX
+        )
+    })
 }
 
 /// Numerical settings; see `Numerics` for the reasons behind each default.
@@ -269,10 +290,14 @@ impl CaseArgs {
                 Plate::PRESETS.join(", ")
             ))
         })?;
-        if self.modes < 0 {
+        // `auto` validates with the fewest modes it chooses; the run sets the count.
+        let modes = match self.modes {
+            ModesArg::Count(n) => n,
+            ModesArg::Auto => crate::modes_rule::AUTO_MIN as i64,
+        };
+        if modes < 0 {
             return Err(CliError::Input(format!(
-                "--modes = {}: must be an integer in [2, {}]",
-                self.modes,
+                "--modes = {modes}: must be an integer in [2, {}]",
                 crate::params::MODES_MAX
             )));
         }
@@ -290,7 +315,7 @@ impl CaseArgs {
                 water_density_kg_m3: self.water_density_kg_m3,
                 gravity_m_s2: self.gravity_m_s2,
             },
-            modes: self.modes as usize,
+            modes: modes as usize,
             separation: crate::params::Separation::TrailingEdge,
         };
         case.validate().map_err(flag_error)?;
@@ -351,6 +376,8 @@ pub struct RunRequest {
     pub motion_times: Vec<f64>,
     /// The full series when any file is written.
     pub record: Record,
+    /// `--modes auto`: the mode count is chosen by the run.
+    pub auto_modes: bool,
 }
 
 impl RunArgs {
@@ -380,6 +407,7 @@ impl RunArgs {
             snapshot_times,
             motion_times,
             record,
+            auto_modes: self.case.modes == ModesArg::Auto,
         })
     }
 }

@@ -37,8 +37,12 @@ fn solve_case(
     snapshot_times: Option<&[f64]>,
     motion_times: Option<&[f64]>,
 ) -> Result<Solved, CliError> {
-    let mut a =
-        analysis::analyse(case, &req.numerics, req.record, snapshot_times).map_err(flag_error)?;
+    // `--modes auto` chooses the count of every elastic run (not the rigid comparison).
+    let solve = match req.auto_modes && case.modes != 2 {
+        true => analysis::analyse_auto,
+        false => analysis::analyse,
+    };
+    let mut a = solve(case, &req.numerics, req.record, snapshot_times).map_err(flag_error)?;
     a.report.assess(&req.criteria, req.material);
     let notes = a.notes();
     let scales = case.scales();

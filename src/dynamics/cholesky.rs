@@ -1,11 +1,11 @@
 //! Allocation-free Cholesky factorisation and solve of the small mass matrices of (13), at
 //! fixed sizes.
 //!
-//! The mode count is 2..=12 ([`crate::params::MODES_MAX`]); [`with_modes!`](crate::with_modes)
+//! The mode count is 2..=16 ([`crate::params::MODES_MAX`]); [`with_modes!`](crate::with_modes)
 //! turns it into a compile-time constant once per call, so that the loops over modes of the
 //! kernels here and in `solver::oscillator` unroll, lose their bounds checks and vectorise.
 
-/// Calls `f::<N>(args)` with the run-time mode count `n` as the constant `N` (0..=12, that is
+/// Calls `f::<N>(args)` with the run-time mode count `n` as the constant `N` (0..=16, that is
 /// up to [`crate::params::MODES_MAX`]; larger counts are rejected at input and panic here).
 #[doc(hidden)]
 #[macro_export]
@@ -25,17 +25,21 @@ macro_rules! with_modes {
             10 => $($f)::+::<10>($($arg),*),
             11 => $($f)::+::<11>($($arg),*),
             12 => $($f)::+::<12>($($arg),*),
-            n => panic!("{n} modes: at most 12"),
+            13 => $($f)::+::<13>($($arg),*),
+            14 => $($f)::+::<14>($($arg),*),
+            15 => $($f)::+::<15>($($arg),*),
+            16 => $($f)::+::<16>($($arg),*),
+            n => panic!("{n} modes: at most 16"),
         }
     };
 }
 
 // `with_modes!` lists the sizes up to MODES_MAX.
-const _: () = assert!(crate::params::MODES_MAX == 12);
+const _: () = assert!(crate::params::MODES_MAX == 16);
 
 /// Cholesky factorisation in place of the symmetric positive definite n x n matrix `a`
 /// (column-major; the lower triangle is read and overwritten by L, the upper one is left).
-/// False if a pivot is not positive. For the small mass matrices of (13) (n <= 12) this is a
+/// False if a pivot is not positive. For the small mass matrices of (13) (n <= 16) this is a
 /// few hundred flops and allocates nothing.
 pub fn cholesky_in_place(n: usize, a: &mut [f64]) -> bool {
     crate::with_modes!(n, cholesky_fixed(a))

@@ -193,7 +193,34 @@ impl RunReport {
         s.push_str(&self.stiffness_note());
         s.push_str(&self.energy_note());
         s.push_str(&self.resolution_note());
+        s.push_str(&self.modes_note());
         s
+    }
+
+    /// With `modes: "auto"`: the mode count chosen and whether it is converged
+    /// ([`crate::modes_rule`]).
+    fn modes_note(&self) -> String {
+        let Some(m) = &self.modes_auto else {
+            return String::new();
+        };
+        let tried: Vec<String> = m.tried.iter().map(|n| n.to_string()).collect();
+        let verdict = if m.modes_converged {
+            format!("converged (at most {})", crate::modes_rule::SHARE_MAX)
+        } else {
+            format!(
+                "NOT converged in the mode count (above {} at the cap of {} modes): class and \
+                 figures may change with more modes (docs/convergence.md, \"Mode count\")",
+                crate::modes_rule::SHARE_MAX,
+                crate::modes_rule::AUTO_MAX
+            )
+        };
+        format!(
+            "modes: auto chose {} (tried {}); the last mode's share of the curvature {:.2e}: \
+             {verdict}\n",
+            self.case.modes,
+            tried.join(", "),
+            m.last_mode_share
+        )
     }
 
     /// A note when the sine terms are set below the automatic ceil(lambda_max) + 16, the ones
