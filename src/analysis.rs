@@ -84,9 +84,7 @@ pub fn analyse(
 }
 
 /// [`analyse`] with the mode count chosen by [`crate::modes_rule`] (`modes: "auto"`;
-/// `case.modes` is ignored): each trial is solved with its full record for the indicator, the
-/// chosen one again with `record` when that is less. The report carries the choice in
-/// `modes_auto`.
+/// `case.modes` is ignored). The report carries the choice in `modes_auto`.
 pub fn analyse_auto(
     case: &Case,
     numerics: &Numerics,
@@ -94,20 +92,12 @@ pub fn analyse_auto(
     snapshot_times: Option<&[f64]>,
 ) -> Result<Analysis, InputError> {
     let g = case.groups();
-    let (a, choice) = crate::modes_rule::choose(g.mu, g.gamma, |n| {
+    let (mut a, choice) = crate::modes_rule::choose(g.mu, g.gamma, |n| {
         let trial = Case { modes: n, ..*case };
-        let a = analyse(&trial, numerics, Record::Full, snapshot_times)?;
-        let share = a
-            .solution
-            .history
-            .as_ref()
-            .map_or(0.0, crate::modes_rule::last_mode_share);
+        let a = analyse(&trial, numerics, record, snapshot_times)?;
+        let share = a.solution.last_mode_share;
         Ok((a, share))
     })?;
-    let mut a = match record {
-        Record::Full => a,
-        _ => analyse(&a.report.case, numerics, record, snapshot_times)?,
-    };
     a.report.modes_auto = Some(choice);
     Ok(a)
 }

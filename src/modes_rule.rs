@@ -6,8 +6,8 @@
 //!   [`OMEGA_START`] (units U/L), capped at [`AUTO_MAX`]. A mode that slow is no longer
 //!   quasi-static during an impact of duration ~0.3-0.6 L/U, so thinner plates start higher
 //!   and save the solves that could not pass.
-//! - The indicator, a posteriori and free (the run's own modal history): the share of the
-//!   last mode in the curvature, max_t lambda_{N-1}^2 |a_{N-1}| over
+//! - The indicator, a posteriori and free (a monitor of every accepted step, in every run):
+//!   the share of the last mode in the curvature, max_t lambda_{N-1}^2 |a_{N-1}| over
 //!   max_t sum_{k>=2} lambda_k^2 |a_k| (|psi_k''| <= 2 lambda_k^2 for every k, so these are the
 //!   modes' curvature scales). N is accepted, converged, when the share is at most
 //!   [`SHARE_MAX`]; otherwise N + 1 is solved, up to [`AUTO_MAX`], and the last one is
@@ -21,8 +21,7 @@
 //! pressure of 20 mm steel at V 5.5 m/s, 12 modes, share 0.0089).
 
 use crate::error::InputError;
-use crate::plate::modes::free_free_root;
-use crate::solver::History;
+use crate::plate::Modes;
 use serde::Serialize;
 
 /// The fewest modes `auto` chooses: the paper's 7 (\[P\]; model.md 4.2).
@@ -36,6 +35,28 @@ pub const AUTO_MAX: usize = 12;
 pub const OMEGA_START: f64 = 128.0 * std::f64::consts::PI;
 /// The largest share of the last mode in the curvature of a converged mode count.
 pub const SHARE_MAX: f64 = 0.008;
+
+/// A mode count as given: a number, or `auto` (the CLI's `--modes`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ModeCount {
+    Count(i64),
+    Auto,
+}
+
+impl ModeCount {
+    /// `auto` or an integer (its range is checked with the case's).
+    pub fn parse(s: &str) -> Result<ModeCount, String> {
+        if s == "auto" {
+            return Ok(ModeCount::Auto);
+        }
+        s.parse::<i64>().map(ModeCount::Count).map_err(|_| {
+            format!(
+                "must be an integer in [2, {}] or `auto`",
+                crate::params::MODES_MAX
+            )
+        })
+    }
+}
 
 /// How `auto` chose the mode count of a run (the run JSON's `modes_auto`).
 #[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
@@ -56,36 +77,21 @@ pub fn start(mu: f64, gamma: f64) -> usize {
         .unwrap_or(AUTO_MAX)
 }
 
-/// The share of the last mode in the curvature over a recorded run (0 for a rigid plate).
-pub fn last_mode_share(h: &History) -> f64 {
-    let n = h.n_modes;
+/// The curvature scales lambda_{N-1}^2 |a_{N-1}| of the last mode and sum_{k>=2}
+/// lambda_k^2 |a_k| of all elastic modes at one state a (both 0 for a rigid plate); their
+/// largest values over a run give its [`crate::solver::Solution::last_mode_share`].
+pub fn curvature_scales(modes: &Modes, a: &[f64]) -> (f64, f64) {
+    let n = modes.len().min(a.len());
     if n < 3 {
-        return 0.0;
+        return (0.0, 0.0);
     }
-    let lam2: Vec<f64> = (0..n)
-        .map(|k| {
-            if k < 2 {
-                0.0
-            } else {
-                free_free_root(k).powi(2)
-            }
-        })
-        .collect();
-    let (mut last, mut total) = (0.0f64, 0.0f64);
-    for a in h.a.chunks_exact(n) {
-        last = last.max(lam2[n - 1] * a[n - 1].abs());
-        total = total.max((2..n).map(|k| lam2[k] * a[k].abs()).sum());
-    }
-    if total > 0.0 {
-        last / total
-    } else {
-        0.0
-    }
+    let scale = |k: usize| modes.lambda(k).powi(2) * a[k].abs();
+    (scale(n - 1), (2..n).map(scale).sum())
 }
 
-/// The mode-count search: `solve(n)` solves with n modes and gives its recorded history (or
-/// the input error that stops the search); returns what the last solve returned with the
-/// choice. Each step adds one mode until the share passes or N reaches [`AUTO_MAX`].
+/// The mode-count search: `solve(n)` solves with n modes and gives its result with its
+/// [`crate::solver::Solution::last_mode_share`] (or the input error that stops the search);
+/// returns what the last solve returned with the choice. Each step adds one mode until the share passes or N reaches [`AUTO_MAX`].
 pub fn choose<T>(
     mu: f64,
     gamma: f64,
@@ -125,18 +131,14 @@ mod tests {
     }
 
     #[test]
-    fn the_share_is_the_last_modes_curvature_over_the_total() {
-        // Two steps of four modes: the last mode's curvature scale lambda_3^2 |a_3| is
-        // 61.67 * 0.01 at the first, the total 22.37 * 0.1 + 61.67 * 0.01 there (larger than
-        // at the second step, all zeros).
-        let h = History {
-            n_modes: 4,
-            a: vec![1.0, 2.0, 0.1, 0.01, 0.0, 0.0, 0.0, 0.0],
-            ..History::default()
-        };
-        let (l2, l3) = (free_free_root(2).powi(2), free_free_root(3).powi(2));
-        let expect = l3 * 0.01 / (l2 * 0.1 + l3 * 0.01);
-        assert!((last_mode_share(&h) - expect).abs() < 1e-15);
+    fn the_curvature_scales_are_lambda_squared_times_the_amplitudes() {
+        // Four modes: the last mode's scale lambda_3^2 |a_3| = 61.67 * 0.01, the total
+        // lambda_2^2 * 0.1 + lambda_3^2 * 0.01 (the rigid modes do not bend).
+        let m = Modes::new(4);
+        let (l2, l3) = (m.lambda(2).powi(2), m.lambda(3).powi(2));
+        let (last, total) = curvature_scales(&m, &[1.0, 2.0, -0.1, 0.01]);
+        assert!((last - l3 * 0.01).abs() < 1e-15 && (total - (l2 * 0.1 + l3 * 0.01)).abs() < 1e-14);
+        assert_eq!(curvature_scales(&Modes::new(2), &[1.0, 2.0]), (0.0, 0.0));
     }
 
     #[test]

@@ -18,7 +18,7 @@ pub const ALPHA_MAX_DEG: f64 = 20.0;
 /// N + 4 (docs/convergence.md, "Mode count").
 pub const MODES_MAX: usize = 16;
 
-/// Largest deflection scale over thickness, alpha L / h (docs/model.md 1.2, "Validity in h"):
+/// Largest deflection scale over thickness, alpha L / h (docs/model.md 6, "Validity in h"):
 /// the measured elastic deflection is at least ~1 % of alpha L on the thin plates that reach
 /// the bound (1 mm steel, 2.4 m: 0.9-1.2 %), so at alpha L = 1000 h it is ~10 h or more, an
 /// order of magnitude past the small-deflection theory's w << h.
@@ -183,7 +183,7 @@ impl Case {
     }
 
     /// The thinnest plate of the model: h >= alpha L / [`DEFLECTION_PER_THICKNESS_MAX`]
-    /// (docs/model.md 1.2, "Validity in h"). The deflection's scale is alpha L; below the bound
+    /// (docs/model.md 6, "Validity in h"). The deflection's scale is alpha L; below the bound
     /// a deflection of a thousandth of that scale is already more than the thickness, far
     /// outside the small-deflection (linear) plate theory of \[P\] eq. (3).
     fn check_deflection_scale(&self) -> Result<(), InputError> {
@@ -197,7 +197,7 @@ impl Case {
             p.thickness_m,
             format!(
                 "must be in [alpha length_m / {} = {}, 0.2 length_m = {}] (linear deflection: \
-                 the deflection scale alpha L must not exceed {} h, docs/model.md 1.2; \
+                 the deflection scale alpha L must not exceed {} h, docs/model.md 6; \
                  alpha_deg = {}, length_m = {})",
                 crate::error::show(DEFLECTION_PER_THICKNESS_MAX),
                 crate::error::show(h_min),

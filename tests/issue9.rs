@@ -207,7 +207,7 @@ fn a_near_vertical_impact_is_solved_and_does_not_depend_on_u() {
 fn a_failed_run_ends_at_the_time_it_failed() {
     // A plate of almost no mass fails at the start (the mass matrix is singular at small c):
     // exit 1, t_end the failure's time, far from t_max = 3.
-    let (status, v) = run_json_status(&["--thickness-m", "1e-300"]);
+    let (status, v) = run_json_status(&["--density-kg-m3", "1e-300"]);
     assert_eq!(status, Some(1));
     assert_eq!(v["termination"], "failed");
     let t_end = v["t_end"].as_f64().unwrap();

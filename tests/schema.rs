@@ -52,7 +52,7 @@ fn every_kind_of_output_validates() {
     run_json(&["--modes", "2", "--t-max", "0.01"], &d.join("short.json"));
     // A plate of (almost) no mass: M = mu + m(c) is singular at small c (the added mass of
     // every mode tends to one rank-one matrix), so the start fails.
-    run_json(&["--thickness-m", "1e-300"], &d.join("failed.json"));
+    run_json(&["--density-kg-m3", "1e-300"], &d.join("failed.json"));
     let failed = std::fs::read_to_string(d.join("failed.json")).unwrap();
     assert!(failed.contains("\"termination\": \"failed\"") && failed.contains("null"));
     let v: serde_json::Value =

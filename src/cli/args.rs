@@ -10,6 +10,7 @@ use super::error::{flag_error, CliError};
 use super::separation::SeparationArg;
 use crate::criteria::Criteria;
 use crate::material::Material;
+use crate::modes_rule::ModeCount;
 use crate::numerics::Numerics;
 use crate::params::{Case, Environment, Plate};
 use crate::snapshots::PAPER_MOTION_TIMES;
@@ -180,27 +181,8 @@ pub struct CaseArgs {
     /// Number of dry modes, 2 = rigid plate, up to 16 (the paper: 7); `auto`: the smallest
     /// count from 7 to 12 whose last mode carries at most 0.8 % of the curvature, said converged
     /// or not in the summary (docs/convergence.md, "Mode count").
-    #[arg(long, default_value = "7", value_parser = parse_modes, allow_hyphen_values = true)]
-    pub modes: ModesArg,
-}
-
-/// `--modes`: a count, or `auto` ([`crate::modes_rule`]).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ModesArg {
-    Count(i64),
-    Auto,
-}
-
-fn parse_modes(s: &str) -> Result<ModesArg, String> {
-    if s == "auto" {
-        return Ok(ModesArg::Auto);
-    }
-    s.parse::<i64>().map(ModesArg::Count).map_err(|_| {
-        format!(
-            "must be an integer in [2, {}] or `auto`",
-            crate::params::MODES_MAX
-        )
-    })
+    #[arg(long, default_value = "7", value_parser = ModeCount::parse, allow_hyphen_values = true)]
+    pub modes: ModeCount,
 }
 
 /// Numerical settings; see `Numerics` for the reasons behind each default.
@@ -292,8 +274,8 @@ impl CaseArgs {
         })?;
         // `auto` validates with the fewest modes it chooses; the run sets the count.
         let modes = match self.modes {
-            ModesArg::Count(n) => n,
-            ModesArg::Auto => crate::modes_rule::AUTO_MIN as i64,
+            ModeCount::Count(n) => n,
+            ModeCount::Auto => crate::modes_rule::AUTO_MIN as i64,
         };
         if modes < 0 {
             return Err(CliError::Input(format!(
@@ -407,7 +389,7 @@ impl RunArgs {
             snapshot_times,
             motion_times,
             record,
-            auto_modes: self.case.modes == ModesArg::Auto,
+            auto_modes: self.case.modes == ModeCount::Auto,
         })
     }
 }

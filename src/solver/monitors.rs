@@ -154,6 +154,9 @@ pub struct Monitors {
     /// The largest |p| sampled over the run (the pressure's scale).
     pressure_scale: f64,
     kappa: Vec<f64>,
+    /// The largest curvature scales of the last elastic mode and of all of them over the run
+    /// ([`crate::modes_rule::curvature_scales`]).
+    modal_curvature: (f64, f64),
 }
 
 impl Monitors {
@@ -171,6 +174,7 @@ impl Monitors {
             pressure: vec![0.0; model.pressure_grid.len()],
             pressure_scale: 0.0,
             kappa: vec![0.0; model.stress_s.len()],
+            modal_curvature: (0.0, 0.0),
         }
     }
 
@@ -192,6 +196,9 @@ impl Monitors {
             }
             let (s, v) = refine_max(&model.stress_s, &self.kappa);
             self.curvature.sample(x, t, v, s, speed);
+            let (last, total) = crate::modes_rule::curvature_scales(&model.modes, p.y.a.as_slice());
+            let m = &mut self.modal_curvature;
+            *m = (m.0.max(last), m.1.max(total));
         }
         if p.tau > 0.0 {
             flow.pressure_profile(p, &mut self.pressure);
@@ -248,6 +255,17 @@ impl Monitors {
         let l = self.suction.value();
         let small = l.v.abs() < SMALL_PRESSURE_FACTOR * tol * self.pressure_scale;
         resolved(&l, tol) && !small
+    }
+
+    /// The last mode's share of the curvature over the run (0 for a rigid plate;
+    /// [`crate::modes_rule`]).
+    pub fn last_mode_share(&self) -> f64 {
+        let (last, total) = self.modal_curvature;
+        if total > 0.0 {
+            last / total
+        } else {
+            0.0
+        }
     }
 
     /// The largest curvature |zeta_ss| (0 for a rigid plate).

@@ -34,6 +34,10 @@ pub struct Solution {
     pub min_pressure_converged: bool,
     /// Largest |zeta_ss| along the plate over the run (bending).
     pub max_curvature: Extremum,
+    /// The last mode's share of the curvature, max_t lambda_{N-1}^2 |a_{N-1}| over
+    /// max_t sum_k lambda_k^2 |a_k| (0 for a rigid plate): the mode-count indicator of
+    /// [`crate::modes_rule`].
+    pub last_mode_share: f64,
     /// The impulse of the hydrodynamic force over the run, int F dt = mu (a_dot_0(t_end) -
     /// a_dot_0(0)) + mu kappa t_end (units alpha rho U L^2): finite and converged also where
     /// the force ends in the singular spike of a wetting jump.
@@ -114,6 +118,7 @@ impl<F: RearLaw> Run<'_, F> {
             min_pressure_converged: !(singular || (spike && suction_at_end))
                 && self.monitors.min_pressure_resolved(tol),
             max_curvature: self.monitors.max_curvature(),
+            last_mode_share: self.monitors.last_mode_share(),
             impulse,
             energy,
             wagner_residual_max: self.monitors.wagner_residual_max,

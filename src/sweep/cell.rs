@@ -63,6 +63,12 @@ pub struct Cell {
     pub plate_rigidity_n_m: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub plate_mass_kg_m2: Option<f64>,
+    /// On an elastic map with a plate input on an axis: whether the map's mode count is
+    /// converged at this cell, the last mode carrying at most 0.8 % of the curvature
+    /// ([`crate::modes_rule::SHARE_MAX`]; docs/convergence.md, "Mode count"). False: the class
+    /// and the figures may change with more modes.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub modes_converged: Option<bool>,
 }
 
 impl Cell {
@@ -92,6 +98,8 @@ impl Cell {
             cavitation: criteria.cavitation(min_pressure, s.termination),
             plate_rigidity_n_m: plate_varies.then_some(case.plate.rigidity_n_m),
             plate_mass_kg_m2: plate_varies.then(|| case.plate.mass_kg_m2()),
+            modes_converged: (plate_varies && case.modes > 2)
+                .then_some(s.last_mode_share <= crate::modes_rule::SHARE_MAX),
         }
     }
 
@@ -112,6 +120,7 @@ impl Cell {
             cavitation: None,
             plate_rigidity_n_m: plate_varies.then_some(case.plate.rigidity_n_m),
             plate_mass_kg_m2: plate_varies.then(|| case.plate.mass_kg_m2()),
+            modes_converged: (plate_varies && case.modes > 2).then_some(false),
         }
     }
 }

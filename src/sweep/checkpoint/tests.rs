@@ -47,6 +47,7 @@ fn cell(i: usize) -> Cell {
         cavitation: Some(false),
         plate_rigidity_n_m: None,
         plate_mass_kg_m2: None,
+        modes_converged: None,
     }
 }
 
