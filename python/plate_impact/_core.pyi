@@ -143,7 +143,7 @@ def run(
     alpha_deg: float = 8.6,
     v_m_s: float = 6.0,
     plate: Union[Literal["paper-steel"], str, Mapping[str, float]] = "paper-steel",
-    modes: int = 7,
+    modes: Union[int, Literal["auto"]] = 7,
     u_m_s: float = 24.0,
     length_m: Optional[float] = None,
     thickness_m: Optional[float] = None,

@@ -32,7 +32,9 @@ macro_rules! keywords {
 /// - `v_m_s`: initial descent speed V, m/s.
 /// - `plate`: a preset name (`"paper-steel"`: L = 2.4 m, h = 0.054 m, rho_S = 7850 kg/m3,
 ///   D = 2860 kN m) or a dict with `length_m`, `thickness_m`, `density_kg_m3`, `rigidity_n_m`.
-/// - `modes`: number of dry modes, 2 = rigid plate, up to 12 (the paper: 7).
+/// - `modes`: number of dry modes, 2 = rigid plate, up to 16 (the paper: 7); `"auto"`: the
+///   count chosen by the run (7 to 12, the CLI's `--modes auto`), the choice and whether it is
+///   converged in the report's `modes_auto`.
 /// - `u_m_s`: horizontal speed U, m/s.
 /// - `length_m`, `thickness_m`, `density_kg_m3`, `rigidity_n_m`: override the plate's values
 ///   (m, m, kg/m3, N m).
@@ -63,7 +65,7 @@ macro_rules! keywords {
     alpha_deg = Real::of(8.6),
     v_m_s = Real::of(6.0),
     plate = None,
-    modes = Int::of(7),
+    modes = None,
     u_m_s = Real::of(24.0),
     length_m = None,
     thickness_m = None,
@@ -98,7 +100,7 @@ pub fn run<'py>(
     alpha_deg: Real,
     v_m_s: Real,
     plate: Option<Bound<'py, PyAny>>,
-    modes: Int,
+    modes: Option<Bound<'py, PyAny>>,
     u_m_s: Real,
     length_m: Option<Real>,
     thickness_m: Option<Real>,
@@ -126,8 +128,9 @@ pub fn run<'py>(
     let (v_m_s, u_m_s, modes) = (
         v_m_s.get("v_m_s")?,
         u_m_s.get("u_m_s")?,
-        modes.get("modes")?,
+        modes_of(modes.as_ref())?,
     );
+    let (modes, auto) = modes;
     let (length_m, thickness_m) = (
         real(length_m, "length_m")?,
         real(thickness_m, "thickness_m")?,
@@ -149,6 +152,12 @@ pub fn run<'py>(
     dt_or_tolerance(py, dt, tolerance)?;
     let snapshots = snapshots.map(|t| t.get("snapshots")).transpose()?;
     // The keywords as checked, for pickling the `Run` and solving it again.
+    // The keyword as given: "auto" solves again as "auto".
+    let count = modes;
+    let modes = match auto {
+        true => "auto".into_pyobject(py)?.into_any(),
+        false => count.into_pyobject(py)?.into_any(),
+    };
     let kwargs = keywords!(py; alpha_deg, v_m_s, plate, modes, u_m_s, length_m, thickness_m,
         density_kg_m3, rigidity_n_m, material, youngs_modulus_pa, poisson_ratio,
         yield_stress_pa, ambient_pressure_kpa, vapour_pressure_kpa, water_density_kg_m3,
@@ -169,7 +178,7 @@ pub fn run<'py>(
         v_m_s,
         water_density_kg_m3,
         gravity_m_s2,
-        modes,
+        modes: count,
     }
     .to_case(py)?;
     // A plate from a material, as the CLI's --material / --youngs-modulus-pa / --poisson-ratio:
@@ -213,8 +222,12 @@ pub fn run<'py>(
     .to_numerics(py)?;
     let times = snapshots.map(|t| snapshot_times(py, t)).transpose()?;
     // The CLI's path (analysis::analyse): the same validation, solve, report and snapshots.
+    let solve = match auto {
+        true => analysis::analyse_auto,
+        false => analysis::analyse,
+    };
     let mut solved = py
-        .detach(|| analysis::analyse(&case, &numerics, Record::Full, times.as_deref()))
+        .detach(|| solve(&case, &numerics, Record::Full, times.as_deref()))
         .map_err(|e| input_error(py, &e))?;
     solved.report.assess(&criteria, material);
     let note = solved.report.convergence_note();
@@ -226,6 +239,18 @@ pub fn run<'py>(
         }
     }
     Run::new(py, solved, kwargs.unbind())
+}
+
+/// `modes`: an int (default 7) or `"auto"`, as (count, auto); `auto` validates with the
+/// fewest modes it chooses.
+fn modes_of(modes: Option<&Bound<'_, PyAny>>) -> PyResult<(i64, bool)> {
+    let Some(m) = modes else {
+        return Ok((7, false));
+    };
+    if m.extract::<String>().is_ok_and(|s| s == "auto") {
+        return Ok((plate_impact::modes_rule::AUTO_MIN as i64, true));
+    }
+    Ok((m.extract::<Int>()?.get("modes")?, false))
 }
 
 /// The separation model from its JSON name (the sweep files' `"separation"`).

@@ -81,16 +81,32 @@ CASES = [
     # Another material with its own criteria, given by hand.
     dict(material="aluminium", length_m=1.2, thickness_m=0.012, yield_stress_pa=2e8,
          ambient_pressure_kpa=90.0, vapour_pressure_kpa=3.0, modes=2, v_m_s=3.0),
+    # The mode count chosen by the run (issue 22), as --modes auto.
+    dict(material="steel", thickness_m=0.003, alpha_deg=4.0, v_m_s=2.0, modes="auto"),
 ]
 
 
 @pytest.mark.parametrize("kw", CASES, ids=["rigid-exit", "plate-dict", "preset-override",
-                                           "material-steel", "material-aluminium-criteria"])
+                                           "material-steel", "material-aluminium-criteria",
+                                           "modes-auto"])
 def test_other_cases_equal_the_cli(cli, kw):
     text, csv = cli.run(*flags_for(**kw))
     r = plate_impact.run(**kw)
     assert r.to_json() == text
     assert r.to_csv() == csv
+
+
+def test_modes_auto_says_whether_its_count_is_converged():
+    # 3 mm steel at 4 deg, 2 m/s: 12 modes (the cap), the last carrying 4.9 % of the curvature,
+    # above the 0.8 % of a converged count (docs/convergence.md, "Mode count"). The paper's
+    # plate: 12 modes too, at 0.78 %, converged. Both as the CLI reports them.
+    thin = plate_impact.run(material="steel", thickness_m=0.003, alpha_deg=4.0, v_m_s=2.0,
+                            modes="auto")
+    assert thin.case["modes"] == 12 and thin.modes_auto["modes_converged"] is False
+    paper = plate_impact.run(modes="auto")
+    assert paper.modes_auto["tried"] == list(range(7, 13))
+    assert paper.modes_auto["modes_converged"] is True
+    assert paper.modes_auto["last_mode_share"] <= 0.008
 
 
 def test_a_material_plate_reports_its_stress_to_yield():
