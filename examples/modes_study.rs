@@ -4,9 +4,10 @@
 //! at N flags them converged in time (a wetting jump's force and pressure are singular and
 //! are not compared, as in `examples/convergence.rs`).
 //!
-//! `cargo run --release --example modes_study [-- --line]`
+//! `cargo run --release --example modes_study [-- --line | --calibrate]`
 //!
-//! `--line` adds the thickness line of steel from 1 to 10 mm at V 2 and 5.5 m/s. Exit status 1
+//! `--calibrate` solves every N from 7 to 12 against N + 4 on 34 cases (the threshold's
+//! evidence, docs/convergence.md). `--line` adds the thickness line of steel from 1 to 10 mm at V 2 and 5.5 m/s. Exit status 1
 //! if a case flagged `modes_converged` differs from N + 4 in its class or by more than 1 % in a
 //! figure (the acceptance of issue 22).
 
@@ -78,7 +79,63 @@ pub fn compare(case: &Case) -> Row {
         ..*case
     };
     let more = analyse(&more_case, &n, Record::Summary, None).expect("a valid case");
-    let (a, b) = (&auto.report, &more.report);
+    let worst = worst_off(&auto.report, &more.report);
+    Row { auto, more, worst }
+}
+
+/// The calibration of [`plate_impact::modes_rule::SHARE_MAX`]: N = 7..12 against N + 4 on steel
+/// of 1 to 54 mm at V 2, 5.5 and 10 m/s and the named cases; the worst figure among the runs
+/// whose share passes, and the smallest share of a run that is off by more than 1 %.
+fn calibrate() {
+    let p = Case::paper();
+    let mut all = cases(false);
+    for h in [0.001, 0.003, 0.006, 0.01, 0.015, 0.02, 0.03, 0.054] {
+        for v in [2.0, 5.5, 10.0] {
+            let c = Case {
+                plate: Material::STEEL.plate(2.4, h),
+                v_m_s: v,
+                ..p
+            };
+            all.push((format!("steel {} mm, V {v}", h * 1e3), c));
+        }
+    }
+    let n = Numerics::default();
+    let (mut worst_pass, mut least_off) = (0.0f64, f64::INFINITY);
+    let mut runs = 0;
+    for (name, case) in &all {
+        for modes in 7..=12 {
+            let at = |m: usize| {
+                let c = Case { modes: m, ..*case };
+                analyse(&c, &n, Record::Summary, None).expect("a valid case")
+            };
+            let (a, b) = (at(modes), at(modes + 4));
+            let off = worst_off(&a.report, &b.report).unwrap_or(f64::INFINITY);
+            let share = a.solution.last_mode_share;
+            runs += 1;
+            if share <= plate_impact::modes_rule::SHARE_MAX {
+                worst_pass = worst_pass.max(off);
+                println!(
+                    "{name}, {modes} modes: share {share:.4}, off {:.2} %",
+                    off * 100.0
+                );
+            } else if off > 0.01 {
+                least_off = least_off.min(share);
+            }
+        }
+    }
+    println!(
+        "{runs} runs: worst figure off among the passing shares {:.2} %; smallest share of a \
+         run off by more than 1 %: {least_off:.4}",
+        worst_pass * 100.0
+    );
+}
+
+/// The largest relative difference of the figures `a` flags converged in time (None if the
+/// classes differ).
+fn worst_off(
+    a: &plate_impact::report::RunReport,
+    b: &plate_impact::report::RunReport,
+) -> Option<f64> {
     let rel = |x: f64, y: f64| (x - y).abs() / y.abs().max(1e-300);
     let mut e = vec![rel(a.max_bending_stress_mpa, b.max_bending_stress_mpa)];
     if a.peak_force_converged {
@@ -87,11 +144,14 @@ pub fn compare(case: &Case) -> Row {
     if a.min_pressure_converged {
         e.push(rel(a.min_pressure_kpa, b.min_pressure_kpa));
     }
-    let worst = (a.termination == b.termination).then(|| e.iter().copied().fold(0.0, f64::max));
-    Row { auto, more, worst }
+    (a.termination == b.termination).then(|| e.iter().copied().fold(0.0, f64::max))
 }
 
 fn main() {
+    if std::env::args().any(|a| a == "--calibrate") {
+        calibrate();
+        return;
+    }
     let line = std::env::args().any(|a| a == "--line");
     println!(
         "| case | N | share | modes_converged | class at N | at N + 4 | worst figure off |\n\

@@ -1,7 +1,7 @@
 //! The flat table of a map, `DIR/<name>.csv`: one row per cell in grid order, the columns
 //! named as the cell's JSON fields, whose names carry their units (`v_m_s`,
 //! `peak_force_kn_per_m`, `min_pressure_kpa`; `t_end` is in L/U, `stress_to_yield` a ratio,
-//! `cavitation`, `peak_force_converged`, `min_pressure_converged` true/false). Numbers are written with the shortest text that reads back to the
+//! `cavitation`, `peak_force_converged`, `min_pressure_converged`, `modes_converged` true/false). Numbers are written with the shortest text that reads back to the
 //! same f64; a missing value (a failed cell) is an empty field. RFC 4180 quoting, so that
 //! `pandas.read_csv` loads it as it is.
 
@@ -23,6 +23,10 @@ pub fn columns(r: &SweepResult) -> Vec<String> {
             // Ahead of the optional columns, as in the JSON.
             cols.push("cavitation".into());
         }
+    }
+    if r.plate.is_none() && r.modes > 2 {
+        // The last, as in the JSON (cells of an elastic map over plate inputs).
+        cols.push("modes_converged".into());
     }
     cols
 }
@@ -96,6 +100,9 @@ fn row(c: &Cell, fields: &[Field]) -> String {
         if *f == Field::MaxBendingStressMpa {
             out.push(c.cavitation.map_or(String::new(), |b| b.to_string()));
         }
+    }
+    if let Some(m) = c.modes_converged {
+        out.push(m.to_string());
     }
     out.join(",")
 }
