@@ -3,13 +3,14 @@
 //!
 //! - The start, a priori from the plate's dry frequencies: the smallest N >= [`AUTO_MIN`] whose
 //!   highest mode has a dry frequency omega_{N-1} = lambda_{N-1}^2 sqrt(gamma/mu) of at least
-//!   [`OMEGA_START`] (units U/L), capped at [`AUTO_MAX`]. A mode that slow is no longer
-//!   quasi-static during an impact of duration ~0.3-0.6 L/U, so thinner plates start higher
-//!   and save the solves that could not pass.
+//!   [`OMEGA_START`] (units U/L), capped at [`AUTO_MAX`]. A slower highest mode oscillates
+//!   fewer than ~20-40 times over an impact of 0.3-0.6 L/U, far from quasi-static, and no
+//!   count of the study passed with one (every passing run had omega_{N-1} >= 443): thinner
+//!   plates start higher and save the solves that could not pass.
 //! - The indicator, a posteriori and free (a monitor of every accepted step, in every run):
 //!   the share of the last mode in the curvature, max_t lambda_{N-1}^2 |a_{N-1}| over
-//!   max_t sum_{k>=2} lambda_k^2 |a_k| (|psi_k''| <= 2 lambda_k^2 for every k, so these are the
-//!   modes' curvature scales). N is accepted, converged, when the share is at most
+//!   max_t sum_{k>=2} lambda_k^2 |a_k| (psi_k'' is of order lambda_k^2 for every elastic k,
+//!   so these are the modes' curvature scales). N is accepted, converged, when the share is at most
 //!   [`SHARE_MAX`]; otherwise N + 1 is solved, up to [`AUTO_MAX`], and the last one is
 //!   reported not converged.
 //!
