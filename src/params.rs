@@ -19,9 +19,9 @@ pub const ALPHA_MAX_DEG: f64 = 20.0;
 pub const MODES_MAX: usize = 16;
 
 /// Largest deflection scale over thickness, alpha L / h (docs/model.md 6, "Validity in h"):
-/// the measured elastic deflection is at least ~1 % of alpha L on the thin plates that reach
-/// the bound (1 mm steel, 2.4 m: 0.9-1.2 %), so at alpha L = 1000 h it is ~10 h or more, an
-/// order of magnitude past the small-deflection theory's w << h.
+/// the thinnest plates of the mode study deflect by ~1 % of alpha L (1 mm steel, 2.4 m: the
+/// elastic amplitudes sum to 0.9-1.2 % of it), so a plate at alpha L = 1000 h would deflect
+/// ~10 h, an order of magnitude past the small-deflection theory's w << h.
 pub const DEFLECTION_PER_THICKNESS_MAX: f64 = 1000.0;
 
 /// The plate's material and size.
@@ -185,7 +185,7 @@ impl Case {
     /// The thinnest plate of the model: h >= alpha L / [`DEFLECTION_PER_THICKNESS_MAX`]
     /// (docs/model.md 6, "Validity in h"). The deflection's scale is alpha L; below the bound
     /// a deflection of a thousandth of that scale is already more than the thickness, far
-    /// outside the small-deflection (linear) plate theory of \[P\] eq. (3).
+    /// outside the small-deflection (linear) plate theory of \[P\] eqs. (6)-(7).
     fn check_deflection_scale(&self) -> Result<(), InputError> {
         let p = &self.plate;
         let h_min = self.alpha() * p.length_m / DEFLECTION_PER_THICKNESS_MAX;
