@@ -16,10 +16,11 @@
 //!
 //! The bending stress of the model converges slowly in N (the pressure under the spray root
 //! has an inverse square-root singularity, whose modal coefficients fall slowly), so the
-//! threshold is set by the N against N + 4 study of `examples/modes_study.rs`: every run of it
-//! with a share at most 0.008 has its class and its peak force, lowest pressure and bending
-//! stress within 1 % of N + 4 modes; runs above 0.009 do not always (3.99 % in the lowest
-//! pressure of 20 mm steel at V 5.5 m/s, 12 modes, share 0.0089).
+//! threshold is set by the N against N + 4 calibration of `examples/modes_study.rs
+//! --calibrate` (N = 7..12 on 34 cases, 204 runs): the 11 runs with a share at most 0.008 have
+//! their class and their peak force, lowest pressure and bending stress within 0.86 % of N + 4
+//! modes; the smallest share of a run off by more than 1 % is 0.0089 (the lowest pressure of
+//! 20 mm steel at V 5.5 m/s, 12 modes, 3.99 % off).
 
 use crate::error::InputError;
 use crate::plate::Modes;
