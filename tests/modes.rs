@@ -78,9 +78,10 @@ fn the_thin_plates_of_the_issue_are_flagged_not_converged() {
 }
 
 #[test]
-#[ignore = "slow: 20 auto runs of up to 6 solves and their 16-mode runs, ~1 min"]
 fn a_steel_thickness_line_from_1_to_10_mm_is_converged_wherever_flagged() {
-    // The thickness map of issue 22's acceptance: h = 1..10 mm at V 2 and 5.5 m/s.
+    // The thickness map of issue 22's acceptance: h = 1..10 mm at V 2 and 5.5 m/s (0.4 s: each
+    // starts at the cap, one solve, and ends early). None is flagged converged (measured: the
+    // last mode carries 1.5-24 % of the curvature), and most of them are not (docs/convergence.md).
     for v in [2.0, 5.5] {
         for mm in 1..=10 {
             let case = Case {
