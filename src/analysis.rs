@@ -82,3 +82,22 @@ pub fn analyse(
         skipped,
     })
 }
+
+/// [`analyse`] with the mode count chosen by [`crate::modes_rule`] (`modes: "auto"`;
+/// `case.modes` is ignored). The report carries the choice in `modes_auto`.
+pub fn analyse_auto(
+    case: &Case,
+    numerics: &Numerics,
+    record: Record,
+    snapshot_times: Option<&[f64]>,
+) -> Result<Analysis, InputError> {
+    let g = case.groups();
+    let (mut a, choice) = crate::modes_rule::choose(g.mu, g.gamma, |n| {
+        let trial = Case { modes: n, ..*case };
+        let a = analyse(&trial, numerics, record, snapshot_times)?;
+        let share = a.solution.last_mode_share;
+        Ok((a, share))
+    })?;
+    a.report.modes_auto = Some(choice);
+    Ok(a)
+}
