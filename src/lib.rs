@@ -44,6 +44,7 @@ pub mod cli;
 pub mod criteria;
 pub mod dynamics;
 pub mod error;
+pub mod failure;
 pub mod fluid;
 pub mod inputs;
 pub mod io;
@@ -64,6 +65,7 @@ pub mod solver;
 pub mod sweep;
 pub mod termination;
 
+pub use failure::FailureRecord;
 pub use model::Model;
 pub use numerics::Numerics;
 pub use params::{Case, Groups, Plate, Separation};

@@ -15,7 +15,10 @@
 /// 4 (issue 25): each checkpoint line and each cell of a shard file carries `sha256`, the
 /// digest of its bytes, checked on resume and merge; checkpoints and shards of version 3 have
 /// none and are refused by version rather than as unreadable.
-pub const FORMAT_VERSION: u32 = 4;
+/// 5 (issue 27): `failure`, in the run JSON and each cell, is a record (`kind`, `stage`, `t`,
+/// `c`, `message`; [`crate::failure::FailureRecord`]) instead of a string, and the sweep CSV's
+/// `failure` column is the five `failure_*` columns; files of version 4 are refused by version.
+pub const FORMAT_VERSION: u32 = 5;
 
 /// "plate-impact X.Y.Z", the version of this build.
 pub fn generator() -> String {

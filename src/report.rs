@@ -4,6 +4,7 @@
 #![deny(clippy::float_cmp)]
 
 use crate::criteria::Criteria;
+use crate::failure::FailureRecord;
 use crate::material::Material;
 use crate::numerics::Numerics;
 use crate::params::{Case, Groups, Scales};
@@ -79,7 +80,8 @@ pub struct RunReport {
     /// "plate-impact X.Y.Z".
     pub generator: String,
     pub termination: Termination,
-    pub failure: Option<String>,
+    /// The numerical failure of a `failed` run (null otherwise).
+    pub failure: Option<FailureRecord>,
     /// End time, units L/U, and in seconds.
     pub t_end: f64,
     pub t_end_s: f64,
@@ -214,7 +216,7 @@ impl RunReport {
             format_version: crate::provenance::FORMAT_VERSION,
             generator: crate::provenance::generator(),
             termination: s.termination,
-            failure: s.failure.as_ref().map(ToString::to_string),
+            failure: s.failure.as_ref().map(FailureRecord::new),
             t_end: s.t_end,
             t_end_s: sc.seconds(s.t_end),
             peak_force_kn_per_m: sc.force_kn_per_m(s.peak.force),

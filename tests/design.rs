@@ -261,11 +261,18 @@ fn the_csv_round_trips_to_the_json_cells() {
     assert_eq!(rows.len(), cells.len());
     let mut failed = 0;
     for (row, cell) in rows.iter().zip(cells) {
-        let obj = cell.as_object().unwrap();
+        // The cell with its failure record flat, as the CSV's `failure_*` columns.
+        let mut obj = cell.as_object().unwrap().clone();
+        if let Some(Value::Object(f)) = obj.remove("failure") {
+            for (k, v) in f {
+                obj.insert(format!("failure_{k}"), v);
+            }
+        }
         // Every field of the cell is a column, and every column a field of the cell.
-        let mut keys: Vec<&String> = obj.keys().filter(|k| *k != "failure").collect();
+        let flat = |k: &&String| !k.starts_with("failure_");
+        let mut keys: Vec<&String> = obj.keys().filter(flat).collect();
         keys.sort();
-        let mut cols: Vec<&String> = header.iter().filter(|k| *k != "failure").collect();
+        let mut cols: Vec<&String> = header.iter().filter(flat).collect();
         cols.sort();
         assert_eq!(keys, cols);
         for (k, text) in header.iter().zip(row.iter()) {

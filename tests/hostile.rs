@@ -146,9 +146,13 @@ fn plot_refuses_a_result_whose_boundaries_or_cells_were_edited() {
             let b = v["boundaries"][0].clone();
             v["boundaries"].as_array_mut().unwrap().insert(0, b);
         }),
-        ("cells[0].failure`", |v| {
-            v["cells"][0]["failure"] = serde_json::json!("x")
-        }),
+        (
+            "cells[0].failure`",
+            |v| {
+                v["cells"][0]["failure"] =
+                    serde_json::json!({"kind": "panic", "t": null, "c": null, "message": "x"})
+            },
+        ),
         ("cells[0].cavitation`", |v| {
             v["cells"][0]["min_pressure_kpa"] = serde_json::json!(-500.0)
         }),

@@ -211,9 +211,18 @@ fn a_failed_run_ends_at_the_time_it_failed() {
     assert_eq!(status, Some(1));
     assert_eq!(v["termination"], "failed");
     let t_end = v["t_end"].as_f64().unwrap();
-    let why = v["failure"].as_str().unwrap();
+    let f = &v["failure"];
+    let why = f["message"].as_str().unwrap();
     assert!(t_end < 1e-3, "t_end {t_end}");
     assert!(why.contains(&format!("at t = {t_end:.5e}")), "{why}");
+    // The failure as data: a failed evaluation at the start, at the run's end time.
+    assert_eq!(
+        (&f["kind"], &f["stage"]),
+        (&"evaluation".into(), &"start".into()),
+        "{f}"
+    );
+    assert_eq!(f["t"].as_f64(), Some(t_end), "{f}");
+    assert!(f["c"].as_f64().is_some_and(|c| c > 0.0 && c < 1e-3), "{f}");
 }
 
 #[test]

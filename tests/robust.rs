@@ -203,11 +203,42 @@ fn numerical_failure_is_a_failed_cell_with_reason_and_the_sweep_goes_on() {
         .collect();
     assert!(!failed.is_empty() && failed.len() < cells.len(), "{msg}");
     for c in &failed {
-        let why = c["failure"].as_str().unwrap();
+        // The failure as data: its kind, time (the cell's end time) and wetted length, and the
+        // message as the hover text shows it.
+        let f = &c["failure"];
+        let why = f["message"].as_str().unwrap();
         assert!(
             why.contains("step bound 120") && why.contains("at t ="),
             "{why}"
         );
+        assert_eq!(f["kind"], "step_bound", "{f}");
+        assert!(f.get("stage").is_none(), "{f}");
+        assert_eq!(f["t"], c["t_end"], "{f}");
+        assert!(f["c"].as_f64().is_some_and(|x| x > 0.0), "{f}");
+    }
+    // The CSV's flat failure columns hold the same, empty for the cells that did not fail.
+    let mut rd = csv::Reader::from_path(out.join("f.csv")).unwrap();
+    let header: Vec<String> = rd.headers().unwrap().iter().map(String::from).collect();
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    for (row, c) in rd.records().map(Result::unwrap).zip(cells) {
+        let f = &c["failure"];
+        let text = |k: &str| f[k].as_str().map(String::from);
+        let num = |k: &str| f[k].as_f64().map(|x| format!("{x:?}"));
+        for (k, want) in [
+            ("kind", text("kind")),
+            ("stage", text("stage")),
+            ("t", num("t")),
+            ("c", num("c")),
+            ("message", text("message")),
+        ] {
+            let got = &row[col(&format!("failure_{k}"))];
+            assert_eq!(got, want.unwrap_or_default(), "failure_{k}");
+        }
+    }
+    let svg_hover = std::fs::read_to_string(out.join("f.svg")).unwrap();
+    for c in &failed {
+        let why = c["failure"]["message"].as_str().unwrap();
+        assert!(svg_hover.contains(&format!("failure: {why}")), "{why}");
     }
     assert!(
         msg.contains(&format!("numerical failures: {}", failed.len())),

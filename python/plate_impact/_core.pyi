@@ -110,7 +110,8 @@ class Run:
     a: npt.NDArray[np.float64]
     # Some of the JSON's fields; every other field is an attribute too (see __getattr__).
     termination: str
-    failure: Optional[str]
+    # None, or the failure as data: {"kind", "stage" (an evaluation's), "t", "c", "message"}.
+    failure: Optional[Dict[str, Any]]
     t_end: float
     t_end_s: float
     peak_force_kn_per_m: float

@@ -19,7 +19,8 @@ use std::path::PathBuf;
 /// inputs, first x, second y, cells in grid order (x outer, y inner).
 ///
 /// - `cells`: one dict per grid point with the JSON's field names (the two coordinates under
-///   the axes' names, `termination`, `failure`, `t_end`, `peak_force_kn_per_m`, ...);
+///   the axes' names, `termination`, `failure` (a failed cell's: a dict of `kind`, `stage`, `t`,
+///   `c`, `message`), `t_end`, `peak_force_kn_per_m`, ...);
 /// - `boundaries` (None without refinement), `counts` (cells per class), `axes` (the two
 ///   inputs' names), `axis_units`, `x` and `y` (their values, NumPy arrays), `shape` =
 ///   (len(y), len(x));
@@ -214,8 +215,9 @@ impl Sweep {
     }
 
     /// The CSV (`to_csv()`, the CLI's `DIR/<name>.csv`) as a pandas DataFrame: one row per
-    /// cell in grid order, the CSV's columns (`failure` among them, empty but for a failed
-    /// cell), an empty field NaN. Needs pandas (not a dependency).
+    /// cell in grid order, the CSV's columns (`failure_kind`, `failure_stage`, `failure_t`,
+    /// `failure_c`, `failure_message` among them, empty but for a failed cell), an empty field
+    /// NaN. Needs pandas (not a dependency).
     fn to_pandas<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         py.import(FRAMES)?
             .call_method1("csv_frame", (self.to_csv(), "Sweep.to_pandas()"))

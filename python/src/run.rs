@@ -19,7 +19,8 @@ use std::sync::{Arc, OnceLock};
 /// The result of one impact (`plate_impact.run`).
 ///
 /// Every field of the run JSON (`run --json`) except the time series is an attribute under its
-/// JSON name: `termination` (str), `failure` (str or None), `t_end`, `t_end_s`,
+/// JSON name: `termination` (str), `failure` (None, or a dict: `kind`, `stage` for a failed
+/// evaluation, `t`, `c`, `message`), `t_end`, `t_end_s`,
 /// `peak_force_kn_per_m`, `peak_force_converged` (False at a wetting jump, whose force spike is
 /// singular), `t_peak`, `min_pressure_kpa`, `min_pressure_converged`, `impulse_kn_s_per_m`,
 /// `max_bending_stress_mpa`, `wagner_residual_max`, `steps`, `rejected_steps`, `dt` (None under

@@ -58,7 +58,7 @@ macro_rules! keywords {
 ///
 /// Bad input raises `plate_impact.InputError` (a ValueError) naming the field, the value and
 /// the allowed range. A numerical failure is not an exception: the run ends with termination
-/// "failed" and says why in `failure`. The GIL is released while solving.
+/// "failed" and says why in `failure` (a dict: `kind`, `stage`, `t`, `c`, `message`). The GIL is released while solving.
 #[pyfunction]
 #[pyo3(signature = (
     *,

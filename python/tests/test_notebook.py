@@ -81,9 +81,9 @@ def test_sweep_to_pandas_has_the_csv_s_columns_failure_included(small):
     pd = pytest.importorskip("pandas")
     df = small.to_pandas()
     header = small.to_csv().splitlines()[0].split(",")
-    assert list(df.columns) == header and "failure" in header
+    assert list(df.columns) == header and "failure_kind" in header
     assert len(df) == len(small)
-    assert df["failure"].isna().all()                     # no failed cell in this map
+    assert df["failure_message"].isna().all()             # no failed cell in this map
     assert df["termination"].value_counts().to_dict() == small.counts
 
 

@@ -246,3 +246,28 @@ def test_the_type_stub_lists_what_the_module_has():
     stub_run = next(n for n in tree.body if isinstance(n, ast.FunctionDef) and n.name == "run")
     assert [a.arg for a in stub_run.args.kwonlyargs] == list(
         inspect.signature(plate_impact.run).parameters)
+
+
+def test_a_failed_run_says_why_as_data(cli):
+    # A plate of almost no mass fails at its first evaluation (the CLI's `run --thickness-m
+    # 1e-300` exits 1): `failure` is the run JSON's record, as a dict, and survives a pickle.
+    import pickle
+
+    r = plate_impact.run(thickness_m=1e-300)
+    assert r.termination == "failed"
+    f = r.failure
+    assert f["kind"] == "evaluation" and f["stage"] == "start"
+    assert f["t"] == r.t_end and 0 < f["c"] < 1e-3
+    assert f["message"].startswith("start: mass matrix not positive definite at t = ")
+    assert f"({f['message']})" in str(r)
+    assert json.loads(r.to_json())["failure"] == f == r.summary["failure"]
+    assert pickle.loads(pickle.dumps(r)).failure == f
+    # The CLI's run JSON has the same record (its exit status 1 is the failure).
+    import subprocess
+
+    j = cli.tmp / "failed.json"
+    p = subprocess.run([cli.exe, "run", "--thickness-m", "1e-300", "--json", str(j)],
+                       capture_output=True, text=True)
+    assert p.returncode == 1, p.stderr
+    assert json.loads(j.read_text())["failure"] == f
+    assert plate_impact.run(modes=2).failure is None

@@ -190,10 +190,25 @@ def test_a_failed_cell_is_a_row_with_its_reason():
     df = m.to_pandas()
     failed = df[df["termination"] == "failed"]
     assert 0 < len(failed) < len(df) == 12
-    assert failed["failure"].str.contains("step bound 100").all()
-    assert df[df["termination"] != "failed"]["failure"].isna().all()
-    assert list(df.columns).index("failure") == list(df.columns).index("termination") + 1
+    assert failed["failure_message"].str.contains("step bound 100").all()
+    assert (failed["failure_kind"] == "step_bound").all()
+    assert (failed["failure_t"] == failed["t_end"]).all()
+    assert (failed["failure_c"] > 0).all()
+    assert failed["failure_stage"].isna().all()           # a stage is an evaluation's
+    columns = ["failure_kind", "failure_stage", "failure_t", "failure_c", "failure_message"]
+    assert df[df["termination"] != "failed"][columns].isna().all().all()
+    at = list(df.columns).index("termination") + 1
+    assert list(df.columns)[at:at + 5] == columns
     assert m.counts["failed"] == len(failed)
+    # The cells hold the same record as a dict, the JSON's.
+    cells = [c for c in m.cells if c["termination"] == "failed"]
+    for c, (_, row) in zip(cells, failed.iterrows()):
+        f = c["failure"]
+        assert set(f) == {"kind", "t", "c", "message"}
+        assert (f["kind"], f["t"], f["c"], f["message"]) == (
+            row["failure_kind"], row["failure_t"], row["failure_c"], row["failure_message"])
+        assert f["t"] == c["t_end"]
+    assert all("failure" not in c for c in m.cells if c["termination"] != "failed")
 
 
 def test_to_pandas_without_pandas_says_what_to_install(ci_small, monkeypatch):

@@ -179,7 +179,7 @@ pub(super) fn finish(mut svg: String, layers: &str) -> String {
 pub(super) fn hover(r: &SweepResult, c: &Cell) -> String {
     let mut lines = vec![c.at.describe(), c.termination.words().to_string()];
     if let Some(f) = &c.failure {
-        lines.push(format!("failure: {f}"));
+        lines.push(format!("failure: {}", f.message));
     }
     lines.push(format!(
         "t_end = {} L/U ({} s)",

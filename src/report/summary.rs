@@ -161,7 +161,7 @@ impl RunReport {
             self.termination.words(),
             self.failure
                 .as_ref()
-                .map(|f| format!(" ({f})"))
+                .map(|f| format!(" ({})", f.message))
                 .unwrap_or_default(),
             f.t_end,
             f.t_end_s,

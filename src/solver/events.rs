@@ -15,7 +15,10 @@ use crate::termination::Termination;
 pub const EXIT_FRACTION: f64 = 1e-3;
 
 /// The stage of a run at which an evaluation failed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, schemars::JsonSchema,
+)]
+#[serde(rename_all = "snake_case")]
 pub enum Stage {
     /// The first evaluation, at the end of the self-similar stage.
     Start,

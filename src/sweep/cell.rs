@@ -4,6 +4,7 @@
 use super::grid::At;
 use super::plan::SweepPlan;
 use crate::criteria::Criteria;
+use crate::failure::FailureRecord;
 use crate::model::Model;
 use crate::nan_serde::{nan_as_null, opt_nan_as_null};
 use crate::params::Case;
@@ -18,8 +19,9 @@ pub struct Cell {
     #[serde(flatten)]
     pub at: At,
     pub termination: Termination,
+    /// The numerical failure of a `failed` cell (absent otherwise).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub failure: Option<String>,
+    pub failure: Option<FailureRecord>,
     /// End time, units L/U, and in seconds.
     #[serde(with = "nan_as_null")]
     #[schemars(with = "Option<f64>")]
@@ -80,7 +82,7 @@ impl Cell {
         Cell {
             at,
             termination: s.termination,
-            failure: s.failure.as_ref().map(|f| f.to_string()),
+            failure: s.failure.as_ref().map(FailureRecord::new),
             t_end: s.t_end,
             t_end_s: sc.seconds(s.t_end),
             peak_force_kn_per_m: sc.force_kn_per_m(s.peak.force),
@@ -100,7 +102,7 @@ impl Cell {
         Cell {
             at,
             termination: Termination::Failed,
-            failure: Some(why),
+            failure: Some(FailureRecord::panic(why)),
             t_end: f64::NAN,
             t_end_s: f64::NAN,
             peak_force_kn_per_m: f64::NAN,

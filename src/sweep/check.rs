@@ -41,7 +41,9 @@ pub fn evaluate(plan: &SweepPlan, model: &Model, e: &Expect, tol: f64) -> CheckL
                     mark(ok),
                     at.describe(),
                     c.termination,
-                    c.failure.map(|f| format!(" ({f})")).unwrap_or_default()
+                    c.failure
+                        .map(|f| format!(" ({})", f.message))
+                        .unwrap_or_default()
                 ),
             }
         }

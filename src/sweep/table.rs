@@ -2,18 +2,30 @@
 //! named as the cell's JSON fields, whose names carry their units (`v_m_s`,
 //! `peak_force_kn_per_m`, `min_pressure_kpa`; `t_end` is in L/U, `stress_to_yield` a ratio,
 //! `cavitation`, `peak_force_converged`, `min_pressure_converged` true/false). Numbers are written with the shortest text that reads back to the
-//! same f64; a missing value (a failed cell) is an empty field. RFC 4180 quoting, so that
+//! same f64; a missing value (a failed cell) is an empty field. The cell's `failure` is flat:
+//! [`FAILURE_COLUMNS`], empty but for a failed cell. RFC 4180 quoting, so that
 //! `pandas.read_csv` loads it as it is.
 
 use super::cell::Cell;
 use super::fields::Field;
 use super::result::SweepResult;
+use crate::failure::FailureRecord;
+
+/// The columns of a cell's `failure` (`kind`, `stage`, `t`, `c`, `message`), after
+/// `termination`.
+pub const FAILURE_COLUMNS: [&str; 5] = [
+    "failure_kind",
+    "failure_stage",
+    "failure_t",
+    "failure_c",
+    "failure_message",
+];
 
 /// The columns of the table of `r`, in order.
 pub fn columns(r: &SweepResult) -> Vec<String> {
     let mut cols: Vec<String> = r.axes.iter().map(|i| i.name().to_string()).collect();
     cols.push("termination".into());
-    cols.push("failure".into());
+    cols.extend(FAILURE_COLUMNS.map(String::from));
     for f in present_fields(r) {
         cols.push(f.name().into());
         if let Some((name, _)) = flag_after(f) {
@@ -79,13 +91,28 @@ fn text(s: &str) -> String {
     }
 }
 
+/// The [`FAILURE_COLUMNS`] of a cell, all empty when it did not fail.
+fn failure_fields(f: Option<&FailureRecord>) -> [String; 5] {
+    let Some(f) = f else {
+        return Default::default();
+    };
+    let opt = |x: Option<f64>| x.map_or(String::new(), number);
+    [
+        f.kind.name().to_string(),
+        f.stage.map_or("", |s| s.name()).to_string(),
+        opt(f.t),
+        opt(f.c),
+        text(&f.message),
+    ]
+}
+
 fn row(c: &Cell, fields: &[Field]) -> String {
     let mut out = vec![
         number(c.at.x.1),
         number(c.at.y.1),
         c.termination.name().to_string(),
-        text(c.failure.as_deref().unwrap_or("")),
     ];
+    out.extend(failure_fields(c.failure.as_ref()));
     for f in fields {
         // stress_to_yield sits between the stress and cavitation in the JSON; the table keeps
         // the stress columns together and cavitation after them (see `columns`).

@@ -166,13 +166,21 @@ fn same(a: f64, b: f64) -> bool {
     (a.is_nan() && b.is_nan()) || (a - b).abs() <= 1e-12 * a.abs().max(b.abs())
 }
 
+/// Whether a failure's time is the cell's end time (both unknown for a solver that panicked).
+fn failure_at_the_end(c: &Cell) -> bool {
+    c.failure.as_ref().is_none_or(|f| match f.t {
+        Some(t) => same(t, c.t_end),
+        None => c.t_end.is_nan(),
+    })
+}
+
 /// The fields of a cell that follow from its class, its values and the spec (the failure
-/// text, the end time in seconds, stress against yield, cavitation, the plate's D and mass):
-/// the first that does not.
+/// record and its time, the end time in seconds, stress against yield, cavitation, the
+/// plate's D and mass): the first that does not.
 fn derived(c: &Cell, plan: &SweepPlan) -> Result<(), &'static str> {
     let cr = &plan.criteria;
     let failed = c.termination == Termination::Failed;
-    if c.failure.is_some() != failed {
+    if c.failure.is_some() != failed || !failure_at_the_end(c) {
         return Err("failure");
     }
     let ratio = cr.stress_to_yield(c.max_bending_stress_mpa, plan.template.modes > 2);

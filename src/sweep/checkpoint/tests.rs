@@ -182,7 +182,7 @@ fn a_line_that_is_not_the_cell_of_its_grid_point_is_refused() {
     // A failed cell has no numbers, and that is whole.
     let failed = Cell {
         termination: Termination::Failed,
-        failure: Some("x".into()),
+        failure: Some(crate::failure::FailureRecord::panic("x".into())),
         ..nulls
     };
     let (_d, p) = written(&line(1, &failed));
