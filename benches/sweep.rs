@@ -35,7 +35,17 @@ fn throughput(c: &mut Criterion) {
                 .unwrap();
             let label = if modes == 2 { "rigid" } else { "elastic" };
             group.bench_function(format!("{label}_{threads}_threads"), |b| {
-                b.iter(|| pool.install(|| driver::execute(&p, &model, &options, &Quiet).unwrap()))
+                b.iter(|| {
+                    pool.install(|| {
+                        driver::execute(
+                            &p,
+                            &model,
+                            &options,
+                            (plate_impact::plot::map::figures, &Quiet),
+                        )
+                        .unwrap()
+                    })
+                })
             });
         }
     }

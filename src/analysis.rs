@@ -40,6 +40,32 @@ impl Analysis {
     }
 }
 
+/// Validates the case and the numerics, builds the model and integrates one impact: the
+/// one-call entry point of the library.
+///
+/// ```
+/// use plate_impact::{simulate, Case, Numerics, Record, Termination};
+/// let rigid = Case { modes: 2, ..Case::paper() };
+/// let s = simulate(&rigid, &Numerics::default(), Record::Regime).unwrap();
+/// assert_eq!(s.termination, Termination::FullyWetted);
+/// let kn = rigid.scales().force_n_per_m / 1e3;
+/// assert!((s.peak.force * kn - 217.7).abs() < 0.1); // model.md 4.2
+///
+/// let bad = Case { alpha_deg: 45.0, ..Case::paper() };
+/// let e = simulate(&bad, &Numerics::default(), Record::Regime).unwrap_err();
+/// assert_eq!(e.field, "alpha_deg");
+/// ```
+pub fn simulate(case: &Case, numerics: &Numerics, record: Record) -> Result<Solution, InputError> {
+    let model = prepare(case, numerics)?;
+    Ok(solve_with(
+        case.groups(),
+        case.separation,
+        &model,
+        numerics,
+        record,
+    ))
+}
+
 /// Validates the case and the numerics (the ranges of [`Case::validate`] and
 /// [`Numerics::validate`]) and gives the model, built or shared ([`Model::shared`]).
 pub fn prepare(case: &Case, numerics: &Numerics) -> Result<Arc<Model>, InputError> {

@@ -66,9 +66,10 @@ pub mod solver;
 pub mod sweep;
 pub mod termination;
 
+pub use analysis::simulate;
 pub use failure::FailureRecord;
 pub use model::Model;
 pub use numerics::Numerics;
 pub use params::{Case, Groups, Plate, Separation};
-pub use solver::{simulate, solve, solve_with, Failure, Record, Solution};
+pub use solver::{solve, solve_with, Failure, Record, Solution};
 pub use termination::Termination;

@@ -5,6 +5,7 @@
 //! written or changed on refusal. In-process, through the library the CLI calls, so that
 //! thousands of mutations fit in CI's minute (a process per mutation would not).
 
+use plate_impact::plot::map::figures;
 use plate_impact::sweep::cancel::Cancel;
 use plate_impact::sweep::driver::{self, Options, Quiet};
 use plate_impact::sweep::{cell, shard, shipped, spec};
@@ -221,7 +222,7 @@ fn checkpoints(cases: u32) -> (u32, u32) {
                 cancel: Cancel::new(),
                 ..options.clone()
             };
-            match driver::execute(&plan, &model, &resume, &Quiet) {
+            match driver::execute(&plan, &model, &resume, (figures, &Quiet)) {
                 Ok(_) => accepted.set(accepted.get() + 1),
                 Err(err) => {
                     let msg = err.to_string();
@@ -253,7 +254,7 @@ fn shards(cases: u32) -> (u32, u32) {
             shard: Some(format!("{k}/2").parse().unwrap()),
             ..Options::default()
         };
-        driver::execute(&plan, &model, &options, &Quiet).unwrap();
+        driver::execute(&plan, &model, &options, (figures, &Quiet)).unwrap();
         texts.push(
             std::fs::read_to_string(dir.path().join(format!("f.shard-{k}-of-2.json"))).unwrap(),
         );
@@ -280,7 +281,8 @@ fn shards(cases: u32) -> (u32, u32) {
                 .and_then(|v| shard::merge(&v));
             match merged {
                 Ok(m) => {
-                    let done = driver::merge_map(m, &model, None, &out, (&Cancel::new(), &Quiet));
+                    let done =
+                        driver::merge_map(m, &model, None, &out, (&Cancel::new(), figures, &Quiet));
                     prop_assert!(done.is_ok(), "{:?}", done.err());
                     accepted.set(accepted.get() + 1);
                 }

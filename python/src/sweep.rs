@@ -8,6 +8,7 @@ use crate::inputs::Int;
 use crate::interrupt::interruptible;
 use crate::map::Sweep;
 use crate::spec;
+use plate_impact::plot::map::figures;
 use plate_impact::sweep::cancel::Cancel;
 use plate_impact::sweep::driver::{self, Finished, Options, Quiet, SweepError};
 use plate_impact::sweep::plan::Refine;
@@ -133,7 +134,7 @@ pub fn sweep(
                     refine: refinement,
                     ..o.clone()
                 };
-                match driver::execute(&plan, &model, &o, &Quiet)? {
+                match driver::execute(&plan, &model, &o, (figures, &Quiet))? {
                     Finished::Map(m) => Ok(Sweep::new(m.result, m.files)),
                     Finished::Shard { .. } => unreachable!("no shard asked for"),
                 }
@@ -172,7 +173,7 @@ pub fn sweep_shard(
     };
     let model = plan.model();
     let (out, raised) = interruptible(py, &cancel, || {
-        pool.install(|| driver::execute(&plan, &model, &options, &Quiet))
+        pool.install(|| driver::execute(&plan, &model, &options, (figures, &Quiet)))
     });
     match settle(out, raised)? {
         Finished::Shard { path, .. } => Ok(path),
@@ -209,7 +210,7 @@ pub fn merge(
                 driver::assemble(&merged.plan, &model, merged.cells, refinement, observed)
                     .map(|r| Sweep::new(r, Vec::new()))
             }
-            Some(d) => driver::merge_map(merged, &model, refinement, d, (&cancel, &Quiet))
+            Some(d) => driver::merge_map(merged, &model, refinement, d, (&cancel, figures, &Quiet))
                 .map(|m| Sweep::new(m.result, m.files)),
         })
     });

@@ -69,7 +69,7 @@ impl From<SweepError> for CliError {
             SweepError::Busy { .. } => {
                 CliError::Io(format!("{e}; wait for it or use another --out-dir"))
             }
-            SweepError::Plot(e) => e.into(),
+            SweepError::Figures(e) => CliError::Io(e),
             SweepError::CheckpointExists { .. } => CliError::Input(format!(
                 "{e}; rerun with --resume to continue it, or with --fresh to discard it and start over"
             )),

@@ -8,6 +8,7 @@ use super::pool::thread_pool;
 use super::progress::Progress;
 use super::shard::parse_shard;
 use super::signals::Signals;
+use crate::plot::map::figures;
 use crate::sweep::driver::{self, Finished, MapWritten, Options, SweepError};
 use crate::sweep::plan::{Refine, SweepPlan};
 use crate::sweep::shard::{self, ShardFile};
@@ -93,7 +94,7 @@ pub fn sweep(args: &SweepArgs) -> Result<i32, CliError> {
     let started = Instant::now();
     let model = plan.model();
     let progress = Progress::new(&plan.file.name, args.quiet);
-    let finished = pool.install(|| driver::execute(&plan, &model, &options, &progress));
+    let finished = pool.install(|| driver::execute(&plan, &model, &options, (figures, &progress)));
     progress.end();
     let threads = pool.current_num_threads();
     match finished {
@@ -185,7 +186,11 @@ pub fn merge(args: &MergeArgs) -> Result<i32, CliError> {
     let started = Instant::now();
     let model = merged.plan.model();
     let progress = Progress::new(&merged.plan.file.name, args.quiet);
-    let observed = (&signals.cancel, &progress as &dyn driver::Observer);
+    let observed = (
+        &signals.cancel,
+        figures as driver::DrawMaps,
+        &progress as &dyn driver::Observer,
+    );
     let map = pool.install(|| driver::merge_map(merged, &model, refine, &args.out_dir, observed));
     progress.end();
     match map {

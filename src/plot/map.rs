@@ -49,6 +49,11 @@ pub fn regime_map_with(r: &SweepResult, o: MapOptions) -> Result<String, PlotErr
 }
 
 /// Every map of a sweep: the class map, then each field map of `r.maps`, in that order.
+/// [`all_maps`] with its error as text: the driver's `DrawMaps` (`sweep::driver`).
+pub fn figures(r: &SweepResult) -> Result<Vec<String>, String> {
+    all_maps(r).map_err(|e| e.to_string())
+}
+
 pub fn all_maps(r: &SweepResult) -> Result<Vec<String>, PlotError> {
     let mut out = vec![regime_map_svg(r)?];
     for m in &r.maps {

@@ -1,12 +1,13 @@
-//! The solver's entry points: [`simulate`] (validating), [`solve`] (the trailing edge) and
-//! `integrate`, the loop under any rear-point law (`crate::rear::solve_with` chooses it).
+//! The solver's entry points: [`solve`] (the trailing edge) and `integrate`, the loop under any
+//! rear-point law (`crate::rear::solve_with` chooses it). The validating entry point,
+//! `simulate`, is the request's (`crate::analysis`): the solver takes its inputs as valid and
+//! depends on nothing above it.
 
 use super::{oscillator, Record, Run, Solution};
 use crate::dynamics::System;
-use crate::error::InputError;
 use crate::model::Model;
 use crate::numerics::Numerics;
-use crate::params::{Case, Groups, Separation};
+use crate::params::{Groups, Separation};
 use crate::rear::{solve_with, RearLaw};
 
 /// The relative residual the oscillator's eigen-decompositions are taken to: 1 % of the
@@ -21,34 +22,8 @@ pub(super) fn decomposition_accuracy(numerics: &Numerics) -> f64 {
     }
 }
 
-/// Validates the case and the numerics, builds the model and integrates one impact: the
-/// one-call entry point of the library.
-///
-/// ```
-/// use plate_impact::{simulate, Case, Numerics, Record, Termination};
-/// let rigid = Case { modes: 2, ..Case::paper() };
-/// let s = simulate(&rigid, &Numerics::default(), Record::Regime).unwrap();
-/// assert_eq!(s.termination, Termination::FullyWetted);
-/// let kn = rigid.scales().force_n_per_m / 1e3;
-/// assert!((s.peak.force * kn - 217.7).abs() < 0.1); // model.md 4.2
-///
-/// let bad = Case { alpha_deg: 45.0, ..Case::paper() };
-/// let e = simulate(&bad, &Numerics::default(), Record::Regime).unwrap_err();
-/// assert_eq!(e.field, "alpha_deg");
-/// ```
-pub fn simulate(case: &Case, numerics: &Numerics, record: Record) -> Result<Solution, InputError> {
-    let model = crate::analysis::prepare(case, numerics)?;
-    Ok(solve_with(
-        case.groups(),
-        case.separation,
-        &model,
-        numerics,
-        record,
-    ))
-}
-
 /// Integrates one impact from first touch to termination with the flow leaving the trailing
-/// edge. The inputs are taken as valid (see [`simulate`] for the validating entry point,
+/// edge. The inputs are taken as valid (see [`crate::simulate`] for the validating entry point,
 /// [`solve_with`] for the separation model's choice).
 pub fn solve(groups: Groups, model: &Model, numerics: &Numerics, record: Record) -> Solution {
     solve_with(groups, Separation::TrailingEdge, model, numerics, record)

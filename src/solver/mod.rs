@@ -35,7 +35,7 @@ pub mod step;
 
 pub use crate::rear::{solve_with, SeparationSummary};
 pub(crate) use entry::integrate;
-pub use entry::{simulate, solve};
+pub use entry::solve;
 pub use events::{Ending, Failure, FailureKind, Stage};
 pub use history::{History, Record};
 pub use monitors::{EnergyBudget, Extremum, Peak};

@@ -27,7 +27,6 @@ use super::shard::{Merged, Shard, ShardFile};
 use super::table;
 use crate::io::{self, IoError, LockFile, LockProbe};
 use crate::model::Model;
-use crate::plot::PlotError;
 use std::path::{Path, PathBuf};
 use thiserror::Error;
 
@@ -68,8 +67,9 @@ pub enum SweepError {
         stem: String,
         dir: PathBuf,
     },
-    #[error(transparent)]
-    Plot(#[from] PlotError),
+    /// The figures could not be drawn (the drawer's message).
+    #[error("{0}")]
+    Figures(String),
     /// A checkpoint is there and the options say neither to resume it nor to start afresh.
     #[error("{}: a checkpoint of an interrupted sweep is there ({cells} cells saved)", path.display())]
     CheckpointExists { path: PathBuf, cells: usize },
@@ -90,8 +90,14 @@ pub enum SweepError {
 pub struct Context<'a> {
     pub cancel: &'a Cancel,
     pub lock: LockProbe,
+    pub draw: DrawMaps,
     pub observer: &'a dyn Observer,
 }
+
+/// Draws a map document's figures: the SVG texts of its class map and field maps, in the order
+/// of [`map_files`]. The figure layer's `plot::map::figures`, handed in by the front end (the
+/// command line, Python), so that the driver writes documents and imports no drawing code.
+pub type DrawMaps = fn(&SweepResult) -> Result<Vec<String>, String>;
 
 /// A finished sweep: the map written as `<name>.json`, `<name>.svg`, ..., or a shard file.
 #[allow(clippy::large_enum_variant)] // returned once per sweep
@@ -120,7 +126,7 @@ pub fn execute(
     plan: &SweepPlan,
     model: &Model,
     options: &Options,
-    observer: &dyn Observer,
+    (draw, observer): (DrawMaps, &dyn Observer),
 ) -> Result<Finished, SweepError> {
     let name = &plan.file.name;
     let stem = options.shard.map_or(name.clone(), |s| s.stem(name));
@@ -161,6 +167,7 @@ pub fn execute(
     let ctx = Context {
         cancel: &options.cancel,
         lock: lock.probe(),
+        draw,
         observer,
     };
     let finished = match options.shard {
@@ -298,7 +305,7 @@ pub fn complete_map(
 ) -> Result<MapWritten, SweepError> {
     let result = assemble(plan, model, cells, refinement, (ctx.cancel, ctx.observer))?;
     let mut texts = vec![serde_json::to_string_pretty(&result).expect("result serialises")];
-    texts.extend(crate::plot::map::all_maps(&result)?);
+    texts.extend((ctx.draw)(&result).map_err(SweepError::Figures)?);
     texts.push(table::csv(&result));
     let paths = result_paths(out_dir, plan);
     debug_assert_eq!(paths.len(), texts.len());
@@ -363,31 +370,8 @@ pub fn compute(
     assemble(plan, model, cells, refinement, (cancel, observer))
 }
 
-/// Writes the map of merged shards into `out_dir` as a single sweep would, holding
-/// `DIR/<name>.lock` meanwhile: a merge never writes over the result of a sweep that is
-/// running there, nor a sweep over a merge.
-pub fn merge_map(
-    merged: Merged,
-    model: &Model,
-    refinement: Option<Refine>,
-    out_dir: &Path,
-    (cancel, observer): (&Cancel, &dyn Observer),
-) -> Result<MapWritten, SweepError> {
-    let name = merged.plan.file.name.clone();
-    io::ensure_writable_dir(out_dir)?;
-    io::check_name_length(&lock_path(out_dir, &name))?;
-    io::refuse_special(&lock_path(out_dir, &name))?;
-    for path in result_paths(out_dir, &merged.plan) {
-        io::ensure_regular_output(&path)?;
-    }
-    let lock = lock(out_dir, &name, observer)?;
-    let ctx = Context {
-        cancel,
-        lock: lock.probe(),
-        observer,
-    };
-    complete_map(&merged.plan, model, merged.cells, refinement, out_dir, &ctx)
-}
+mod merge;
+pub use merge::merge_map;
 
 mod observer;
 

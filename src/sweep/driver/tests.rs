@@ -5,6 +5,9 @@ use crate::sweep::input::Input;
 use crate::termination::Termination;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
+/// The figure layer's drawer, as the front ends hand it in.
+const DRAW: DrawMaps = crate::plot::map::figures;
+
 /// A rigid 2 x 2 grid (four solves of about 10 ms).
 fn plan() -> SweepPlan {
     super::super::spec::parse(
@@ -61,7 +64,7 @@ fn the_shards_partition_the_grid() {
         ..options(dir.path())
     };
     let Finished::Shard { file, path, .. } =
-        execute(&plan(), &plan().model(), &opts, &Quiet).unwrap()
+        execute(&plan(), &plan().model(), &opts, (DRAW, &Quiet)).unwrap()
     else {
         panic!("not a shard")
     };
@@ -93,7 +96,7 @@ fn resume_solves_only_the_cells_the_checkpoint_lacks() {
         resume: true,
         ..options(dir.path())
     };
-    let Finished::Map(map) = execute(&plan, &plan.model(), &opts, &count).unwrap() else {
+    let Finished::Map(map) = execute(&plan, &plan.model(), &opts, (DRAW, &count)).unwrap() else {
         panic!("not a map")
     };
     assert_eq!(*count.resumed.lock().unwrap(), Some((1, 4)));
@@ -125,7 +128,7 @@ fn an_existing_checkpoint_is_refused_without_resume_or_fresh() {
     w.append(1, &solve_cell_at(&plan, 1)).unwrap();
     w.finish().unwrap();
     let before = std::fs::read(&ckpt).unwrap();
-    let e = execute(&plan, &plan.model(), &options(dir.path()), &Quiet).unwrap_err();
+    let e = execute(&plan, &plan.model(), &options(dir.path()), (DRAW, &Quiet)).unwrap_err();
     assert!(
         matches!(e, SweepError::CheckpointExists { cells: 1, .. }),
         "{e}"
@@ -138,7 +141,7 @@ fn an_existing_checkpoint_is_refused_without_resume_or_fresh() {
         ..options(dir.path())
     };
     let count = Count::default();
-    execute(&plan, &plan.model(), &opts, &count).unwrap();
+    execute(&plan, &plan.model(), &opts, (DRAW, &count)).unwrap();
     assert_eq!(count.solving.load(Ordering::Relaxed), 4);
     assert!(!ckpt.exists());
 }
@@ -162,7 +165,7 @@ fn a_cancelled_sweep_keeps_its_cells_and_a_resume_finishes_it() {
         .num_threads(1)
         .build()
         .unwrap()
-        .install(|| execute(&plan, &plan.model(), &opts, &stop))
+        .install(|| execute(&plan, &plan.model(), &opts, (DRAW, &stop)))
         .unwrap_err();
     let SweepError::Interrupted {
         checkpoint,
@@ -181,13 +184,13 @@ fn a_cancelled_sweep_keeps_its_cells_and_a_resume_finishes_it() {
         ..options(dir.path())
     };
     let count = Count::default();
-    let Finished::Map(map) = execute(&plan, &plan.model(), &opts, &count).unwrap() else {
+    let Finished::Map(map) = execute(&plan, &plan.model(), &opts, (DRAW, &count)).unwrap() else {
         panic!("not a map")
     };
     assert_eq!(count.solving.load(Ordering::Relaxed), 3);
     let whole = tempfile::tempdir().unwrap();
     let Finished::Map(reference) =
-        execute(&plan, &plan.model(), &options(whole.path()), &Quiet).unwrap()
+        execute(&plan, &plan.model(), &options(whole.path()), (DRAW, &Quiet)).unwrap()
     else {
         panic!("not a map")
     };
@@ -213,7 +216,7 @@ fn a_sweep_whose_lock_file_was_replaced_stops_and_leaves_the_newcomer_alone() {
         .num_threads(1)
         .build()
         .unwrap()
-        .install(|| execute(&plan, &plan.model(), &options(dir.path()), &replace))
+        .install(|| execute(&plan, &plan.model(), &options(dir.path()), (DRAW, &replace)))
         .unwrap_err();
     assert!(matches!(e, SweepError::Io(IoError::LockLost { .. })), "{e}");
     assert!(lock.exists(), "the newcomer's lock was removed");
@@ -236,7 +239,7 @@ fn merge_refuses_to_write_where_a_sweep_holds_the_lock() {
         &plan.model(),
         None,
         dir.path(),
-        (&Cancel::new(), &Quiet),
+        (&Cancel::new(), DRAW, &Quiet),
     )
     .unwrap_err();
     assert!(matches!(e, SweepError::Busy { .. }), "{e}");
@@ -251,14 +254,15 @@ fn a_name_too_long_for_the_file_system_fails_before_solving() {
     let dir = tempfile::tempdir().unwrap();
     let mut plan = plan();
     plan.file.name = "n".repeat(240);
-    let Finished::Map(map) = execute(&plan, &plan.model(), &options(dir.path()), &Quiet).unwrap()
+    let Finished::Map(map) =
+        execute(&plan, &plan.model(), &options(dir.path()), (DRAW, &Quiet)).unwrap()
     else {
         panic!("not a map")
     };
     assert!(map.json.exists() && map.svg.exists());
     plan.file.name = "n".repeat(242);
     let count = Count::default();
-    let e = execute(&plan, &plan.model(), &options(dir.path()), &count).unwrap_err();
+    let e = execute(&plan, &plan.model(), &options(dir.path()), (DRAW, &count)).unwrap_err();
     assert!(
         matches!(e, SweepError::Io(IoError::NameTooLong { .. })),
         "{e}"
@@ -286,7 +290,7 @@ fn a_map_s_files_are_written_all_or_none() {
     let blocked = dir.path().join("d.peak_force_kn_per_m.svg");
     std::fs::create_dir(&blocked).unwrap();
     let count = Count::default();
-    let e = execute(&plan, &plan.model(), &options(dir.path()), &count).unwrap_err();
+    let e = execute(&plan, &plan.model(), &options(dir.path()), (DRAW, &count)).unwrap_err();
     assert!(
         matches!(
             e,
@@ -302,7 +306,7 @@ fn a_map_s_files_are_written_all_or_none() {
     let block = After(|| {
         let _ = std::fs::create_dir(&blocked);
     });
-    let e = execute(&plan, &plan.model(), &options(dir.path()), &block).unwrap_err();
+    let e = execute(&plan, &plan.model(), &options(dir.path()), (DRAW, &block)).unwrap_err();
     assert!(matches!(e, SweepError::Io(_)), "{e}");
     let left: Vec<String> = std::fs::read_dir(dir.path())
         .unwrap()
@@ -316,7 +320,7 @@ fn a_map_s_files_are_written_all_or_none() {
         resume: true,
         ..options(dir.path())
     };
-    let Finished::Map(map) = execute(&plan, &plan.model(), &opts, &Quiet).unwrap() else {
+    let Finished::Map(map) = execute(&plan, &plan.model(), &opts, (DRAW, &Quiet)).unwrap() else {
         panic!("not a map")
     };
     let names: Vec<String> = map
@@ -344,7 +348,7 @@ fn a_sweep_in_memory_is_the_document_execute_writes() {
             refine: refinement,
             ..options(dir.path())
         };
-        let Finished::Map(written) = execute(&plan, &model, &opts, &Quiet).unwrap() else {
+        let Finished::Map(written) = execute(&plan, &model, &opts, (DRAW, &Quiet)).unwrap() else {
             panic!("a map")
         };
         let count = Count::default();
