@@ -215,11 +215,11 @@ impl Case {
             "thickness_m",
             p.thickness_m,
             format!(
-                "must be in [alpha length_m / {} = {}, 0.2 length_m = {}] (linear deflection: \
-                 the deflection scale alpha L must not exceed {} h, docs/model.md 6; \
-                 alpha_deg = {}, length_m = {})",
+                "must be in [alpha length_m / {} = {} (rounded up), 0.2 length_m = {}] (linear \
+                 deflection: the deflection scale alpha L must not exceed {} h, docs/model.md \
+                 6; alpha_deg = {}, length_m = {})",
                 crate::error::show(DEFLECTION_PER_THICKNESS_MAX),
-                crate::error::show(h_min),
+                rounded_up(h_min),
                 crate::error::show(p.length_m / 5.0),
                 crate::error::show(DEFLECTION_PER_THICKNESS_MAX),
                 crate::error::show(self.alpha_deg),
@@ -353,6 +353,13 @@ impl Scales {
     pub fn stress_mpa(&self, k: f64) -> f64 {
         k * self.stress_pa / 1e6
     }
+}
+
+/// x > 0 to three significant digits, rounded up (a bound a user can type and pass: 3.61e-4,
+/// not 0.00036023595761162957, whose digits the bound has not earned).
+fn rounded_up(x: f64) -> String {
+    let unit = 10f64.powi(x.log10().floor() as i32 - 2);
+    format!("{:.2e}", (x / unit).ceil() * unit)
 }
 
 #[cfg(test)]

@@ -135,7 +135,7 @@ fn a_thickness_below_the_linear_deflection_bound_is_refused() {
         .unwrap();
     assert_refused(
         &out,
-        "--thickness-m = 1e-9: must be in [alpha length_m / 1000 = 0.00036",
+        "--thickness-m = 1e-9: must be in [alpha length_m / 1000 = 3.61e-4 (rounded up)",
     );
     assert!(!json.exists());
     // 1 mm (alpha L = 360 h) is accepted.

@@ -133,6 +133,12 @@ impl RunReport {
             significant(c.plate.rigidity_n_m),
             match c.damping_ratio {
                 0.0 => ModelLabel(c.modes).short(),
+                // A rigid plate has no elastic mode: the damping (of those modes) does nothing.
+                z if c.modes <= 2 => format!(
+                    "{}; damping {} of critical: none, no elastic mode",
+                    ModelLabel(c.modes).short(),
+                    show(z)
+                ),
                 z => format!(
                     "{}, damping {} of critical",
                     ModelLabel(c.modes).short(),
