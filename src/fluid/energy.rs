@@ -54,8 +54,11 @@ struct WakeTerm {
 }
 
 impl WakeTerm {
-    fn new(t: f64, c: f64, wake: &Wake, table: &[f64], gl: (&[f64], &[f64])) -> Self {
-        let pa = wake.potential_from(table, t);
+    /// For the rear point at x = `rear` (the wake's end) and the wetted width `width`, with the
+    /// wake potential phi~ as `phi`.
+    fn new(rear: f64, width: f64, phi: &dyn Fn(f64) -> f64, gl: (&[f64], &[f64])) -> Self {
+        let (t, c) = (rear, width);
+        let pa = phi(t);
         let half = 0.5 * t.sqrt();
         let mut w2 = Vec::with_capacity(gl.0.len());
         let mut amp = Vec::with_capacity(gl.0.len());
@@ -63,14 +66,14 @@ impl WakeTerm {
             let ww = half * (x + 1.0);
             let xi = t - ww * ww;
             w2.push(ww * ww);
-            amp.push(w * half * 2.0 * (wake.potential_from(table, xi) - pa) / (c + ww * ww).sqrt());
+            amp.push(w * half * 2.0 * (phi(xi) - pa) / (c + ww * ww).sqrt());
         }
         Self { pa, w2, amp }
     }
 }
 
-/// Potential on the wetted part at local coordinate s in (0, c).
-/// `cw[n-1]` = C_n[W].
+/// Potential on the wetted part at local coordinate s in (0, c) from its rear end, the wake
+/// ending there at x = t (t + d behind a moving rear point, c the width); `cw[n-1]` = C_n[W].
 fn wetted_potential(s: f64, t: f64, c: f64, cw: &[f64], wt: &WakeTerm) -> f64 {
     let theta = (1.0 - 2.0 * s / c).clamp(-1.0, 1.0).acos();
     // sum_n (c / 2n) C_n[W] sin(n theta), sin(n theta) by the recurrence.
@@ -141,10 +144,25 @@ pub fn bulk_energy(
                 .sum()
         })
         .collect();
+    let table = wake.potential_table();
+    let phi = |x: f64| wake.potential_from(&table, x);
+    energy_of(&cw, (t, c), &phi, res)
+}
+
+/// E_f from the wetted part's C_n\[W\] (`cw`), its rear end at x = `rear` with the wetted
+/// width (the patch (rear, rear + width)), and the wake potential phi~ on (0, rear): the one
+/// computation of both rear-point laws (the trailing edge's rear = t, width = c; the
+/// Brillouin-Villat law's t + d and c - d, `crate::separation::energy`).
+pub fn energy_of(
+    cw: &[f64],
+    (rear, width): (f64, f64),
+    phi: &dyn Fn(f64) -> f64,
+    res: EnergyResolution,
+) -> f64 {
+    let (t, c) = (rear, width);
     let mut scratch = (Vec::new(), Vec::new());
     let gl = wake_rule(res.wake_points, &mut scratch);
-    let table = wake.potential_table();
-    let wt = WakeTerm::new(t, c, wake, &table, gl);
+    let wt = WakeTerm::new(t, c, phi, gl);
     let b = t + c;
     let m = res.points;
     let phi: Vec<f64> = (0..m)
@@ -152,9 +170,9 @@ pub fn bulk_energy(
             let v = PI * (i as f64 + 0.5) / m as f64;
             let x = 0.5 * b * (1.0 - v.cos());
             if x < t {
-                wake.potential_from(&table, x)
+                phi(x)
             } else {
-                wetted_potential(x - t, t, c, &cw, &wt)
+                wetted_potential(x - t, t, c, cw, &wt)
             }
         })
         .collect();
