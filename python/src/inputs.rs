@@ -3,7 +3,7 @@
 //! library's own `Case::validate` and `Numerics::validate`, once, before anything is solved.
 
 use crate::errors::{bad, input_error};
-use plate_impact::params::{Environment, MODES_MAX};
+use plate_impact::params::MODES_MAX;
 use plate_impact::{Case, Numerics, Plate};
 use pyo3::exceptions::{PyOverflowError, PyTypeError};
 use pyo3::prelude::*;
@@ -118,26 +118,20 @@ impl CaseKw<'_> {
                 format!("must be an integer in [2, {MODES_MAX}]"),
             ));
         }
-        let case = Case {
-            plate: Plate {
-                length_m: self.length_m.unwrap_or(base.length_m),
-                thickness_m: self.thickness_m.unwrap_or(base.thickness_m),
-                density_kg_m3: self.density_kg_m3.unwrap_or(base.density_kg_m3),
-                rigidity_n_m: self.rigidity_n_m.unwrap_or(base.rigidity_n_m),
-            },
+        let named = plate_impact::inputs::NamedCase {
+            preset: base,
+            length_m: self.length_m,
+            thickness_m: self.thickness_m,
+            density_kg_m3: self.density_kg_m3,
+            rigidity_n_m: self.rigidity_n_m,
             u_m_s: self.u_m_s,
             alpha_deg: self.alpha_deg,
             v_m_s: self.v_m_s,
-            environment: Environment {
-                water_density_kg_m3: self.water_density_kg_m3,
-                gravity_m_s2: self.gravity_m_s2,
-            },
+            water_density_kg_m3: self.water_density_kg_m3,
+            gravity_m_s2: self.gravity_m_s2,
             modes: count(self.modes),
-            separation: plate_impact::Separation::TrailingEdge,
-            damping_ratio: 0.0,
         };
-        case.validate().map_err(|e| input_error(py, &e))?;
-        Ok(case)
+        named.case().map_err(|e| input_error(py, &e))
     }
 }
 

@@ -12,7 +12,7 @@ use crate::criteria::Criteria;
 use crate::material::Material;
 use crate::modes_rule::ModeCount;
 use crate::numerics::Numerics;
-use crate::params::{Case, Environment, Plate};
+use crate::params::{Case, Plate};
 use crate::snapshots::PAPER_MOTION_TIMES;
 use crate::solver::Record;
 use clap::Args;
@@ -191,26 +191,20 @@ impl CaseArgs {
                 crate::params::MODES_MAX
             )));
         }
-        let case = Case {
-            plate: Plate {
-                length_m: self.length_m.unwrap_or(base.length_m),
-                thickness_m: self.thickness_m.unwrap_or(base.thickness_m),
-                density_kg_m3: self.density_kg_m3.unwrap_or(base.density_kg_m3),
-                rigidity_n_m: self.rigidity_n_m.unwrap_or(base.rigidity_n_m),
-            },
+        let named = crate::inputs::NamedCase {
+            preset: base,
+            length_m: self.length_m,
+            thickness_m: self.thickness_m,
+            density_kg_m3: self.density_kg_m3,
+            rigidity_n_m: self.rigidity_n_m,
             u_m_s: self.u_m_s,
             alpha_deg: self.alpha_deg,
             v_m_s: self.v_m_s,
-            environment: Environment {
-                water_density_kg_m3: self.water_density_kg_m3,
-                gravity_m_s2: self.gravity_m_s2,
-            },
+            water_density_kg_m3: self.water_density_kg_m3,
+            gravity_m_s2: self.gravity_m_s2,
             modes: modes as usize,
-            separation: crate::params::Separation::TrailingEdge,
-            damping_ratio: 0.0,
         };
-        case.validate().map_err(flag_error)?;
-        Ok(case)
+        named.case().map_err(flag_error)
     }
 }
 
