@@ -122,7 +122,8 @@ pub fn analyse_auto(
         let trial = Case { modes: n, ..*case };
         let a = analyse(&trial, numerics, record, snapshot_times)?;
         let share = a.solution.last_mode_share;
-        Ok((a, share))
+        let usable = a.solution.termination != crate::termination::Termination::Failed;
+        Ok((a, share, usable))
     })?;
     a.report.modes_auto = Some(choice);
     Ok(a)

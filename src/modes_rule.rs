@@ -92,19 +92,21 @@ pub fn curvature_scales(modes: &Modes, a: &[f64]) -> (f64, f64) {
 }
 
 /// The mode-count search: `solve(n)` solves with n modes and gives its result with its
-/// [`crate::solver::Solution::last_mode_share`] (or the input error that stops the search);
+/// [`crate::solver::Solution::last_mode_share`] and whether the run has figures to converge
+/// (false where it failed: a share of a failed run says nothing) (or the input error that
+/// stops the search);
 /// returns what the last solve returned with the choice. Each step adds one mode until the share passes or N reaches [`AUTO_MAX`].
 pub fn choose<T>(
     mu: f64,
     gamma: f64,
-    mut solve: impl FnMut(usize) -> Result<(T, f64), InputError>,
+    mut solve: impl FnMut(usize) -> Result<(T, f64, bool), InputError>,
 ) -> Result<(T, ModesChoice), InputError> {
     let mut tried = Vec::new();
     let mut n = start(mu, gamma);
     loop {
-        let (out, share) = solve(n)?;
+        let (out, share, usable) = solve(n)?;
         tried.push(n);
-        let converged = share <= SHARE_MAX;
+        let converged = usable && share <= SHARE_MAX;
         if converged || n >= AUTO_MAX {
             let choice = ModesChoice {
                 tried,
@@ -147,11 +149,11 @@ mod tests {
     fn the_search_stops_at_the_first_converged_count_or_at_the_cap() {
         let g = Case::paper().groups();
         let shares = |n: usize| 0.05 * (7.0 / n as f64).powi(4);
-        let (n, c) = choose(g.mu, g.gamma, |n| Ok((n, shares(n)))).unwrap();
+        let (n, c) = choose(g.mu, g.gamma, |n| Ok((n, shares(n), true))).unwrap();
         // 0.05 (7/N)^4 <= 0.008 first at N = 12 (0.0058; N = 11: 0.0082).
         assert_eq!((n, c.tried.clone()), (12, (7..=12).collect::<Vec<_>>()));
         assert!(c.modes_converged);
-        let (n, c) = choose(g.mu, g.gamma, |n| Ok((n, 0.5))).unwrap();
+        let (n, c) = choose(g.mu, g.gamma, |n| Ok((n, 0.5, true))).unwrap();
         assert_eq!(n, AUTO_MAX);
         assert!(!c.modes_converged);
     }

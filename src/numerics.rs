@@ -70,6 +70,10 @@ impl Numerics {
     /// Loosest tolerance accepted with the Brillouin-Villat separation ([`Numerics::validate_for`]):
     /// the default.
     pub const BV_TOLERANCE_MAX: f64 = 2e-6;
+    /// Longest fixed step accepted with the Brillouin-Villat separation: at 1e-3 the elastic
+    /// paper case reverses at 0.17741 as at the default tolerance; at 1e-2 at 0.221 (the step
+    /// jumps over the reversal, exit 0 before this bound).
+    pub const BV_DT_MAX: f64 = 1e-3;
     /// Shortest and longest fixed step accepted: dt = 1e-7 already takes ~5e6 steps for the
     /// paper's case (hours); beyond 0.01 the start of the run is not resolved.
     pub const DT_RANGE: (f64, f64) = (1e-7, 0.01);
@@ -126,6 +130,15 @@ impl Numerics {
     /// the default until the reversal is the start of a retreat (model-bv-retreat.md).
     pub fn validate_for(&self, separation: Separation) -> Result<(), InputError> {
         self.validate()?;
+        if let (Separation::BrillouinVillat, Some(dt)) = (separation, self.dt) {
+            check_closed("dt", dt, Self::DT_RANGE.0, Self::BV_DT_MAX).map_err(|e| InputError {
+                allowed: format!(
+                    "{} with separation brillouin_villat (longer steps jump over the rear point's reversal)",
+                    e.allowed
+                ),
+                ..e
+            })?;
+        }
         if separation == Separation::BrillouinVillat && self.dt.is_none() {
             check_closed(
                 "tolerance",

@@ -350,7 +350,7 @@ pub fn check_map(
             given(log)
         )));
     };
-    let r: plate_impact::sweep::result::SweepResult = serde_json::from_str(sweep_json)
+    let r = plate_impact::sweep::result::SweepResult::from_json(sweep_json)
         .map_err(|e| PyTypeError::new_err(format!("sweep: not a map document: {e}")))?;
     let name = field.as_deref().unwrap_or(CLASS_MAP);
     if name == CLASS_MAP {

@@ -184,7 +184,7 @@ impl Sweep {
     #[staticmethod]
     #[pyo3(signature = (text, file = "<text>"))]
     fn from_json(py: Python<'_>, text: &str, file: &str) -> PyResult<Sweep> {
-        let result: SweepResult = serde_json::from_str(text).map_err(|e| {
+        let result = SweepResult::from_json(text).map_err(|e| {
             crate::errors::spec_error(
                 py,
                 &SpecError::Invalid {

@@ -106,7 +106,7 @@ pub(super) fn read_result(path: &Path) -> Result<SweepResult, CliError> {
             crate::provenance::FORMAT_VERSION
         )));
     }
-    let result: SweepResult = serde_json::from_str(&text).map_err(not_result)?;
+    let result = SweepResult::from_json(&text).map_err(not_result)?;
     crate::sweep::verify::verify(&result, &name)?;
     Ok(result)
 }

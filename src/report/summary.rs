@@ -223,6 +223,9 @@ impl RunReport {
         let tried: Vec<String> = m.tried.iter().map(|n| n.to_string()).collect();
         let verdict = if m.modes_converged {
             format!("converged (at most {})", crate::modes_rule::SHARE_MAX)
+        } else if m.last_mode_share <= crate::modes_rule::SHARE_MAX {
+            // Small, but of a run that failed at every count: nothing is converged.
+            "NOT converged: the run failed at every mode count".to_string()
         } else {
             format!(
                 "NOT converged in the mode count (above {} at the cap of {} modes): class and \

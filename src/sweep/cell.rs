@@ -100,8 +100,11 @@ impl Cell {
             cavitation: criteria.cavitation(min_pressure, s.termination),
             plate_rigidity_n_m: plate_varies.then_some(case.plate.rigidity_n_m),
             plate_mass_kg_m2: plate_varies.then(|| case.plate.mass_kg_m2()),
-            modes_converged: (plate_varies && case.modes > 2)
-                .then_some(s.last_mode_share <= crate::modes_rule::SHARE_MAX),
+            // A failed cell's share says nothing: not converged.
+            modes_converged: (plate_varies && case.modes > 2).then_some(
+                s.termination != Termination::Failed
+                    && s.last_mode_share <= crate::modes_rule::SHARE_MAX,
+            ),
         }
     }
 

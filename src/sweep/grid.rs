@@ -130,7 +130,40 @@ impl Serialize for At {
 
 /// Reads the entries of a map whose keys are input names, in order, with values of type T;
 /// any other key is an unknown field. Exactly two entries.
-fn two_inputs<'de, T: Deserialize<'de>, A: MapAccess<'de>>(
+/// An axis' values, or (skipped by [`two_inputs`]) a document's scalar of the same name.
+struct AxisOrScalar(Vec<f64>);
+
+impl<'de> Deserialize<'de> for AxisOrScalar {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        #[derive(Deserialize)]
+        #[serde(untagged)]
+        enum Either {
+            Axis(Vec<f64>),
+            Scalar(#[allow(dead_code)] f64),
+        }
+        Ok(AxisOrScalar(match Either::deserialize(d)? {
+            Either::Axis(v) => v,
+            Either::Scalar(_) => Vec::new(),
+        }))
+    }
+}
+
+trait Skipped {
+    /// A value that stands for no coordinate (a document's scalar under an input's name).
+    fn skipped(&self) -> bool {
+        false
+    }
+}
+
+impl Skipped for f64 {}
+
+impl Skipped for AxisOrScalar {
+    fn skipped(&self) -> bool {
+        self.0.is_empty()
+    }
+}
+
+fn two_inputs<'de, T: Deserialize<'de> + Skipped, A: MapAccess<'de>>(
     mut m: A,
 ) -> Result<[(Input, T); 2], A::Error> {
     let mut got: Vec<(Input, T)> = Vec::with_capacity(2);
@@ -146,7 +179,10 @@ fn two_inputs<'de, T: Deserialize<'de>, A: MapAccess<'de>>(
         if got.iter().any(|(i, _)| *i == input) {
             return Err(A::Error::custom(format!("duplicate field `{key}`")));
         }
-        got.push((input, m.next_value()?));
+        let value: T = m.next_value()?;
+        if !value.skipped() {
+            got.push((input, value));
+        }
     }
     let n = got.len();
     let mut it = got.into_iter();
@@ -231,7 +267,9 @@ impl<'de> Deserialize<'de> for Grid {
                 f.write_str("the values of the two axes")
             }
             fn visit_map<A: MapAccess<'de>>(self, m: A) -> Result<Grid, A::Error> {
-                let [(xi, xv), (yi, yv)] = two_inputs::<Vec<f64>, A>(m)?;
+                // A map document's scalar `u_m_s` (U off the axes) is flattened in here too: a
+                // number is not an axis.
+                let [(xi, xv), (yi, yv)] = two_inputs::<AxisOrScalar, A>(m)?.map(|(i, v)| (i, v.0));
                 Ok(Grid {
                     x: GridAxis {
                         input: xi,

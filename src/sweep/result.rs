@@ -54,7 +54,14 @@ pub struct SweepResult {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub plate: Option<Plate>,
     /// U, when not on an axis (on an axis, `u_m_s` holds the axis' values: see `grid`).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    /// Written under `u_m_s`; read back from `fixed` ([`SweepResult::from_json`]), so that the
+    /// key `u_m_s`, a number or an axis' values, is the grid's to read (a map with U on an axis
+    /// could not be read back: the field took the axis' array).
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        rename(deserialize = "u_m_s (read from fixed)")
+    )]
     #[schemars(schema_with = "u_or_axis")]
     pub u_m_s: Option<f64>,
     pub modes: usize,
@@ -86,6 +93,17 @@ pub struct Refined {
     pub boundaries: Vec<Boundary>,
     pub solves: usize,
     pub tolerance: f64,
+}
+
+impl SweepResult {
+    /// A map document read back: `u_m_s` (a number when U is not on an axis) from `fixed`.
+    pub fn from_json(text: &str) -> serde_json::Result<Self> {
+        let mut r: SweepResult = serde_json::from_str(text)?;
+        if !r.axes.contains(&Input::UMS) {
+            r.u_m_s = r.fixed.get(Input::UMS.name()).copied();
+        }
+        Ok(r)
+    }
 }
 
 /// The schema of a document's `u_m_s`: U in m/s, or, with U on an axis, that axis' values.
