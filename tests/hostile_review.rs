@@ -79,3 +79,20 @@ fn a_fixed_step_too_long_for_the_rear_point_is_refused() {
         "{e}"
     );
 }
+
+/// `run --compare-separation --tolerance 1e-4` printed the whole trailing-edge summary, then
+/// refused the comparison's tolerance: it is refused before anything is solved.
+#[test]
+fn a_comparison_s_tolerance_is_refused_before_the_main_run() {
+    let out = bin()
+        .args(["run", "--compare-separation", "--tolerance", "1e-4"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        out.stdout.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--tolerance = 0.0001"));
+}

@@ -64,6 +64,12 @@ pub fn run(args: &RunArgs) -> Result<i32, CliError> {
         super::output::divert_to_stderr();
     }
     let plot_times = args.plot.as_ref().map(|_| req.motion_times.as_slice());
+    if args.compare_separation {
+        // The comparison's numerics are checked for its model before anything is solved (a
+        // tolerance the variant refuses was refused after the main run's summary).
+        let other = super::separation::other(req.case.separation);
+        req.numerics.validate_for(other).map_err(flag_error)?;
+    }
     let mut main = solve_case(&req, &req.case, req.snapshot_times.as_deref(), plot_times)?;
     super::output::out(format_args!("{}", main.report.summary()));
     for n in &main.notes {
