@@ -182,3 +182,104 @@ impl MovingWake {
         phi + open_g1 * (x - end).max(0.0)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fluid::quadrature::gauss_legendre;
+
+    /// A wake whose rear point moved at varying speed (d from 0 up to 0.1 and back to 0.06),
+    /// ending at t = 0.3, with smooth node values.
+    fn wake() -> MovingWake {
+        let mut w = MovingWake::default();
+        for j in 1..=30 {
+            let t = 0.01 * j as f64;
+            let d = 0.1 * (std::f64::consts::PI * t / 0.4).sin().powi(2);
+            w.push(t, d, -3.0 + (3.0 * t).sin(), -0.2 + 0.5 * t + d);
+        }
+        w
+    }
+
+    /// g1, g3 at xi: the first cell g1 constant and g3 linear from 0, then linear between
+    /// nodes, then the open cell linear to (x1, x3) at a.
+    fn values(w: &MovingWake, xi: f64, a: f64, (x1, x3): (f64, f64)) -> (f64, f64) {
+        let (x, c) = (w.xi(), w.cells());
+        let lerp = |x0: f64, x1_: f64, y0: f64, y1: f64| y0 + (y1 - y0) * (xi - x0) / (x1_ - x0);
+        if xi <= x[0] {
+            return (c.g1[0], c.g2[0] * xi / x[0]);
+        }
+        let n = x.len();
+        if xi >= x[n - 1] {
+            return (
+                lerp(x[n - 1], a, c.g1[n - 1], x1),
+                lerp(x[n - 1], a, c.g2[n - 1], x3),
+            );
+        }
+        let i = x.partition_point(|&v| v < xi);
+        (
+            lerp(x[i - 1], x[i], c.g1[i - 1], c.g1[i]),
+            lerp(x[i - 1], x[i], c.g2[i - 1], c.g2[i]),
+        )
+    }
+
+    /// The integrals of BV2/BV4 by brute force: over 0 < xi < a with u = a - xi = w^2, on
+    /// panels between the nodes (smooth there), Gauss-Legendre of 24 points, with (12') as
+    /// Phi_x = (t - tau) g1 + g2 = (t - xi) g1 + g3 (tau = xi - delta, g3 = g2 + delta g1).
+    /// Returns (9'), (10'), (11'), Q, E, S0.
+    fn brute(w: &MovingWake, t: f64, d: f64, l: f64, open: (f64, f64)) -> [f64; 6] {
+        let a = t + d;
+        let (gx, gw) = gauss_legendre(24);
+        // w from 0 (the rear point) through the nodes, newest first, to sqrt(a) (xi = 0).
+        let mut ends: Vec<f64> = w.xi().iter().rev().map(|x| (a - x).sqrt()).collect();
+        ends.push(a.sqrt());
+        ends.insert(0, 0.0);
+        let mut s = [0.0; 6];
+        for p in ends.windows(2) {
+            let (lo, hi) = (p[0], p[1]);
+            for (x, q) in gx.iter().zip(&gw) {
+                let wv = 0.5 * (lo + hi) + 0.5 * (hi - lo) * x;
+                let (u, jac) = (wv * wv, q * 0.5 * (hi - lo));
+                let xi = a - u;
+                let (g1, g3) = values(w, xi, a, open);
+                let phi = (t - xi) * g1 + g3;
+                // Each weight times dxi = 2 w dw, smooth in w.
+                let wa = 2.0 * (u + l).sqrt();
+                let wb = 2.0 * u / (u + l).sqrt();
+                let wc = 2.0 * u / ((u + l) * (u + l).sqrt());
+                let w0 = 2.0 / (u + l).sqrt();
+                let k = [wa * g1, wa * phi, wb * phi, wb * g1, wc * phi, w0 * phi];
+                for (s, k) in s.iter_mut().zip(k) {
+                    *s += jac * k;
+                }
+            }
+        }
+        s
+    }
+
+    /// (9'), (10'), (11'), Q, E and S0 of the moving wake's sums, shifted by d from the cells'
+    /// (the signs and factors of module docs), against brute-force quadrature of (12') with
+    /// the rear point off the trailing edge: to 1e-11 of the largest (the closed forms and the
+    /// 24-point rule are both converged to round-off; a wrong sign of a d term is O(d) = O(0.1)).
+    #[test]
+    fn moving_sums_equal_quadrature_of_the_wake_relation() {
+        let w = wake();
+        let (xi_end, t_end) = w.end();
+        for (t, d, l) in [
+            (t_end + 0.004, xi_end - t_end + 0.003, 0.4),
+            (0.31, 0.05, 0.7),
+        ] {
+            let open = (-2.8, 0.07);
+            let mut s = w.sums(t, d, l);
+            s.cells.close_open_cell(open.0, open.1);
+            let got = [s.kutta(), s.wagner10(), s.wagner11(), s.q(), s.e(), s.s0()];
+            let want = brute(&w, t, d, l, open);
+            let scale = want.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+            for (i, (g, b)) in got.iter().zip(&want).enumerate() {
+                assert!(
+                    (g - b).abs() <= 1e-11 * scale,
+                    "sum {i} at t {t}, d {d}: {g} vs {b}"
+                );
+            }
+        }
+    }
+}
