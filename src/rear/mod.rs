@@ -147,12 +147,19 @@ pub trait RearLaw {
     }
 }
 
-/// The newest frozen wake cell as the wake-resolution indicator sees it.
+/// The newest frozen wake cell as the wake-resolution indicator sees it (both laws' wakes are
+/// the piecewise-linear cells of `fluid::wake`).
 #[derive(Debug, Clone, Copy)]
 pub struct LastCell {
-    /// g1, g2 at its end (the newest node, or the cell's constant value).
+    /// The node values at its end (g1, g2; g1, g3 behind a moving rear point).
     pub g: (f64, f64),
-    /// The slopes of g1, g2 on it for a piecewise-linear wake; None for a piecewise-constant
-    /// one.
-    pub slope: Option<(f64, f64)>,
+    /// Their slopes on it.
+    pub slope: (f64, f64),
+}
+
+impl LastCell {
+    /// From a wake's newest node and the slopes of its cell (`Wake::last_node`).
+    pub fn of((g, slope): ((f64, f64), (f64, f64))) -> Self {
+        Self { g, slope }
+    }
 }

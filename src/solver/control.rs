@@ -22,9 +22,6 @@ const FORCE_FACTOR: f64 = 3.0;
 /// 0.17743 at the default, for 3 % more steps; with 1 the default's steps double (measured with
 /// the second-order stepper; the third-order one gives 0.17746 at the default).
 const REAR_FACTOR: f64 = 50.0;
-/// Tolerance factor of the wake-resolution indicator of a piecewise-constant wake (the
-/// variant's panels).
-const WAKE_FACTOR: f64 = 5.0;
 /// Tolerance factor of the wake-resolution indicator of the piecewise-linear wake: with 10 the
 /// indicator rarely binds (with the second-order stepper the paper case took 147 rigid / 337
 /// elastic steps, against 144 / 329 without it; 104 / 252 with the third-order one), yet every
@@ -195,32 +192,23 @@ impl Control {
         self.guarded(ef.max(ec)).max(side.powf(power))
     }
 
-    /// The wake cells are the steps. Piecewise linear (the base model): the jump of the
-    /// slopes of g1, g2 from the last frozen cell to the new one times the new cell's length
-    /// squared (~ g'' dt^3, the interpolation error of phi~ on the cell), relative to
-    /// max(1, |phi~|). Piecewise constant (the variant's panels): the jump of g1, g2 times the
-    /// cell's length (~ g' dt^2), raised to 3/2, a third-order quantity like the other. Each
-    /// against the guard with a fixed step ([`Control::guarded`]), before the power.
+    /// The wake cells are the steps, piecewise linear: the jump of the slopes of g1, g2 from
+    /// the last frozen cell to the new one times the new cell's length squared (~ g'' dt^3,
+    /// the interpolation error of phi~ on the cell), relative to max(1, |phi~|), against the
+    /// guard with a fixed step ([`Control::guarded`]), before the power.
     fn wake_error(&self, out: &Point, last: Option<LastCell>, cell: f64) -> f64 {
-        let Some(last) = last else {
+        let Some(LastCell {
+            g: (g1, g2),
+            slope: (s1, s2),
+        }) = last.filter(|_| cell > 0.0)
+        else {
             return 0.0;
         };
-        let (g1, g2) = last.g;
         let (o1, o2) = (out.sp.g1_open, out.sp.g2_open);
-        match last.slope {
-            Some((s1, s2)) if cell > 0.0 => {
-                let jump = ((o1 - g1) / cell - s1)
-                    .abs()
-                    .max(((o2 - g2) / cell - s2).abs());
-                self.guarded(jump * cell * cell / (self.tol * LINEAR_WAKE_FACTOR * self.phi_ref))
-            }
-            Some(_) => 0.0,
-            None => {
-                let jump = (o1 - g1).abs().max((o2 - g2).abs());
-                let e = jump * cell / (self.tol * WAKE_FACTOR * self.phi_ref);
-                self.guarded(e).powf(1.5)
-            }
-        }
+        let jump = ((o1 - g1) / cell - s1)
+            .abs()
+            .max(((o2 - g2) / cell - s2).abs());
+        self.guarded(jump * cell * cell / (self.tol * LINEAR_WAKE_FACTOR * self.phi_ref))
     }
 
     /// The step after an accepted one of length sigma with error `err`, ending at the point

@@ -315,11 +315,7 @@ impl RearLaw for BrillouinVillat<'_> {
     }
 
     fn last_cell(&self) -> Option<LastCell> {
-        let (g, slope) = self.wake.last_node()?;
-        Some(LastCell {
-            g,
-            slope: Some(slope),
-        })
+        self.wake.last_node().map(LastCell::of)
     }
 
     fn cells(&self) -> usize {
